@@ -1,0 +1,17 @@
+# The engine: a library with no network and no GUI. Everything else is a client of it.
+add_library(cdp_engine
+  src/world/grid.cpp
+  src/world/distances.cpp
+  src/world/visibility.cpp
+  src/world/world.cpp
+  src/game/match.cpp
+  src/hider/behavior_tree.cpp
+  src/hider/strategy.cpp
+  src/planning/random_exploration.cpp
+  src/io/map_file.cpp
+  src/io/render.cpp
+)
+target_include_directories(cdp_engine PUBLIC include)
+target_link_libraries(cdp_engine PUBLIC cdp_opencv PRIVATE yaml-cpp cdp_warnings)
+
+add_subdirectory(sim)

@@ -1,0 +1,72 @@
+#pragma once
+// The game's rules, and the one authoritative step. Both sides move at once; the seeker catches
+// the hider when both end a step on one cell or when they swap cells (they would have passed
+// through each other). The game ends with a catch or at the step limit (100 in the paper).
+// After each step each side observes the other's pose only when it is in its own field of view.
+
+#include <memory>
+#include <optional>
+
+#include "cdp/util/rng.hpp"
+#include "cdp/world/world.hpp"
+
+namespace cdp {
+
+inline constexpr int kPaperStepLimit = 100;
+
+enum class Outcome { Running, Caught, Escaped };
+std::string_view outcome_name(Outcome o);
+
+struct MatchState {
+  Pose hider;
+  Pose seeker;
+  int step = 0;  // steps played so far
+  Outcome outcome = Outcome::Running;
+};
+
+// What the hider knows after a step: its own pose and, only when it sees the seeker, the
+// seeker's pose.
+struct HiderObservation {
+  Pose self;
+  std::optional<Pose> seeker;
+  int step = 0;
+};
+
+// What the seeker knows: its own pose and, only when it sees the hider, the hider's pose.
+struct SeekerObservation {
+  Pose self;
+  std::optional<Pose> hider;
+  int step = 0;
+};
+
+class Match {
+ public:
+  // Precondition: both poses on playable cells, distinct cells, step_limit > 0.
+  Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit = kPaperStepLimit);
+
+  // Start poses drawn from the map's spawn cells with random headings: distinct cells, and the
+  // two not in each other's view, so that no game is decided by its first frame.
+  static Match random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit = kPaperStepLimit);
+
+  // Plays one step. Throws std::invalid_argument when the game is over or an action is illegal
+  // from its mover's cell; a caller with outside input checks is_legal first.
+  void step(Action hider, Action seeker);
+
+  bool over() const { return state_.outcome != Outcome::Running; }
+  const MatchState& state() const { return state_; }
+  int step_limit() const { return step_limit_; }
+  const World& world() const { return *world_; }
+  const std::shared_ptr<const World>& world_ptr() const { return world_; }
+
+  bool hider_sees_seeker() const { return world_->sees(state_.hider, state_.seeker.cell); }
+  bool seeker_sees_hider() const { return world_->sees(state_.seeker, state_.hider.cell); }
+  HiderObservation hider_observation() const;
+  SeekerObservation seeker_observation() const;
+
+ private:
+  std::shared_ptr<const World> world_;
+  MatchState state_;
+  int step_limit_;
+};
+
+}  // namespace cdp

@@ -1,0 +1,82 @@
+#pragma once
+// The hider's strategies, one per hiding spot, each a behaviour tree (paper, IV.A "Policy Bank"):
+//
+//   selector  "hide at <spot>"
+//     sequence  "evade"
+//       condition "seeker in view, or still in the cone where it was last seen"
+//       action    "evasive manoeuvre"
+//     sequence  "stay hidden"
+//       condition "at the hiding spot"
+//       action    "stay"
+//     action    "go to <spot> by the shortest path"
+//
+// The evasive manoeuvre is the same for every strategy (the paper calls it "fixed"): it depends
+// only on the hider's cell and where it believes the seeker is, never on the spot it is going
+// to. So while a hider evades, its moves say nothing about its strategy; only its moves when it
+// does not see the seeker do, which is why the Critical Decision Points are computed from those.
+//
+// The rule, where the paper gives none: among the legal moves that do not step onto the
+// seeker's cell, take the first by (1) ending outside the seeker's field of view as the hider
+// last saw it, (2) the longest shortest-path distance from that seeker cell, (3) action order.
+// The hider keeps evading until its cell is out of that estimated field of view, then resumes.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cdp/hider/behavior_tree.hpp"
+
+namespace cdp {
+
+// The evasive step away from a seeker believed to be at `seeker`. Stay only when boxed in.
+Action evasive_action(const World& world, Cell hider, const Pose& seeker);
+
+// Brings the memory up to date with what the hider sees now: a seen seeker replaces the
+// estimate; an estimate whose field of view no longer holds the hider is forgotten.
+void update_memory(const World& world, const HiderObservation& obs, HiderMemory& memory);
+
+class HiderStrategy {
+ public:
+  // Precondition: spot is an index into world->map().hiding_spots.
+  HiderStrategy(std::shared_ptr<const World> world, int spot);
+
+  int spot_index() const { return spot_; }
+  const HidingSpot& spot() const { return world_->map().hiding_spots[static_cast<std::size_t>(spot_)]; }
+  const std::string& name() const { return spot().name; }
+  const BehaviorNode& tree() const { return *tree_; }
+
+  // One step of the strategy: updates the memory, ticks the tree, returns a legal action.
+  Action act(const HiderObservation& obs, HiderMemory& memory) const;
+
+  // What the strategy does on `cell` when it does not see the seeker and remembers none: the
+  // behaviour that Eq. 1 compares across strategies.
+  Action unseen_action(Cell cell) const;
+
+ private:
+  std::shared_ptr<const World> world_;
+  int spot_;
+  BehaviorPtr tree_;
+};
+
+// One strategy per hiding spot, in the map's order.
+std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world);
+
+// Finds a strategy by the spot's name or by its index written as a number.
+// Throws std::invalid_argument naming the value and the choices when there is none.
+int find_strategy(const World& world, std::string_view name_or_index);
+
+// A hider played by a strategy: the strategy plus the memory it carries through one game.
+class SimulatedHider {
+ public:
+  explicit SimulatedHider(HiderStrategy strategy) : strategy_(std::move(strategy)) {}
+  Action act(const HiderObservation& obs) { return strategy_.act(obs, memory_); }
+  const HiderStrategy& strategy() const { return strategy_; }
+  const HiderMemory& memory() const { return memory_; }
+  bool evading() const { return memory_.seeker_estimate.has_value(); }
+
+ private:
+  HiderStrategy strategy_;
+  HiderMemory memory_;
+};
+
+}  // namespace cdp

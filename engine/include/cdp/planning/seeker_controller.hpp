@@ -1,0 +1,25 @@
+#pragma once
+// The seeker's decision maker. Every seeker method (the paper's CDP planner and its two
+// baselines) sits behind this one interface, so that the experiment runner, the game server and
+// the conformance test treat them alike.
+//
+// Contract: act() is called once per step with what the seeker observes after the previous step
+// (and before the first step, with the start observation). It returns an action that is legal
+// from obs.self.cell. Every random choice draws from the rng passed in, so the same seed and
+// the same observations give the same actions.
+
+#include <string_view>
+
+#include "cdp/game/match.hpp"
+#include "cdp/util/rng.hpp"
+
+namespace cdp {
+
+class SeekerController {
+ public:
+  virtual ~SeekerController() = default;
+  virtual std::string_view name() const = 0;
+  virtual Action act(const SeekerObservation& obs, Rng& rng) = 0;
+};
+
+}  // namespace cdp

@@ -1,0 +1,42 @@
+#pragma once
+// A map as its file describes it: the grid, the named hiding spots that make the hider's
+// strategies, where each side may start, and the field of view both agents have.
+
+#include <string>
+#include <vector>
+
+#include "cdp/world/grid.hpp"
+
+namespace cdp {
+
+struct HidingSpot {
+  std::string name;
+  Cell cell;
+  std::string object;  // the object the spot is at; empty when the spot is a bare place
+};
+
+// The forward cone both agents see through. The paper gives no numbers ("fields of view are
+// restricted to all the cells in the direction they face"); the defaults are ours: 90 degrees,
+// about the horizontal field of a Turtlebot3 camera with some margin, and 8 cells (2.4 m at
+// 0.3 m a cell), so that a room is not seen whole from one place.
+struct FieldOfView {
+  double angle_degrees = 90.0;  // the full opening angle, 0 < angle <= 360
+  double range_cells = 8.0;     // Euclidean, centre to centre
+};
+
+struct Map {
+  std::string name;
+  std::string description;
+  std::string source;          // where it was loaded from, for messages
+  double cell_size_m = 0.3;    // metres per cell, for drawing and for imported maps
+  Grid grid;
+  FieldOfView field_of_view;
+  std::vector<HidingSpot> hiding_spots;
+  // The cells each side may start on, as the file marks them; empty means any playable cell.
+  std::vector<Cell> hider_spawn;
+  std::vector<Cell> seeker_spawn;
+  // Each object's symbol in the file's grid, for text output that looks like the file.
+  std::vector<char> object_symbols;  // indexed like grid.object_names()
+};
+
+}  // namespace cdp

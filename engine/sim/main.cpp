@@ -1,0 +1,122 @@
+// cdp-sim: maps, validation, pictures and headless games on the command line.
+//
+//   cdp-sim maps                          the maps with size, objects and hiding spots
+//   cdp-sim validate FILE...              exit 0 on good maps, 1 with the error otherwise
+//   cdp-sim render --map MAP --out F.png  the map as a picture, hiding spots marked
+//   cdp-sim play --map MAP --strategy K --seed S
+//                                         one game, printed as text frames
+//
+// MAP is a map's name (a file in the maps folder) or a path to a map file.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "cdp/io/map_file.hpp"
+#include "cdp/io/render.hpp"
+#include "cdp/world/world.hpp"
+#include "commands.hpp"
+
+namespace {
+
+std::filesystem::path default_maps_dir() {
+  if (const char* env = std::getenv("CDP_MAPS_DIR"); env && *env) return env;
+  return CDP_DEFAULT_MAPS_DIR;
+}
+
+int list_maps(const std::filesystem::path& dir) {
+  const auto files = cdp::list_map_files(dir);
+  if (files.empty()) {
+    std::cerr << "no map files in " << dir.string() << "\n";
+    return 1;
+  }
+  int status = 0;
+  for (const auto& f : files) {
+    try {
+      const cdp::World world(cdp::load_map_file(f));
+      const auto& m = world.map();
+      std::cout << m.name << "  " << m.grid.rows() << "x" << m.grid.cols() << " cells, " << world.node_count()
+                << " playable, fov " << m.field_of_view.angle_degrees << " deg / " << m.field_of_view.range_cells
+                << " cells\n  objects:";
+      for (const auto& o : m.grid.object_names()) std::cout << " " << o;
+      std::cout << "\n  hiding spots:";
+      for (std::size_t k = 0; k < m.hiding_spots.size(); ++k) std::cout << " " << k << ":" << m.hiding_spots[k].name;
+      std::cout << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
+      status = 1;
+    }
+  }
+  return status;
+}
+
+int validate(const std::vector<std::string>& files) {
+  int status = 0;
+  for (const auto& f : files) {
+    try {
+      const cdp::World world(cdp::load_map_file(f));
+      std::cout << f << ": ok (" << world.map().grid.rows() << "x" << world.map().grid.cols() << ", "
+                << world.node_count() << " playable cells, " << world.map().hiding_spots.size() << " hiding spots)\n";
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
+      status = 1;
+    }
+  }
+  return status;
+}
+
+int render(const std::filesystem::path& map_file, const std::filesystem::path& out, int cell_pixels) {
+  const cdp::World world(cdp::load_map_file(map_file));
+  cdp::RenderOptions o;
+  o.cell_pixels = cell_pixels;
+  cdp::write_png(cdp::render_map(world, o), out);
+  std::cout << "wrote " << out.string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cdp-sim: hide-and-seek with Critical Decision Points, headless"};
+  app.require_subcommand(1);
+  std::string maps_dir = default_maps_dir().string();
+  app.add_option("--maps-dir", maps_dir, "Folder of named maps (default: the repository's maps/, or $CDP_MAPS_DIR)");
+
+  auto* maps_cmd = app.add_subcommand("maps", "List the maps with size, objects and hiding spots");
+
+  std::vector<std::string> validate_files;
+  auto* validate_cmd = app.add_subcommand("validate", "Check map files; exit 1 with the error when one is bad");
+  validate_cmd->add_option("files", validate_files, "Map files")->required();
+
+  std::string render_map_name, render_out;
+  int cell_pixels = 24;
+  auto* render_cmd = app.add_subcommand("render", "Draw a map as a PNG, hiding spots marked");
+  render_cmd->add_option("--map", render_map_name, "Map name or file")->required();
+  render_cmd->add_option("--out", render_out, "PNG file to write")->required();
+  render_cmd->add_option("--cell-pixels", cell_pixels, "Pixels per cell")->check(CLI::Range(4, 200));
+
+  cdp::sim::PlayOptions play;
+  auto* play_cmd = app.add_subcommand("play", "Play one game between a simulated hider and a seeker");
+  play_cmd->add_option("--map", play.map, "Map name or file")->required();
+  play_cmd->add_option("--strategy", play.strategy, "The hider's strategy: a hiding spot's name or index");
+  play_cmd->add_option("--method", play.method, "The seeker: random (Baseline 1's exploration)")
+      ->check(CLI::IsMember({"random"}));
+  play_cmd->add_option("--seed", play.seed, "Seed of the game: one seed, one game");
+  play_cmd->add_option("--step-limit", play.step_limit, "Steps before the hider has escaped")->check(CLI::Range(1, 100000));
+  play_cmd->add_option("--delay-ms", play.delay_ms, "Pause between frames, for watching")->check(CLI::Range(0, 10000));
+  play_cmd->add_flag("--quiet", play.quiet, "Print only the outcome");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*maps_cmd) return list_maps(maps_dir);
+    if (*validate_cmd) return validate(validate_files);
+    if (*render_cmd) return render(cdp::resolve_map(render_map_name, maps_dir), render_out, cell_pixels);
+    if (*play_cmd) return cdp::sim::play(cdp::resolve_map(play.map, maps_dir), play);
+  } catch (const std::exception& e) {
+    std::cerr << "cdp-sim: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,115 @@
+#include "cdp/hider/strategy.hpp"
+
+#include <charconv>
+#include <stdexcept>
+#include <string>
+
+namespace cdp {
+
+Action evasive_action(const World& world, Cell hider, const Pose& seeker) {
+  const Grid& g = world.grid();
+  Action best = Action::Stay;
+  bool best_hidden = false;
+  int best_distance = -1;
+  for (Action a : kAllActions) {
+    if (!is_move(a) || !g.is_legal(hider, a)) continue;
+    const Cell to = Grid::apply({hider, Heading::E}, a).cell;
+    if (to == seeker.cell) continue;
+    const bool hidden = !world.sees(seeker, to);
+    const int distance = world.distance(to, seeker.cell);
+    if (best == Action::Stay || (hidden && !best_hidden) ||
+        (hidden == best_hidden && distance > best_distance)) {
+      best = a;
+      best_hidden = hidden;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+void update_memory(const World& world, const HiderObservation& obs, HiderMemory& memory) {
+  if (obs.seeker) {
+    memory.seeker_estimate = obs.seeker;
+  } else if (memory.seeker_estimate && !world.sees(*memory.seeker_estimate, obs.self.cell)) {
+    memory.seeker_estimate.reset();
+  }
+}
+
+HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot)
+    : world_(std::move(world)), spot_(spot) {
+  if (!world_) throw std::invalid_argument("HiderStrategy: no world");
+  const auto& spots = world_->map().hiding_spots;
+  if (spot < 0 || static_cast<std::size_t>(spot) >= spots.size()) {
+    throw std::invalid_argument("HiderStrategy: no hiding spot " + std::to_string(spot));
+  }
+  const Cell goal = spots[static_cast<std::size_t>(spot)].cell;
+  const std::string& name = spots[static_cast<std::size_t>(spot)].name;
+
+  std::vector<BehaviorPtr> evade;
+  evade.push_back(std::make_unique<Condition>(
+      "seeker in view, or still in the cone where it was last seen",
+      [](const HiderContext& ctx) { return ctx.memory.seeker_estimate.has_value(); }));
+  evade.push_back(std::make_unique<ActionNode>("evasive manoeuvre", [](HiderContext& ctx) {
+    return std::optional<ActionNode::Result>(
+        {evasive_action(ctx.world, ctx.observation.self.cell, *ctx.memory.seeker_estimate), Status::Running});
+  }));
+
+  std::vector<BehaviorPtr> hide;
+  hide.push_back(std::make_unique<Condition>(
+      "at " + name, [goal](const HiderContext& ctx) { return ctx.observation.self.cell == goal; }));
+  hide.push_back(std::make_unique<ActionNode>("stay hidden", [](HiderContext&) {
+    return std::optional<ActionNode::Result>({Action::Stay, Status::Success});
+  }));
+
+  std::vector<BehaviorPtr> root;
+  root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
+  root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
+  root.push_back(std::make_unique<ActionNode>("go to " + name + " by the shortest path", [goal](HiderContext& ctx) {
+    return std::optional<ActionNode::Result>(
+        {ctx.world.step_towards(ctx.observation.self.cell, goal), Status::Running});
+  }));
+  tree_ = std::make_unique<Selector>("hide at " + name, std::move(root));
+}
+
+Action HiderStrategy::act(const HiderObservation& obs, HiderMemory& memory) const {
+  update_memory(*world_, obs, memory);
+  HiderContext ctx{*world_, obs, memory, std::nullopt};
+  tree_->tick(ctx);
+  // Every branch of the tree ends in an action node that always answers.
+  if (!ctx.action) throw std::logic_error("HiderStrategy: the tree chose no action");
+  return *ctx.action;
+}
+
+Action HiderStrategy::unseen_action(Cell cell) const {
+  HiderMemory none;
+  return act(HiderObservation{{cell, Heading::E}, std::nullopt, 0}, none);
+}
+
+std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world) {
+  std::vector<HiderStrategy> out;
+  const int n = static_cast<int>(world->map().hiding_spots.size());
+  out.reserve(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) out.emplace_back(world, k);
+  return out;
+}
+
+int find_strategy(const World& world, std::string_view name_or_index) {
+  const auto& spots = world.map().hiding_spots;
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    if (spots[k].name == name_or_index) return static_cast<int>(k);
+  }
+  int k = -1;
+  const auto* end = name_or_index.data() + name_or_index.size();
+  if (auto [p, ec] = std::from_chars(name_or_index.data(), end, k); ec == std::errc() && p == end && k >= 0 &&
+                                                                    static_cast<std::size_t>(k) < spots.size()) {
+    return k;
+  }
+  std::string choices;
+  for (std::size_t i = 0; i < spots.size(); ++i) {
+    choices += (i ? ", " : "") + std::to_string(i) + " " + spots[i].name;
+  }
+  throw std::invalid_argument("no strategy '" + std::string(name_or_index) + "' on map '" + world.map().name +
+                              "'; the strategies are: " + choices);
+}
+
+}  // namespace cdp

@@ -1,0 +1,100 @@
+#include "cdp/world/world.hpp"
+
+#include <stdexcept>
+
+namespace cdp {
+
+namespace {
+
+// The free cells connected to the first hiding spot (or to the first free cell of a map without
+// spots), in row-major order so that node numbers read like the grid.
+std::vector<Cell> playable_cells(const Map& map) {
+  const Grid& g = map.grid;
+  std::optional<Cell> seed;
+  if (!map.hiding_spots.empty()) {
+    seed = map.hiding_spots.front().cell;
+  } else {
+    for (int i = 0; i < g.size() && !seed; ++i) {
+      if (g.free(g.cell(i))) seed = g.cell(i);
+    }
+  }
+  if (!seed || g.blocked(*seed)) throw std::invalid_argument("World: map '" + map.name + "' has no playable cell");
+  std::vector<char> seen(static_cast<std::size_t>(g.size()), 0);
+  std::vector<Cell> stack{*seed};
+  seen[static_cast<std::size_t>(g.index(*seed))] = 1;
+  while (!stack.empty()) {
+    const Cell c = stack.back();
+    stack.pop_back();
+    for (Action a : kAllActions) {
+      if (!is_move(a) || !g.is_legal(c, a)) continue;
+      const Cell to = Grid::apply({c, Heading::E}, a).cell;
+      auto& s = seen[static_cast<std::size_t>(g.index(to))];
+      if (!s) {
+        s = 1;
+        stack.push_back(to);
+      }
+    }
+  }
+  std::vector<Cell> cells;
+  for (int i = 0; i < g.size(); ++i) {
+    if (seen[static_cast<std::size_t>(i)]) cells.push_back(g.cell(i));
+  }
+  return cells;
+}
+
+std::vector<int> index_nodes(const Grid& g, const std::vector<Cell>& nodes) {
+  std::vector<int> node_of(static_cast<std::size_t>(g.size()), -1);
+  for (std::size_t k = 0; k < nodes.size(); ++k) node_of[static_cast<std::size_t>(g.index(nodes[k]))] = static_cast<int>(k);
+  return node_of;
+}
+
+}  // namespace
+
+World::World(Map map)
+    : map_(std::move(map)),
+      nodes_(playable_cells(map_)),
+      node_of_(index_nodes(map_.grid, nodes_)),
+      distances_(map_.grid, nodes_, node_of_),
+      visibility_(map_.grid, map_.field_of_view, nodes_, node_of_) {
+  auto spawn = [&](const std::vector<Cell>& marked, const char* role) {
+    if (marked.empty()) return nodes_;
+    for (const Cell& c : marked) {
+      if (!playable(c)) {
+        throw std::invalid_argument(std::string("World: a ") + role + " spawn cell of map '" + map_.name +
+                                    "' is not connected to the hiding spots");
+      }
+    }
+    return marked;
+  };
+  hider_spawn_ = spawn(map_.hider_spawn, "hider");
+  seeker_spawn_ = spawn(map_.seeker_spawn, "seeker");
+  for (const HidingSpot& s : map_.hiding_spots) {
+    if (!playable(s.cell)) {
+      throw std::invalid_argument("World: hiding spot '" + s.name + "' of map '" + map_.name + "' is not reachable");
+    }
+  }
+}
+
+Action World::step_towards(Cell from, Cell to) const {
+  const int target = node_of(to);
+  const int here = node_of(from);
+  const int d = distances_.between(here, target);
+  if (d == 0 || d == DistanceTable::kUnreachable) return Action::Stay;
+  Action best = Action::Stay;
+  long best_line = 0;
+  for (Action a : kAllActions) {
+    if (!is_move(a) || !map_.grid.is_legal(from, a)) continue;
+    const Cell next = Grid::apply({from, Heading::E}, a).cell;
+    const int n = node_of(next);
+    if (n < 0 || distances_.between(n, target) != d - 1) continue;
+    const long dr = to.row - next.row, dc = to.col - next.col;
+    const long line = dr * dr + dc * dc;
+    if (best == Action::Stay || line < best_line) {
+      best = a;
+      best_line = line;
+    }
+  }
+  return best;
+}
+
+}  // namespace cdp
