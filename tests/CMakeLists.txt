@@ -8,3 +8,18 @@ function(cdp_test name)
   target_compile_definitions(${name} PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+cdp_test(grid_test)
+cdp_test(distances_test)
+cdp_test(visibility_test)
+cdp_test(world_test)
+cdp_test(match_test)
+cdp_test(behavior_tree_test)
+cdp_test(strategy_test)
+cdp_test(random_exploration_test)
+cdp_test(map_file_test)
+cdp_test(render_test)
+cdp_test(maps_test)
+
+# The command line, as a user meets it: exit codes and messages of cdp-sim.
+add_subdirectory(sim)
