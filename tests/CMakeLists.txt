@@ -20,6 +20,7 @@ cdp_test(random_exploration_test)
 cdp_test(map_file_test)
 cdp_test(render_test)
 cdp_test(maps_test)
+cdp_test(conformance_test)
 
 # The command line, as a user meets it: exit codes and messages of cdp-sim.
 add_subdirectory(sim)
