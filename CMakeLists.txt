@@ -37,6 +37,7 @@ find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 # Debian's full libopencv-dev (which carries OpenCV's CMake config) pulls ~250 packages; the
 # three module packages we need ship headers and libraries only, so we import them by hand.
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

@@ -7,11 +7,17 @@ add_library(cdp_engine
   src/game/match.cpp
   src/hider/behavior_tree.cpp
   src/hider/strategy.cpp
+  src/inference/policy_bank.cpp
+  src/inference/belief.cpp
+  src/inference/cdp_map.cpp
   src/planning/random_exploration.cpp
+  src/planning/rhp_planner.cpp
+  src/planning/seekers.cpp
+  src/study/episode.cpp
   src/io/map_file.cpp
   src/io/render.cpp
 )
 target_include_directories(cdp_engine PUBLIC include)
-target_link_libraries(cdp_engine PUBLIC cdp_opencv PRIVATE yaml-cpp cdp_warnings)
+target_link_libraries(cdp_engine PUBLIC cdp_opencv Eigen3::Eigen PRIVATE yaml-cpp cdp_warnings)
 
 add_subdirectory(sim)

@@ -10,10 +10,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <cstdlib>
 #include <iostream>
 
+#include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
+#include "cdp/planning/seekers.hpp"
 #include "cdp/io/render.hpp"
 #include "cdp/world/world.hpp"
 #include "commands.hpp"
@@ -66,6 +69,24 @@ int validate(const std::vector<std::string>& files) {
   return status;
 }
 
+int cdp_heatmap(const std::filesystem::path& map_file, const std::filesystem::path& out, int theta, int cell_pixels) {
+  const auto env = cdp::Environment::build(cdp::load_map_file(map_file), {}, theta);
+  cdp::RenderOptions o;
+  o.cell_pixels = cell_pixels;
+  cdp::write_png(cdp::render_cdp_heatmap(*env->world, *env->cdp, o), out);
+  const auto& crit = env->cdp->critical_nodes();
+  std::cout << env->world->map().name << ": " << crit.size() << " CDPs (strategy_div >= " << theta << ") of "
+            << env->world->node_count() << " free cells, " << env->bank->size() << " strategies\n";
+  std::array<int, cdp::kActionCount + 1> histogram{};
+  for (int n = 0; n < env->world->node_count(); ++n) ++histogram[static_cast<std::size_t>(env->cdp->divergence(n))];
+  std::cout << "strategy_div histogram:";
+  for (int v = 1; v <= cdp::kActionCount; ++v) {
+    if (histogram[static_cast<std::size_t>(v)]) std::cout << "  " << v << ": " << histogram[static_cast<std::size_t>(v)];
+  }
+  std::cout << "\nwrote " << out.string() << "\n";
+  return 0;
+}
+
 int render(const std::filesystem::path& map_file, const std::filesystem::path& out, int cell_pixels) {
   const cdp::World world(cdp::load_map_file(map_file));
   cdp::RenderOptions o;
@@ -96,12 +117,20 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--out", render_out, "PNG file to write")->required();
   render_cmd->add_option("--cell-pixels", cell_pixels, "Pixels per cell")->check(CLI::Range(4, 200));
 
+  std::string cdp_map_name, cdp_out;
+  int theta = cdp::kPaperTheta;
+  auto* cdp_cmd = app.add_subcommand("cdp", "Compute the Critical Decision Points (Eq. 1) and draw their heatmap");
+  cdp_cmd->add_option("--map", cdp_map_name, "Map name or file")->required();
+  cdp_cmd->add_option("--out", cdp_out, "PNG file to write")->required();
+  cdp_cmd->add_option("--theta", theta, "The divergence threshold (the paper: 4)")->check(CLI::Range(1, cdp::kActionCount));
+  cdp_cmd->add_option("--cell-pixels", cell_pixels, "Pixels per cell")->check(CLI::Range(4, 200));
+
   cdp::sim::PlayOptions play;
   auto* play_cmd = app.add_subcommand("play", "Play one game between a simulated hider and a seeker");
   play_cmd->add_option("--map", play.map, "Map name or file")->required();
   play_cmd->add_option("--strategy", play.strategy, "The hider's strategy: a hiding spot's name or index");
-  play_cmd->add_option("--method", play.method, "The seeker: random (Baseline 1's exploration)")
-      ->check(CLI::IsMember({"random"}));
+  play_cmd->add_option("--method", play.method, "The seeker: cdp (the paper's method), distance (Baseline 2), random (Baseline 1)")
+      ->check(CLI::IsMember(cdp::seeker_methods()));
   play_cmd->add_option("--seed", play.seed, "Seed of the game: one seed, one game");
   play_cmd->add_option("--step-limit", play.step_limit, "Steps before the hider has escaped")->check(CLI::Range(1, 100000));
   play_cmd->add_option("--delay-ms", play.delay_ms, "Pause between frames, for watching")->check(CLI::Range(0, 10000));
@@ -113,6 +142,7 @@ int main(int argc, char** argv) {
     if (*maps_cmd) return list_maps(maps_dir);
     if (*validate_cmd) return validate(validate_files);
     if (*render_cmd) return render(cdp::resolve_map(render_map_name, maps_dir), render_out, cell_pixels);
+    if (*cdp_cmd) return cdp_heatmap(cdp::resolve_map(cdp_map_name, maps_dir), cdp_out, theta, cell_pixels);
     if (*play_cmd) return cdp::sim::play(cdp::resolve_map(play.map, maps_dir), play);
   } catch (const std::exception& e) {
     std::cerr << "cdp-sim: " << e.what() << "\n";

@@ -1,14 +1,13 @@
-// cdp-sim play: one game, printed as text frames.
+// cdp-sim play: one game, printed as text frames with the seeker's belief.
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <thread>
 
-#include "cdp/game/match.hpp"
-#include "cdp/hider/strategy.hpp"
 #include "cdp/io/map_file.hpp"
 #include "cdp/io/render.hpp"
-#include "cdp/planning/random_exploration.hpp"
+#include "cdp/study/episode.hpp"
 #include "commands.hpp"
 
 namespace cdp::sim {
@@ -19,49 +18,47 @@ std::string pose_text(const Pose& p) {
   return "[" + std::to_string(p.cell.row) + ", " + std::to_string(p.cell.col) + "] " + std::string(heading_name(p.heading));
 }
 
-void print_frame(const Match& m, const SimulatedHider& hider, std::optional<Action> ha, std::optional<Action> sa) {
-  const MatchState& s = m.state();
-  std::cout << "step " << s.step << "/" << m.step_limit() << "   hider " << pose_text(s.hider);
-  if (ha) std::cout << " (" << action_name(*ha) << ")";
-  std::cout << "   seeker " << pose_text(s.seeker);
-  if (sa) std::cout << " (" << action_name(*sa) << ")";
-  std::cout << "\n";
-  std::cout << "hider sees seeker: " << (m.hider_sees_seeker() ? "yes" : "no")
-            << "   seeker sees hider: " << (m.seeker_sees_hider() ? "yes" : "no")
-            << "   hider: " << (hider.evading() ? "evading" : s.hider.cell == hider.strategy().spot().cell ? "hidden" : "on its way")
-            << "\n";
-  std::cout << ascii_frame(m.world(), s) << "\n";
+void print_belief(const PolicyBank& bank, const Belief& belief, int truth) {
+  const Eigen::VectorXd p = belief.probabilities();
+  for (int i = 0; i < bank.size(); ++i) {
+    const int bar = static_cast<int>(p(i) * 30 + 0.5);
+    std::printf("  %c %-22s %5.3f %s\n", i == truth ? '*' : ' ', bank.strategy(i).name().c_str(), p(i),
+                std::string(static_cast<std::size_t>(bar), '#').c_str());
+  }
 }
 
 }  // namespace
 
 int play(const std::filesystem::path& map_file, const PlayOptions& o) {
-  const auto world = World::build(load_map_file(map_file));
-  const int k = find_strategy(*world, o.strategy);
-  Rng rng(o.seed);
-  Match match = Match::random_start(world, rng, o.step_limit);
-  SimulatedHider hider(HiderStrategy(world, k));
-  RandomExploration seeker(world);
+  const auto env = Environment::build(load_map_file(map_file));
+  const World& world = *env->world;
+  const int k = find_strategy(world, o.strategy);
+  std::cout << "map " << world.map().name << ", hider strategy " << k << " (" << env->bank->strategy(k).name()
+            << "), seeker " << o.method << ", seed " << o.seed << "\n";
+  std::cout << "legend: H hider, S seeker, : what the seeker sees, 0-9 hiding spots, # wall; * the true strategy\n\n";
 
-  std::cout << "map " << world->map().name << ", hider strategy " << k << " (" << hider.strategy().name()
-            << "), seeker " << seeker.name() << ", seed " << o.seed << "\n";
-  std::cout << "legend: H hider, S seeker, : what the seeker sees, 0-9 hiding spots, # wall\n\n";
-  if (!o.quiet) print_frame(match, hider, std::nullopt, std::nullopt);
-  while (!match.over()) {
-    const Action ha = hider.act(match.hider_observation());
-    const Action sa = seeker.act(match.seeker_observation(), rng);
-    match.step(ha, sa);
-    if (!o.quiet) {
-      if (o.delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(o.delay_ms));
-      print_frame(match, hider, ha, sa);
-    }
-  }
-  const MatchState& s = match.state();
-  if (s.outcome == Outcome::Caught) {
-    std::cout << "caught at step " << s.step << "\n";
+  const EpisodeObserver frame = [&](const Match& m, const SimulatedHider& hider, const SeekerController& seeker) {
+    if (o.quiet) return;
+    if (m.state().step > 0 && o.delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(o.delay_ms));
+    const MatchState& s = m.state();
+    std::cout << "step " << s.step << "/" << m.step_limit() << "   hider " << pose_text(s.hider) << "   seeker "
+              << pose_text(s.seeker) << "\n";
+    std::cout << "hider sees seeker: " << (m.hider_sees_seeker() ? "yes" : "no")
+              << "   seeker sees hider: " << (m.seeker_sees_hider() ? "yes" : "no") << "   hider: "
+              << (hider.evading() ? "evading" : s.hider.cell == hider.strategy().spot().cell ? "hidden" : "on its way")
+              << "   seeker: " << seeker.last_mode() << "\n";
+    std::cout << ascii_frame(world, s);
+    if (seeker.belief()) print_belief(*env->bank, *seeker.belief(), k);
+    std::cout << std::endl;
+  };
+  const EpisodeResult r = run_episode(*env, o.method, k, o.seed, {}, o.step_limit, frame);
+  if (r.caught) {
+    std::cout << "caught at step " << r.steps;
   } else {
-    std::cout << "escaped: not caught in " << s.step << " steps\n";
+    std::cout << "escaped: not caught in " << r.steps << " steps";
   }
+  if (r.identified_step >= 0) std::cout << "; the true strategy led the belief from step " << r.identified_step;
+  std::cout << "\n";
   return 0;
 }
 

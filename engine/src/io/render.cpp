@@ -58,7 +58,7 @@ cv::Mat render_map(const World& world, const RenderOptions& o) {
       colour = kWall;
     } else if (auto name = g.object_at(c)) {
       const auto k = static_cast<std::size_t>(std::find(objects.begin(), objects.end(), *name) - objects.begin());
-      colour = palette(k);
+      colour = o.object_colours ? palette(k) : cv::Scalar(130, 130, 130);
     } else if (!world.playable(c)) {
       colour = cv::Scalar(200, 200, 200);  // free but cut off from play
     }
@@ -131,6 +131,58 @@ cv::Mat render_map(const World& world, const RenderOptions& o) {
     }
   }
   return img;
+}
+
+cv::Mat render_cdp_heatmap(const World& world, const CdpMap& cdp, const RenderOptions& options) {
+  RenderOptions o = options;
+  o.show_spawn = false;
+  o.object_colours = false;  // the heat colours alone carry colour
+  o.agents.reset();
+  cv::Mat img = render_map(world, o);
+  const int px = std::max(4, o.cell_pixels);
+  const int n = static_cast<int>(world.map().hiding_spots.size());
+  const int top = std::max(2, std::min(n, kActionCount));  // the most distinct actions possible
+  // One colour per divergence value, from OpenCV's jet map.
+  cv::Mat ramp(1, top + 1, CV_8UC1);
+  for (int v = 0; v <= top; ++v) ramp.at<unsigned char>(0, v) = static_cast<unsigned char>(255 * std::max(0, v - 1) / (top - 1));
+  cv::Mat colours;
+  cv::applyColorMap(ramp, colours, cv::COLORMAP_JET);
+  const auto colour_of = [&](int v) {
+    const cv::Vec3b c = colours.at<cv::Vec3b>(0, std::min(v, top));
+    return cv::Scalar(c[0], c[1], c[2]);
+  };
+  for (int node = 0; node < world.node_count(); ++node) {
+    const Cell c = world.cell_of(node);
+    const cv::Rect r(c.col * px, c.row * px, px, px);
+    cv::rectangle(img, r, colour_of(cdp.divergence(node)), cv::FILLED);
+    if (cdp.critical(node)) cv::rectangle(img, r, cv::Scalar(0, 0, 0), std::max(1, px / 10));
+  }
+  // The spots again on top, as small rings.
+  for (std::size_t k = 0; k < world.map().hiding_spots.size(); ++k) {
+    const Cell c = world.map().hiding_spots[k].cell;
+    const cv::Point ctr(c.col * px + px / 2, c.row * px + px / 2);
+    cv::circle(img, ctr, px / 3, cv::Scalar(255, 255, 255), std::max(1, px / 8), cv::LINE_AA);
+    cv::putText(img, std::string(1, spot_label(k)), ctr + cv::Point(-px / 6, px / 6), cv::FONT_HERSHEY_SIMPLEX,
+                px / 48.0, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
+  // Colour key under the picture.
+  const int key_h = px + 24;
+  const int key_w = 116 + top * (px + 16) + 200;
+  cv::Mat out(img.rows + key_h, std::max(img.cols, key_w), CV_8UC3, cv::Scalar(255, 255, 255));
+  img.copyTo(out(cv::Rect(0, 0, img.cols, img.rows)));
+  int x = 6;
+  const int y = img.rows + 6;
+  cv::putText(out, "strategy_div:", {x, y + px - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
+  x += 110;
+  for (int v = 1; v <= top; ++v, x += px + 16) {
+    cv::rectangle(out, cv::Rect(x, y, px, px), colour_of(v), cv::FILLED);
+    if (v >= cdp.theta()) cv::rectangle(out, cv::Rect(x, y, px, px), cv::Scalar(0, 0, 0), std::max(1, px / 10));
+    cv::putText(out, std::to_string(v), {x + px + 2, y + px - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(20, 20, 20), 1,
+                cv::LINE_AA);
+  }
+  cv::putText(out, "outlined: CDP (>= " + std::to_string(cdp.theta()) + ")", {x + 8, y + px - 6}, cv::FONT_HERSHEY_SIMPLEX,
+              0.45, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
+  return out;
 }
 
 void write_png(const cv::Mat& image, const std::filesystem::path& file) {

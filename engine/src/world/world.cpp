@@ -87,8 +87,11 @@ Action World::step_towards(Cell from, Cell to) const {
     const Cell next = Grid::apply({from, Heading::E}, a).cell;
     const int n = node_of(next);
     if (n < 0 || distances_.between(n, target) != d - 1) continue;
+    // Straight moves before diagonal ones, then the end nearest to the goal in a straight line.
+    const Offset o = heading_offset(action_heading(a));
+    const long diagonal = o.drow != 0 && o.dcol != 0 ? 1 : 0;
     const long dr = to.row - next.row, dc = to.col - next.col;
-    const long line = dr * dr + dc * dc;
+    const long line = (diagonal << 40) + dr * dr + dc * dc;
     if (best == Action::Stay || line < best_line) {
       best = a;
       best_line = line;

@@ -55,7 +55,7 @@ class HiderStrategy {
  private:
   std::shared_ptr<const World> world_;
   int spot_;
-  BehaviorPtr tree_;
+  std::shared_ptr<const BehaviorNode> tree_;  // immutable, so copies of a strategy share it
 };
 
 // One strategy per hiding spot, in the map's order.

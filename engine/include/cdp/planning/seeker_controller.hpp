@@ -15,11 +15,21 @@
 
 namespace cdp {
 
+class Belief;
+struct Plan;
+
 class SeekerController {
  public:
   virtual ~SeekerController() = default;
   virtual std::string_view name() const = 0;
   virtual Action act(const SeekerObservation& obs, Rng& rng) = 0;
+
+  // The belief over the policy bank after the last act(), for seekers that keep one.
+  virtual const Belief* belief() const { return nullptr; }
+  // The plan behind the last act(), when that act() planned (the hider was in view).
+  virtual const Plan* last_plan() const { return nullptr; }
+  // How the last act() decided, in a word: "plan", "queue", "explore", "random".
+  virtual std::string_view last_mode() const { return "random"; }
 };
 
 }  // namespace cdp

@@ -47,9 +47,11 @@ class World {
   }
 
   // The first move of a shortest path from `from` to `to` (Stay when already there). Among
-  // several shortest moves it takes the one whose end is nearest to `to` in straight-line
-  // distance, then the first in action order: paths look straight, and the choice depends on the
-  // cell alone, not on the heading.
+  // several shortest moves it takes a straight one before a diagonal one, then the one whose end
+  // is nearest to `to` in a straight line, then the first in action order. Paths run straight
+  // along the grid and turn diagonal only where they must, so paths to different goals share
+  // their moves wherever they can: where they part is what makes a Critical Decision Point.
+  // The choice depends on the cell alone, not on the heading.
   Action step_towards(Cell from, Cell to) const;
 
   // The cells each side may start on: the file's spawn cells, or every playable cell.

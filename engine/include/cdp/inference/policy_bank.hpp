@@ -1,0 +1,83 @@
+#pragma once
+// The policy bank P = {pi_1 ... pi_n}: every hider strategy of a map as a predictive model of
+// the hider (paper, III "Problem Definition" and IV.A "Policy Bank").
+//
+// P(s | pi_i) is "computed empirically based on state visitation frequencies of the human when
+// they are following the given policy" (Eq. 3). We gather the frequencies by rolling each
+// strategy out from many random starts of both sides against the random-exploration seeker, so
+// that the data holds evasions as well as the ways to each spot. A state s is the hider's pose
+// (cell and heading): what the seeker observes, and the heading carries the hider's last move,
+// which is what gives a strategy away at a Critical Decision Point.
+//
+// Counts are smoothed with a pseudo-count (additive smoothing), so that a state never seen
+// under a strategy lowers that strategy's belief without zeroing it.
+//
+// Departure from the paper: the paper clones each behaviour tree into an LSTM policy by
+// behavioural cloning; our trees are deterministic and cheap, so the bank predicts actions with
+// the trees themselves (exactly what the cloned policies approximate) and keeps the
+// visitation tables for the belief.
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+#include "cdp/hider/strategy.hpp"
+#include "cdp/util/rng.hpp"
+
+namespace cdp {
+
+struct PolicyBankConfig {
+  int rollouts_per_strategy = 300;  // random starts per strategy
+  int rollout_steps = 100;          // as long as a game
+  double pseudo_count = 1.0;        // additive smoothing of every state's count
+  std::uint64_t seed = 20240501;    // the bank is the same every time a map loads
+};
+
+class PolicyBank {
+ public:
+  using Table = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfig& config = {});
+
+  int size() const { return static_cast<int>(strategies_.size()); }
+  const World& world() const { return *world_; }
+  const std::shared_ptr<const World>& world_ptr() const { return world_; }
+  const HiderStrategy& strategy(int i) const { return strategies_[static_cast<std::size_t>(i)]; }
+  const std::vector<HiderStrategy>& strategies() const { return strategies_; }
+  const PolicyBankConfig& config() const { return config_; }
+
+  // The row index of a hider pose in the tables: node * 8 + heading.
+  int state_index(const Pose& p) const { return world_->node_of(p.cell) * kHeadingCount + static_cast<int>(p.heading); }
+
+  // log P(s | pi_i) for every strategy i: one row of the visitation table.
+  Eigen::VectorXd log_state_likelihood(const Pose& hider) const {
+    return log_state_.row(state_index(hider)).transpose();
+  }
+  // log P(a | s, pi_i) for every strategy i, from the same rollouts: how often strategy i took
+  // action a in state s (smoothed over the 9 actions).
+  Eigen::VectorXd log_action_likelihood(const Pose& hider, Action a) const {
+    return log_action_.row(state_index(hider) * kActionCount + static_cast<int>(a)).transpose();
+  }
+
+  // What strategy i does on a node when it neither sees the seeker nor remembers one (Eq. 1's
+  // input), precomputed from the trees.
+  Action unseen_action(int strategy, int node) const {
+    return unseen_[static_cast<std::size_t>(strategy) * static_cast<std::size_t>(world_->node_count()) +
+                   static_cast<std::size_t>(node)];
+  }
+
+  // Raw visit counts (states x strategies), for inspection and tests.
+  const Table& visits() const { return visits_; }
+
+ private:
+  std::shared_ptr<const World> world_;
+  PolicyBankConfig config_;
+  std::vector<HiderStrategy> strategies_;
+  Table visits_;
+  Table log_state_;
+  Table log_action_;
+  std::vector<Action> unseen_;
+};
+
+}  // namespace cdp

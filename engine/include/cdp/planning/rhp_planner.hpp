@@ -1,0 +1,139 @@
+#pragma once
+// Receding Horizon Planning towards Critical Decision Points (paper, Alg. 1 and Eq. 2).
+//
+// For each strategy pi_i of the bank, the seeker expands the tree of its own action sequences
+// of length D against the hider's predicted responses under pi_i, and scores each leaf with
+//
+//   C_pi_i(s^t) = (lambda1 * dist(s_h^{t+D}, s_crit) + lambda2 * C_task) / bel(pi_i^t)     (Eq. 2)
+//
+// It then takes the first action of the best branch of the strategy of least cost (Alg. 1,
+// line 25), and keeps that branch as its action queue.
+//
+// Choices the paper leaves open, made here (and in docs/method.md):
+// - The hider's response: the strategy's behaviour tree, run on the predicted poses. The hider
+//   sees the planned seeker when the seeker is in its cone, and then evades (the evasion is the
+//   same for every strategy). At the root the hider remembers no seeker: the seeker cannot know
+//   what an unseen hider saw.
+// - s_crit: the Critical Decision Point nearest to the hider's pose at t+D among those within
+//   `cdp_radius` steps of the hider's current cell (IV.B: "the closest Critical Decision Point ...
+//   in a fixed radius around the hider's current position"). With none in the radius the term
+//   is 0 for every branch.
+// - C_task = dist(seeker, hider) at t+D, plus `cone_penalty` for every predicted step on which
+//   the seeker stands in the hider's field of view while the hider is within
+//   `approach_distance` steps of such a CDP (IV.B: "the seeker optimizes for staying out of the
+//   hider's field of view when it approaches a Critical Decision Point").
+// - A catch inside the horizon ends the branch with value 0, and an earlier catch beats a later
+//   one. `cost_offset` is added before dividing by the belief, so that a catch predicted under
+//   an unlikely strategy does not win outright (0 / bel is 0 for every bel).
+// - Ties: the branch found first in action order (stay, E, NE, N, ... SE) at each depth, and the
+//   strategy first in the bank's order.
+// - Baseline 2 (the `distance` seeker) is this planner with the CDP term and the cone penalty off:
+//   C = dist(seeker, hider at t+D) / bel.
+//
+// Two searches give the same plan: `search_tree` expands the literal tree of Alg. 1, running
+// the behaviour trees at every node; `search_merged` merges repeated states (seeker pose, hider
+// pose, hider memory) at each depth, a dynamic programme over a DAG, with the bank's
+// precomputed action tables. A test holds them to the same action and cost.
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "cdp/inference/cdp_map.hpp"
+#include "cdp/inference/policy_bank.hpp"
+
+namespace cdp {
+
+struct RhpConfig {
+  int horizon = 5;              // D; the paper's D is 5
+  double lambda_cdp = 1.0;      // lambda1
+  double lambda_task = 1.0;     // lambda2
+  int cdp_radius = 8;           // steps around the hider's current cell in which CDPs count
+  int approach_distance = 2;    // the hider "approaches" a CDP when this close to one
+  int cone_penalty = 4;         // added to C_task per predicted step seen while it approaches
+  double cost_offset = 1.0;     // added before dividing by the belief
+  bool influence = true;        // false: Baseline 2, distance only
+  int alternatives = 3;         // other first actions the returned tree keeps, best first
+};
+
+// The integer parts of one branch's cost, and its value lambda1 * cdp + lambda2 * task.
+struct CostParts {
+  int cdp_distance = 0;   // dist(hider at the end, s_crit)
+  int task = 0;           // dist(seeker, hider) at the end plus the cone penalties
+  int cone_steps = 0;     // how many predicted steps drew the penalty
+  int end_depth = 0;      // D, or the depth of the predicted catch
+  bool caught = false;
+  double value = 0;       // 0 for a catch
+};
+
+// The hider as the planner predicts it: its pose and the seeker pose it remembers.
+struct PredictedHider {
+  Pose pose;
+  std::optional<Pose> estimate;
+  friend bool operator==(const PredictedHider&, const PredictedHider&) = default;
+};
+
+struct StrategyPlan {
+  double cost = 0;                 // C_pi_i: (parts.value + offset) / bel(pi_i)
+  CostParts parts;                 // of the best branch
+  std::vector<Action> actions;     // the best branch's seeker actions (to its end)
+  std::vector<Pose> seeker;        // poses along it, depth 0 .. end
+  std::vector<Pose> hider;         // the hider's predicted poses along it
+};
+
+// A node of the tree the planner returns: the chosen path and the best alternatives, each to
+// its full depth. Bounded by (alternatives + 1) * D + 1 nodes.
+struct PlanNode {
+  int parent = -1;
+  int depth = 0;
+  Action action = Action::Stay;    // the seeker action into this node
+  Pose seeker;
+  std::vector<Pose> hider;         // predicted under each strategy, given these seeker actions
+  CostParts parts;                 // the chosen strategy's best branch below this node
+  double cost = 0;                 // its C_pi
+  bool chosen = false;             // on the chosen path
+};
+
+struct Plan {
+  Action action = Action::Stay;    // the first action of the chosen branch
+  int strategy = 0;                // argmin_i C_pi_i
+  double cost = 0;
+  std::vector<Action> queue;       // the chosen branch's actions after the first
+  std::vector<StrategyPlan> strategies;
+  std::vector<PlanNode> tree;
+  std::vector<int> critical_in_radius;  // the CDP nodes the cost used
+  long expanded = 0;               // search nodes (tree) or states (merged) expanded
+};
+
+class RhpPlanner {
+ public:
+  // The bank and the CDP map must outlive the planner.
+  RhpPlanner(const PolicyBank& bank, const CdpMap& cdp, const RhpConfig& config = {});
+
+  const RhpConfig& config() const { return config_; }
+
+  // Plans from the current seeker pose and observed hider pose, with the belief's probabilities.
+  Plan search_tree(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const;
+  Plan search_merged(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const;
+
+  // One step of the hider under strategy i as the planner predicts it, given the seeker's pose:
+  // the fast model of the merged search (tables), equal to the behaviour tree's act().
+  PredictedHider predict(int strategy, const PredictedHider& hider, const Pose& seeker) const;
+
+ private:
+  struct Context;
+  Context context(const Pose& hider) const;
+  // Does the seeker at `seeker` stand in the cone of a hider at `hider` that approaches a CDP?
+  bool draws_penalty(const Context& ctx, const Pose& hider, const Pose& seeker) const;
+  Plan finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief,
+              const std::vector<std::vector<CostParts>>& first_action_parts,
+              const std::vector<std::vector<std::vector<Action>>>& first_action_paths) const;
+
+  const PolicyBank& bank_;
+  const CdpMap& cdp_;
+  RhpConfig config_;
+};
+
+}  // namespace cdp

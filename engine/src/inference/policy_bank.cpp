@@ -1,0 +1,79 @@
+#include "cdp/inference/policy_bank.hpp"
+
+#include <stdexcept>
+
+#include "cdp/planning/random_exploration.hpp"
+
+namespace cdp {
+
+PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfig& config)
+    : world_(std::move(world)), config_(config) {
+  if (!world_) throw std::invalid_argument("PolicyBank: no world");
+  if (config_.rollouts_per_strategy <= 0 || config_.rollout_steps <= 0 || !(config_.pseudo_count > 0)) {
+    throw std::invalid_argument("PolicyBank: rollouts, steps and pseudo-count must be positive");
+  }
+  strategies_ = make_strategies(world_);
+  const int n = size();
+  const int nodes = world_->node_count();
+  if (n == 0 || nodes < 2) throw std::invalid_argument("PolicyBank: the map needs hiding spots and two playable cells");
+  const int states = nodes * kHeadingCount;
+
+  unseen_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(nodes));
+  for (int i = 0; i < n; ++i) {
+    for (int v = 0; v < nodes; ++v) {
+      unseen_[static_cast<std::size_t>(i) * static_cast<std::size_t>(nodes) + static_cast<std::size_t>(v)] =
+          strategies_[static_cast<std::size_t>(i)].unseen_action(world_->cell_of(v));
+    }
+  }
+
+  visits_ = Table::Zero(states, n);
+  Table action_visits = Table::Zero(static_cast<Eigen::Index>(states) * kActionCount, n);
+  Rng rng(config_.seed);
+  for (int i = 0; i < n; ++i) {
+    for (int r = 0; r < config_.rollouts_per_strategy; ++r) {
+      // Both sides anywhere on the map, not only on the spawn cells: the model must know the
+      // hider wherever a game may take it.
+      const auto random_pose = [&] {
+        return Pose{world_->cell_of(static_cast<int>(rng.uniform_int(0, nodes - 1))),
+                    static_cast<Heading>(rng.uniform_int(0, kHeadingCount - 1))};
+      };
+      const Pose h = random_pose();
+      Pose s = random_pose();
+      for (int tries = 0; tries < 100 && (s.cell == h.cell || world_->sees(s, h.cell) || world_->sees(h, s.cell));
+           ++tries) {
+        s = random_pose();
+      }
+      if (s.cell == h.cell) continue;
+      Match m(world_, h, s, config_.rollout_steps);
+      SimulatedHider hider(strategies_[static_cast<std::size_t>(i)]);
+      RandomExploration seeker(world_);
+      while (!m.over()) {
+        const Pose before = m.state().hider;
+        const Action ha = hider.act(m.hider_observation());
+        const Action sa = seeker.act(m.seeker_observation(), rng);
+        m.step(ha, sa);
+        visits_(state_index(m.state().hider), i) += 1;
+        action_visits(static_cast<Eigen::Index>(state_index(before)) * kActionCount + static_cast<int>(ha), i) += 1;
+      }
+    }
+  }
+
+  const double a = config_.pseudo_count;
+  const Eigen::RowVectorXd totals = visits_.colwise().sum();
+  log_state_.resize(states, n);
+  for (int i = 0; i < n; ++i) {
+    log_state_.col(i) = ((visits_.col(i).array() + a) / (totals(i) + a * states)).log().matrix();
+  }
+  log_action_.resize(action_visits.rows(), n);
+  for (int st = 0; st < states; ++st) {
+    const auto block = action_visits.middleRows(static_cast<Eigen::Index>(st) * kActionCount, kActionCount);
+    const Eigen::RowVectorXd per_state = block.colwise().sum();
+    for (int act = 0; act < kActionCount; ++act) {
+      const Eigen::Index row = static_cast<Eigen::Index>(st) * kActionCount + act;
+      log_action_.row(row) =
+          ((block.row(act).array() + a) / (per_state.array() + a * kActionCount)).log().matrix();
+    }
+  }
+}
+
+}  // namespace cdp

@@ -1,0 +1,441 @@
+#include "cdp/planning/rhp_planner.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace cdp {
+
+struct RhpPlanner::Context {
+  std::vector<int> critical;         // CDP nodes within the radius of the hider's current cell
+  mutable std::vector<int> to_crit;  // lazily: node -> distance to the nearest of them (-1 unknown)
+  const World* world = nullptr;
+
+  int distance_to_critical(int node) const {
+    int& d = to_crit[static_cast<std::size_t>(node)];
+    if (d < 0) {
+      int best = std::numeric_limits<int>::max();
+      for (int c : critical) best = std::min(best, static_cast<int>(world->distances().between(node, c)));
+      d = best;
+    }
+    return d;
+  }
+};
+
+namespace {
+
+bool better(const CostParts& a, const CostParts& b) {
+  return a.value < b.value || (a.value == b.value && a.end_depth < b.end_depth);
+}
+
+CostParts worst() {
+  CostParts p;
+  p.value = std::numeric_limits<double>::infinity();
+  p.end_depth = std::numeric_limits<int>::max();
+  return p;
+}
+
+bool is_catch(const Pose& s0, const Pose& s1, const Pose& h0, const Pose& h1) {
+  return s1.cell == h1.cell || (s1.cell == h0.cell && h1.cell == s0.cell);
+}
+
+// A small open-addressing index from 64-bit state keys to positions in a layer.
+class StateIndex {
+ public:
+  explicit StateIndex(std::size_t expected) {
+    std::size_t cap = 64;
+    while (cap < 2 * expected) cap <<= 1;
+    keys_.assign(cap, kEmpty);
+    vals_.assign(cap, -1);
+  }
+  // The position of key, inserting `next` when it is new; `inserted` tells which.
+  int find_or_insert(std::uint64_t key, int next, bool& inserted) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    std::size_t mask = keys_.size() - 1;
+    std::size_t i = hash(key) & mask;
+    while (keys_[i] != kEmpty) {
+      if (keys_[i] == key) {
+        inserted = false;
+        return vals_[i];
+      }
+      i = (i + 1) & mask;
+    }
+    keys_[i] = key;
+    vals_[i] = next;
+    ++size_;
+    inserted = true;
+    return next;
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  static std::size_t hash(std::uint64_t k) {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+  void grow() {
+    std::vector<std::uint64_t> keys = std::move(keys_);
+    std::vector<int> vals = std::move(vals_);
+    keys_.assign(keys.size() * 2, kEmpty);
+    vals_.assign(keys.size() * 2, -1);
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t j = 0; j < keys.size(); ++j) {
+      if (keys[j] == kEmpty) continue;
+      std::size_t i = hash(keys[j]) & mask;
+      while (keys_[i] != kEmpty) i = (i + 1) & mask;
+      keys_[i] = keys[j];
+      vals_[i] = vals[j];
+    }
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<int> vals_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace
+
+RhpPlanner::RhpPlanner(const PolicyBank& bank, const CdpMap& cdp, const RhpConfig& config)
+    : bank_(bank), cdp_(cdp), config_(config) {
+  if (config_.horizon < 1) throw std::invalid_argument("RhpPlanner: the horizon must be at least 1");
+  if (config_.cdp_radius < 0 || config_.approach_distance < 0 || config_.cone_penalty < 0 || config_.alternatives < 0) {
+    throw std::invalid_argument("RhpPlanner: radius, approach distance, penalty and alternatives must be >= 0");
+  }
+  if (!(config_.lambda_cdp >= 0 && config_.lambda_task >= 0 && config_.cost_offset >= 0)) {
+    throw std::invalid_argument("RhpPlanner: the weights and the offset must be >= 0");
+  }
+  if (cdp_.node_count() != bank_.world().node_count()) throw std::invalid_argument("RhpPlanner: CDP map of another world");
+}
+
+RhpPlanner::Context RhpPlanner::context(const Pose& hider) const {
+  Context ctx;
+  ctx.world = &bank_.world();
+  const int h = ctx.world->node_of(hider.cell);
+  if (config_.influence) {
+    for (int c : cdp_.critical_nodes()) {
+      if (ctx.world->distances().between(h, c) <= config_.cdp_radius) ctx.critical.push_back(c);
+    }
+  }
+  ctx.to_crit.assign(static_cast<std::size_t>(ctx.world->node_count()), -1);
+  return ctx;
+}
+
+PredictedHider RhpPlanner::predict(int strategy, const PredictedHider& hider, const Pose& seeker) const {
+  const World& w = bank_.world();
+  PredictedHider next = hider;
+  // The behaviour tree's memory update and branches (hider/strategy.hpp), from tables.
+  if (w.sees(hider.pose, seeker.cell)) {
+    next.estimate = seeker;
+  } else if (next.estimate && !w.sees(*next.estimate, hider.pose.cell)) {
+    next.estimate.reset();
+  }
+  Action a;
+  if (next.estimate) {
+    a = evasive_action(w, hider.pose.cell, *next.estimate);
+  } else {
+    a = bank_.unseen_action(strategy, w.node_of(hider.pose.cell));
+  }
+  next.pose = Grid::apply(hider.pose, a);
+  return next;
+}
+
+bool RhpPlanner::draws_penalty(const Context& ctx, const Pose& hider, const Pose& seeker) const {
+  const World& w = bank_.world();
+  return config_.influence && !ctx.critical.empty() &&
+         ctx.distance_to_critical(w.node_of(hider.cell)) <= config_.approach_distance && w.sees(hider, seeker.cell);
+}
+
+Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const {
+  const World& w = bank_.world();
+  const Context ctx = context(hider);
+  const int D = config_.horizon;
+  const int n = bank_.size();
+  const bool cdp_term = config_.influence && !ctx.critical.empty();
+  Plan plan;
+
+  std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
+                                                  std::vector<CostParts>(kActionCount, worst()));
+  std::vector<std::vector<std::vector<Action>>> first_paths(
+      static_cast<std::size_t>(n), std::vector<std::vector<Action>>(kActionCount));
+
+  for (int i = 0; i < n; ++i) {
+    const HiderStrategy& strategy = bank_.strategy(i);
+    std::vector<Action> path;
+    CostParts best = worst();
+    std::vector<Action> best_path;
+    // Alg. 1, lines 10-22, as a depth-first walk of the literal tree: at every node the hider's
+    // action comes from its behaviour tree, and every seeker action is expanded.
+    const auto expand = [&](const auto& self, int d, const Pose& s, const Pose& h, const HiderMemory& memory,
+                            CostParts acc) -> void {
+      ++plan.expanded;
+      if (d == D) {
+        acc.cdp_distance = cdp_term ? ctx.distance_to_critical(w.node_of(h.cell)) : 0;
+        acc.task += w.distance(s.cell, h.cell);
+        acc.end_depth = D;
+        acc.value = config_.lambda_cdp * acc.cdp_distance + config_.lambda_task * acc.task;
+        if (better(acc, best)) {
+          best = acc;
+          best_path = path;
+        }
+        return;
+      }
+      HiderMemory mem = memory;
+      const HiderObservation obs{h, w.sees(h, s.cell) ? std::optional<Pose>(s) : std::nullopt, d};
+      const Pose h1 = Grid::apply(h, strategy.act(obs, mem));
+      for (Action a : kAllActions) {
+        if (!w.grid().is_legal(s.cell, a)) continue;
+        if (d == 0) {  // the root's children one by one: the best branch under each first action
+          best = worst();
+          best_path.clear();
+        }
+        const Pose s1 = Grid::apply(s, a);
+        path.push_back(a);
+        if (is_catch(s, s1, h, h1)) {
+          ++plan.expanded;
+          CostParts c = acc;
+          c.caught = true;
+          c.end_depth = d + 1;
+          c.cdp_distance = 0;
+          c.value = 0;
+          if (better(c, best)) {
+            best = c;
+            best_path = path;
+          }
+        } else {
+          CostParts next = acc;
+          if (draws_penalty(ctx, h1, s1)) {
+            next.task += config_.cone_penalty;
+            ++next.cone_steps;
+          }
+          self(self, d + 1, s1, h1, mem, next);
+        }
+        if (d == 0) {
+          first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)] = best;
+          first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)] = best_path;
+        }
+        path.pop_back();
+      }
+    };
+    expand(expand, 0, seeker, hider, HiderMemory{}, CostParts{});
+  }
+  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths);
+}
+
+Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const {
+  const World& w = bank_.world();
+  const Context ctx = context(hider);
+  const int D = config_.horizon;
+  const int n = bank_.size();
+  const bool cdp_term = config_.influence && !ctx.critical.empty();
+  Plan plan;
+
+  struct Node {
+    Pose s;
+    PredictedHider h;
+    int penalty = 0;                       // 1 when arriving here draws the cone penalty
+    std::array<int, kActionCount> child;   // -1 illegal, -2 a catch, else index in the next layer
+    CostParts best;
+    Action best_action = Action::Stay;
+  };
+  constexpr int kIllegal = -1, kCaught = -2;
+  const auto pose_code = [](const World& world, const Pose& p) -> std::uint64_t {
+    return static_cast<std::uint64_t>(world.node_of(p.cell)) * kHeadingCount + static_cast<std::uint64_t>(p.heading);
+  };
+
+  std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
+                                                  std::vector<CostParts>(kActionCount, worst()));
+  std::vector<std::vector<std::vector<Action>>> first_paths(
+      static_cast<std::size_t>(n), std::vector<std::vector<Action>>(kActionCount));
+  std::vector<std::vector<Node>> layers(static_cast<std::size_t>(D) + 1);
+
+  for (int i = 0; i < n; ++i) {
+    for (auto& l : layers) l.clear();
+    layers[0].push_back(Node{seeker, PredictedHider{hider, std::nullopt}, 0, {}, {}, Action::Stay});
+    // Forward: the DAG of distinct states per depth. The hider's move depends on the state only,
+    // not on the seeker's action in the same step (moves are simultaneous).
+    for (int d = 0; d < D; ++d) {
+      auto& here = layers[static_cast<std::size_t>(d)];
+      auto& next = layers[static_cast<std::size_t>(d) + 1];
+      StateIndex index(here.size() * 4);
+      for (std::size_t k = 0; k < here.size(); ++k) {
+        ++plan.expanded;
+        const Pose s = here[k].s;
+        const PredictedHider h = here[k].h;
+        const PredictedHider h1 = predict(i, h, s);
+        const std::uint64_t hider_key =
+            (pose_code(w, h1.pose) << 21) | (h1.estimate ? pose_code(w, *h1.estimate) + 1 : 0);
+        for (Action a : kAllActions) {
+          int& slot = here[k].child[static_cast<std::size_t>(a)];
+          if (!w.grid().is_legal(s.cell, a)) {
+            slot = kIllegal;
+            continue;
+          }
+          const Pose s1 = Grid::apply(s, a);
+          if (is_catch(s, s1, h.pose, h1.pose)) {
+            slot = kCaught;
+            continue;
+          }
+          bool inserted = false;
+          const std::uint64_t key = (pose_code(w, s1) << 42) | hider_key;
+          slot = index.find_or_insert(key, static_cast<int>(next.size()), inserted);
+          if (inserted) {
+            Node child{s1, h1, 0, {}, {}, Action::Stay};
+            child.penalty = draws_penalty(ctx, h1.pose, s1) ? 1 : 0;
+            next.push_back(child);
+          }
+        }
+      }
+    }
+    // Backward: the best branch below every state.
+    for (Node& leaf : layers[static_cast<std::size_t>(D)]) {
+      ++plan.expanded;
+      CostParts p;
+      p.cdp_distance = cdp_term ? ctx.distance_to_critical(w.node_of(leaf.h.pose.cell)) : 0;
+      p.task = w.distance(leaf.s.cell, leaf.h.pose.cell);
+      p.end_depth = D;
+      leaf.best = p;
+    }
+    for (int d = D - 1; d >= 0; --d) {
+      const auto& below = layers[static_cast<std::size_t>(d) + 1];
+      for (Node& node : layers[static_cast<std::size_t>(d)]) {
+        node.best = worst();
+        for (Action a : kAllActions) {
+          const int c = node.child[static_cast<std::size_t>(a)];
+          if (c == kIllegal) continue;
+          CostParts p;
+          if (c == kCaught) {
+            p.caught = true;
+            p.end_depth = d + 1;
+          } else {
+            const Node& ch = below[static_cast<std::size_t>(c)];
+            p = ch.best;
+            p.task += ch.penalty * config_.cone_penalty;
+            p.cone_steps += ch.penalty;
+          }
+          p.value = p.caught ? 0.0 : config_.lambda_cdp * p.cdp_distance + config_.lambda_task * p.task;
+          if (d == 0) {
+            // The best branch under each first action, for the returned tree.
+            first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)] = p;
+          }
+          if (better(p, node.best)) {
+            node.best = p;
+            node.best_action = a;
+          }
+        }
+      }
+    }
+    // The branch under each first action, followed down the best children.
+    for (Action a : kAllActions) {
+      int c = layers[0][0].child[static_cast<std::size_t>(a)];
+      if (c == kIllegal) continue;
+      auto& path = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
+      path.push_back(a);
+      for (int d = 1; c >= 0 && d < D; ++d) {
+        const Node& node = layers[static_cast<std::size_t>(d)][static_cast<std::size_t>(c)];
+        path.push_back(node.best_action);
+        c = node.child[static_cast<std::size_t>(node.best_action)];
+      }
+    }
+  }
+  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths);
+}
+
+Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider,
+                        const Eigen::VectorXd& belief, const std::vector<std::vector<CostParts>>& first_parts,
+                        const std::vector<std::vector<std::vector<Action>>>& first_paths) const {
+  const int n = bank_.size();
+  if (belief.size() != n) throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
+  plan.critical_in_radius = ctx.critical;
+
+  // Walks a seeker action sequence, predicting every strategy's hider along it.
+  const auto walk = [&](const std::vector<Action>& actions, std::vector<Pose>& seekers,
+                        std::vector<std::vector<Pose>>& hiders) {
+    seekers.assign(1, seeker);
+    hiders.assign(static_cast<std::size_t>(n), std::vector<Pose>{hider});
+    std::vector<PredictedHider> h(static_cast<std::size_t>(n), PredictedHider{hider, std::nullopt});
+    for (Action a : actions) {
+      for (int i = 0; i < n; ++i) {
+        h[static_cast<std::size_t>(i)] = predict(i, h[static_cast<std::size_t>(i)], seekers.back());
+        hiders[static_cast<std::size_t>(i)].push_back(h[static_cast<std::size_t>(i)].pose);
+      }
+      seekers.push_back(Grid::apply(seekers.back(), a));
+    }
+  };
+
+  plan.strategies.resize(static_cast<std::size_t>(n));
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    StrategyPlan& sp = plan.strategies[static_cast<std::size_t>(i)];
+    sp.parts = worst();
+    Action first = Action::Stay;
+    for (Action a : kAllActions) {
+      const CostParts& p = first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
+      if (better(p, sp.parts)) {
+        sp.parts = p;
+        first = a;
+      }
+    }
+    sp.actions = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(first)];
+    const double bel = belief(i);
+    sp.cost = bel > 0 ? (sp.parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
+    std::vector<std::vector<Pose>> hiders;
+    walk(sp.actions, sp.seeker, hiders);
+    sp.hider = hiders[static_cast<std::size_t>(i)];
+    if (sp.cost < best_cost) {  // Alg. 1, line 25: the strategy of least cost, first on ties
+      best_cost = sp.cost;
+      plan.strategy = i;
+    }
+  }
+  const StrategyPlan& chosen = plan.strategies[static_cast<std::size_t>(plan.strategy)];
+  plan.cost = chosen.cost;
+  plan.action = chosen.actions.empty() ? Action::Stay : chosen.actions.front();
+  plan.queue.assign(chosen.actions.size() > 1 ? chosen.actions.begin() + 1 : chosen.actions.end(), chosen.actions.end());
+
+  // The tree for the inspector: the chosen first action and the best alternatives, each with
+  // its best branch under the chosen strategy.
+  std::vector<Action> firsts;
+  for (Action a : kAllActions) {
+    if (std::isfinite(first_parts[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)].value)) {
+      firsts.push_back(a);
+    }
+  }
+  const auto& cp = first_parts[static_cast<std::size_t>(plan.strategy)];
+  std::stable_sort(firsts.begin(), firsts.end(), [&](Action x, Action y) {
+    return better(cp[static_cast<std::size_t>(x)], cp[static_cast<std::size_t>(y)]);
+  });
+  if (static_cast<int>(firsts.size()) > config_.alternatives + 1) firsts.resize(static_cast<std::size_t>(config_.alternatives) + 1);
+  const double bel = belief(plan.strategy);
+  PlanNode root;
+  root.seeker = seeker;
+  root.hider.assign(static_cast<std::size_t>(n), hider);
+  root.parts = chosen.parts;
+  root.cost = chosen.cost;
+  root.chosen = true;
+  plan.tree.push_back(root);
+  for (Action a : firsts) {
+    const auto& actions = first_paths[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)];
+    const CostParts& parts = cp[static_cast<std::size_t>(a)];
+    const bool on_chosen = a == plan.action;
+    std::vector<Pose> seekers;
+    std::vector<std::vector<Pose>> hiders;
+    walk(actions, seekers, hiders);
+    int parent = 0;
+    for (std::size_t d = 0; d < actions.size(); ++d) {
+      PlanNode node;
+      node.parent = parent;
+      node.depth = static_cast<int>(d) + 1;
+      node.action = actions[d];
+      node.seeker = seekers[d + 1];
+      for (int i = 0; i < n; ++i) node.hider.push_back(hiders[static_cast<std::size_t>(i)][d + 1]);
+      node.parts = parts;
+      node.cost = bel > 0 ? (parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
+      node.chosen = on_chosen;
+      plan.tree.push_back(std::move(node));
+      parent = static_cast<int>(plan.tree.size()) - 1;
+    }
+  }
+  return plan;
+}
+
+}  // namespace cdp

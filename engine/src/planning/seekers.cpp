@@ -1,0 +1,83 @@
+#include "cdp/planning/seekers.hpp"
+
+#include <stdexcept>
+
+namespace cdp {
+
+PlanningSeeker::PlanningSeeker(const PolicyBank& bank, const CdpMap& cdp, const SeekerConfig& config)
+    : bank_(bank),
+      planner_(bank, cdp, config.rhp),
+      config_(config),
+      belief_(bank.size(), config.belief),
+      tried_(static_cast<std::size_t>(bank.size()), false) {}
+
+Action PlanningSeeker::act(const SeekerObservation& obs, Rng& /*rng*/) {
+  belief_.step(bank_, obs.hider, previous_);
+  previous_ = obs.hider;
+  planned_ = false;
+  if (obs.hider) {
+    last_seen_step_ = obs.step;
+    std::fill(tried_.begin(), tried_.end(), false);
+    const Eigen::VectorXd bel = belief_.probabilities();
+    plan_ = config_.search == SearchKind::Merged ? planner_.search_merged(obs.self, *obs.hider, bel)
+                                                 : planner_.search_tree(obs.self, *obs.hider, bel);
+    planned_ = true;
+    queue_ = plan_.queue;
+    mode_ = "plan";
+    return plan_.action;
+  }
+  // Seen within the last D-1 steps: play the stored queue while it lasts and stays legal (it
+  // always does, as the seeker's own moves are what the plan predicted).
+  if (obs.step - last_seen_step_ <= config_.rhp.horizon - 1 && !queue_.empty()) {
+    const Action a = queue_.front();
+    queue_.erase(queue_.begin());
+    if (bank_.world().grid().is_legal(obs.self.cell, a)) {
+      mode_ = "queue";
+      return a;
+    }
+  }
+  queue_.clear();
+  mode_ = "explore";
+  return explore(obs.self.cell);
+}
+
+Action PlanningSeeker::explore(const Cell& at) {
+  const Eigen::VectorXd bel = belief_.probabilities();
+  // At most every spot once, a reset, and every spot once more.
+  for (int attempt = 0; attempt < 2 * bank_.size() + 2; ++attempt) {
+    int best = -1;
+    for (int i = 0; i < bank_.size(); ++i) {
+      if (!tried_[static_cast<std::size_t>(i)] && (best < 0 || bel(i) > bel(best))) best = i;
+    }
+    if (best < 0) {  // every spot tried: start over
+      std::fill(tried_.begin(), tried_.end(), false);
+      continue;
+    }
+    const Cell spot = bank_.strategy(best).spot().cell;
+    if (spot != at) return bank_.world().step_towards(at, spot);
+    tried_[static_cast<std::size_t>(best)] = true;  // here, and no hider in view
+  }
+  return Action::Stay;
+}
+
+RandomSeeker::RandomSeeker(const PolicyBank& bank, const BeliefConfig& belief)
+    : bank_(bank), motion_(bank.world_ptr()), belief_(bank.size(), belief) {}
+
+Action RandomSeeker::act(const SeekerObservation& obs, Rng& rng) {
+  belief_.step(bank_, obs.hider, previous_);
+  previous_ = obs.hider;
+  return motion_.act(obs, rng);
+}
+
+std::unique_ptr<SeekerController> make_seeker(const std::string& method, const PolicyBank& bank, const CdpMap& cdp,
+                                              const SeekerConfig& config) {
+  if (method == "cdp" || method == "distance") {
+    SeekerConfig c = config;
+    c.rhp.influence = method == "cdp";
+    return std::make_unique<PlanningSeeker>(bank, cdp, c);
+  }
+  if (method == "random") return std::make_unique<RandomSeeker>(bank, config.belief);
+  throw std::invalid_argument("no seeker method '" + method + "' (the methods are: cdp, distance, random)");
+}
+
+}  // namespace cdp
