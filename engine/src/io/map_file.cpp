@@ -50,6 +50,24 @@ class Reader {
     while (std::getline(in, line)) lines_.push_back(line);
   }
 
+  // The keys of a mapping, checked: each a plain value, none given twice (yaml-cpp keeps
+  // duplicates, and a repeated field or legend symbol is a hand-editing slip to report).
+  std::vector<std::pair<std::string, YAML::Node>> keys(const YAML::Node& mapping, const std::string& where) const {
+    std::vector<std::pair<std::string, YAML::Node>> out;
+    for (const auto& kv : mapping) {
+      if (!kv.first.IsScalar()) fail(kv.first, "a key " + where + " must be a plain value, not a list or mapping");
+      const std::string key = kv.first.Scalar();
+      for (const auto& [seen, node] : out) {
+        if (seen == key) {
+          fail(kv.first, "'" + key + "' is given twice " + where + " (first on line " +
+                             std::to_string(node.Mark().line + 1) + ")");
+        }
+      }
+      out.emplace_back(key, kv.first);
+    }
+    return out;
+  }
+
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
     const auto m = at.Mark();
     fail_at(m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, message);
@@ -66,12 +84,11 @@ class Reader {
       fail_at(e.mark.line + 1, e.mark.column + 1, "not valid YAML: " + e.msg);
     }
     if (!root.IsMap()) fail_at(1, 1, "a map file is a YAML mapping with the fields name, legend, grid, hiding_spots");
-    for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
+    for (const auto& [key, node] : keys(root, "at the top level")) {
       if (!kTopLevelFields.count(key)) {
         std::string all;
         for (const auto& f : kTopLevelFields) all += (all.empty() ? "" : ", ") + f;
-        fail(kv.first, "unknown field " + quote(key) + " (the fields are: " + all + ")");
+        fail(node, "unknown field " + quote(key) + " (the fields are: " + all + ")");
       }
     }
     root_ = root;
@@ -103,9 +120,8 @@ class Reader {
     }
     if (const auto fov = root["field_of_view"]) {
       if (!fov.IsMap()) fail(fov, "field_of_view must be a mapping with angle and range");
-      for (const auto& kv : fov) {
-        const auto key = kv.first.as<std::string>();
-        if (key != "angle" && key != "range") fail(kv.first, "unknown field " + quote(key) + " in field_of_view (angle, range)");
+      for (const auto& [key, node] : keys(fov, "in field_of_view")) {
+        if (key != "angle" && key != "range") fail(node, "unknown field " + quote(key) + " in field_of_view (angle, range)");
       }
       if (fov["angle"]) {
         map.field_of_view.angle_degrees = number(fov["angle"], "field_of_view.angle");
@@ -156,8 +172,9 @@ class Reader {
   std::map<char, LegendEntry> read_legend(const YAML::Node& legend) {
     if (!legend.IsMap()) fail(legend, "legend must map each grid symbol to floor, wall, {object: NAME} or {spawn: hider|seeker}");
     std::map<char, LegendEntry> out;
+    keys(legend, "in the legend");
     for (const auto& kv : legend) {
-      const std::string sym = kv.first.as<std::string>();
+      const std::string sym = kv.first.Scalar();
       if (sym.size() != 1 || sym[0] == ' ' || sym[0] == '\t') {
         fail(kv.first, "legend symbol " + quote(sym) + " must be one visible character");
       }
@@ -188,8 +205,10 @@ class Reader {
   // Where row r of the grid starts in the file (1-based line and column), for messages.
   std::pair<int, int> row_place(const YAML::Node& grid, int r, const std::string& row_text) const {
     if (grid.IsSequence()) {
-      const auto m = grid[static_cast<std::size_t>(r)].Mark();
-      return {m.line + 1, m.column + 2};  // after the opening quote
+      const YAML::Node row = grid[static_cast<std::size_t>(r)];
+      const auto m = row.Mark();
+      const bool quoted = row.Tag() == "!";  // yaml-cpp tags quoted scalars "!", plain ones "?"
+      return {m.line + 1, m.column + (quoted ? 2 : 1)};
     }
     const int line0 = grid.Mark().line + 1 + r;  // a block scalar's rows start below its '|'
     if (grid.Tag() != "!" || line0 < 0 || static_cast<std::size_t>(line0) >= lines_.size()) {
@@ -262,10 +281,9 @@ class Reader {
     std::set<std::string> names;
     for (const auto& s : spots) {
       if (!s.IsMap()) fail(s, "each hiding spot is a mapping with name, cell and optionally object");
-      for (const auto& kv : s) {
-        const auto key = kv.first.as<std::string>();
+      for (const auto& [key, node] : keys(s, "in a hiding spot")) {
         if (key != "name" && key != "cell" && key != "object") {
-          fail(kv.first, "unknown field " + quote(key) + " in a hiding spot (name, cell, object)");
+          fail(node, "unknown field " + quote(key) + " in a hiding spot (name, cell, object)");
         }
       }
       if (!s["name"]) fail(s, "hiding spot is missing required field 'name'");

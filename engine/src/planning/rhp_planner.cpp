@@ -39,37 +39,85 @@ bool is_catch(const Pose& s0, const Pose& s1, const Pose& h0, const Pose& h1) {
   return s1.cell == h1.cell || (s1.cell == h0.cell && h1.cell == s0.cell);
 }
 
-// A small open-addressing index from 64-bit state keys to positions in a layer.
-class StateIndex {
+// Finds the states of one layer by seeker code, then by hider key: an array over seeker codes
+// (node * 9 + heading, or + 8 when the heading does not matter) whose entries are valid only
+// for the current layer's stamp, so no clearing is needed between layers or calls. A thread's
+// planner calls reuse its buffers.
+class LayerIndex {
  public:
-  explicit StateIndex(std::size_t expected) {
-    std::size_t cap = 64;
-    while (cap < 2 * expected) cap <<= 1;
-    keys_.assign(cap, kEmpty);
-    vals_.assign(cap, -1);
+  void start_layer(std::size_t seeker_codes) {
+    if (stamp_.size() < seeker_codes) {
+      stamp_.assign(seeker_codes, 0);
+      head_.assign(seeker_codes, -1);
+    }
+    if (++current_ == 0) {  // the stamp wrapped around: clear once
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      current_ = 1;
+    }
+    next_.clear();
+    key_.clear();
   }
-  // The position of key, inserting `next` when it is new; `inserted` tells which.
-  int find_or_insert(std::uint64_t key, int next, bool& inserted) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
-    std::size_t mask = keys_.size() - 1;
-    std::size_t i = hash(key) & mask;
-    while (keys_[i] != kEmpty) {
-      if (keys_[i] == key) {
+  // The position of the state (seeker code, hider key), inserting `fresh` when it is new.
+  int find_or_insert(std::size_t seeker, std::uint64_t hider, int fresh, bool& inserted) {
+    if (stamp_[seeker] != current_) {
+      stamp_[seeker] = current_;
+      head_[seeker] = -1;
+    }
+    for (int k = head_[seeker]; k >= 0; k = next_[static_cast<std::size_t>(k)]) {
+      if (key_[static_cast<std::size_t>(k)] == hider) {
         inserted = false;
-        return vals_[i];
+        return k;
       }
+    }
+    // States are numbered in insertion order, so a state's list position is its layer index.
+    if (static_cast<int>(key_.size()) != fresh) throw std::logic_error("LayerIndex: out of step with its layer");
+    key_.push_back(hider);
+    next_.push_back(head_[seeker]);
+    head_[seeker] = fresh;
+    inserted = true;
+    return fresh;
+  }
+
+ private:
+  std::vector<std::uint32_t> stamp_;
+  std::vector<int> head_;
+  std::vector<int> next_;
+  std::vector<std::uint64_t> key_;
+  std::uint32_t current_ = 0;
+};
+
+// What a hider that does not see the seeker does next, by hider key, for one strategy within
+// one plan: the chains of stays below revisit the same hider states many times, and an evading
+// hider's step (evasive_action) costs a scan of its moves.
+class UnseenMemo {
+ public:
+  void clear() {
+    if (keys_.empty()) {
+      keys_.assign(1024, kEmpty);
+      vals_.resize(1024);
+    } else {
+      std::fill(keys_.begin(), keys_.end(), kEmpty);
+    }
+    size_ = 0;
+  }
+  template <typename Compute>
+  const PredictedHider& get(std::uint64_t key, Compute&& compute) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t i = mix(key) & mask;
+    while (keys_[i] != kEmpty) {
+      if (keys_[i] == key) return vals_[i];
       i = (i + 1) & mask;
     }
     keys_[i] = key;
-    vals_[i] = next;
+    vals_[i] = compute();
     ++size_;
-    inserted = true;
-    return next;
+    return vals_[i];
   }
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-  static std::size_t hash(std::uint64_t k) {
+  static std::size_t mix(std::uint64_t k) {
     k ^= k >> 33;
     k *= 0xff51afd7ed558ccdULL;
     k ^= k >> 33;
@@ -77,20 +125,20 @@ class StateIndex {
   }
   void grow() {
     std::vector<std::uint64_t> keys = std::move(keys_);
-    std::vector<int> vals = std::move(vals_);
+    std::vector<PredictedHider> vals = std::move(vals_);
     keys_.assign(keys.size() * 2, kEmpty);
-    vals_.assign(keys.size() * 2, -1);
+    vals_.assign(keys.size() * 2, PredictedHider{});
     const std::size_t mask = keys_.size() - 1;
     for (std::size_t j = 0; j < keys.size(); ++j) {
       if (keys[j] == kEmpty) continue;
-      std::size_t i = hash(keys[j]) & mask;
+      std::size_t i = mix(keys[j]) & mask;
       while (keys_[i] != kEmpty) i = (i + 1) & mask;
       keys_[i] = keys[j];
       vals_[i] = vals[j];
     }
   }
   std::vector<std::uint64_t> keys_;
-  std::vector<int> vals_;
+  std::vector<PredictedHider> vals_;
   std::size_t size_ = 0;
 };
 
@@ -122,11 +170,16 @@ RhpPlanner::Context RhpPlanner::context(const Pose& hider) const {
 }
 
 PredictedHider RhpPlanner::predict(int strategy, const PredictedHider& hider, const Pose& seeker) const {
+  return respond(strategy, hider,
+                 bank_.world().sees(hider.pose, seeker.cell) ? std::optional<Pose>(seeker) : std::nullopt);
+}
+
+PredictedHider RhpPlanner::respond(int strategy, const PredictedHider& hider, const std::optional<Pose>& seen) const {
   const World& w = bank_.world();
   PredictedHider next = hider;
   // The behaviour tree's memory update and branches (hider/strategy.hpp), from tables.
-  if (w.sees(hider.pose, seeker.cell)) {
-    next.estimate = seeker;
+  if (seen) {
+    next.estimate = seen;
   } else if (next.estimate && !w.sees(*next.estimate, hider.pose.cell)) {
     next.estimate.reset();
   }
@@ -239,32 +292,71 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     Action best_action = Action::Stay;
   };
   constexpr int kIllegal = -1, kCaught = -2;
-  const auto pose_code = [](const World& world, const Pose& p) -> std::uint64_t {
-    return static_cast<std::uint64_t>(world.node_of(p.cell)) * kHeadingCount + static_cast<std::uint64_t>(p.heading);
+  // A seeker pose in a key. Its heading matters to the future only through the hider: a hider
+  // that sees the seeker remembers its pose, heading included, and evades out of that cone. A
+  // move sets a new heading, so an old heading can only reach a sighting through a chain of
+  // stays. When the hider, predicted along that chain to the horizon, never sees the seeker's
+  // cell, every heading of the seeker there has the same future, and the key drops it (code 8).
+  const auto seeker_code = [&](const Pose& p, bool heading_matters) -> std::size_t {
+    return static_cast<std::size_t>(w.node_of(p.cell)) * (kHeadingCount + 1) +
+           (heading_matters ? static_cast<std::size_t>(p.heading) : kHeadingCount);
+  };
+  const auto hider_code = [&](const PredictedHider& h) -> std::uint64_t {
+    const auto pose = static_cast<std::uint64_t>(w.node_of(h.pose.cell)) * kHeadingCount +
+                      static_cast<std::uint64_t>(h.pose.heading);
+    const std::uint64_t estimate =
+        h.estimate ? static_cast<std::uint64_t>(w.node_of(h.estimate->cell)) * kHeadingCount +
+                         static_cast<std::uint64_t>(h.estimate->heading) + 1
+                   : 0;
+    return (pose << 21) | estimate;
+  };
+  // Until it sees the seeker, the hider moves the same whatever the seeker does; so the hider
+  // poses along a chain of seeker stays, up to the first sighting, are one list per state,
+  // shared by all its children.
+  std::vector<Pose> unseen_chain;
+  thread_local UnseenMemo unseen_memo;
+  const auto unseen_next = [&](int i, const PredictedHider& h) -> const PredictedHider& {
+    return unseen_memo.get(hider_code(h), [&] { return respond(i, h, std::nullopt); });
+  };
+  const auto chain_from = [&](int i, PredictedHider h, int decisions) {
+    unseen_chain.clear();
+    for (int k = 0; k < decisions; ++k) {
+      unseen_chain.push_back(h.pose);
+      if (k + 1 < decisions) h = unseen_next(i, h);
+    }
+  };
+  const auto heading_matters = [&](const Pose& s) {
+    for (const Pose& h : unseen_chain) {
+      if (w.sees(h, s.cell)) return true;
+    }
+    return false;
   };
 
   std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
                                                   std::vector<CostParts>(kActionCount, worst()));
   std::vector<std::vector<std::vector<Action>>> first_paths(
       static_cast<std::size_t>(n), std::vector<std::vector<Action>>(kActionCount));
-  std::vector<std::vector<Node>> layers(static_cast<std::size_t>(D) + 1);
+  std::vector<std::vector<Node>> layers(static_cast<std::size_t>(D));
 
   for (int i = 0; i < n; ++i) {
     for (auto& l : layers) l.clear();
+    unseen_memo.clear();
     layers[0].push_back(Node{seeker, PredictedHider{hider, std::nullopt}, 0, {}, {}, Action::Stay});
-    // Forward: the DAG of distinct states per depth. The hider's move depends on the state only,
-    // not on the seeker's action in the same step (moves are simultaneous).
-    for (int d = 0; d < D; ++d) {
+    // Forward: the DAG of distinct states at depths 0 .. D-1 (the leaves are scored inline
+    // below). The hider's move depends on the state only, not on the seeker's action in the
+    // same step, since moves are simultaneous.
+    for (int d = 0; d + 1 < D; ++d) {
       auto& here = layers[static_cast<std::size_t>(d)];
       auto& next = layers[static_cast<std::size_t>(d) + 1];
-      StateIndex index(here.size() * 4);
+      thread_local LayerIndex index;
+      index.start_layer(static_cast<std::size_t>(w.node_count()) * (kHeadingCount + 1));
       for (std::size_t k = 0; k < here.size(); ++k) {
         ++plan.expanded;
         const Pose s = here[k].s;
         const PredictedHider h = here[k].h;
-        const PredictedHider h1 = predict(i, h, s);
-        const std::uint64_t hider_key =
-            (pose_code(w, h1.pose) << 21) | (h1.estimate ? pose_code(w, *h1.estimate) + 1 : 0);
+        const PredictedHider h1 = w.sees(h.pose, s.cell) ? respond(i, h, s) : unseen_next(i, h);
+        const std::uint64_t hkey = hider_code(h1);
+        chain_from(i, h1, D - d - 1);
         for (Action a : kAllActions) {
           int& slot = here[k].child[static_cast<std::size_t>(a)];
           if (!w.grid().is_legal(s.cell, a)) {
@@ -277,41 +369,50 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
             continue;
           }
           bool inserted = false;
-          const std::uint64_t key = (pose_code(w, s1) << 42) | hider_key;
-          slot = index.find_or_insert(key, static_cast<int>(next.size()), inserted);
-          if (inserted) {
-            Node child{s1, h1, 0, {}, {}, Action::Stay};
-            child.penalty = draws_penalty(ctx, h1.pose, s1) ? 1 : 0;
-            next.push_back(child);
-          }
+          const bool matters = heading_matters(s1);
+          slot = index.find_or_insert(seeker_code(s1, matters), hkey, static_cast<int>(next.size()), inserted);
+          if (inserted) next.push_back(Node{s1, h1, draws_penalty(ctx, h1.pose, s1) ? 1 : 0, {}, {}, Action::Stay});
         }
       }
     }
-    // Backward: the best branch below every state.
-    for (Node& leaf : layers[static_cast<std::size_t>(D)]) {
-      ++plan.expanded;
-      CostParts p;
-      p.cdp_distance = cdp_term ? ctx.distance_to_critical(w.node_of(leaf.h.pose.cell)) : 0;
-      p.task = w.distance(leaf.s.cell, leaf.h.pose.cell);
-      p.end_depth = D;
-      leaf.best = p;
-    }
+    // Backward: the best branch below every state; the children of depth D-1 are the leaves.
     for (int d = D - 1; d >= 0; --d) {
-      const auto& below = layers[static_cast<std::size_t>(d) + 1];
+      const bool last = d == D - 1;
       for (Node& node : layers[static_cast<std::size_t>(d)]) {
+        if (last) ++plan.expanded;
+        const PredictedHider h1 = !last                           ? PredictedHider{}
+                                  : w.sees(node.h.pose, node.s.cell) ? respond(i, node.h, node.s)
+                                                                     : unseen_next(i, node.h);
         node.best = worst();
         for (Action a : kAllActions) {
-          const int c = node.child[static_cast<std::size_t>(a)];
-          if (c == kIllegal) continue;
           CostParts p;
-          if (c == kCaught) {
-            p.caught = true;
-            p.end_depth = d + 1;
+          if (last) {
+            if (!w.grid().is_legal(node.s.cell, a)) continue;
+            const Pose s1 = Grid::apply(node.s, a);
+            if (is_catch(node.s, s1, node.h.pose, h1.pose)) {
+              p.caught = true;
+              p.end_depth = D;
+            } else {
+              p.cdp_distance = cdp_term ? ctx.distance_to_critical(w.node_of(h1.pose.cell)) : 0;
+              p.task = w.distance(s1.cell, h1.pose.cell);
+              p.end_depth = D;
+              if (draws_penalty(ctx, h1.pose, s1)) {
+                p.task += config_.cone_penalty;
+                ++p.cone_steps;
+              }
+            }
           } else {
-            const Node& ch = below[static_cast<std::size_t>(c)];
-            p = ch.best;
-            p.task += ch.penalty * config_.cone_penalty;
-            p.cone_steps += ch.penalty;
+            const int c = node.child[static_cast<std::size_t>(a)];
+            if (c == kIllegal) continue;
+            if (c == kCaught) {
+              p.caught = true;
+              p.end_depth = d + 1;
+            } else {
+              const Node& ch = layers[static_cast<std::size_t>(d) + 1][static_cast<std::size_t>(c)];
+              p = ch.best;
+              p.task += ch.penalty * config_.cone_penalty;
+              p.cone_steps += ch.penalty;
+            }
           }
           p.value = p.caught ? 0.0 : config_.lambda_cdp * p.cdp_distance + config_.lambda_task * p.task;
           if (d == 0) {
@@ -325,16 +426,17 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         }
       }
     }
-    // The branch under each first action, followed down the best children.
+    // The branch under each first action, followed down the best children; a catch ends it,
+    // and the states of depth D-1 keep no children (their leaves were scored inline).
     for (Action a : kAllActions) {
-      int c = layers[0][0].child[static_cast<std::size_t>(a)];
-      if (c == kIllegal) continue;
+      if (!w.grid().is_legal(seeker.cell, a)) continue;
       auto& path = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
       path.push_back(a);
-      for (int d = 1; c >= 0 && d < D; ++d) {
+      int c = D > 1 ? layers[0][0].child[static_cast<std::size_t>(a)] : kCaught;
+      for (int d = 1; c >= 0; ++d) {
         const Node& node = layers[static_cast<std::size_t>(d)][static_cast<std::size_t>(c)];
         path.push_back(node.best_action);
-        c = node.child[static_cast<std::size_t>(node.best_action)];
+        c = d + 1 < D ? node.child[static_cast<std::size_t>(node.best_action)] : kCaught;
       }
     }
   }

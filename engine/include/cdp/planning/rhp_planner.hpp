@@ -125,6 +125,8 @@ class RhpPlanner {
  private:
   struct Context;
   Context context(const Pose& hider) const;
+  // predict() given what the hider sees of the seeker (nothing, or its pose).
+  PredictedHider respond(int strategy, const PredictedHider& hider, const std::optional<Pose>& seen) const;
   // Does the seeker at `seeker` stand in the cone of a hider at `hider` that approaches a CDP?
   bool draws_penalty(const Context& ctx, const Pose& hider, const Pose& seeker) const;
   Plan finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief,

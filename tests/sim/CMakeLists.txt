@@ -1,0 +1,17 @@
+# The cdp-sim command line, as a user meets it: exit codes, messages and outputs. One ctest entry
+# per case of cli_test.sh, so that a failure names the case.
+set(cdp_cli_cases
+  validate_shipped
+  validate_bad
+  maps
+  render
+  play_deterministic
+  play_seed_matters
+  play_bad_strategy
+  play_bad_map
+)
+foreach(case IN LISTS cdp_cli_cases)
+  add_test(NAME cdp_sim_cli.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case}
+                   $<TARGET_FILE:cdp-sim> ${CDP_MAPS_DIR})
+endforeach()
