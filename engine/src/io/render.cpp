@@ -44,7 +44,16 @@ cv::Mat render_map(const World& world, const RenderOptions& o) {
   const int px = std::max(4, o.cell_pixels);
   const int legend_rows = o.label_spots ? static_cast<int>(map.hiding_spots.size()) : 0;
   const int line_h = std::max(14, px * 3 / 4);
-  const int width = std::max(g.cols() * px, 320);
+  const auto spot_text = [&](std::size_t k) {
+    const auto& s = map.hiding_spots[k];
+    return std::string(1, spot_label(k)) + "  " + s.name + "  [" + std::to_string(s.cell.row) + ", " +
+           std::to_string(s.cell.col) + "]" + (s.object.empty() ? "" : "  at " + s.object);
+  };
+  int width = std::max(g.cols() * px, 320);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(legend_rows); ++k) {
+    int base = 0;
+    width = std::max(width, 12 + cv::getTextSize(spot_text(k), cv::FONT_HERSHEY_SIMPLEX, line_h / 30.0, 1, &base).width);
+  }
   const int height = g.rows() * px + (legend_rows > 0 ? legend_rows * line_h + 10 : 0);
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto rect = [&](Cell c) { return cv::Rect(c.col * px, c.row * px, px, px); };
@@ -124,10 +133,7 @@ cv::Mat render_map(const World& world, const RenderOptions& o) {
   if (legend_rows > 0) {
     int y = g.rows() * px + line_h;
     for (std::size_t k = 0; k < map.hiding_spots.size(); ++k, y += line_h) {
-      const auto& s = map.hiding_spots[k];
-      std::string text = std::string(1, spot_label(k)) + "  " + s.name + "  [" + std::to_string(s.cell.row) + ", " +
-                         std::to_string(s.cell.col) + "]" + (s.object.empty() ? "" : "  at " + s.object);
-      cv::putText(img, text, {6, y}, cv::FONT_HERSHEY_SIMPLEX, line_h / 30.0, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
+      cv::putText(img, spot_text(k), {6, y}, cv::FONT_HERSHEY_SIMPLEX, line_h / 30.0, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
     }
   }
   return img;
@@ -186,6 +192,8 @@ cv::Mat render_cdp_heatmap(const World& world, const CdpMap& cdp, const RenderOp
 }
 
 void write_png(const cv::Mat& image, const std::filesystem::path& file) {
+  // OpenCV picks the format by the extension; insist on the one we promise.
+  if (file.extension() != ".png") throw std::runtime_error("cannot write " + file.string() + ": the file name must end in .png");
   bool ok = false;
   try {
     ok = cv::imwrite(file.string(), image);
