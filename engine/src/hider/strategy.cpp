@@ -7,16 +7,20 @@
 namespace cdp {
 
 Action evasive_action(const World& world, Cell hider, const Pose& seeker) {
-  const Grid& g = world.grid();
+  return evasive_action(world, world.node_of(hider), world.node_of(seeker.cell), seeker.heading);
+}
+
+Action evasive_action(const World& world, int hider, int seeker, Heading seeker_heading) {
+  const VisibilityTable& vis = world.visibility();
   Action best = Action::Stay;
   bool best_hidden = false;
   int best_distance = -1;
   for (Action a : kAllActions) {
-    if (!is_move(a) || !g.is_legal(hider, a)) continue;
-    const Cell to = Grid::apply({hider, Heading::E}, a).cell;
-    if (to == seeker.cell) continue;
-    const bool hidden = !world.sees(seeker, to);
-    const int distance = world.distance(to, seeker.cell);
+    if (!is_move(a)) continue;
+    const int to = world.neighbor(hider, a);
+    if (to < 0 || to == seeker) continue;
+    const bool hidden = !vis.sees(seeker, seeker_heading, to);
+    const int distance = world.distances().between(to, seeker);
     if (best == Action::Stay || (hidden && !best_hidden) ||
         (hidden == best_hidden && distance > best_distance)) {
       best = a;

@@ -81,7 +81,7 @@ cv::Mat render_map(const World& world, const RenderOptions& o) {
 
   if (o.agents) {
     const auto shade = [&](const Pose& viewer, const cv::Scalar& colour) {
-      const NodeSet& seen = world.visibility().visible(world.node_of(viewer.cell), viewer.heading);
+      const NodeSet seen = world.visibility().visible(world.node_of(viewer.cell), viewer.heading);
       for (int n = 0; n < world.node_count(); ++n) {
         if (!seen.contains(n)) continue;
         cv::Mat roi = img(rect(world.cell_of(n)));
@@ -220,7 +220,7 @@ std::string ascii_frame(const World& world, const MatchState& state) {
       at(c) = ' ';
     }
   }
-  const NodeSet& seen = world.visibility().visible(world.node_of(state.seeker.cell), state.seeker.heading);
+  const NodeSet seen = world.visibility().visible(world.node_of(state.seeker.cell), state.seeker.heading);
   for (int n = 0; n < world.node_count(); ++n) {
     if (seen.contains(n)) at(world.cell_of(n)) = ':';
   }

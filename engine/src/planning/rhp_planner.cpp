@@ -89,26 +89,32 @@ class LayerIndex {
 // What a hider that does not see the seeker does next, by hider key, for one strategy within
 // one plan: the chains of stays below revisit the same hider states many times, and an evading
 // hider's step (evasive_action) costs a scan of its moves.
+template <typename Value>
 class UnseenMemo {
  public:
+  // Forgets everything, in O(1): entries of older stamps count as empty.
   void clear() {
     if (keys_.empty()) {
       keys_.assign(1024, kEmpty);
+      stamp_.assign(1024, 0);
       vals_.resize(1024);
-    } else {
-      std::fill(keys_.begin(), keys_.end(), kEmpty);
+    }
+    if (++current_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      current_ = 1;
     }
     size_ = 0;
   }
   template <typename Compute>
-  const PredictedHider& get(std::uint64_t key, Compute&& compute) {
+  const Value& get(std::uint64_t key, Compute&& compute) {
     if (2 * (size_ + 1) > keys_.size()) grow();
     const std::size_t mask = keys_.size() - 1;
     std::size_t i = mix(key) & mask;
-    while (keys_[i] != kEmpty) {
+    while (stamp_[i] == current_) {
       if (keys_[i] == key) return vals_[i];
       i = (i + 1) & mask;
     }
+    stamp_[i] = current_;
     keys_[i] = key;
     vals_[i] = compute();
     ++size_;
@@ -125,20 +131,25 @@ class UnseenMemo {
   }
   void grow() {
     std::vector<std::uint64_t> keys = std::move(keys_);
-    std::vector<PredictedHider> vals = std::move(vals_);
+    std::vector<Value> vals = std::move(vals_);
+    std::vector<std::uint32_t> stamps = std::move(stamp_);
     keys_.assign(keys.size() * 2, kEmpty);
-    vals_.assign(keys.size() * 2, PredictedHider{});
+    vals_.assign(keys.size() * 2, Value{});
+    stamp_.assign(keys.size() * 2, 0);
     const std::size_t mask = keys_.size() - 1;
     for (std::size_t j = 0; j < keys.size(); ++j) {
-      if (keys[j] == kEmpty) continue;
+      if (stamps[j] != current_) continue;
       std::size_t i = mix(keys[j]) & mask;
-      while (keys_[i] != kEmpty) i = (i + 1) & mask;
+      while (stamp_[i] == current_) i = (i + 1) & mask;
+      stamp_[i] = current_;
       keys_[i] = keys[j];
       vals_[i] = vals[j];
     }
   }
   std::vector<std::uint64_t> keys_;
-  std::vector<PredictedHider> vals_;
+  std::vector<Value> vals_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t current_ = 0;
   std::size_t size_ = 0;
 };
 
@@ -277,15 +288,62 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen:
 
 Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const {
   const World& w = bank_.world();
+  const VisibilityTable& vis = w.visibility();
+  const DistanceTable& dist = w.distances();
   const Context ctx = context(hider);
   const int D = config_.horizon;
   const int n = bank_.size();
   const bool cdp_term = config_.influence && !ctx.critical.empty();
   Plan plan;
 
+  // Everything on node numbers: the same rules as predict() and the literal tree, without
+  // converting cells in the inner loop.
+  struct Seeker {
+    int node;
+    Heading heading;
+  };
+  struct Hider {
+    int node = -1;
+    Heading heading = Heading::E;
+    int estimate = -1;  // the remembered seeker pose as node * 8 + heading, or -1
+  };
+  const auto hider_code = [](const Hider& h) -> std::uint64_t {
+    return (static_cast<std::uint64_t>(h.node * kHeadingCount + static_cast<int>(h.heading)) << 21) |
+           static_cast<std::uint64_t>(h.estimate + 1);
+  };
+  const auto move = [&](int node, Heading heading, Action a, int& to, Heading& facing) {
+    to = w.neighbor(node, a);
+    facing = is_move(a) ? action_heading(a) : heading;
+  };
+  // The hider's step given the seeker pose it sees now (or -1): predict() on nodes.
+  const auto respond_node = [&](int i, const Hider& h, int seen) {
+    Hider next = h;
+    if (seen >= 0) {
+      next.estimate = seen;
+    } else if (h.estimate >= 0 && !vis.sees(h.estimate / kHeadingCount, static_cast<Heading>(h.estimate % kHeadingCount), h.node)) {
+      next.estimate = -1;
+    }
+    const Action a = next.estimate >= 0 ? evasive_action(w, h.node, next.estimate / kHeadingCount,
+                                                         static_cast<Heading>(next.estimate % kHeadingCount))
+                                        : bank_.unseen_action(i, h.node);
+    move(h.node, h.heading, a, next.node, next.heading);
+    return next;
+  };
+  thread_local UnseenMemo<Hider> unseen_memo;
+  const auto hider_next = [&](int i, const Hider& h, const Seeker& s) -> Hider {
+    if (s.node >= 0 && vis.sees(h.node, h.heading, s.node)) {
+      return respond_node(i, h, s.node * kHeadingCount + static_cast<int>(s.heading));
+    }
+    return unseen_memo.get(hider_code(h), [&] { return respond_node(i, h, -1); });
+  };
+  const auto penalised = [&](const Hider& h, const Seeker& s) {
+    return config_.influence && !ctx.critical.empty() && ctx.distance_to_critical(h.node) <= config_.approach_distance &&
+           vis.sees(h.node, h.heading, s.node);
+  };
+
   struct Node {
-    Pose s;
-    PredictedHider h;
+    Seeker s;
+    Hider h;
     int penalty = 0;                       // 1 when arriving here draws the cone penalty
     std::array<int, kActionCount> child;   // -1 illegal, -2 a catch, else index in the next layer
     CostParts best;
@@ -297,39 +355,25 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   // move sets a new heading, so an old heading can only reach a sighting through a chain of
   // stays. When the hider, predicted along that chain to the horizon, never sees the seeker's
   // cell, every heading of the seeker there has the same future, and the key drops it (code 8).
-  const auto seeker_code = [&](const Pose& p, bool heading_matters) -> std::size_t {
-    return static_cast<std::size_t>(w.node_of(p.cell)) * (kHeadingCount + 1) +
+  const auto seeker_code = [](const Seeker& p, bool heading_matters) -> std::size_t {
+    return static_cast<std::size_t>(p.node) * (kHeadingCount + 1) +
            (heading_matters ? static_cast<std::size_t>(p.heading) : kHeadingCount);
-  };
-  const auto hider_code = [&](const PredictedHider& h) -> std::uint64_t {
-    const auto pose = static_cast<std::uint64_t>(w.node_of(h.pose.cell)) * kHeadingCount +
-                      static_cast<std::uint64_t>(h.pose.heading);
-    const std::uint64_t estimate =
-        h.estimate ? static_cast<std::uint64_t>(w.node_of(h.estimate->cell)) * kHeadingCount +
-                         static_cast<std::uint64_t>(h.estimate->heading) + 1
-                   : 0;
-    return (pose << 21) | estimate;
   };
   // Until it sees the seeker, the hider moves the same whatever the seeker does; so the hider
   // poses along a chain of seeker stays, up to the first sighting, are one list per state,
   // shared by all its children.
-  std::vector<Pose> unseen_chain;
-  thread_local UnseenMemo unseen_memo;
-  const auto unseen_next = [&](int i, const PredictedHider& h) -> const PredictedHider& {
-    return unseen_memo.get(hider_code(h), [&] { return respond(i, h, std::nullopt); });
-  };
-  const auto chain_from = [&](int i, PredictedHider h, int decisions) {
-    unseen_chain.clear();
+  // The union of what the hider sees along that chain, as bits over nodes.
+  const std::size_t words = (static_cast<std::size_t>(w.node_count()) + 63) / 64;
+  std::vector<std::uint64_t> chain_sees(words);
+  const auto chain_from = [&](int i, Hider h, int decisions) {
+    std::fill(chain_sees.begin(), chain_sees.end(), 0);
     for (int k = 0; k < decisions; ++k) {
-      unseen_chain.push_back(h.pose);
-      if (k + 1 < decisions) h = unseen_next(i, h);
+      vis.visible(h.node, h.heading).add_to(chain_sees);
+      if (k + 1 < decisions) h = hider_next(i, h, Seeker{-1, Heading::E});
     }
   };
-  const auto heading_matters = [&](const Pose& s) {
-    for (const Pose& h : unseen_chain) {
-      if (w.sees(h, s.cell)) return true;
-    }
-    return false;
+  const auto heading_matters = [&](int seeker_node) {
+    return (chain_sees[static_cast<std::size_t>(seeker_node) >> 6] >> (seeker_node & 63)) & 1u;
   };
 
   std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
@@ -337,11 +381,13 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   std::vector<std::vector<std::vector<Action>>> first_paths(
       static_cast<std::size_t>(n), std::vector<std::vector<Action>>(kActionCount));
   std::vector<std::vector<Node>> layers(static_cast<std::size_t>(D));
+  const Seeker root_seeker{w.node_of(seeker.cell), seeker.heading};
+  const Hider root_hider{w.node_of(hider.cell), hider.heading, -1};
 
   for (int i = 0; i < n; ++i) {
     for (auto& l : layers) l.clear();
     unseen_memo.clear();
-    layers[0].push_back(Node{seeker, PredictedHider{hider, std::nullopt}, 0, {}, {}, Action::Stay});
+    layers[0].push_back(Node{root_seeker, root_hider, 0, {}, {}, Action::Stay});
     // Forward: the DAG of distinct states at depths 0 .. D-1 (the leaves are scored inline
     // below). The hider's move depends on the state only, not on the seeker's action in the
     // same step, since moves are simultaneous.
@@ -352,26 +398,27 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       index.start_layer(static_cast<std::size_t>(w.node_count()) * (kHeadingCount + 1));
       for (std::size_t k = 0; k < here.size(); ++k) {
         ++plan.expanded;
-        const Pose s = here[k].s;
-        const PredictedHider h = here[k].h;
-        const PredictedHider h1 = w.sees(h.pose, s.cell) ? respond(i, h, s) : unseen_next(i, h);
+        const Seeker s = here[k].s;
+        const Hider h = here[k].h;
+        const Hider h1 = hider_next(i, h, s);
         const std::uint64_t hkey = hider_code(h1);
         chain_from(i, h1, D - d - 1);
         for (Action a : kAllActions) {
           int& slot = here[k].child[static_cast<std::size_t>(a)];
-          if (!w.grid().is_legal(s.cell, a)) {
+          Seeker s1;
+          move(s.node, s.heading, a, s1.node, s1.heading);
+          if (s1.node < 0) {
             slot = kIllegal;
             continue;
           }
-          const Pose s1 = Grid::apply(s, a);
-          if (is_catch(s, s1, h.pose, h1.pose)) {
+          if (s1.node == h1.node || (s1.node == h.node && h1.node == s.node)) {
             slot = kCaught;
             continue;
           }
           bool inserted = false;
-          const bool matters = heading_matters(s1);
-          slot = index.find_or_insert(seeker_code(s1, matters), hkey, static_cast<int>(next.size()), inserted);
-          if (inserted) next.push_back(Node{s1, h1, draws_penalty(ctx, h1.pose, s1) ? 1 : 0, {}, {}, Action::Stay});
+          slot = index.find_or_insert(seeker_code(s1, heading_matters(s1.node)), hkey, static_cast<int>(next.size()),
+                                      inserted);
+          if (inserted) next.push_back(Node{s1, h1, penalised(h1, s1) ? 1 : 0, {}, {}, Action::Stay});
         }
       }
     }
@@ -380,23 +427,22 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       const bool last = d == D - 1;
       for (Node& node : layers[static_cast<std::size_t>(d)]) {
         if (last) ++plan.expanded;
-        const PredictedHider h1 = !last                           ? PredictedHider{}
-                                  : w.sees(node.h.pose, node.s.cell) ? respond(i, node.h, node.s)
-                                                                     : unseen_next(i, node.h);
+        const Hider h1 = last ? hider_next(i, node.h, node.s) : Hider{};
         node.best = worst();
         for (Action a : kAllActions) {
           CostParts p;
           if (last) {
-            if (!w.grid().is_legal(node.s.cell, a)) continue;
-            const Pose s1 = Grid::apply(node.s, a);
-            if (is_catch(node.s, s1, node.h.pose, h1.pose)) {
+            Seeker s1;
+            move(node.s.node, node.s.heading, a, s1.node, s1.heading);
+            if (s1.node < 0) continue;
+            if (s1.node == h1.node || (s1.node == node.h.node && h1.node == node.s.node)) {
               p.caught = true;
               p.end_depth = D;
             } else {
-              p.cdp_distance = cdp_term ? ctx.distance_to_critical(w.node_of(h1.pose.cell)) : 0;
-              p.task = w.distance(s1.cell, h1.pose.cell);
+              p.cdp_distance = cdp_term ? ctx.distance_to_critical(h1.node) : 0;
+              p.task = dist.between(s1.node, h1.node);
               p.end_depth = D;
-              if (draws_penalty(ctx, h1.pose, s1)) {
+              if (penalised(h1, s1)) {
                 p.task += config_.cone_penalty;
                 ++p.cone_steps;
               }
@@ -429,7 +475,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     // The branch under each first action, followed down the best children; a catch ends it,
     // and the states of depth D-1 keep no children (their leaves were scored inline).
     for (Action a : kAllActions) {
-      if (!w.grid().is_legal(seeker.cell, a)) continue;
+      if (w.neighbor(root_seeker.node, a) < 0) continue;
       auto& path = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
       path.push_back(a);
       int c = D > 1 ? layers[0][0].child[static_cast<std::size_t>(a)] : kCaught;

@@ -57,14 +57,14 @@ bool in_cone(const Pose& viewer, Cell to, const FieldOfView& fov) {
 
 int NodeSet::count() const {
   int n = 0;
-  for (std::uint64_t w : words_) n += std::popcount(w);
+  for (std::size_t w = 0; w < (static_cast<std::size_t>(size_) + 63) / 64; ++w) n += std::popcount(words_[w]);
   return n;
 }
 
-VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov, const std::vector<Cell>& nodes,
-                                 const std::vector<int>& /*node_of*/) {
-  const int n = static_cast<int>(nodes.size());
-  visible_.assign(static_cast<std::size_t>(n) * kHeadingCount, NodeSet(n));
+VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov, const std::vector<Cell>& nodes)
+    : nodes_(static_cast<int>(nodes.size())), words_((nodes.size() + 63) / 64) {
+  const int n = nodes_;
+  bits_.assign(static_cast<std::size_t>(n) * kHeadingCount * words_, 0);
   score_.assign(static_cast<std::size_t>(n), 0);
   const double range2 = fov.range_cells * fov.range_cells + 1e-9;
   for (int a = 0; a < n; ++a) {
@@ -77,7 +77,8 @@ VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov, const
       if (a != b) ++score_[static_cast<std::size_t>(b)];
       for (int h = 0; h < kHeadingCount; ++h) {
         if (in_cone({from, static_cast<Heading>(h)}, to, fov)) {
-          visible_[static_cast<std::size_t>(a) * kHeadingCount + static_cast<std::size_t>(h)].insert(b);
+          bits_[(static_cast<std::size_t>(a) * kHeadingCount + static_cast<std::size_t>(h)) * words_ +
+                (static_cast<std::size_t>(b) >> 6)] |= std::uint64_t{1} << (b & 63);
         }
       }
     }

@@ -55,7 +55,15 @@ World::World(Map map)
       nodes_(playable_cells(map_)),
       node_of_(index_nodes(map_.grid, nodes_)),
       distances_(map_.grid, nodes_, node_of_),
-      visibility_(map_.grid, map_.field_of_view, nodes_, node_of_) {
+      visibility_(map_.grid, map_.field_of_view, nodes_) {
+  neighbor_.assign(nodes_.size() * kActionCount, -1);
+  for (std::size_t v = 0; v < nodes_.size(); ++v) {
+    for (Action a : kAllActions) {
+      if (map_.grid.is_legal(nodes_[v], a)) {
+        neighbor_[v * kActionCount + static_cast<std::size_t>(a)] = node_of(Grid::apply({nodes_[v], Heading::E}, a).cell);
+      }
+    }
+  }
   auto spawn = [&](const std::vector<Cell>& marked, const char* role) {
     if (marked.empty()) return nodes_;
     for (const Cell& c : marked) {

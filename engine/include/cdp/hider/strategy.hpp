@@ -30,6 +30,8 @@ namespace cdp {
 
 // The evasive step away from a seeker believed to be at `seeker`. Stay only when boxed in.
 Action evasive_action(const World& world, Cell hider, const Pose& seeker);
+// The same on nodes, for the planner's inner loop.
+Action evasive_action(const World& world, int hider, int seeker, Heading seeker_heading);
 
 // Brings the memory up to date with what the hider sees now: a seen seeker replaces the
 // estimate; an estimate whose field of view no longer holds the hider is forgotten.

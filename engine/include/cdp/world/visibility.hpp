@@ -24,40 +24,46 @@ bool line_of_sight(const Grid& grid, Cell from, Cell to);
 // The viewer's own cell is always inside. Edges count as inside.
 bool in_cone(const Pose& viewer, Cell to, const FieldOfView& fov);
 
-// A fixed-size set of nodes as bits.
+// A read-only view of a set of nodes stored as bits.
 class NodeSet {
  public:
-  NodeSet() = default;
-  explicit NodeSet(int size) : size_(size), words_((static_cast<std::size_t>(size) + 63) / 64, 0) {}
-  bool contains(int node) const {
-    return (words_[static_cast<std::size_t>(node) >> 6] >> (node & 63)) & 1u;
-  }
-  void insert(int node) { words_[static_cast<std::size_t>(node) >> 6] |= std::uint64_t{1} << (node & 63); }
+  NodeSet(const std::uint64_t* words, int size) : words_(words), size_(size) {}
+  bool contains(int node) const { return (words_[static_cast<std::size_t>(node) >> 6] >> (node & 63)) & 1u; }
   int size() const { return size_; }
   int count() const;
+  // ORs this set into a bit vector of at least (size + 63) / 64 words.
+  void add_to(std::vector<std::uint64_t>& bits) const {
+    for (std::size_t w = 0; w < (static_cast<std::size_t>(size_) + 63) / 64; ++w) bits[w] |= words_[w];
+  }
 
  private:
-  int size_ = 0;
-  std::vector<std::uint64_t> words_;
+  const std::uint64_t* words_;
+  int size_;
 };
 
 class VisibilityTable {
  public:
-  VisibilityTable(const Grid& grid, const FieldOfView& fov, const std::vector<Cell>& nodes,
-                  const std::vector<int>& node_of);
+  VisibilityTable(const Grid& grid, const FieldOfView& fov, const std::vector<Cell>& nodes);
 
   // The nodes a viewer on node `from` facing `h` sees (its own node included).
-  const NodeSet& visible(int from, Heading h) const {
-    return visible_[static_cast<std::size_t>(from) * kHeadingCount + static_cast<std::size_t>(h)];
+  NodeSet visible(int from, Heading h) const { return {row(from, h), nodes_}; }
+  bool sees(int from, Heading h, int target) const {
+    return (row(from, h)[static_cast<std::size_t>(target) >> 6] >> (target & 63)) & 1u;
   }
-  bool sees(int from, Heading h, int target) const { return visible(from, h).contains(target); }
 
   // The paper's per-node visibility score: how many other nodes have this node in line of sight
   // within the view range (whatever way they face). Low scores mark occluded places.
   int score(int node) const { return score_[static_cast<std::size_t>(node)]; }
 
  private:
-  std::vector<NodeSet> visible_;
+  // All visible sets in one block, a row of words per (node, heading): the planner tests these
+  // bits in its inner loop, so they should sit together in memory.
+  const std::uint64_t* row(int from, Heading h) const {
+    return &bits_[(static_cast<std::size_t>(from) * kHeadingCount + static_cast<std::size_t>(h)) * words_];
+  }
+  int nodes_ = 0;
+  std::size_t words_ = 0;
+  std::vector<std::uint64_t> bits_;
   std::vector<int> score_;
 };
 

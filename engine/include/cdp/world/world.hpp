@@ -37,6 +37,11 @@ class World {
   }
   bool playable(Cell c) const { return node_of(c) >= 0; }
 
+  // The node a move from `node` leads to, or -1 when the move is illegal there.
+  int neighbor(int node, Action a) const {
+    return neighbor_[static_cast<std::size_t>(node) * kActionCount + static_cast<std::size_t>(a)];
+  }
+
   int distance(Cell a, Cell b) const { return distances_.between(node_of(a), node_of(b)); }
   const DistanceTable& distances() const { return distances_; }
 
@@ -66,6 +71,7 @@ class World {
   VisibilityTable visibility_;
   std::vector<Cell> hider_spawn_;
   std::vector<Cell> seeker_spawn_;
+  std::vector<int> neighbor_;
 };
 
 }  // namespace cdp
