@@ -14,10 +14,15 @@ add_library(cdp_engine
   src/planning/rhp_planner.cpp
   src/planning/seekers.cpp
   src/study/episode.cpp
+  src/study/experiment.cpp
   src/io/map_file.cpp
   src/io/render.cpp
 )
 target_include_directories(cdp_engine PUBLIC include)
 target_link_libraries(cdp_engine PUBLIC cdp_opencv Eigen3::Eigen PRIVATE yaml-cpp cdp_warnings)
+# The study runner: JSON summaries, and its episodes run over threads.
+find_package(Threads REQUIRED)
+target_link_libraries(cdp_engine PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
 add_subdirectory(sim)
+add_subdirectory(bench)

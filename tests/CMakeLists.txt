@@ -21,6 +21,7 @@ cdp_test(map_file_test)
 cdp_test(render_test)
 cdp_test(maps_test)
 cdp_test(conformance_test)
+cdp_test(experiment_test)
 
 # The command line, as a user meets it: exit codes and messages of cdp-sim.
 add_subdirectory(sim)

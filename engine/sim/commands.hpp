@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace cdp::sim {
 
@@ -18,5 +19,22 @@ struct PlayOptions {
 };
 
 int play(const std::filesystem::path& map_file, const PlayOptions& options);
+
+// cdp-sim experiment: the simulation study of the paper (IV.C), or one shard of it.
+struct ExperimentOptions {
+  std::string maps = "all";                   // "all" (every map in the maps folder) or a comma list
+  std::string methods = "cdp,distance,random";
+  int episodes = 20;                          // per map, method and strategy (the paper: 20)
+  std::uint64_t seed = 1;                     // the base of every episode's seed
+  std::string out;                            // the folder for episodes.csv, summary.*, fig5.*
+  std::string shard = "1/1";                  // i/N: run every N-th episode, from the i-th
+  int jobs = 0;                               // threads; 0: one per hardware thread
+  int step_limit = 100;
+};
+
+int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& options);
+
+// cdp-sim merge: the shards' episodes.csv into one set of outputs in `out`.
+int merge(const std::filesystem::path& out, const std::vector<std::string>& shard_dirs);
 
 }  // namespace cdp::sim

@@ -5,6 +5,9 @@
 //   cdp-sim render --map MAP --out F.png  the map as a picture, hiding spots marked
 //   cdp-sim play --map MAP --strategy K --seed S
 //                                         one game, printed as text frames
+//   cdp-sim experiment --maps all --methods cdp,distance,random --episodes 20 --out DIR
+//                                         the simulation study (Fig. 5); --shard i/N, --jobs J
+//   cdp-sim merge --out DIR SHARD_DIR...  the shards' results as one study
 //
 // MAP is a map's name (a file in the maps folder) or a path to a map file.
 
@@ -136,6 +139,29 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--delay-ms", play.delay_ms, "Pause between frames, for watching")->check(CLI::Range(0, 10000));
   play_cmd->add_flag("--quiet", play.quiet, "Print only the outcome");
 
+  cdp::sim::ExperimentOptions exp;
+  auto* exp_cmd = app.add_subcommand("experiment", "Run the simulation study (paper IV.C, Fig. 5), or one shard of it");
+  exp_cmd->add_option("--maps", exp.maps, "'all' (every map in --maps-dir) or a comma list of map names or files")
+      ->capture_default_str();
+  exp_cmd->add_option("--methods", exp.methods, "Comma list of seekers: cdp, distance, random")->capture_default_str();
+  exp_cmd->add_option("--episodes", exp.episodes, "Episodes per map, method and hider strategy (the paper: 20)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  exp_cmd->add_option("--seed", exp.seed, "Base seed; every episode's seed derives from it")->capture_default_str();
+  exp_cmd->add_option("--out", exp.out, "Folder for episodes.csv, summary.json, summary.md and fig5.png")->required();
+  exp_cmd->add_option("--shard", exp.shard, "Run only shard i of N (1-based), e.g. 2/4; merge the shards afterwards")
+      ->capture_default_str();
+  exp_cmd->add_option("--jobs", exp.jobs, "Threads (default: one per hardware thread)")->check(CLI::Range(1, 4096));
+  exp_cmd->add_option("--step-limit", exp.step_limit, "Steps before the hider has escaped (the paper: 100)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+
+  std::string merge_out;
+  std::vector<std::string> merge_dirs;
+  auto* merge_cmd = app.add_subcommand("merge", "Merge the outputs of experiment shards into one study");
+  merge_cmd->add_option("--out", merge_out, "Folder for the merged outputs")->required();
+  merge_cmd->add_option("shard_dirs", merge_dirs, "The shards' --out folders")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -144,6 +170,8 @@ int main(int argc, char** argv) {
     if (*render_cmd) return render(cdp::resolve_map(render_map_name, maps_dir), render_out, cell_pixels);
     if (*cdp_cmd) return cdp_heatmap(cdp::resolve_map(cdp_map_name, maps_dir), cdp_out, theta, cell_pixels);
     if (*play_cmd) return cdp::sim::play(cdp::resolve_map(play.map, maps_dir), play);
+    if (*exp_cmd) return cdp::sim::experiment(maps_dir, exp);
+    if (*merge_cmd) return cdp::sim::merge(merge_out, merge_dirs);
   } catch (const std::exception& e) {
     std::cerr << "cdp-sim: " << e.what() << "\n";
     return 1;

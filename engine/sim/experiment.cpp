@@ -1,0 +1,124 @@
+// cdp-sim experiment and cdp-sim merge: the simulation study on the command line. The work is
+// in cdp/study/experiment.hpp; here are the choice of maps, the progress line and the report.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <set>
+#include <thread>
+
+#include "cdp/io/map_file.hpp"
+#include "cdp/study/experiment.hpp"
+#include "commands.hpp"
+
+namespace cdp::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  if (s >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  }
+  return buf;
+}
+
+// The map files of --maps: every file of the folder for "all", else each name or path of the
+// comma list, in the order given.
+std::vector<std::filesystem::path> chosen_maps(const std::string& maps, const std::filesystem::path& maps_dir) {
+  if (maps == "all") {
+    auto files = list_map_files(maps_dir);
+    if (files.empty()) throw std::invalid_argument("--maps all: no map files in " + maps_dir.string());
+    return files;
+  }
+  std::vector<std::filesystem::path> files;
+  std::size_t start = 0;
+  while (start <= maps.size()) {
+    const std::size_t comma = std::min(maps.find(',', start), maps.size());
+    const std::string name = maps.substr(start, comma - start);
+    if (name.empty()) throw std::invalid_argument("--maps '" + maps + "': an empty name in the list");
+    files.push_back(resolve_map(name, maps_dir));
+    start = comma + 1;
+  }
+  return files;
+}
+
+void print_report(const OutputReport& report, const std::filesystem::path& out) {
+  std::cout << summary_markdown_table(report.summary);
+  std::cout << "\nwrote " << (out / "episodes.csv").string() << ", summary.json, summary.md, fig5.dat, fig5.gp";
+  std::cout << (report.figure_drawn ? ", fig5.png\n" : "\n");
+  if (!report.figure_drawn) std::cerr << "cdp-sim: warning: " << report.figure_warning << "\n";
+}
+
+}  // namespace
+
+int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o) {
+  const auto t0 = Clock::now();
+  // Everything that can be wrong on the command line is checked before the slow part.
+  const std::vector<std::string> methods = parse_methods(o.methods);
+  const Shard shard = parse_shard(o.shard);
+  const auto files = chosen_maps(o.maps, maps_dir);
+
+  // Each map's environment (its policy bank rollouts and CDP map) is built once and then shared
+  // read-only by all threads. Two files of the same name would share seeds and rows: refused.
+  std::vector<StudyMap> maps;
+  std::set<std::string> names;
+  for (const auto& file : files) {
+    Map map = load_map_file(file);
+    if (!names.insert(map.name).second) throw std::invalid_argument("map '" + map.name + "' given twice in --maps");
+    const auto tb = Clock::now();
+    std::string name = map.name;
+    maps.push_back(StudyMap{name, Environment::build(std::move(map))});
+    std::cerr << "experiment: built " << name << " (" << maps.back().env->bank->size() << " strategies) in "
+              << clock_text(seconds_since(tb)) << "\n";
+  }
+
+  const auto all = make_work_list(maps, methods, o.episodes, o.seed);
+  const auto items = select_shard(all, shard);
+  RunOptions run;
+  run.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.step_limit = o.step_limit;
+  std::cerr << "experiment: " << items.size() << " episodes";
+  if (shard.count > 1) std::cerr << " (shard " << shard.index << "/" << shard.count << " of " << all.size() << ")";
+  std::cerr << " on " << run.jobs << " thread" << (run.jobs == 1 ? "" : "s") << "\n";
+
+  // A line every 2 s at most, and the last one always: enough to see it move and to estimate
+  // the end, not so much that a long run's log drowns.
+  const auto tr = Clock::now();
+  auto last = tr;
+  const ProgressCallback progress = [&](std::size_t done, std::size_t total) {
+    const auto now = Clock::now();
+    if (done < total && now - last < std::chrono::seconds(2)) return;
+    last = now;
+    const double elapsed = seconds_since(tr);
+    const double eta = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    std::cerr << "experiment: " << done << "/" << total << " episodes (" << (100 * done / total) << "%), "
+              << clock_text(elapsed) << " elapsed, ETA " << clock_text(eta) << "\n";
+  };
+  auto rows = run_work(maps, items, run, progress);
+  const OutputReport report = write_outputs(o.out, std::move(rows), o.step_limit);
+  print_report(report, o.out);
+  std::cerr << "experiment: done in " << clock_text(seconds_since(t0)) << "\n";
+  return 0;
+}
+
+int merge(const std::filesystem::path& out, const std::vector<std::string>& shard_dirs) {
+  std::vector<std::filesystem::path> dirs(shard_dirs.begin(), shard_dirs.end());
+  auto rows = merge_shards(dirs);
+  std::cerr << "merge: " << rows.size() << " episodes from " << dirs.size() << " folder"
+            << (dirs.size() == 1 ? "" : "s") << "\n";
+  // The step limit is not in the CSV; write_outputs takes it from the escapes.
+  const OutputReport report = write_outputs(out, std::move(rows));
+  print_report(report, out);
+  return 0;
+}
+
+}  // namespace cdp::sim
