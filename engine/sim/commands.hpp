@@ -6,7 +6,26 @@
 #include <string>
 #include <vector>
 
+#include "cdp/inference/cdp_map.hpp"
+#include "cdp/planning/seekers.hpp"
+
+namespace CLI {
+class App;
+}
+
 namespace cdp::sim {
+
+// The method's settings that play and experiment share: the planner's (Eq. 2's weights, the
+// horizon, ...), the belief's and theta. The defaults are the paper's method as docs/method.md
+// describes it.
+struct MethodOptions {
+  SeekerConfig seeker;
+  int theta = kPaperTheta;
+  std::string likelihood = "state";
+};
+void add_method_options(CLI::App& command, MethodOptions& options);
+// Applies the parts that need checking after parsing (the likelihood's name).
+SeekerConfig seeker_config(const MethodOptions& options);
 
 struct PlayOptions {
   std::string map;
@@ -16,6 +35,7 @@ struct PlayOptions {
   int step_limit = 100;
   int delay_ms = 0;
   bool quiet = false;  // print only the outcome
+  MethodOptions method_options;
 };
 
 int play(const std::filesystem::path& map_file, const PlayOptions& options);
@@ -30,6 +50,7 @@ struct ExperimentOptions {
   std::string shard = "1/1";                  // i/N: run every N-th episode, from the i-th
   int jobs = 0;                               // threads; 0: one per hardware thread
   int step_limit = 100;
+  MethodOptions method_options;
 };
 
 int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& options);

@@ -76,7 +76,7 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
     if (!names.insert(map.name).second) throw std::invalid_argument("map '" + map.name + "' given twice in --maps");
     const auto tb = Clock::now();
     std::string name = map.name;
-    maps.push_back(StudyMap{name, Environment::build(std::move(map))});
+    maps.push_back(StudyMap{name, Environment::build(std::move(map), {}, o.method_options.theta)});
     std::cerr << "experiment: built " << name << " (" << maps.back().env->bank->size() << " strategies) in "
               << clock_text(seconds_since(tb)) << "\n";
   }
@@ -86,6 +86,7 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
   RunOptions run;
   run.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run.step_limit = o.step_limit;
+  run.config = seeker_config(o.method_options);
   std::cerr << "experiment: " << items.size() << " episodes";
   if (shard.count > 1) std::cerr << " (shard " << shard.index << "/" << shard.count << " of " << all.size() << ")";
   std::cerr << " on " << run.jobs << " thread" << (run.jobs == 1 ? "" : "s") << "\n";

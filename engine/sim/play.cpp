@@ -30,7 +30,7 @@ void print_belief(const PolicyBank& bank, const Belief& belief, int truth) {
 }  // namespace
 
 int play(const std::filesystem::path& map_file, const PlayOptions& o) {
-  const auto env = Environment::build(load_map_file(map_file));
+  const auto env = Environment::build(load_map_file(map_file), {}, o.method_options.theta);
   const World& world = *env->world;
   const int k = find_strategy(world, o.strategy);
   std::cout << "map " << world.map().name << ", hider strategy " << k << " (" << env->bank->strategy(k).name()
@@ -51,7 +51,7 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
     if (seeker.belief()) print_belief(*env->bank, *seeker.belief(), k);
     std::cout << std::endl;
   };
-  const EpisodeResult r = run_episode(*env, o.method, k, o.seed, {}, o.step_limit, frame);
+  const EpisodeResult r = run_episode(*env, o.method, k, o.seed, seeker_config(o.method_options), o.step_limit, frame);
   if (r.caught) {
     std::cout << "caught at step " << r.steps;
   } else {
