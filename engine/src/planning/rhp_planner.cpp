@@ -39,51 +39,72 @@ bool is_catch(const Pose& s0, const Pose& s1, const Pose& h0, const Pose& h1) {
   return s1.cell == h1.cell || (s1.cell == h0.cell && h1.cell == s0.cell);
 }
 
-// Finds the states of one layer by seeker code, then by hider key: an array over seeker codes
-// (node * 9 + heading, or + 8 when the heading does not matter) whose entries are valid only
-// for the current layer's stamp, so no clearing is needed between layers or calls. A thread's
-// planner calls reuse its buffers.
+// Finds the states of one layer by (seeker code, hider key): open addressing over stamped
+// slots, so no clearing is needed between layers or calls; a thread's planner calls reuse the
+// buffers.
 class LayerIndex {
  public:
-  void start_layer(std::size_t seeker_codes) {
-    if (stamp_.size() < seeker_codes) {
-      stamp_.assign(seeker_codes, 0);
-      head_.assign(seeker_codes, -1);
-    }
+  void start_layer() {
+    if (keys_.empty()) grow_to(4096);
     if (++current_ == 0) {  // the stamp wrapped around: clear once
       std::fill(stamp_.begin(), stamp_.end(), 0);
       current_ = 1;
     }
-    next_.clear();
-    key_.clear();
+    size_ = 0;
   }
-  // The position of the state (seeker code, hider key), inserting `fresh` when it is new.
+  // The position of the state, inserting `fresh` when it is new.
   int find_or_insert(std::size_t seeker, std::uint64_t hider, int fresh, bool& inserted) {
-    if (stamp_[seeker] != current_) {
-      stamp_[seeker] = current_;
-      head_[seeker] = -1;
-    }
-    for (int k = head_[seeker]; k >= 0; k = next_[static_cast<std::size_t>(k)]) {
-      if (key_[static_cast<std::size_t>(k)] == hider) {
+    if (2 * (size_ + 1) > keys_.size()) rehash();
+    const std::uint64_t key = (static_cast<std::uint64_t>(seeker) << 40) ^ hider;
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t i = mix(key) & mask;
+    while (stamp_[i] == current_) {
+      if (keys_[i] == key) {
         inserted = false;
-        return k;
+        return vals_[i];
       }
+      i = (i + 1) & mask;
     }
-    // States are numbered in insertion order, so a state's list position is its layer index.
-    if (static_cast<int>(key_.size()) != fresh) throw std::logic_error("LayerIndex: out of step with its layer");
-    key_.push_back(hider);
-    next_.push_back(head_[seeker]);
-    head_[seeker] = fresh;
+    stamp_[i] = current_;
+    keys_[i] = key;
+    vals_[i] = fresh;
+    ++size_;
     inserted = true;
     return fresh;
   }
 
  private:
+  static std::size_t mix(std::uint64_t k) {
+    k ^= k >> 31;
+    k *= 0x9e3779b97f4a7c15ULL;
+    k ^= k >> 29;
+    return static_cast<std::size_t>(k);
+  }
+  void grow_to(std::size_t capacity) {
+    keys_.assign(capacity, 0);
+    vals_.assign(capacity, -1);
+    stamp_.assign(capacity, 0);
+  }
+  void rehash() {
+    const auto keys = std::move(keys_);
+    const auto vals = std::move(vals_);
+    const auto stamps = std::move(stamp_);
+    grow_to(keys.size() * 2);
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t j = 0; j < keys.size(); ++j) {
+      if (stamps[j] != current_) continue;
+      std::size_t i = mix(keys[j]) & mask;
+      while (stamp_[i] == current_) i = (i + 1) & mask;
+      stamp_[i] = current_;
+      keys_[i] = keys[j];
+      vals_[i] = vals[j];
+    }
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<int> vals_;
   std::vector<std::uint32_t> stamp_;
-  std::vector<int> head_;
-  std::vector<int> next_;
-  std::vector<std::uint64_t> key_;
   std::uint32_t current_ = 0;
+  std::size_t size_ = 0;
 };
 
 // What a hider that does not see the seeker does next, by hider key, for one strategy within
@@ -380,7 +401,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
                                                   std::vector<CostParts>(kActionCount, worst()));
   std::vector<std::vector<std::vector<Action>>> first_paths(
       static_cast<std::size_t>(n), std::vector<std::vector<Action>>(kActionCount));
-  std::vector<std::vector<Node>> layers(static_cast<std::size_t>(D));
+  // Reused across calls on this thread: the layers keep their capacity.
+  thread_local std::vector<std::vector<Node>> layers;
+  if (layers.size() < static_cast<std::size_t>(D)) layers.resize(static_cast<std::size_t>(D));
   const Seeker root_seeker{w.node_of(seeker.cell), seeker.heading};
   const Hider root_hider{w.node_of(hider.cell), hider.heading, -1};
 
@@ -395,7 +418,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       auto& here = layers[static_cast<std::size_t>(d)];
       auto& next = layers[static_cast<std::size_t>(d) + 1];
       thread_local LayerIndex index;
-      index.start_layer(static_cast<std::size_t>(w.node_count()) * (kHeadingCount + 1));
+      index.start_layer();
       for (std::size_t k = 0; k < here.size(); ++k) {
         ++plan.expanded;
         const Seeker s = here[k].s;
