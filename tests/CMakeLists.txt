@@ -22,6 +22,11 @@ cdp_test(render_test)
 cdp_test(maps_test)
 cdp_test(conformance_test)
 cdp_test(experiment_test)
+cdp_test(policy_bank_test)
+cdp_test(belief_test)
+cdp_test(cdp_map_test)
+cdp_test(rhp_planner_test)
+cdp_test(seekers_test)
 
 # The command line, as a user meets it: exit codes and messages of cdp-sim.
 add_subdirectory(sim)

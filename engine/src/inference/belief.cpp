@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace cdp {
 
@@ -55,12 +56,29 @@ void Belief::normalise_with_floor() {
   p /= p.sum();
   if (config_.floor > 0) {
     // Lift the strategies below the floor to it and take the mass from the others in
-    // proportion, so the floor holds exactly after normalising.
-    const auto low = (p.array() < config_.floor);
-    const double lifted = static_cast<double>(low.count()) * config_.floor;
-    const double rest = (low.select(0.0, p.array())).sum();
-    if (rest > 0) {
-      p = low.select(config_.floor, p.array() * ((1 - lifted) / rest)).matrix();
+    // proportion. Scaling the others down can push one of them below the floor in turn, so
+    // repeat until none is; each round fixes at least one more strategy, so it ends.
+    std::vector<bool> fixed(static_cast<std::size_t>(p.size()), false);
+    for (;;) {
+      int lifted = 0;
+      double rest = 0;
+      bool changed = false;
+      for (Eigen::Index i = 0; i < p.size(); ++i) {
+        if (!fixed[static_cast<std::size_t>(i)] && p(i) < config_.floor) {
+          fixed[static_cast<std::size_t>(i)] = true;
+          changed = true;
+        }
+        if (fixed[static_cast<std::size_t>(i)]) {
+          ++lifted;
+        } else {
+          rest += p(i);
+        }
+      }
+      if (!changed || rest <= 0) break;
+      const double scale = (1 - lifted * config_.floor) / rest;
+      for (Eigen::Index i = 0; i < p.size(); ++i) {
+        p(i) = fixed[static_cast<std::size_t>(i)] ? config_.floor : p(i) * scale;
+      }
     }
   }
   log_ = p.array().log();
