@@ -39,23 +39,24 @@ bool is_catch(const Pose& s0, const Pose& s1, const Pose& h0, const Pose& h1) {
   return s1.cell == h1.cell || (s1.cell == h0.cell && h1.cell == s0.cell);
 }
 
-// Finds the states of one layer by (seeker code, hider key): open addressing over stamped
-// slots, so no clearing is needed between layers or calls; a thread's planner calls reuse the
-// buffers.
-class LayerIndex {
+// A hash map from 64-bit keys, open-addressed, whose clear() is O(1): a slot counts only when
+// it carries the current stamp. The merged search clears its tables once per layer or strategy,
+// and keeps them per thread, so it neither clears nor allocates in its inner loop.
+template <typename Value>
+class StampedMap {
  public:
-  void start_layer() {
-    if (keys_.empty()) grow_to(4096);
-    if (++current_ == 0) {  // the stamp wrapped around: clear once
+  void clear() {
+    if (keys_.empty()) resize(1024);
+    if (++current_ == 0) {  // the stamp wrapped around: clear once for real
       std::fill(stamp_.begin(), stamp_.end(), 0);
       current_ = 1;
     }
     size_ = 0;
   }
-  // The position of the state, inserting `fresh` when it is new.
-  int find_or_insert(std::size_t seeker, std::uint64_t hider, int fresh, bool& inserted) {
-    if (2 * (size_ + 1) > keys_.size()) rehash();
-    const std::uint64_t key = (static_cast<std::uint64_t>(seeker) << 40) ^ hider;
+  // The value of `key`, made by make() and stored when the key is new (`inserted` tells).
+  template <typename Make>
+  const Value& find_or_emplace(std::uint64_t key, Make&& make, bool& inserted) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
     const std::size_t mask = keys_.size() - 1;
     std::size_t i = mix(key) & mask;
     while (stamp_[i] == current_) {
@@ -67,96 +68,29 @@ class LayerIndex {
     }
     stamp_[i] = current_;
     keys_[i] = key;
-    vals_[i] = fresh;
+    vals_[i] = make();
     ++size_;
     inserted = true;
-    return fresh;
-  }
-
- private:
-  static std::size_t mix(std::uint64_t k) {
-    k ^= k >> 31;
-    k *= 0x9e3779b97f4a7c15ULL;
-    k ^= k >> 29;
-    return static_cast<std::size_t>(k);
-  }
-  void grow_to(std::size_t capacity) {
-    keys_.assign(capacity, 0);
-    vals_.assign(capacity, -1);
-    stamp_.assign(capacity, 0);
-  }
-  void rehash() {
-    const auto keys = std::move(keys_);
-    const auto vals = std::move(vals_);
-    const auto stamps = std::move(stamp_);
-    grow_to(keys.size() * 2);
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t j = 0; j < keys.size(); ++j) {
-      if (stamps[j] != current_) continue;
-      std::size_t i = mix(keys[j]) & mask;
-      while (stamp_[i] == current_) i = (i + 1) & mask;
-      stamp_[i] = current_;
-      keys_[i] = keys[j];
-      vals_[i] = vals[j];
-    }
-  }
-  std::vector<std::uint64_t> keys_;
-  std::vector<int> vals_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t current_ = 0;
-  std::size_t size_ = 0;
-};
-
-// What a hider that does not see the seeker does next, by hider key, for one strategy within
-// one plan: the chains of stays below revisit the same hider states many times, and an evading
-// hider's step (evasive_action) costs a scan of its moves.
-template <typename Value>
-class UnseenMemo {
- public:
-  // Forgets everything, in O(1): entries of older stamps count as empty.
-  void clear() {
-    if (keys_.empty()) {
-      keys_.assign(1024, kEmpty);
-      stamp_.assign(1024, 0);
-      vals_.resize(1024);
-    }
-    if (++current_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0);
-      current_ = 1;
-    }
-    size_ = 0;
-  }
-  template <typename Compute>
-  const Value& get(std::uint64_t key, Compute&& compute) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
-    const std::size_t mask = keys_.size() - 1;
-    std::size_t i = mix(key) & mask;
-    while (stamp_[i] == current_) {
-      if (keys_[i] == key) return vals_[i];
-      i = (i + 1) & mask;
-    }
-    stamp_[i] = current_;
-    keys_[i] = key;
-    vals_[i] = compute();
-    ++size_;
     return vals_[i];
   }
 
  private:
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   static std::size_t mix(std::uint64_t k) {
     k ^= k >> 33;
     k *= 0xff51afd7ed558ccdULL;
     k ^= k >> 33;
     return static_cast<std::size_t>(k);
   }
+  void resize(std::size_t capacity) {
+    keys_.assign(capacity, 0);
+    vals_.assign(capacity, Value{});
+    stamp_.assign(capacity, 0);
+  }
   void grow() {
-    std::vector<std::uint64_t> keys = std::move(keys_);
-    std::vector<Value> vals = std::move(vals_);
-    std::vector<std::uint32_t> stamps = std::move(stamp_);
-    keys_.assign(keys.size() * 2, kEmpty);
-    vals_.assign(keys.size() * 2, Value{});
-    stamp_.assign(keys.size() * 2, 0);
+    const auto keys = std::move(keys_);
+    const auto vals = std::move(vals_);
+    const auto stamps = std::move(stamp_);
+    resize(keys.size() * 2);
     const std::size_t mask = keys_.size() - 1;
     for (std::size_t j = 0; j < keys.size(); ++j) {
       if (stamps[j] != current_) continue;
@@ -350,12 +284,16 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     move(h.node, h.heading, a, next.node, next.heading);
     return next;
   };
-  thread_local UnseenMemo<Hider> unseen_memo;
+  // What a hider that does not see the seeker does next, by hider key, for one strategy: the
+  // chains of stays revisit the same hider states many times, and an evading hider's step costs
+  // a scan of its moves.
+  thread_local StampedMap<Hider> unseen_memo;
   const auto hider_next = [&](int i, const Hider& h, const Seeker& s) -> Hider {
     if (s.node >= 0 && vis.sees(h.node, h.heading, s.node)) {
       return respond_node(i, h, s.node * kHeadingCount + static_cast<int>(s.heading));
     }
-    return unseen_memo.get(hider_code(h), [&] { return respond_node(i, h, -1); });
+    bool inserted = false;
+    return unseen_memo.find_or_emplace(hider_code(h), [&] { return respond_node(i, h, -1); }, inserted);
   };
   const auto penalised = [&](const Hider& h, const Seeker& s) {
     return config_.influence && !ctx.critical.empty() && ctx.distance_to_critical(h.node) <= config_.approach_distance &&
@@ -417,8 +355,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     for (int d = 0; d + 1 < D; ++d) {
       auto& here = layers[static_cast<std::size_t>(d)];
       auto& next = layers[static_cast<std::size_t>(d) + 1];
-      thread_local LayerIndex index;
-      index.start_layer();
+      // The states of the next layer by (seeker code, hider key).
+      thread_local StampedMap<int> index;
+      index.clear();
       for (std::size_t k = 0; k < here.size(); ++k) {
         ++plan.expanded;
         const Seeker s = here[k].s;
@@ -439,8 +378,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
             continue;
           }
           bool inserted = false;
-          slot = index.find_or_insert(seeker_code(s1, heading_matters(s1.node)), hkey, static_cast<int>(next.size()),
-                                      inserted);
+          const std::uint64_t key = (static_cast<std::uint64_t>(seeker_code(s1, heading_matters(s1.node))) << 40) ^ hkey;
+          const int fresh = static_cast<int>(next.size());
+          slot = index.find_or_emplace(key, [fresh] { return fresh; }, inserted);
           if (inserted) next.push_back(Node{s1, h1, penalised(h1, s1) ? 1 : 0, {}, {}, Action::Stay});
         }
       }
