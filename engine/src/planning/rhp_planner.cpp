@@ -300,12 +300,24 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
            vis.sees(h.node, h.heading, s.node);
   };
 
+  // The best branch below a state, packed: the integer parts and the value they give. Kept
+  // small because the backward pass reads one per edge.
+  struct Best {
+    double value = std::numeric_limits<double>::infinity();
+    std::int32_t task = 0;
+    std::int16_t cdp = 0;
+    std::uint8_t cone = 0;
+    std::uint8_t end = std::numeric_limits<std::uint8_t>::max();  // depth of the end; 0x80 set: a catch
+  };
+  const auto better_best = [](double value, int end, const Best& b) {
+    return value < b.value || (value == b.value && end < (b.end & 0x7f));
+  };
   struct Node {
     Seeker s;
     Hider h;
     int penalty = 0;                       // 1 when arriving here draws the cone penalty
     std::array<int, kActionCount> child;   // -1 illegal, -2 a catch, else index in the next layer
-    CostParts best;
+    Best best;
     Action best_action = Action::Stay;
   };
   constexpr int kIllegal = -1, kCaught = -2;
@@ -391,45 +403,59 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       for (Node& node : layers[static_cast<std::size_t>(d)]) {
         if (last) ++plan.expanded;
         const Hider h1 = last ? hider_next(i, node.h, node.s) : Hider{};
-        node.best = worst();
+        // At the last depth every child shares the hider's next pose: its CDP distance, and
+        // whether it is near a CDP (for the cone penalty), are the same for all nine.
+        const int leaf_cdp = last && cdp_term ? ctx.distance_to_critical(h1.node) : 0;
+        const bool leaf_near = last && config_.influence && !ctx.critical.empty() &&
+                               ctx.distance_to_critical(h1.node) <= config_.approach_distance;
+        node.best = Best{};
         for (Action a : kAllActions) {
-          CostParts p;
+          // The candidate branch's parts, in registers.
+          bool caught = false;
+          int end = D, task = 0, cdp = 0, cone = 0;
           if (last) {
             Seeker s1;
             move(node.s.node, node.s.heading, a, s1.node, s1.heading);
             if (s1.node < 0) continue;
             if (s1.node == h1.node || (s1.node == node.h.node && h1.node == node.s.node)) {
-              p.caught = true;
-              p.end_depth = D;
+              caught = true;
             } else {
-              p.cdp_distance = cdp_term ? ctx.distance_to_critical(h1.node) : 0;
-              p.task = dist.between(s1.node, h1.node);
-              p.end_depth = D;
-              if (penalised(h1, s1)) {
-                p.task += config_.cone_penalty;
-                ++p.cone_steps;
+              cdp = leaf_cdp;
+              task = dist.between(s1.node, h1.node);
+              if (leaf_near && vis.sees(h1.node, h1.heading, s1.node)) {  // penalised(h1, s1)
+                task += config_.cone_penalty;
+                ++cone;
               }
             }
           } else {
             const int c = node.child[static_cast<std::size_t>(a)];
             if (c == kIllegal) continue;
             if (c == kCaught) {
-              p.caught = true;
-              p.end_depth = d + 1;
+              caught = true;
+              end = d + 1;
             } else {
               const Node& ch = layers[static_cast<std::size_t>(d) + 1][static_cast<std::size_t>(c)];
-              p = ch.best;
-              p.task += ch.penalty * config_.cone_penalty;
-              p.cone_steps += ch.penalty;
+              caught = (ch.best.end & 0x80) != 0;
+              end = ch.best.end & 0x7f;
+              cdp = ch.best.cdp;
+              task = ch.best.task + ch.penalty * config_.cone_penalty;
+              cone = ch.best.cone + ch.penalty;
             }
           }
-          p.value = p.caught ? 0.0 : config_.lambda_cdp * p.cdp_distance + config_.lambda_task * p.task;
+          const double value = caught ? 0.0 : config_.lambda_cdp * cdp + config_.lambda_task * task;
           if (d == 0) {
             // The best branch under each first action, for the returned tree.
-            first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)] = p;
+            CostParts& p = first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
+            p.cdp_distance = cdp;
+            p.task = task;
+            p.cone_steps = cone;
+            p.end_depth = end;
+            p.caught = caught;
+            p.value = value;
           }
-          if (better(p, node.best)) {
-            node.best = p;
+          if (better_best(value, end, node.best)) {
+            node.best = Best{value, task, static_cast<std::int16_t>(cdp), static_cast<std::uint8_t>(cone),
+                             static_cast<std::uint8_t>(end | (caught ? 0x80 : 0))};
             node.best_action = a;
           }
         }
@@ -459,14 +485,15 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
   if (belief.size() != n) throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
   plan.critical_in_radius = ctx.critical;
 
-  // Walks a seeker action sequence, predicting every strategy's hider along it.
-  const auto walk = [&](const std::vector<Action>& actions, std::vector<Pose>& seekers,
+  // Walks a seeker action sequence, predicting the hider along it under the strategies in
+  // [first, last).
+  const auto walk = [&](const std::vector<Action>& actions, int first, int last, std::vector<Pose>& seekers,
                         std::vector<std::vector<Pose>>& hiders) {
     seekers.assign(1, seeker);
     hiders.assign(static_cast<std::size_t>(n), std::vector<Pose>{hider});
     std::vector<PredictedHider> h(static_cast<std::size_t>(n), PredictedHider{hider, std::nullopt});
     for (Action a : actions) {
-      for (int i = 0; i < n; ++i) {
+      for (int i = first; i < last; ++i) {
         h[static_cast<std::size_t>(i)] = predict(i, h[static_cast<std::size_t>(i)], seekers.back());
         hiders[static_cast<std::size_t>(i)].push_back(h[static_cast<std::size_t>(i)].pose);
       }
@@ -491,7 +518,7 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
     const double bel = belief(i);
     sp.cost = bel > 0 ? (sp.parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
     std::vector<std::vector<Pose>> hiders;
-    walk(sp.actions, sp.seeker, hiders);
+    walk(sp.actions, i, i + 1, sp.seeker, hiders);
     sp.hider = hiders[static_cast<std::size_t>(i)];
     if (sp.cost < best_cost) {  // Alg. 1, line 25: the strategy of least cost, first on ties
       best_cost = sp.cost;
@@ -530,7 +557,7 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
     const bool on_chosen = a == plan.action;
     std::vector<Pose> seekers;
     std::vector<std::vector<Pose>> hiders;
-    walk(actions, seekers, hiders);
+    walk(actions, 0, n, seekers, hiders);
     int parent = 0;
     for (std::size_t d = 0; d < actions.size(); ++d) {
       PlanNode node;
