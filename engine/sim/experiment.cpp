@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <iostream>
 #include <set>
+#include <fstream>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "cdp/io/map_file.hpp"
 #include "cdp/study/experiment.hpp"
@@ -58,6 +61,36 @@ void print_report(const OutputReport& report, const std::filesystem::path& out) 
   if (!report.figure_drawn) std::cerr << "cdp-sim: warning: " << report.figure_warning << "\n";
 }
 
+// settings.json: what produced this folder's numbers, so that a run can be repeated exactly.
+void write_settings(const ExperimentOptions& o, const std::vector<std::string>& methods) {
+  const SeekerConfig c = seeker_config(o.method_options);
+  const nlohmann::json settings = {
+      {"maps", o.maps},
+      {"methods", methods},
+      {"episodes", o.episodes},
+      {"seed", o.seed},
+      {"shard", o.shard},
+      {"step_limit", o.step_limit},
+      {"theta", o.method_options.theta},
+      {"rhp",
+       {{"horizon", c.rhp.horizon},
+        {"lambda_cdp", c.rhp.lambda_cdp},
+        {"lambda_task", c.rhp.lambda_task},
+        {"cdp_radius", c.rhp.cdp_radius},
+        {"approach_distance", c.rhp.approach_distance},
+        {"cone_penalty", c.rhp.cone_penalty},
+        {"cost_offset", c.rhp.cost_offset}}},
+      {"belief",
+       {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
+        {"floor", c.belief.floor},
+        {"switching", c.belief.switching}}},
+  };
+  const auto file = std::filesystem::path(o.out) / "settings.json";
+  std::ofstream out(file);
+  out << settings.dump(2) << "\n";
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
 }  // namespace
 
 int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o) {
@@ -106,6 +139,7 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
   };
   auto rows = run_work(maps, items, run, progress);
   const OutputReport report = write_outputs(o.out, std::move(rows), o.step_limit);
+  write_settings(o, methods);
   print_report(report, o.out);
   std::cerr << "experiment: done in " << clock_text(seconds_since(t0)) << "\n";
   return 0;
