@@ -30,3 +30,6 @@ cdp_test(seekers_test)
 
 # The command line, as a user meets it: exit codes and messages of cdp-sim.
 add_subdirectory(sim)
+
+# The game server: the session log, and what else the server adds (see server/CMakeLists.txt).
+add_subdirectory(server)

@@ -1,0 +1,47 @@
+# The game server: rooms, the authoritative step, HTTP + WebSocket (Boost.Beast), the session log.
+find_package(SQLite3 REQUIRED)
+
+# The session log (SQLite), a library of its own so that tests and the export command use it
+# without the network.
+add_library(cdp_session_log
+  src/session_log.cpp
+  src/export_command.cpp
+)
+target_include_directories(cdp_session_log PUBLIC include)
+target_link_libraries(cdp_session_log PUBLIC SQLite::SQLite3 PRIVATE nlohmann_json::nlohmann_json cdp_warnings)
+
+# The server proper (all but main), a library so that the tests run it in-process.
+find_package(Boost 1.74 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+add_library(cdp_server
+  src/protocol.cpp
+  src/room.cpp
+  src/websocket_session.cpp
+  src/http_session.cpp
+  src/listener.cpp
+  src/server_state.cpp
+  src/server.cpp
+  src/step_stats.cpp
+)
+target_include_directories(cdp_server PUBLIC include src)
+target_link_libraries(cdp_server PUBLIC cdp_engine cdp_session_log Boost::headers nlohmann_json::nlohmann_json
+                                        spdlog::spdlog Threads::Threads PRIVATE cdp_warnings)
+# GCC 12 at -O2 with the sanitizers reports -Wmaybe-uninitialized inside Beast's HTTP parser
+# (boost::optional in basic_parser.hpp), a false positive in code that is not ours; every user of
+# Beast here gets the exemption.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(cdp_server PUBLIC -Wno-maybe-uninitialized)
+endif()
+
+add_executable(cdp-server src/main.cpp)
+target_link_libraries(cdp-server PRIVATE cdp_server CLI11::CLI11 cdp_warnings)
+target_compile_definitions(cdp-server PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
+
+# The load generator: N rooms with simulated hiders plus M spectators against a child cdp-server.
+add_executable(cdp-server-load bench/load.cpp)
+target_link_libraries(cdp-server-load PRIVATE Boost::headers nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
+                                              cdp_warnings)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(cdp-server-load PRIVATE -Wno-maybe-uninitialized)
+endif()

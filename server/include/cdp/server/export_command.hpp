@@ -1,0 +1,21 @@
+#pragma once
+// `cdp-server export --db FILE [--session N] --format csv|jsonl`: the session log's data for
+// analysis, written to out. The command line (CLI11) is cdp-server's; this is what it runs.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace cdp::server {
+
+// Writes all sessions' steps, or one session's, as CSV or JSON Lines (SessionLog::export_csv,
+// export_jsonl) and returns the exit code: 0, or 1 with a message on stderr for a format other
+// than csv and jsonl, a database file that does not exist or is not a session log, a session that
+// does not exist, or output that cannot be written. A missing file is never created: a mistyped
+// path must not leave an empty database behind and "succeed" with a header and no rows.
+int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session, const std::string& format,
+                   std::ostream& out);
+
+}  // namespace cdp::server

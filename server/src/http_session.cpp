@@ -1,0 +1,278 @@
+#include "http_session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <boost/beast/websocket.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cdp/server/protocol.hpp"
+#include "room.hpp"
+#include "server_state.hpp"
+#include "websocket_session.hpp"
+
+namespace cdp::server {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::optional<std::string> percent_decode(std::string_view s) {
+  auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '%') {
+      out += s[i];
+      continue;
+    }
+    if (i + 2 >= s.size()) return std::nullopt;
+    const int hi = hex(s[i + 1]);
+    const int lo = hex(s[i + 2]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    out += static_cast<char>(hi * 16 + lo);
+    i += 2;
+  }
+  return out;
+}
+
+bool under(const fs::path& root, const fs::path& p) {
+  auto r = root.begin();
+  auto q = p.begin();
+  for (; r != root.end(); ++r, ++q) {
+    if (r->empty()) continue;  // a trailing separator
+    if (q == p.end() || *r != *q) return false;
+  }
+  return true;
+}
+
+const char* mime_type(const fs::path& p) {
+  const std::string ext = p.extension().string();
+  if (ext == ".html" || ext == ".htm") return "text/html; charset=utf-8";
+  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
+  if (ext == ".css") return "text/css; charset=utf-8";
+  if (ext == ".json" || ext == ".map") return "application/json";
+  if (ext == ".svg") return "image/svg+xml";
+  if (ext == ".png") return "image/png";
+  if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
+  if (ext == ".ico") return "image/x-icon";
+  if (ext == ".wasm") return "application/wasm";
+  if (ext == ".txt" || ext == ".md") return "text/plain; charset=utf-8";
+  return "application/octet-stream";
+}
+
+http::response<http::string_body> json_response(const http::request<http::string_body>& req,
+                                                http::status status, const json& body) {
+  http::response<http::string_body> res{status, req.version()};
+  res.set(http::field::server, "cdp-server");
+  res.set(http::field::content_type, "application/json");
+  res.set(http::field::cache_control, "no-store");
+  res.keep_alive(req.keep_alive());
+  res.body() = body.dump();
+  res.prepare_payload();
+  return res;
+}
+
+http::response<http::string_body> error_response(const http::request<http::string_body>& req,
+                                                 http::status status, ErrorCode code,
+                                                 std::string message) {
+  return json_response(req, status, error_message(code, std::move(message)));
+}
+
+bool expected_end(beast::error_code ec) {
+  return ec == http::error::end_of_stream || ec == net::error::operation_aborted ||
+         ec == beast::error::timeout || ec == net::error::connection_reset || ec == net::error::eof;
+}
+
+}  // namespace
+
+std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_view target) {
+  const std::string_view path = target.substr(0, target.find_first_of("?#"));
+  if (path.empty() || path.front() != '/') return std::nullopt;
+  const auto decoded = percent_decode(path);
+  if (!decoded) return std::nullopt;
+  if (decoded->find('\0') != std::string::npos || decoded->find('\\') != std::string::npos)
+    return std::nullopt;
+  std::string_view rest = *decoded;
+  fs::path relative;
+  while (!rest.empty()) {
+    const auto slash = rest.find('/');
+    const std::string_view segment = rest.substr(0, slash);
+    rest = slash == std::string_view::npos ? std::string_view{} : rest.substr(slash + 1);
+    if (segment.empty() || segment == ".") continue;
+    if (segment == "..") return std::nullopt;
+    relative /= std::string(segment);
+  }
+  std::error_code ec;
+  const fs::path canonical_root = fs::canonical(root, ec);
+  if (ec) return std::nullopt;
+  fs::path p = canonical_root / relative;
+  if (fs::is_directory(p, ec)) p /= "index.html";
+  const fs::path real = fs::canonical(p, ec);  // the file must exist; links are followed
+  if (ec || !under(canonical_root, real) || !fs::is_regular_file(real, ec)) return std::nullopt;
+  return real;
+}
+
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, std::shared_ptr<ServerState> state)
+    : stream_(std::move(socket)), state_(std::move(state)) {}
+
+void HttpSession::run() { do_read(); }
+
+void HttpSession::do_read() {
+  parser_.emplace();
+  parser_->body_limit(state_->limits().max_http_body);
+  stream_.expires_after(state_->limits().http_timeout);
+  http::async_read(stream_, buffer_, *parser_,
+                   beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+}
+
+void HttpSession::on_read(beast::error_code ec, std::size_t) {
+  if (ec == http::error::end_of_stream) {
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+    return;
+  }
+  if (ec) {
+    if (ec == http::error::body_limit) {
+      http::request<http::string_body> req;
+      req.keep_alive(false);  // the rest of the body is still unread: close after the answer
+      return send(error_response(
+          req, http::status::payload_too_large, ErrorCode::BadRequest,
+          "the request body is over " + std::to_string(state_->limits().max_http_body) + " bytes"));
+    }
+    if (!expected_end(ec)) spdlog::info("http: read: {}", ec.message());
+    return;
+  }
+  if (websocket::is_upgrade(parser_->get())) {
+    auto req = parser_->release();
+    const std::string_view target(req.target().data(), req.target().size());
+    if (target.substr(0, target.find('?')) != "/ws") {
+      return send(error_response(req, http::status::not_found, ErrorCode::NotFound,
+                                 "the WebSocket is at /ws"));
+    }
+    std::make_shared<WebsocketSession>(stream_.release_socket(), state_)->run(std::move(req));
+    return;
+  }
+  handle(parser_->release());
+}
+
+void HttpSession::handle(http::request<http::string_body>&& req) {
+  const std::string target(req.target());
+  const std::string path = target.substr(0, target.find('?'));
+  const auto method = req.method();
+  spdlog::debug("http: {} {}", std::string(req.method_string()), target);
+
+  if (path == "/healthz") {
+    if (method != http::verb::get && method != http::verb::head) {
+      return send(
+          error_response(req, http::status::method_not_allowed, ErrorCode::BadRequest, "use GET"));
+    }
+    return send(
+        json_response(req, http::status::ok, {{"status", "ok"}, {"protocol", kProtocolVersion}}));
+  }
+  if (path == "/api/maps") {
+    if (method != http::verb::get)
+      return send(
+          error_response(req, http::status::method_not_allowed, ErrorCode::BadRequest, "use GET"));
+    return send(json_response(req, http::status::ok, state_->maps_json()));
+  }
+  if (path == "/api/stats") {
+    if (method != http::verb::get)
+      return send(
+          error_response(req, http::status::method_not_allowed, ErrorCode::BadRequest, "use GET"));
+    return send(json_response(req, http::status::ok, state_->stats_json()));
+  }
+  if (path == "/api/rooms") {
+    if (method == http::verb::get)
+      return send(json_response(req, http::status::ok, state_->rooms_json()));
+    if (method != http::verb::post) {
+      return send(error_response(req, http::status::method_not_allowed, ErrorCode::BadRequest,
+                                 "use GET or POST"));
+    }
+    const auto request = parse_room_request(req.body());
+    if (!request)
+      return send(json_response(req, http::status::bad_request, error_message(request.error())));
+    const auto room = state_->create_room(request.value());
+    if (!room)
+      return send(json_response(req, http::status::bad_request, error_message(room.error())));
+    const RoomSetup& setup = room.value()->setup();
+    json body = {{"code", setup.code},
+                 {"map", setup.request.map},
+                 {"method", setup.request.method},
+                 {"hider", std::string(hider_kind_name(setup.request.hider))},
+                 {"strategy", setup.strategy_name},
+                 {"participant", setup.request.participant},
+                 {"step_period_ms", setup.request.period_ms()},
+                 {"step_limit", setup.request.step_limit},
+                 {"seed", setup.seed},
+                 {"show_map", setup.request.show_map},
+                 {"websocket", "/ws"}};
+    return send(json_response(req, http::status::created, body));
+  }
+  if (path.rfind("/api/", 0) == 0 || path == "/ws") {
+    return send(error_response(req, http::status::not_found, ErrorCode::NotFound,
+                               "no such endpoint: " + path));
+  }
+
+  // A static file of the web client.
+  if (method != http::verb::get && method != http::verb::head) {
+    return send(
+        error_response(req, http::status::method_not_allowed, ErrorCode::BadRequest, "use GET"));
+  }
+  const auto& root = state_->config().web_root;
+  const auto file = root ? resolve_static_path(*root, target) : std::nullopt;
+  if (!file)
+    return send(error_response(req, http::status::not_found, ErrorCode::NotFound, "not found"));
+  http::file_body::value_type body;
+  beast::error_code ec;
+  body.open(file->c_str(), beast::file_mode::scan, ec);
+  if (ec)
+    return send(error_response(req, http::status::not_found, ErrorCode::NotFound, "not found"));
+  const auto size = body.size();
+  if (method == http::verb::head) {
+    http::response<http::empty_body> res{http::status::ok, req.version()};
+    res.set(http::field::server, "cdp-server");
+    res.set(http::field::content_type, mime_type(*file));
+    res.content_length(size);
+    res.keep_alive(req.keep_alive());
+    return send(std::move(res));
+  }
+  http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
+                                      std::make_tuple(http::status::ok, req.version())};
+  res.set(http::field::server, "cdp-server");
+  res.set(http::field::content_type, mime_type(*file));
+  res.content_length(size);
+  res.keep_alive(req.keep_alive());
+  return send(std::move(res));
+}
+
+template <typename Body>
+void HttpSession::send(http::response<Body>&& res) {
+  auto sp = std::make_shared<http::response<Body>>(std::move(res));
+  response_ = sp;
+  http::async_write(
+      stream_, *sp,
+      beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), sp->need_eof()));
+}
+
+void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {
+  if (ec) {
+    if (!expected_end(ec)) spdlog::info("http: write: {}", ec.message());
+    return;
+  }
+  response_.reset();
+  if (close) {
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+    return;
+  }
+  do_read();
+}
+
+}  // namespace cdp::server

@@ -1,0 +1,189 @@
+#pragma once
+// A room: one play session, one authoritative Match, on the room's own strand.
+//
+// Everything that touches the match runs on the strand; players' inputs are posted to it. The
+// seeker's decision (SeekerController::act, the RHP planner) runs on the worker pool and its
+// result is posted back, so no socket and no other room ever waits for the planner.
+//
+// One step, in order:
+//   1. the cycle begins: the seeker starts deciding on the worker (from what it saw after the
+//      last step), and, in timed mode, the step timer starts;
+//   2. the step is played when the seeker's decision is in, AND the period is over (timed mode)
+//      or the person's action has arrived (lock-step; a simulated hider never waits). A decision
+//      that comes after the period makes the step wait: no step is skipped, the overrun is
+//      logged and flagged to the inspector;
+//   3. the hider's action: the simulated hider's, or the person's latest input for this step
+//      (stay when none came in time);
+//   4. Match::step, then SessionLog::append_step (durable), and only then the broadcast:
+//      `state` to the hider and the spectators, `inspect` to the inspectors; `end` when over.
+//
+// The session starts when the room is made (simulated hider) or when the hider joins (person).
+// A person hider who disconnects mid-game pauses the room; it may rejoin with the resume token of
+// its welcome within the resume window, after which the session ends as abandoned.
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cdp/inference/environment.hpp"
+#include "cdp/planning/seekers.hpp"
+#include "cdp/server/protocol.hpp"
+#include "cdp/server/session_log.hpp"
+#include "step_stats.hpp"
+
+namespace cdp::server {
+
+class WebsocketSession;
+
+// A room as made from a checked RoomRequest.
+struct RoomSetup {
+  std::string code;
+  RoomRequest request;
+  int strategy = -1;          // the bank index of request.strategy; -1 when none was asked
+  std::string strategy_name;  // its name ("" when none)
+  std::uint64_t seed = 0;     // the seed actually used (drawn when the request had none)
+  SeekerConfig seeker;
+  std::chrono::milliseconds resume_window{60'000};  // see Limits::resume_window
+};
+
+// What GET /api/rooms shows of a room: nothing that helps a hider.
+struct RoomSummary {
+  std::string code;
+  std::string map;
+  std::string method;
+  std::string hider;   // person, simulated
+  std::string status;  // waiting, running, paused, hider_away, ended
+  int step = 0;
+  int step_limit = 0;
+  int step_period_ms = 0;
+  bool hider_connected = false;
+  int spectators = 0;
+  int inspectors = 0;
+  std::optional<std::string> outcome;
+  std::int64_t session = -1;  // the session log's id, once started
+};
+
+class Room : public std::enable_shared_from_this<Room> {
+ public:
+  Room(boost::asio::io_context& ioc, boost::asio::thread_pool& planners,
+       std::shared_ptr<const Environment> env, std::shared_ptr<SessionLog> log,
+       std::shared_ptr<StepStats> stats, RoomSetup setup);
+  Room(const Room&) = delete;
+  Room& operator=(const Room&) = delete;
+
+  // Call once, right after construction: a simulated hider's session starts here.
+  void start();
+
+  // Each of these may be called from any thread; the work is posted to the room's strand and
+  // the answers (welcome, errors, ...) are sent to the session.
+  void join(std::shared_ptr<WebsocketSession> session, Hello hello);
+  void leave(std::shared_ptr<WebsocketSession> session);
+  void submit(std::shared_ptr<WebsocketSession> session, ActionInput input,
+              std::chrono::system_clock::time_point received);
+  void control(std::shared_ptr<WebsocketSession> session, Control command);
+
+  // At shutdown, once no thread runs the io_context and the planners have stopped: a session in
+  // progress ends as abandoned in the log. Called directly, not through the strand.
+  void end_at_shutdown();
+
+  const std::string& code() const { return setup_.code; }
+  const RoomSetup& setup() const { return setup_; }
+  // Any thread.
+  RoomSummary summary() const;
+
+ private:
+  enum class Status { Waiting, Running, Paused, Ended };
+  static std::string_view status_name(Status s);
+
+  struct Decision {  // the seeker's act(), made on the worker
+    Action action = Action::Stay;
+    double planning_ms = 0;
+    std::string mode;
+    std::vector<double> belief;
+    nlohmann::json plan;  // plan_json or null
+  };
+  struct Input {  // the person's latest action for the current step
+    Action action = Action::Stay;
+    std::string received_at;
+  };
+
+  void begin_session();
+  void begin_cycle();
+  void arm_timer();
+  void on_decision(Decision d);
+  void on_timer();
+  void try_step();
+  void play_step();
+  void finish(std::string_view outcome);
+  void hider_left();
+  void rejoin(const std::shared_ptr<WebsocketSession>& session);
+
+  WelcomeMessage welcome_for(Role role) const;
+  StateMessage state_message() const;
+  InspectMessage inspect_message(const std::optional<Action>& hider_action,
+                                 const std::optional<Action>& seeker_action,
+                                 const std::optional<std::string>& hider_input) const;
+  void broadcast_state(std::shared_ptr<const std::string> state,
+                       std::shared_ptr<const std::string> inspect);
+  void broadcast_all(const std::shared_ptr<const std::string>& message);
+  void update_summary();
+  SessionInfo session_info() const;
+
+  boost::asio::strand<boost::asio::io_context::executor_type> strand_;
+  boost::asio::thread_pool& planners_;
+  std::shared_ptr<const Environment> env_;
+  std::shared_ptr<SessionLog> log_;
+  std::shared_ptr<StepStats> stats_;
+  const RoomSetup setup_;
+  const int period_ms_;
+  boost::asio::steady_timer timer_;
+  boost::asio::steady_timer resume_timer_;
+
+  // Owned by the strand; the seeker and the rng are lent to the worker while it decides.
+  Rng rng_;
+  Match match_;
+  std::unique_ptr<SeekerController> seeker_;
+  std::optional<SimulatedHider> simulated_;
+  Status status_ = Status::Waiting;
+  std::int64_t session_ = -1;
+  std::optional<std::string> outcome_;
+
+  bool deciding_ = false;  // the worker holds the seeker
+  std::optional<Decision> decision_;
+  bool period_over_ = false;
+  bool overrun_ = false;
+  bool step_once_ = false;  // the inspector's "step" while paused
+  std::optional<Input> input_;
+  std::chrono::steady_clock::time_point last_step_time_;
+  std::vector<double> last_belief_;
+  double last_planning_ms_ = 0;
+  std::string last_mode_ = "start";
+  nlohmann::json last_plan_;
+
+  std::weak_ptr<WebsocketSession> hider_;
+  std::string resume_token_;  // the person hider's, made when it first joins
+  bool hider_away_ = false;   // disconnected mid-game: paused until it rejoins or the window ends
+  std::vector<std::weak_ptr<WebsocketSession>> spectators_;
+  std::vector<std::weak_ptr<WebsocketSession>> inspectors_;
+  std::shared_ptr<const std::string> last_state_;
+  std::shared_ptr<const std::string> last_inspect_;
+  std::shared_ptr<const std::string> cdp_map_;
+  std::shared_ptr<const std::string> end_;
+
+  mutable std::mutex summary_mutex_;
+  RoomSummary summary_;
+};
+
+// The time now as ISO 8601 UTC with milliseconds, e.g. "2026-05-01T12:00:00.123Z".
+std::string iso_time(std::chrono::system_clock::time_point t);
+
+}  // namespace cdp::server

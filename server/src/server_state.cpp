@@ -1,0 +1,201 @@
+#include "server_state.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "cdp/io/map_file.hpp"
+#include "room.hpp"
+
+namespace cdp::server {
+
+namespace net = boost::asio;
+using nlohmann::json;
+
+std::string generate_token() {
+  std::random_device rd;
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string token;
+  for (int i = 0; i < 32; ++i) token += kHex[rd() % 16];
+  return token;
+}
+
+ServerState::ServerState(net::io_context& ioc, ServerConfig config)
+    : ioc_(ioc),
+      config_(std::move(config)),
+      planners_(static_cast<std::size_t>(std::max(1, config_.planner_threads))),
+      code_rng_(std::random_device{}()) {
+  for (const auto& file : list_map_files(config_.maps_dir)) {
+    try {
+      Map map = load_map_file(file);
+      const std::string name = map.name;
+      maps_.emplace(name, MapEntry{file, std::move(map), nullptr});
+    } catch (const std::exception& e) {
+      spdlog::error("map {} skipped: {}", file.string(), e.what());
+    }
+  }
+  if (maps_.empty())
+    throw std::runtime_error("no map could be loaded from " + config_.maps_dir.string());
+  log_ = std::make_shared<SessionLog>(config_.db);
+  spdlog::info("{} maps from {}; session log {}", maps_.size(), config_.maps_dir.string(),
+               config_.db.string());
+}
+
+ServerState::~ServerState() { stop_planners(); }
+
+void ServerState::stop_planners() {
+  planners_.stop();
+  planners_.join();
+}
+
+void ServerState::end_sessions() {
+  std::vector<std::shared_ptr<Room>> rooms;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [code, room] : rooms_) rooms.push_back(room);
+  }
+  for (const auto& room : rooms) room->end_at_shutdown();
+}
+
+bool ServerState::inspector_token_matches(std::string_view token) const {
+  const std::string& want = config_.inspector_token;
+  if (want.empty() || token.size() != want.size()) return false;
+  unsigned char diff = 0;  // the same time whatever the first wrong character
+  for (std::size_t i = 0; i < want.size(); ++i)
+    diff |= static_cast<unsigned char>(want[i] ^ token[i]);
+  return diff == 0;
+}
+
+json ServerState::maps_json() const {
+  std::lock_guard lock(mutex_);
+  json out = json::array();
+  for (const auto& [name, entry] : maps_) {
+    json strategies = json::array();
+    for (const auto& spot : entry.map.hiding_spots) strategies.push_back(spot.name);
+    out.push_back({{"name", name},
+                   {"description", entry.map.description},
+                   {"rows", entry.map.grid.rows()},
+                   {"cols", entry.map.grid.cols()},
+                   {"strategies", std::move(strategies)}});
+  }
+  return out;
+}
+
+json ServerState::rooms_json() const {
+  std::vector<std::shared_ptr<Room>> rooms;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [code, room] : rooms_) rooms.push_back(room);
+  }
+  json out = json::array();
+  for (const auto& room : rooms) {
+    const RoomSummary s = room->summary();
+    json j = {{"code", s.code},
+              {"map", s.map},
+              {"method", s.method},
+              {"hider", s.hider},
+              {"status", s.status},
+              {"step", s.step},
+              {"step_limit", s.step_limit},
+              {"step_period_ms", s.step_period_ms},
+              {"hider_connected", s.hider_connected},
+              {"spectators", s.spectators},
+              {"inspectors", s.inspectors}};
+    if (s.outcome) j["outcome"] = *s.outcome;
+    if (s.session >= 0) j["session"] = s.session;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+json ServerState::stats_json() const {
+  json by_status = json::object();
+  for (const auto& r : rooms_json())
+    by_status[r.at("status").get<std::string>()] =
+        by_status.value(r.at("status").get<std::string>(), 0) + 1;
+  return {{"timed_steps", stats_->summary()}, {"rooms", std::move(by_status)}};
+}
+
+std::shared_ptr<const Environment> ServerState::environment(const std::string& name) {
+  std::lock_guard env_lock(env_mutex_);  // one build at a time; the rooms map stays free meanwhile
+  const MapEntry* entry = nullptr;
+  {
+    std::lock_guard lock(mutex_);
+    const auto it = maps_.find(name);
+    if (it == maps_.end()) return nullptr;
+    if (it->second.env) return it->second.env;
+    entry = &it->second;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  auto env = Environment::build(entry->map);
+  spdlog::info(
+      "map {}: world, policy bank and CDP map built in {:.0f} ms", name,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  std::lock_guard lock(mutex_);
+  maps_.at(name).env = env;
+  return env;
+}
+
+std::string ServerState::new_code() {
+  // Letters that cannot be misread for one another when said aloud or written down.
+  static constexpr std::string_view kLetters = "ABCDEFGHJKLMNPQRSTUVWXYZ";
+  for (;;) {
+    std::string code;
+    for (int i = 0; i < 5; ++i) code += kLetters[code_rng_() % kLetters.size()];
+    if (!rooms_.contains(code)) return code;
+  }
+}
+
+Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& request) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!maps_.contains(request.map)) {
+      std::string names;
+      for (const auto& [name, entry] : maps_) names += (names.empty() ? "" : ", ") + name;
+      return ProtocolError{ErrorCode::UnknownMap,
+                           "there is no map \"" + request.map + "\" (maps: " + names + ")"};
+    }
+  }
+  auto env = environment(request.map);
+  RoomSetup setup;
+  setup.request = request;
+  if (!request.strategy.empty()) {
+    try {
+      setup.strategy = find_strategy(*env->world, request.strategy);
+      setup.strategy_name = env->bank->strategy(setup.strategy).name();
+    } catch (const std::invalid_argument& e) {
+      return ProtocolError{ErrorCode::BadField, std::string("field \"strategy\": ") + e.what()};
+    }
+  }
+  setup.seed = request.seed ? *request.seed
+                            : (static_cast<std::uint64_t>(std::random_device{}()) << 32) ^
+                                  std::random_device{}();
+  setup.seeker = config_.seeker;
+  setup.seeker.rhp.influence = request.method == "cdp";
+  setup.resume_window = config_.limits.resume_window;
+  std::shared_ptr<Room> room;
+  {
+    std::lock_guard lock(mutex_);
+    setup.code = new_code();
+    try {
+      room = std::make_shared<Room>(ioc_, planners_, env, log_, stats_, setup);
+    } catch (const std::exception& e) {
+      return ProtocolError{ErrorCode::BadField,
+                           std::string("the room could not be made: ") + e.what()};
+    }
+    rooms_.emplace(setup.code, room);
+  }
+  spdlog::info("room {} made: map {}, method {}, {} hider, seed {}{}", setup.code, request.map,
+               request.method, hider_kind_name(request.hider), setup.seed,
+               request.seed ? "" : " (drawn)");
+  room->start();
+  return room;
+}
+
+std::shared_ptr<Room> ServerState::find_room(const std::string& code) const {
+  std::lock_guard lock(mutex_);
+  const auto it = rooms_.find(code);
+  return it == rooms_.end() ? nullptr : it->second;
+}
+
+}  // namespace cdp::server

@@ -1,0 +1,116 @@
+#pragma once
+// What every session of one server shares: the maps (each environment built once, on first use,
+// and shared read-only by its rooms), the rooms by code, the session log, the worker pool the
+// seekers plan on, the inspector token and the limits. Thread-safe.
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cdp/inference/environment.hpp"
+#include "cdp/planning/seekers.hpp"
+#include "cdp/server/protocol.hpp"
+#include "cdp/server/session_log.hpp"
+#include "step_stats.hpp"
+
+namespace cdp::server {
+
+class Room;
+
+// A random token of 32 hex digits from std::random_device: the inspector's, a hider's resume token.
+std::string generate_token();
+
+struct Limits {
+  std::size_t max_message_bytes = 16 * 1024;  // per WebSocket message
+  double messages_per_second = 20;            // the token bucket's rate ...
+  double burst = 40;                          // ... and its size
+  int max_drops = 100;                        // drops in one window that close the connection
+  std::chrono::milliseconds drop_window{5000};
+  std::size_t max_queue = 1024;  // queued outgoing messages before a slow client is closed
+  std::size_t max_http_body = 64 * 1024;
+  std::chrono::seconds http_timeout{30};
+  std::optional<std::chrono::milliseconds> ws_handshake_timeout;  // default: timeout::suggested
+  std::optional<std::chrono::milliseconds> ws_idle_timeout;       // default: timeout::suggested
+  // How long a room waits, paused, for a hider who disconnected mid-game to rejoin with its
+  // resume token; after that the session ends as abandoned.
+  std::chrono::milliseconds resume_window{60'000};
+};
+
+struct ServerConfig {
+  std::string bind = "127.0.0.1";
+  unsigned short port = 8080;  // 0: an ephemeral port (see Server::port)
+  std::filesystem::path maps_dir;
+  std::filesystem::path db = "sessions.sqlite";
+  std::string inspector_token;  // empty: one is generated
+  std::optional<std::filesystem::path> web_root;
+  int io_threads = 2;
+  int planner_threads = 2;
+  Limits limits;
+  SeekerConfig seeker;  // the seeker's settings in every room (method aside)
+};
+
+class ServerState : public std::enable_shared_from_this<ServerState> {
+ public:
+  // Loads the maps (a bad file is logged and skipped) and opens the session log; throws
+  // std::runtime_error when the maps folder holds no map or the log cannot be opened.
+  ServerState(boost::asio::io_context& ioc, ServerConfig config);
+  ~ServerState();
+  ServerState(const ServerState&) = delete;
+  ServerState& operator=(const ServerState&) = delete;
+
+  const ServerConfig& config() const { return config_; }
+  const Limits& limits() const { return config_.limits; }
+  const std::string& inspector_token() const { return config_.inspector_token; }
+  bool inspector_token_matches(std::string_view token) const;
+
+  // GET /api/maps, GET /api/rooms and GET /api/stats.
+  nlohmann::json maps_json() const;
+  nlohmann::json rooms_json() const;
+  nlohmann::json stats_json() const;
+
+  // POST /api/rooms: checks the map and the strategy, builds the map's environment if it is the
+  // first room on it, makes and starts the room.
+  Parsed<std::shared_ptr<Room>> create_room(const RoomRequest& request);
+  std::shared_ptr<Room> find_room(const std::string& code) const;
+
+  StepStats& stats() { return *stats_; }
+  SessionLog& log() { return *log_; }
+  std::shared_ptr<SessionLog> log_ptr() { return log_; }
+  boost::asio::thread_pool& planners() { return planners_; }
+  // Waits for the planners' work in flight; call after the io_context stopped.
+  void stop_planners();
+  // Ends every session in progress as abandoned; call after stop_planners().
+  void end_sessions();
+
+ private:
+  struct MapEntry {
+    std::filesystem::path file;
+    Map map;
+    std::shared_ptr<const Environment> env;  // built on first use
+  };
+  std::shared_ptr<const Environment> environment(const std::string& name);
+  std::string new_code();
+
+  boost::asio::io_context& ioc_;
+  ServerConfig config_;
+  std::shared_ptr<SessionLog> log_;
+  std::shared_ptr<StepStats> stats_ = std::make_shared<StepStats>();
+  boost::asio::thread_pool planners_;
+  mutable std::mutex mutex_;
+  std::map<std::string, MapEntry> maps_;
+  std::map<std::string, std::shared_ptr<Room>> rooms_;
+  std::mutex env_mutex_;
+  std::mt19937_64 code_rng_;
+};
+
+}  // namespace cdp::server
