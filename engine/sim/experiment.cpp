@@ -72,18 +72,7 @@ void write_settings(const ExperimentOptions& o, const std::vector<std::string>& 
       {"shard", o.shard},
       {"step_limit", o.step_limit},
       {"theta", o.method_options.theta},
-      {"rhp",
-       {{"horizon", c.rhp.horizon},
-        {"lambda_cdp", c.rhp.lambda_cdp},
-        {"lambda_task", c.rhp.lambda_task},
-        {"cdp_radius", c.rhp.cdp_radius},
-        {"approach_distance", c.rhp.approach_distance},
-        {"cone_penalty", c.rhp.cone_penalty},
-        {"cost_offset", c.rhp.cost_offset}}},
-      {"belief",
-       {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
-        {"floor", c.belief.floor},
-        {"switching", c.belief.switching}}},
+      {"seeker", nlohmann::json::parse(seeker_config_json(c))},
   };
   const auto file = std::filesystem::path(o.out) / "settings.json";
   std::ofstream out(file);

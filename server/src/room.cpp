@@ -39,24 +39,6 @@ bool same(const std::weak_ptr<WebsocketSession>& a, const std::shared_ptr<Websoc
   return !a.owner_before(b) && !b.owner_before(a);
 }
 
-json seeker_config_json(const SeekerConfig& c) {
-  return {{"rhp",
-           {{"horizon", c.rhp.horizon},
-            {"lambda_cdp", c.rhp.lambda_cdp},
-            {"lambda_task", c.rhp.lambda_task},
-            {"cdp_radius", c.rhp.cdp_radius},
-            {"approach_distance", c.rhp.approach_distance},
-            {"cone_penalty", c.rhp.cone_penalty},
-            {"cost_offset", c.rhp.cost_offset},
-            {"influence", c.rhp.influence},
-            {"alternatives", c.rhp.alternatives}}},
-          {"belief",
-           {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
-            {"floor", c.belief.floor},
-            {"switching", c.belief.switching}}},
-          {"search", c.search == SearchKind::Merged ? "merged" : "tree"}};
-}
-
 std::vector<double> belief_of(const SeekerController& seeker) {
   std::vector<double> out;
   if (const Belief* b = seeker.belief()) {
@@ -149,7 +131,7 @@ SessionInfo Room::session_info() const {
   info.seed = setup_.seed;
   info.step_limit = setup_.request.step_limit;
   info.step_period_ms = period_ms_;
-  info.config_json = seeker_config_json(setup_.seeker).dump();
+  info.config_json = seeker_config_json(setup_.seeker);
   info.started_at = iso_time(std::chrono::system_clock::now());
   return info;
 }

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace cdp {
 
 PlanningSeeker::PlanningSeeker(const PolicyBank& bank, const CdpMap& cdp, const SeekerConfig& config)
@@ -78,6 +80,26 @@ std::unique_ptr<SeekerController> make_seeker(const std::string& method, const P
   }
   if (method == "random") return std::make_unique<RandomSeeker>(bank, config.belief);
   throw std::invalid_argument("no seeker method '" + method + "' (the methods are: cdp, distance, random)");
+}
+
+std::string seeker_config_json(const SeekerConfig& c) {
+  const nlohmann::json j = {
+      {"rhp",
+       {{"horizon", c.rhp.horizon},
+        {"lambda_cdp", c.rhp.lambda_cdp},
+        {"lambda_task", c.rhp.lambda_task},
+        {"cdp_radius", c.rhp.cdp_radius},
+        {"approach_distance", c.rhp.approach_distance},
+        {"cone_penalty", c.rhp.cone_penalty},
+        {"cost_offset", c.rhp.cost_offset},
+        {"influence", c.rhp.influence},
+        {"alternatives", c.rhp.alternatives}}},
+      {"belief",
+       {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
+        {"floor", c.belief.floor},
+        {"switching", c.belief.switching}}},
+      {"search", c.search == SearchKind::Merged ? "merged" : "tree"}};
+  return j.dump();
 }
 
 }  // namespace cdp

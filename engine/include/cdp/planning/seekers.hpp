@@ -73,6 +73,10 @@ class RandomSeeker final : public SeekerController {
   std::optional<Pose> previous_;
 };
 
+// Every setting of a seeker as a JSON object (text), for the logs and study folders that must
+// say exactly what produced their numbers.
+std::string seeker_config_json(const SeekerConfig& config);
+
 // The method names, as the command line and the server take them.
 inline const std::vector<std::string>& seeker_methods() {
   static const std::vector<std::string> methods{"cdp", "distance", "random"};
