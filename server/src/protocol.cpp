@@ -1,6 +1,7 @@
 #include "cdp/server/protocol.hpp"
 
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "cdp/inference/cdp_map.hpp"
@@ -487,5 +488,473 @@ json error_message(ErrorCode code, std::string message) {
 }
 
 json pong_message() { return {{"type", "pong"}}; }
+
+}  // namespace cdp::server
+
+// ---- the server's messages, read back -------------------------------------------------------
+
+namespace cdp::server {
+
+std::optional<ErrorCode> parse_error_code(std::string_view name) {
+  for (int i = 0; i <= static_cast<int>(ErrorCode::BadRequest); ++i) {
+    const auto c = static_cast<ErrorCode>(i);
+    if (error_code_name(c) == name) return c;
+  }
+  return std::nullopt;
+}
+
+std::optional<Heading> parse_heading(std::string_view name) {
+  for (int i = 0; i < kHeadingCount; ++i) {
+    const auto h = static_cast<Heading>(i);
+    if (heading_name(h) == name) return h;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The readers below throw a FieldError naming the field by its path ("plan.tree[3].seeker.row");
+// the public parsers catch it and return it as a ProtocolError, so nothing escapes them.
+struct FieldError {
+  std::string message;
+};
+
+std::string at_path(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+const json& field(const json& obj, const std::string& path, std::string_view key) {
+  if (!obj.is_object()) throw FieldError{"\"" + path + "\" must be an object"};
+  const auto it = obj.find(key);
+  if (it == obj.end()) throw FieldError{"missing field \"" + at_path(path, key) + "\""};
+  return *it;
+}
+
+bool has(const json& obj, std::string_view key) { return obj.is_object() && obj.contains(key); }
+
+long long integer(const json& v, const std::string& name, long long lo, long long hi) {
+  long long x = 0;
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(hi)) throw FieldError{"field \"" + name + "\" is out of range"};
+    x = static_cast<long long>(u);
+  } else if (v.is_number_integer()) {
+    x = v.get<std::int64_t>();
+  } else {
+    throw FieldError{"field \"" + name + "\" must be an integer"};
+  }
+  if (x < lo || x > hi) {
+    throw FieldError{"field \"" + name + "\" must be between " + std::to_string(lo) + " and " +
+                     std::to_string(hi) + ", not " + std::to_string(x)};
+  }
+  return x;
+}
+
+int int_field(const json& obj, const std::string& path, std::string_view key, long long lo = 0,
+              long long hi = std::numeric_limits<int>::max()) {
+  return static_cast<int>(integer(field(obj, path, key), at_path(path, key), lo, hi));
+}
+
+double number_field(const json& obj, const std::string& path, std::string_view key) {
+  const json& v = field(obj, path, key);
+  if (!v.is_number()) throw FieldError{"field \"" + at_path(path, key) + "\" must be a number"};
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw FieldError{"field \"" + at_path(path, key) + "\" must be finite"};
+  return x;
+}
+
+bool bool_field(const json& obj, const std::string& path, std::string_view key) {
+  const json& v = field(obj, path, key);
+  if (!v.is_boolean()) throw FieldError{"field \"" + at_path(path, key) + "\" must be true or false"};
+  return v.get<bool>();
+}
+
+std::string string_value(const json& v, const std::string& name) {
+  if (!v.is_string()) throw FieldError{"field \"" + name + "\" must be a string"};
+  return v.get<std::string>();
+}
+
+std::string string_field(const json& obj, const std::string& path, std::string_view key) {
+  return string_value(field(obj, path, key), at_path(path, key));
+}
+
+std::optional<std::string> optional_string(const json& obj, const std::string& path,
+                                           std::string_view key) {
+  if (!has(obj, key)) return std::nullopt;
+  return string_field(obj, path, key);
+}
+
+const json& array_field(const json& obj, const std::string& path, std::string_view key) {
+  const json& v = field(obj, path, key);
+  if (!v.is_array()) throw FieldError{"field \"" + at_path(path, key) + "\" must be an array"};
+  return v;
+}
+
+std::string index_path(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+Action action_value(const json& v, const std::string& name) {
+  const std::string s = string_value(v, name);
+  const auto a = parse_action(s);
+  if (!a) {
+    throw FieldError{"field \"" + name + "\" must be one of stay, E, NE, N, NW, W, SW, S, SE, not \"" +
+                     s.substr(0, 32) + "\""};
+  }
+  return *a;
+}
+
+std::vector<Action> actions_field(const json& obj, const std::string& path, std::string_view key) {
+  const json& a = array_field(obj, path, key);
+  std::vector<Action> out;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    out.push_back(action_value(a[i], index_path(at_path(path, key), i)));
+  return out;
+}
+
+constexpr long long kMaxCoordinate = 1 << 20;
+
+Cell cell_value(const json& v, const std::string& name, std::size_t size = 2) {
+  if (!v.is_array() || v.size() != size) {
+    throw FieldError{"field \"" + name + "\" must be an array of " + std::to_string(size) +
+                     (size == 2 ? " integers [row, col]" : " values [row, col, ...]")};
+  }
+  return {static_cast<int>(integer(v[0], name + "[0]", 0, kMaxCoordinate)),
+          static_cast<int>(integer(v[1], name + "[1]", 0, kMaxCoordinate))};
+}
+
+std::vector<Cell> cells_field(const json& obj, const std::string& path, std::string_view key) {
+  const json& a = array_field(obj, path, key);
+  std::vector<Cell> out;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    out.push_back(cell_value(a[i], index_path(at_path(path, key), i)));
+  return out;
+}
+
+Pose pose_value(const json& v, const std::string& name) {
+  if (!v.is_object()) throw FieldError{"field \"" + name + "\" must be a pose {row, col, heading}"};
+  Pose p;
+  p.cell.row = static_cast<int>(integer(field(v, name, "row"), name + ".row", 0, kMaxCoordinate));
+  p.cell.col = static_cast<int>(integer(field(v, name, "col"), name + ".col", 0, kMaxCoordinate));
+  const std::string h = string_field(v, name, "heading");
+  const auto heading = parse_heading(h);
+  if (!heading) {
+    throw FieldError{"field \"" + name + ".heading\" must be one of E, NE, N, NW, W, SW, S, SE, not \"" +
+                     h.substr(0, 32) + "\""};
+  }
+  p.heading = *heading;
+  return p;
+}
+
+Pose pose_field(const json& obj, const std::string& path, std::string_view key) {
+  return pose_value(field(obj, path, key), at_path(path, key));
+}
+
+CostParts parts_field(const json& obj, const std::string& path) {
+  const json& p = field(obj, path, "parts");
+  const std::string name = at_path(path, "parts");
+  CostParts c;
+  c.cdp_distance = int_field(p, name, "cdp_distance", std::numeric_limits<int>::min());
+  c.task = int_field(p, name, "task", std::numeric_limits<int>::min());
+  c.cone_steps = int_field(p, name, "cone_steps");
+  c.end_depth = int_field(p, name, "end_depth");
+  c.caught = bool_field(p, name, "caught");
+  c.value = number_field(p, name, "value");
+  return c;
+}
+
+std::string status_field(const json& obj) {
+  const std::string s = string_field(obj, "", "status");
+  for (const char* known : {"waiting", "running", "paused", "hider_away", "ended"}) {
+    if (s == known) return s;
+  }
+  throw FieldError{"field \"status\" must be waiting, running, paused, hider_away or ended, not \"" +
+                   s.substr(0, 32) + "\""};
+}
+
+MapLayout read_map_layout(const json& m) {
+  const std::string path = "map";
+  if (!m.is_object()) throw FieldError{"field \"map\" must be an object"};
+  MapLayout l;
+  l.name = string_field(m, path, "name");
+  l.rows = int_field(m, path, "rows", 1, kMaxCoordinate);
+  l.cols = int_field(m, path, "cols", 1, kMaxCoordinate);
+  l.cell_size = number_field(m, path, "cell_size");
+  l.connectivity = int_field(m, path, "connectivity", 4, 8);
+  if (l.connectivity != 4 && l.connectivity != 8)
+    throw FieldError{"field \"map.connectivity\" must be 4 or 8"};
+  const json& fov = field(m, path, "field_of_view");
+  l.field_of_view.angle_degrees = number_field(fov, "map.field_of_view", "angle");
+  l.field_of_view.range_cells = number_field(fov, "map.field_of_view", "range");
+  if (!has(m, "grid")) return l;
+  const json& legend = field(m, path, "legend");
+  if (!legend.is_object()) throw FieldError{"field \"map.legend\" must be an object"};
+  for (const auto& [symbol, meaning] : legend.items()) {
+    if (symbol.size() != 1)
+      throw FieldError{"field \"map.legend\" has the key \"" + symbol.substr(0, 16) +
+                       "\", not one character"};
+    l.legend.emplace_back(symbol[0], string_value(meaning, "map.legend." + symbol));
+  }
+  const json& grid = array_field(m, path, "grid");
+  if (grid.size() != static_cast<std::size_t>(l.rows))
+    throw FieldError{"field \"map.grid\" has " + std::to_string(grid.size()) + " rows, not " +
+                     std::to_string(l.rows)};
+  for (std::size_t r = 0; r < grid.size(); ++r) {
+    const std::string name = index_path("map.grid", r);
+    std::string line = string_value(grid[r], name);
+    if (line.size() != static_cast<std::size_t>(l.cols))
+      throw FieldError{"field \"" + name + "\" has " + std::to_string(line.size()) +
+                       " symbols, not " + std::to_string(l.cols)};
+    for (char ch : line) {
+      bool known = false;
+      for (const auto& [symbol, meaning] : l.legend) known = known || symbol == ch;
+      if (!known)
+        throw FieldError{"field \"" + name + "\" holds '" + std::string(1, ch) +
+                         "', which is not in map.legend"};
+    }
+    l.grid.push_back(std::move(line));
+  }
+  auto on_map = [&](const Cell& c, const std::string& name) {
+    if (c.row >= l.rows || c.col >= l.cols)
+      throw FieldError{"field \"" + name + "\" is off the " + std::to_string(l.rows) + " x " +
+                       std::to_string(l.cols) + " map"};
+  };
+  const json& objects = array_field(m, path, "objects");
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const std::string name = index_path("map.objects", i);
+    MapLayout::Object o;
+    o.name = string_field(objects[i], name, "name");
+    const std::string symbol = string_field(objects[i], name, "symbol");
+    if (symbol.size() != 1) throw FieldError{"field \"" + name + ".symbol\" must be one character"};
+    o.symbol = symbol[0];
+    o.cells = cells_field(objects[i], name, "cells");
+    for (std::size_t k = 0; k < o.cells.size(); ++k) on_map(o.cells[k], index_path(name + ".cells", k));
+    l.objects.push_back(std::move(o));
+  }
+  const json& spots = array_field(m, path, "hiding_spots");
+  for (std::size_t i = 0; i < spots.size(); ++i) {
+    const std::string name = index_path("map.hiding_spots", i);
+    MapLayout::Spot s;
+    s.name = string_field(spots[i], name, "name");
+    s.cell = cell_value(field(spots[i], name, "cell"), name + ".cell");
+    on_map(s.cell, name + ".cell");
+    s.object = string_field(spots[i], name, "object");
+    l.hiding_spots.push_back(std::move(s));
+  }
+  return l;
+}
+
+PlanView read_plan(const json& p) {
+  const std::string path = "plan";
+  if (!p.is_object()) throw FieldError{"field \"plan\" must be an object or null"};
+  PlanView v;
+  v.action = action_value(field(p, path, "action"), "plan.action");
+  v.strategy = string_field(p, path, "strategy");
+  v.cost = number_field(p, path, "cost");
+  v.queue = actions_field(p, path, "queue");
+  v.expanded = integer(field(p, path, "expanded"), "plan.expanded", 0,
+                       std::numeric_limits<long long>::max());
+  v.critical_in_radius = cells_field(p, path, "critical_in_radius");
+  const json& strategies = array_field(p, path, "strategies");
+  for (std::size_t i = 0; i < strategies.size(); ++i) {
+    const std::string name = index_path("plan.strategies", i);
+    PlanStrategyView s;
+    s.strategy = string_field(strategies[i], name, "strategy");
+    s.cost = number_field(strategies[i], name, "cost");
+    s.parts = parts_field(strategies[i], name);
+    s.actions = actions_field(strategies[i], name, "actions");
+    v.strategies.push_back(std::move(s));
+  }
+  const json& tree = array_field(p, path, "tree");
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    const std::string name = index_path("plan.tree", i);
+    PlanNodeView n;
+    n.parent = int_field(tree[i], name, "parent", -1);
+    n.depth = int_field(tree[i], name, "depth");
+    if (i == 0 && (n.parent != -1 || n.depth != 0))
+      throw FieldError{"field \"" + name + "\" must be the root: parent -1, depth 0"};
+    if (i > 0) {
+      if (n.parent < 0 || static_cast<std::size_t>(n.parent) >= i)
+        throw FieldError{"field \"" + name + ".parent\" must name an earlier node, not " +
+                         std::to_string(n.parent)};
+      if (n.depth != v.tree[static_cast<std::size_t>(n.parent)].depth + 1)
+        throw FieldError{"field \"" + name + ".depth\" must be one more than its parent's"};
+    }
+    n.action = action_value(field(tree[i], name, "action"), name + ".action");
+    n.seeker = pose_field(tree[i], name, "seeker");
+    const json& hider = array_field(tree[i], name, "hider");
+    if (hider.size() != strategies.size())
+      throw FieldError{"field \"" + name + ".hider\" must hold one pose per strategy (" +
+                       std::to_string(strategies.size()) + ")"};
+    for (std::size_t k = 0; k < hider.size(); ++k)
+      n.hider.push_back(pose_value(hider[k], index_path(name + ".hider", k)));
+    n.parts = parts_field(tree[i], name);
+    n.cost = number_field(tree[i], name, "cost");
+    n.chosen = bool_field(tree[i], name, "chosen");
+    v.tree.push_back(std::move(n));
+  }
+  return v;
+}
+
+void check_version(const json& obj) {
+  const int version = int_field(obj, "", "version");
+  if (version != kProtocolVersion)
+    throw FieldError{"the server speaks protocol version " + std::to_string(version) +
+                     ", this client " + std::to_string(kProtocolVersion)};
+}
+
+WelcomeMessage read_welcome(const json& obj) {
+  check_version(obj);
+  WelcomeMessage w;
+  const std::string role = string_field(obj, "", "role");
+  const auto r = parse_role(role);
+  if (!r) throw FieldError{"field \"role\" must be hider, inspector or spectator, not \"" + role.substr(0, 32) + "\""};
+  w.role = *r;
+  w.room = string_field(obj, "", "room");
+  w.resume_token = optional_string(obj, "", "resume_token");
+  w.map = field(obj, "", "map");
+  read_map_layout(w.map);  // checked here; the client reads it typed with parse_map_layout
+  w.show_map = bool_field(obj, "", "show_map");
+  w.your_strategy = optional_string(obj, "", "your_strategy");
+  w.hider_strategy = optional_string(obj, "", "hider_strategy");
+  w.method = optional_string(obj, "", "method");
+  if (has(obj, "strategies")) {
+    const json& s = array_field(obj, "", "strategies");
+    for (std::size_t i = 0; i < s.size(); ++i)
+      w.strategies.push_back(string_value(s[i], index_path("strategies", i)));
+  }
+  w.step_limit = int_field(obj, "", "step_limit", 1);
+  w.step_period_ms = int_field(obj, "", "step_period_ms");
+  w.status = status_field(obj);
+  return w;
+}
+
+StateMessage read_state(const json& obj) {
+  StateMessage m;
+  m.step = int_field(obj, "", "step");
+  m.step_limit = int_field(obj, "", "step_limit", 1);
+  m.hider = pose_field(obj, "", "hider");
+  m.view = cells_field(obj, "", "view");
+  if (has(obj, "blocked_in_view")) {
+    const json& b = array_field(obj, "", "blocked_in_view");
+    std::vector<std::pair<Cell, char>> blocked;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const std::string name = index_path("blocked_in_view", i);
+      const Cell c = cell_value(b[i], name, 3);
+      const std::string symbol = string_value(b[i][2], name + "[2]");
+      if (symbol.size() != 1) throw FieldError{"field \"" + name + "[2]\" must be one character"};
+      blocked.emplace_back(c, symbol[0]);
+    }
+    m.blocked_in_view = std::move(blocked);
+  }
+  if (has(obj, "seeker")) m.seeker = pose_field(obj, "", "seeker");
+  m.status = status_field(obj);
+  return m;
+}
+
+InspectMessage read_inspect(const json& obj) {
+  InspectMessage m;
+  m.step = int_field(obj, "", "step");
+  m.step_limit = int_field(obj, "", "step_limit", 1);
+  m.hider = pose_field(obj, "", "hider");
+  m.seeker = pose_field(obj, "", "seeker");
+  m.hider_sees_seeker = bool_field(obj, "", "hider_sees_seeker");
+  m.seeker_sees_hider = bool_field(obj, "", "seeker_sees_hider");
+  if (has(obj, "hider_action")) m.hider_action = action_value(obj.at("hider_action"), "hider_action");
+  if (has(obj, "seeker_action")) m.seeker_action = action_value(obj.at("seeker_action"), "seeker_action");
+  m.hider_input = optional_string(obj, "", "hider_input");
+  const json& belief = array_field(obj, "", "belief");
+  for (std::size_t i = 0; i < belief.size(); ++i) {
+    const std::string name = index_path("belief", i);
+    const double p = number_field(belief[i], name, "p");
+    if (p < 0 || p > 1) throw FieldError{"field \"" + name + ".p\" must be between 0 and 1"};
+    m.belief.emplace_back(string_field(belief[i], name, "strategy"), p);
+  }
+  m.mode = string_field(obj, "", "mode");
+  m.planning_ms = number_field(obj, "", "planning_ms");
+  m.overrun = bool_field(obj, "", "overrun");
+  m.plan = field(obj, "", "plan");
+  if (!m.plan.is_null()) read_plan(m.plan);  // checked; read typed with parse_plan
+  m.status = status_field(obj);
+  return m;
+}
+
+CdpMapMessage read_cdp_map(const json& obj) {
+  CdpMapMessage m;
+  m.theta = int_field(obj, "", "theta");
+  m.radius = int_field(obj, "", "radius");
+  const json& d = array_field(obj, "", "divergence");
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const std::string name = index_path("divergence", i);
+    const Cell c = cell_value(d[i], name, 3);
+    m.divergence.emplace_back(c, static_cast<int>(integer(d[i][2], name + "[2]", 0, 1 << 20)));
+  }
+  m.critical = cells_field(obj, "", "critical");
+  return m;
+}
+
+EndMessage read_end(const json& obj) {
+  EndMessage e;
+  e.outcome = string_field(obj, "", "outcome");
+  if (e.outcome != "caught" && e.outcome != "escaped" && e.outcome != "abandoned")
+    throw FieldError{"field \"outcome\" must be caught, escaped or abandoned, not \"" +
+                     e.outcome.substr(0, 32) + "\""};
+  e.step = int_field(obj, "", "step");
+  return e;
+}
+
+ErrorNotice read_error(const json& obj) {
+  const std::string code = string_field(obj, "", "code");
+  const auto c = parse_error_code(code);
+  if (!c) throw FieldError{"field \"code\" is not an error code of protocol 1: \"" + code.substr(0, 32) + "\""};
+  return ErrorNotice{ProtocolError{*c, string_field(obj, "", "message")}};
+}
+
+}  // namespace
+
+Parsed<ServerMessage> parse_server_message(std::string_view text) noexcept {
+  try {
+    const json obj = json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (obj.is_discarded())
+      return ProtocolError{ErrorCode::BadJson, "the message is not valid JSON"};
+    if (!obj.is_object())
+      return ProtocolError{ErrorCode::BadJson, "the message must be a JSON object"};
+    const std::string type = string_field(obj, "", "type");
+    if (type == "welcome") return ServerMessage{read_welcome(obj)};
+    if (type == "state") return ServerMessage{read_state(obj)};
+    if (type == "inspect") return ServerMessage{read_inspect(obj)};
+    if (type == "cdp_map") return ServerMessage{read_cdp_map(obj)};
+    if (type == "end") return ServerMessage{read_end(obj)};
+    if (type == "error") return ServerMessage{read_error(obj)};
+    if (type == "pong") return ServerMessage{Pong{}};
+    return ProtocolError{ErrorCode::UnknownType,
+                         "unknown message type \"" + type.substr(0, 64) +
+                             "\" (expected welcome, state, inspect, cdp_map, end, error or pong)"};
+  } catch (const FieldError& e) {
+    return ProtocolError{ErrorCode::BadField, e.message};
+  } catch (const std::exception& e) {
+    return ProtocolError{ErrorCode::BadJson, std::string("the message could not be read: ") + e.what()};
+  }
+}
+
+Parsed<MapLayout> parse_map_layout(const json& map) noexcept {
+  try {
+    return read_map_layout(map);
+  } catch (const FieldError& e) {
+    return ProtocolError{ErrorCode::BadField, e.message};
+  } catch (const std::exception& e) {
+    return ProtocolError{ErrorCode::BadJson, std::string("the map could not be read: ") + e.what()};
+  }
+}
+
+Parsed<PlanView> parse_plan(const json& plan) noexcept {
+  try {
+    return read_plan(plan);
+  } catch (const FieldError& e) {
+    return ProtocolError{ErrorCode::BadField, e.message};
+  } catch (const std::exception& e) {
+    return ProtocolError{ErrorCode::BadJson, std::string("the plan could not be read: ") + e.what()};
+  }
+}
 
 }  // namespace cdp::server

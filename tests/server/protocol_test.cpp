@@ -135,5 +135,270 @@ TEST(Protocol, PlanJsonCarriesTheBoundedTree) {
   EXPECT_EQ(j.at("tree").at(0).at("hider").size(), static_cast<std::size_t>(env->bank->size()));
 }
 
+// ---- the server's messages read back: to_json -> parse_server_message gives the same fields ----
+
+template <typename T>
+T parse_as(const json& j) {
+  const auto p = parse_server_message(j.dump());
+  EXPECT_TRUE(p.ok()) << (p.ok() ? "" : p.error().message) << "\n" << j.dump();
+  if (!p.ok()) return T{};
+  EXPECT_TRUE(std::holds_alternative<T>(p.value())) << j.dump();
+  return std::holds_alternative<T>(p.value()) ? std::get<T>(p.value()) : T{};
+}
+
+ProtocolError server_error_of(const json& j) {
+  const auto p = parse_server_message(j.dump());
+  EXPECT_FALSE(p.ok()) << j.dump();
+  return p.ok() ? ProtocolError{ErrorCode::Internal, ""} : p.error();
+}
+
+TEST(ProtocolServerMessages, WelcomeRoundTripsForEachRole) {
+  const auto env = test::environment("small-dense-room");
+  WelcomeMessage w;
+  w.role = Role::Inspector;
+  w.room = "KQWZB";
+  w.map = map_layout_json(env->world->map());
+  w.show_map = true;
+  w.hider_strategy = "behind-cabinet";
+  w.method = "cdp";
+  for (const auto& s : env->bank->strategies()) w.strategies.push_back(s.name());
+  w.step_limit = 77;
+  w.step_period_ms = 250;
+  w.status = "paused";
+  const auto r = parse_as<WelcomeMessage>(to_json(w));
+  EXPECT_EQ(r.role, Role::Inspector);
+  EXPECT_EQ(r.room, "KQWZB");
+  EXPECT_EQ(r.map, w.map);
+  EXPECT_TRUE(r.show_map);
+  EXPECT_EQ(r.hider_strategy, w.hider_strategy);
+  EXPECT_EQ(r.method, w.method);
+  EXPECT_EQ(r.strategies, w.strategies);
+  EXPECT_FALSE(r.your_strategy);
+  EXPECT_FALSE(r.resume_token);
+  EXPECT_EQ(r.step_limit, 77);
+  EXPECT_EQ(r.step_period_ms, 250);
+  EXPECT_EQ(r.status, "paused");
+
+  WelcomeMessage h;
+  h.role = Role::Hider;
+  h.room = "ABCDE";
+  h.map = map_size_json(env->world->map());
+  h.show_map = false;
+  h.your_strategy = "behind-desk";
+  h.resume_token = "9b1c";
+  h.status = "waiting";
+  const auto rh = parse_as<WelcomeMessage>(to_json(h));
+  EXPECT_EQ(rh.role, Role::Hider);
+  EXPECT_EQ(rh.your_strategy, h.your_strategy);
+  EXPECT_EQ(rh.resume_token, h.resume_token);
+  EXPECT_FALSE(rh.show_map);
+  EXPECT_TRUE(rh.strategies.empty());
+}
+
+TEST(ProtocolServerMessages, MapLayoutReadsBackTheMap) {
+  const auto env = test::environment("small-dense-room");
+  const Map& map = env->world->map();
+  const auto l = parse_map_layout(map_layout_json(map));
+  ASSERT_TRUE(l.ok()) << l.error().message;
+  EXPECT_EQ(l.value().name, map.name);
+  EXPECT_EQ(l.value().rows, map.grid.rows());
+  EXPECT_EQ(l.value().cols, map.grid.cols());
+  EXPECT_DOUBLE_EQ(l.value().cell_size, map.cell_size_m);
+  EXPECT_DOUBLE_EQ(l.value().field_of_view.angle_degrees, map.field_of_view.angle_degrees);
+  EXPECT_DOUBLE_EQ(l.value().field_of_view.range_cells, map.field_of_view.range_cells);
+  ASSERT_TRUE(l.value().has_layout());
+  for (int r = 0; r < map.grid.rows(); ++r) {
+    for (int c = 0; c < map.grid.cols(); ++c) {
+      EXPECT_EQ(l.value().grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)],
+                map_symbol(map, {r, c}));
+    }
+  }
+  ASSERT_EQ(l.value().hiding_spots.size(), map.hiding_spots.size());
+  for (std::size_t i = 0; i < map.hiding_spots.size(); ++i) {
+    EXPECT_EQ(l.value().hiding_spots[i].name, map.hiding_spots[i].name);
+    EXPECT_EQ(l.value().hiding_spots[i].cell, map.hiding_spots[i].cell);
+  }
+  EXPECT_EQ(l.value().objects.size(), map.grid.object_names().size());
+
+  const auto size_only = parse_map_layout(map_size_json(map));
+  ASSERT_TRUE(size_only.ok());
+  EXPECT_FALSE(size_only.value().has_layout());
+
+  json bad = map_layout_json(map);
+  bad["grid"][3] = "#..";
+  EXPECT_NE(parse_map_layout(bad).error().message.find("map.grid[3]"), std::string::npos);
+  bad = map_layout_json(map);
+  bad["grid"][2] = std::string(static_cast<std::size_t>(map.grid.cols()), '?');
+  EXPECT_NE(parse_map_layout(bad).error().message.find("legend"), std::string::npos);
+  bad = map_layout_json(map);
+  bad["hiding_spots"][0]["cell"] = json::array({999, 1});
+  EXPECT_NE(parse_map_layout(bad).error().message.find("map.hiding_spots[0].cell"),
+            std::string::npos);
+}
+
+TEST(ProtocolServerMessages, StateRoundTripsWithAndWithoutTheSeeker) {
+  StateMessage m;
+  m.step = 12;
+  m.step_limit = 100;
+  m.hider = {{3, 4}, Heading::NE};
+  m.view = {{3, 4}, {2, 5}, {1, 5}};
+  m.status = "running";
+  auto r = parse_as<StateMessage>(to_json(m));
+  EXPECT_EQ(r.step, 12);
+  EXPECT_EQ(r.hider, m.hider);
+  EXPECT_EQ(r.view, m.view);
+  EXPECT_FALSE(r.seeker);
+  EXPECT_FALSE(r.blocked_in_view);
+  m.seeker = Pose{{1, 5}, Heading::W};
+  m.blocked_in_view = std::vector<std::pair<Cell, char>>{{{2, 6}, '#'}, {{1, 6}, 'B'}};
+  m.status = "ended";
+  r = parse_as<StateMessage>(to_json(m));
+  EXPECT_EQ(r.seeker, m.seeker);
+  EXPECT_EQ(r.blocked_in_view, m.blocked_in_view);
+  EXPECT_EQ(r.status, "ended");
+}
+
+TEST(ProtocolServerMessages, InspectRoundTripsWithItsPlan) {
+  const auto env = test::environment("small-dense-room");
+  RhpPlanner planner(*env->bank, *env->cdp);
+  const Eigen::VectorXd belief =
+      Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
+  const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
+  InspectMessage m;
+  m.step = 5;
+  m.step_limit = 100;
+  m.hider = {{9, 9}, Heading::S};
+  m.seeker = {{12, 12}, Heading::N};
+  m.hider_sees_seeker = true;
+  m.seeker_sees_hider = true;
+  m.hider_action = Action::S;
+  m.seeker_action = Action::N;
+  m.hider_input = "S";
+  for (int i = 0; i < env->bank->size(); ++i)
+    m.belief.emplace_back(env->bank->strategy(i).name(), belief[i]);
+  m.mode = "plan";
+  m.planning_ms = 1.75;
+  m.overrun = true;
+  m.plan = plan_json(plan, *env->bank);
+  m.status = "running";
+  const auto r = parse_as<InspectMessage>(to_json(m));
+  EXPECT_EQ(r.step, 5);
+  EXPECT_EQ(r.hider, m.hider);
+  EXPECT_EQ(r.seeker, m.seeker);
+  EXPECT_TRUE(r.hider_sees_seeker);
+  EXPECT_EQ(r.hider_action, Action::S);
+  EXPECT_EQ(r.seeker_action, Action::N);
+  EXPECT_EQ(r.hider_input, "S");
+  EXPECT_EQ(r.belief, m.belief);
+  EXPECT_EQ(r.mode, "plan");
+  EXPECT_DOUBLE_EQ(r.planning_ms, 1.75);
+  EXPECT_TRUE(r.overrun);
+  EXPECT_EQ(r.plan, m.plan);
+
+  const auto v = parse_plan(r.plan);
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  const PlanView& p = v.value();
+  EXPECT_EQ(p.action, plan.action);
+  EXPECT_EQ(p.strategy, env->bank->strategy(plan.strategy).name());
+  EXPECT_DOUBLE_EQ(p.cost, plan.cost);
+  EXPECT_EQ(p.queue, plan.queue);
+  EXPECT_EQ(p.expanded, plan.expanded);
+  ASSERT_EQ(p.tree.size(), plan.tree.size());
+  for (std::size_t i = 0; i < plan.tree.size(); ++i) {
+    EXPECT_EQ(p.tree[i].parent, plan.tree[i].parent);
+    EXPECT_EQ(p.tree[i].depth, plan.tree[i].depth);
+    EXPECT_EQ(p.tree[i].action, plan.tree[i].action);
+    EXPECT_EQ(p.tree[i].seeker, plan.tree[i].seeker);
+    EXPECT_EQ(p.tree[i].hider, plan.tree[i].hider);
+    EXPECT_EQ(p.tree[i].chosen, plan.tree[i].chosen);
+    EXPECT_DOUBLE_EQ(p.tree[i].cost, plan.tree[i].cost);
+    EXPECT_EQ(p.tree[i].parts.task, plan.tree[i].parts.task);
+    EXPECT_EQ(p.tree[i].parts.caught, plan.tree[i].parts.caught);
+  }
+  ASSERT_EQ(p.strategies.size(), plan.strategies.size());
+  for (std::size_t i = 0; i < plan.strategies.size(); ++i) {
+    EXPECT_EQ(p.strategies[i].actions, plan.strategies[i].actions);
+    EXPECT_DOUBLE_EQ(p.strategies[i].cost, plan.strategies[i].cost);
+    EXPECT_EQ(p.strategies[i].parts.cdp_distance, plan.strategies[i].parts.cdp_distance);
+  }
+  ASSERT_EQ(p.critical_in_radius.size(), plan.critical_in_radius.size());
+  for (std::size_t i = 0; i < plan.critical_in_radius.size(); ++i)
+    EXPECT_EQ(p.critical_in_radius[i], env->world->cell_of(plan.critical_in_radius[i]));
+
+  // A tree whose node names a later parent, or a missing hider pose, is refused by name.
+  json bad = m.plan;
+  ASSERT_GE(bad["tree"].size(), 2u);
+  bad["tree"][1]["parent"] = 5;
+  EXPECT_NE(parse_plan(bad).error().message.find("plan.tree[1].parent"), std::string::npos);
+  bad = m.plan;
+  bad["tree"][1]["hider"].erase(0);
+  EXPECT_NE(parse_plan(bad).error().message.find("plan.tree[1].hider"), std::string::npos);
+  json inspect = to_json(m);
+  inspect["plan"]["tree"][0]["seeker"]["heading"] = "up";
+  EXPECT_NE(server_error_of(inspect).message.find("plan.tree[0].seeker.heading"),
+            std::string::npos);
+}
+
+TEST(ProtocolServerMessages, CdpMapEndErrorPongRoundTrip) {
+  const auto env = test::environment("small-dense-room");
+  const auto m = parse_as<CdpMapMessage>(cdp_map_message(*env->cdp, *env->world, 8));
+  EXPECT_EQ(m.theta, env->cdp->theta());
+  EXPECT_EQ(m.radius, 8);
+  ASSERT_EQ(m.divergence.size(), static_cast<std::size_t>(env->cdp->node_count()));
+  std::size_t critical = 0;
+  for (int n = 0; n < env->cdp->node_count(); ++n) {
+    EXPECT_EQ(m.divergence[static_cast<std::size_t>(n)].first, env->world->cell_of(n));
+    EXPECT_EQ(m.divergence[static_cast<std::size_t>(n)].second, env->cdp->divergence(n));
+    critical += env->cdp->critical(n) ? 1 : 0;
+  }
+  EXPECT_EQ(m.critical.size(), critical);
+
+  const auto e = parse_as<EndMessage>(end_message("caught", 37));
+  EXPECT_EQ(e.outcome, "caught");
+  EXPECT_EQ(e.step, 37);
+  const auto err = parse_as<ErrorNotice>(error_message(ErrorCode::OutOfTurn, "wrong step"));
+  EXPECT_EQ(err.error.code, ErrorCode::OutOfTurn);
+  EXPECT_EQ(err.error.message, "wrong step");
+  EXPECT_TRUE(parse_server_message(pong_message().dump()).ok());
+  EXPECT_TRUE(std::holds_alternative<Pong>(parse_server_message(pong_message().dump()).value()));
+  for (int i = 0; i <= static_cast<int>(ErrorCode::BadRequest); ++i)
+    EXPECT_EQ(parse_error_code(error_code_name(static_cast<ErrorCode>(i))), static_cast<ErrorCode>(i));
+}
+
+TEST(ProtocolServerMessages, BadServerMessagesNameWhatIsWrong) {
+  EXPECT_EQ(parse_server_message("{").error().code, ErrorCode::BadJson);
+  EXPECT_EQ(parse_server_message("[]").error().code, ErrorCode::BadJson);
+  EXPECT_EQ(parse_server_message(R"({"type":"welcomed"})").error().code, ErrorCode::UnknownType);
+  EXPECT_EQ(parse_server_message(R"({"step":1})").error().code, ErrorCode::BadField);
+  EXPECT_NE(server_error_of(end_message("won", 3)).message.find("outcome"), std::string::npos);
+  EXPECT_NE(server_error_of(json{{"type", "error"}, {"code", "oops"}, {"message", ""}})
+                .message.find("code"),
+            std::string::npos);
+  StateMessage s;
+  s.status = "running";
+  json j = to_json(s);
+  j["hider"]["heading"] = "NNE";
+  EXPECT_NE(server_error_of(j).message.find("hider.heading"), std::string::npos);
+  j = to_json(s);
+  j["view"] = json::array({json::array({1})});
+  EXPECT_NE(server_error_of(j).message.find("view[0]"), std::string::npos);
+  j = to_json(s);
+  j["status"] = "sleeping";
+  EXPECT_NE(server_error_of(j).message.find("status"), std::string::npos);
+  WelcomeMessage w;
+  w.status = "waiting";
+  w.map = json{{"name", "m"}};
+  EXPECT_NE(server_error_of(to_json(w)).message.find("map.rows"), std::string::npos);
+  j = to_json(w);
+  j["version"] = 2;
+  EXPECT_NE(server_error_of(j).message.find("version"), std::string::npos);
+  InspectMessage in;
+  in.status = "running";
+  in.mode = "start";
+  j = to_json(in);
+  j["belief"] = json::array({{{"strategy", "a"}, {"p", 1.5}}});
+  EXPECT_NE(server_error_of(j).message.find("belief[0].p"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace cdp::server

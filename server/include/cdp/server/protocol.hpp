@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "cdp/game/match.hpp"
+#include "cdp/planning/rhp_planner.hpp"
 #include "cdp/world/map.hpp"
 
 namespace cdp {
@@ -231,5 +232,107 @@ nlohmann::json end_message(std::string_view outcome, int step);
 nlohmann::json error_message(const ProtocolError& e);
 nlohmann::json error_message(ErrorCode code, std::string message);
 nlohmann::json pong_message();
+
+// ---- server -> client, as a client reads it --------------------------------------------------
+//
+// The desktop client (and the tests) read the server's messages back into the structs above
+// (WelcomeMessage, StateMessage, InspectMessage) and the ones below, so that one definition
+// serves both ends: to_json() then parse_server_message() gives the same fields. Like the
+// client-side parsers these never throw; a message that does not have the documented shape is a
+// ProtocolError naming the field (code bad_json, bad_field or unknown_type).
+
+// {"type":"cdp_map","theta":4,"radius":8,"divergence":[[r,c,div],...],"critical":[[r,c],...]}
+struct CdpMapMessage {
+  int theta = 0;
+  int radius = 0;
+  std::vector<std::pair<Cell, int>> divergence;  // every playable cell's strategy_div (Eq. 1)
+  std::vector<Cell> critical;                    // the cells with strategy_div >= theta
+};
+
+// {"type":"end","outcome":"caught","step":37}
+struct EndMessage {
+  std::string outcome;  // caught, escaped, abandoned
+  int step = 0;
+};
+
+// {"type":"error","code":"out_of_turn","message":"..."}: the error the server reported.
+struct ErrorNotice {
+  ProtocolError error;
+};
+
+// {"type":"pong"}
+struct Pong {};
+
+using ServerMessage =
+    std::variant<WelcomeMessage, StateMessage, InspectMessage, CdpMapMessage, EndMessage,
+                 ErrorNotice, Pong>;
+
+// One server message. A welcome's map is checked with parse_map_layout and an inspect's plan
+// with parse_plan; both are kept as JSON in the structs (the server's shape), and a client reads
+// them typed with the two functions below.
+Parsed<ServerMessage> parse_server_message(std::string_view text) noexcept;
+
+std::optional<ErrorCode> parse_error_code(std::string_view name);
+std::optional<Heading> parse_heading(std::string_view name);
+
+// A welcome's "map": the size and field of view always; the layout (grid, legend, objects,
+// hiding spots) only when the receiver may see it (has_layout()).
+struct MapLayout {
+  struct Object {
+    std::string name;
+    char symbol = 'O';
+    std::vector<Cell> cells;
+  };
+  struct Spot {
+    std::string name;
+    Cell cell;
+    std::string object;
+  };
+  std::string name;
+  int rows = 0;
+  int cols = 0;
+  double cell_size = 0;
+  int connectivity = 8;
+  FieldOfView field_of_view;
+  std::vector<std::string> grid;  // rows x cols symbols; empty without the layout
+  std::vector<std::pair<char, std::string>> legend;
+  std::vector<Object> objects;
+  std::vector<Spot> hiding_spots;
+
+  bool has_layout() const { return !grid.empty(); }
+};
+// Checks that the grid has rows x cols symbols, each in the legend, and every cell on the map.
+Parsed<MapLayout> parse_map_layout(const nlohmann::json& map) noexcept;
+
+// plan_json, read back. Strategies are named as in the bank.
+struct PlanStrategyView {
+  std::string strategy;
+  double cost = 0;
+  CostParts parts;
+  std::vector<Action> actions;
+};
+struct PlanNodeView {
+  int parent = -1;  // an earlier node's index, -1 for the root (node 0)
+  int depth = 0;
+  Action action = Action::Stay;
+  Pose seeker;
+  std::vector<Pose> hider;  // predicted under each strategy, in the bank's order
+  CostParts parts;
+  double cost = 0;
+  bool chosen = false;
+};
+struct PlanView {
+  Action action = Action::Stay;
+  std::string strategy;
+  double cost = 0;
+  std::vector<Action> queue;
+  std::vector<PlanStrategyView> strategies;
+  std::vector<PlanNodeView> tree;
+  std::vector<Cell> critical_in_radius;
+  long long expanded = 0;
+};
+// Checks the tree's shape too: node 0 the only root, every parent an earlier node, a child one
+// deeper than its parent, every node predicting the hider under each strategy.
+Parsed<PlanView> parse_plan(const nlohmann::json& plan) noexcept;
 
 }  // namespace cdp::server
