@@ -4,6 +4,7 @@ add_library(cdp_engine
   src/world/distances.cpp
   src/world/visibility.cpp
   src/world/world.cpp
+  src/world/hiding_spots.cpp
   src/game/match.cpp
   src/hider/behavior_tree.cpp
   src/hider/strategy.cpp
@@ -17,6 +18,7 @@ add_library(cdp_engine
   src/study/experiment.cpp
   src/io/map_file.cpp
   src/io/render.cpp
+  src/io/ros_map.cpp
 )
 target_include_directories(cdp_engine PUBLIC include)
 target_link_libraries(cdp_engine PUBLIC cdp_opencv Eigen3::Eigen PRIVATE yaml-cpp cdp_warnings)

@@ -27,6 +27,7 @@ cdp_test(belief_test)
 cdp_test(cdp_map_test)
 cdp_test(rhp_planner_test)
 cdp_test(seekers_test)
+cdp_test(ros_map_test)
 
 # The command line, as a user meets it: exit codes and messages of cdp-sim.
 add_subdirectory(sim)

@@ -58,4 +58,17 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
 // cdp-sim merge: the shards' episodes.csv into one set of outputs in `out`.
 int merge(const std::filesystem::path& out, const std::vector<std::string>& shard_dirs);
 
+// cdp-sim import-ros: a ROS map_server yaml imported as a map file of our format.
+struct ImportRosOptions {
+  std::string ros_yaml;     // the map_server yaml
+  std::string out;          // the map file to write; its stem is the map's name
+  double cell_m = 0.3;      // game cell side, metres
+  std::string keep_around;  // "X,Y" in metres, or empty for the largest free region
+  int spots = 7;            // hiding spots to choose
+  double fov_angle = 90;
+  double fov_range = 8;
+};
+
+int import_ros(const ImportRosOptions& options);
+
 }  // namespace cdp::sim

@@ -8,8 +8,11 @@
 //   cdp-sim experiment --maps all --methods cdp,distance,random --episodes 20 --out DIR
 //                                         the simulation study (Fig. 5); --shard i/N, --jobs J
 //   cdp-sim merge --out DIR SHARD_DIR...  the shards' results as one study
+//   cdp-sim import-ros MAP.yaml --cell M --out maps/NAME.yaml
+//                                         a ROS map_server map as a map file of ours
 //
-// MAP is a map's name (a file in the maps folder) or a path to a map file.
+// MAP is a map's name (a file in the maps folder) or a path to a map file (ours, or a ROS
+// map_server yaml, imported on the fly with import-ros's defaults).
 
 #include <CLI/CLI.hpp>
 
@@ -164,6 +167,23 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--out", merge_out, "Folder for the merged outputs")->required();
   merge_cmd->add_option("shard_dirs", merge_dirs, "The shards' --out folders")->required();
 
+  cdp::sim::ImportRosOptions ros;
+  auto* ros_cmd = app.add_subcommand("import-ros", "Import a ROS map_server map (yaml + PGM/PNG) as a map file of ours");
+  ros_cmd->add_option("ros_yaml", ros.ros_yaml, "The map_server yaml")->required();
+  ros_cmd->add_option("--out", ros.out, "The map file to write, e.g. maps/lab.yaml (its stem is the map's name)")->required();
+  ros_cmd->add_option("--cell", ros.cell_m, "Game cell side in metres (at least the map's resolution)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  ros_cmd->add_option("--keep-around", ros.keep_around,
+                      "X,Y in metres of the map frame: keep the free region there (default: the largest one)");
+  ros_cmd->add_option("--spots", ros.spots, "Hiding spots to choose by occlusion")->capture_default_str()->check(CLI::Range(1, 26));
+  ros_cmd->add_option("--fov-angle", ros.fov_angle, "The field of view's angle in degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 360.0));
+  ros_cmd->add_option("--fov-range", ros.fov_range, "The field of view's range in cells")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -174,6 +194,7 @@ int main(int argc, char** argv) {
     if (*play_cmd) return cdp::sim::play(cdp::resolve_map(play.map, maps_dir), play);
     if (*exp_cmd) return cdp::sim::experiment(maps_dir, exp);
     if (*merge_cmd) return cdp::sim::merge(merge_out, merge_dirs);
+    if (*ros_cmd) return cdp::sim::import_ros(ros);
   } catch (const std::exception& e) {
     std::cerr << "cdp-sim: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,7 @@
 #include "cdp/io/map_file.hpp"
 
+#include "cdp/io/ros_map.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -374,6 +376,10 @@ Map load_map_file(const std::filesystem::path& file) {
   if (!in) throw MapError(file.string(), 0, 0, "cannot open the file");
   std::ostringstream buf;
   buf << in.rdbuf();
+  // A ROS map_server yaml (it names an `image`, a field ours does not have) is imported with the
+  // default settings of cdp-sim import-ros: 0.3 m cells, the largest free region, 7 hiding
+  // spots. Its name comes from the file's stem, made a valid map name.
+  if (is_ros_map_yaml(buf.str())) return import_ros_map(file, {}).map;
   Map map = parse_map(buf.str(), file.string());
   if (map.name != file.stem().string()) {
     throw MapError(file.string(), 0, 0,

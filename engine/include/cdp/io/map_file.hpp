@@ -34,9 +34,11 @@ class MapError : public std::runtime_error {
 Map parse_map(std::string_view text, const std::string& source);
 
 // Reads and validates a map file. The map's `name` must equal the file's stem.
+// A ROS map_server yaml (one with an `image` field; see io/ros_map.hpp) is imported instead, with
+// the default RosImportOptions, and named after its file (ros_map_default_name).
 Map load_map_file(const std::filesystem::path& file);
 
-// The map files (*.yaml) in a folder, sorted by name.
+// The map files (*.yaml) in a folder, sorted by name: ours and ROS map_server ones alike.
 std::vector<std::filesystem::path> list_map_files(const std::filesystem::path& dir);
 
 // A map given on a command line: a path to a file, or the name of a map in `maps_dir`.

@@ -1,0 +1,104 @@
+#pragma once
+// Occupancy maps in the ROS map_server format (a `.yaml` naming an image, as written by
+// map_saver and read by nav2_map_server), and their import into the project's map format.
+//
+// Reading follows nav2_map_server's loader: the image's pixels become an occupancy grid of -1
+// (unknown) and 0..100 (free .. occupied) by the yaml's `mode`, `negate` and thresholds. Importing
+// then down-samples that grid to game cells, keeps one connected free region, crops to it, and
+// chooses spawn areas and hiding spots where the map has no labels (docs/maps.md, "Importing ROS
+// maps", has every rule and where it departs from map_server).
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cdp/world/map.hpp"
+
+namespace cdp {
+
+// map_server's three ways to turn a pixel into an occupancy value.
+enum class RosMapMode : std::uint8_t { Trinary, Scale, Raw };
+std::string_view ros_map_mode_name(RosMapMode m);
+
+// The fields of a map_server yaml.
+struct RosMapInfo {
+  std::filesystem::path yaml;   // the file read
+  std::filesystem::path image;  // `image`, resolved against the yaml's folder when relative
+  double resolution = 0;        // metres per pixel
+  double origin_x = 0;          // the pose of the image's lower-left corner in the map frame
+  double origin_y = 0;
+  double origin_yaw = 0;        // radians, counter-clockwise
+  bool negate = false;
+  double occupied_thresh = 0;
+  double free_thresh = 0;
+  RosMapMode mode = RosMapMode::Trinary;
+};
+
+// The occupancy values of nav_msgs/OccupancyGrid.
+inline constexpr std::int8_t kRosUnknown = -1;
+inline constexpr std::int8_t kRosFree = 0;
+inline constexpr std::int8_t kRosOccupied = 100;
+
+// The map as map_server would serve it, but kept in image order: row 0 is the image's top row
+// (the map's far side from the origin), so that it prints like the picture.
+struct RosOccupancy {
+  RosMapInfo info;
+  int width = 0;
+  int height = 0;
+  std::vector<std::int8_t> data;  // row-major, width * height: -1, or 0..100
+  std::int8_t at(int row, int col) const {
+    return data[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(col)];
+  }
+};
+
+// True when `text` is a YAML mapping with an `image` key: a map_server file, not one of ours
+// (our format has no such field, so the two cannot be confused).
+bool is_ros_map_yaml(std::string_view text);
+
+// Reads the yaml; errors are MapError at the offending field ("FILE:LINE:COLUMN: message").
+RosMapInfo read_ros_map_info(const std::filesystem::path& yaml);
+RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path& yaml);
+
+// Reads the yaml and its image and interprets every pixel as nav2_map_server does.
+RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml);
+
+// How an occupancy value counts for the game. Occupied only at 100 and free below it, as nav2's
+// costmap static layer reads a map by default (lethal_threshold 100, trinary_costmap): the
+// intermediate values of `scale` and `raw` maps are passable, only -1 is unknown.
+enum class PixelClass : std::uint8_t { Free, Occupied, Unknown };
+PixelClass classify(std::int8_t occupancy);
+
+struct RosImportOptions {
+  double cell_m = 0.3;  // the game cell's side in metres, >= the map's resolution
+  // Keep the connected free region holding this point of the map frame (metres), instead of the
+  // largest one.
+  std::optional<std::pair<double, double>> keep_around;
+  int spot_count = 7;  // hiding spots to choose, 1..26
+  FieldOfView field_of_view;
+  std::string name;  // the map's name; empty: made from the yaml's file name
+};
+
+// What an import made, for the command's report and the tests.
+struct RosImport {
+  RosOccupancy occupancy;
+  Map map;            // parsed back from `yaml`, so it is exactly what a file would load
+  std::string yaml;   // the map in the project's format
+  int region_cells = 0;          // playable cells kept
+  int other_regions = 0;         // free regions dropped
+  int dropped_cells = 0;         // their cells
+  int pixels_per_cell_side = 0;  // rounded, for the report
+  std::vector<int> spot_scores;  // each hiding spot's visibility score, in spot order
+};
+
+// Imports `yaml` with `options`. Errors (bad yaml, unreadable image, no playable area, a
+// --keep-around point outside the free space) are MapError naming the file and what is wrong.
+RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptions& options);
+
+// The name a map imported from `yaml` gets by default: the file's stem in lowercase, other
+// characters than letters and digits turned into '-'.
+std::string ros_map_default_name(const std::filesystem::path& yaml);
+
+}  // namespace cdp

@@ -1,0 +1,40 @@
+#pragma once
+// Spawn areas and hiding spots for a map that has none marked (an imported SLAM map): the paper's
+// hiding places are "locations with different environmental occlusions", so spots are chosen
+// among the cells few others can see (the visibility score of world/visibility.hpp), spread
+// apart by path distance; the two sides start far apart, as on the shipped maps.
+
+#include <vector>
+
+#include "cdp/world/world.hpp"
+
+namespace cdp {
+
+struct SpawnAreas {
+  Cell hider_centre;
+  Cell seeker_centre;
+  std::vector<Cell> hider;   // the centre and its playable neighbours one step away
+  std::vector<Cell> seeker;  // likewise; disjoint from `hider`
+};
+
+// The seeker's and hider's start areas on `world`'s playable cells. From the region's centre
+// (the cell whose farthest cell is nearest), the hider starts at the cell farthest from it, the
+// seeker at the cell farthest from the hider's. Throws std::invalid_argument when the region is
+// too small for two disjoint areas.
+SpawnAreas choose_spawn_areas(const World& world);
+
+struct ChosenSpot {
+  Cell cell;
+  int score = 0;  // the visibility score: how many playable cells see this one
+};
+
+// `count` hiding spots on `world`, none within `keep_off` steps of a cell in `avoid` (the spawn
+// centres). Occluded first: candidates are taken by rising visibility score (then row-major), each
+// at least `separation` steps from the spots taken before it, with the largest separation that
+// still fits `count` spots among the more occluded half of the candidates (among all of them if
+// the half cannot hold them). Returns fewer than `count` only when even a separation of one step
+// cannot fit them.
+std::vector<ChosenSpot> choose_hiding_spots(const World& world, int count, const std::vector<Cell>& avoid,
+                                            int keep_off);
+
+}  // namespace cdp

@@ -1,0 +1,90 @@
+// cdp-sim import-ros: a ROS map_server map (yaml + PGM/PNG) written as a map of our own format.
+// The work is in cdp/io/ros_map.hpp; here are the options, the checks of the output's name and
+// the report.
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "cdp/io/map_file.hpp"
+#include "cdp/io/ros_map.hpp"
+#include "cdp/world/world.hpp"
+#include "commands.hpp"
+
+namespace cdp::sim {
+
+namespace {
+
+// "X,Y" in metres.
+std::pair<double, double> parse_point(const std::string& text) {
+  const auto comma = text.find(',');
+  const auto bad = [&]() {
+    return std::invalid_argument("--keep-around '" + text + "': expected X,Y in metres of the map frame, e.g. 1.5,-0.25");
+  };
+  if (comma == std::string::npos) throw bad();
+  try {
+    std::size_t used_x = 0, used_y = 0;
+    const std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
+    const double x = std::stod(xs, &used_x), y = std::stod(ys, &used_y);
+    if (used_x != xs.size() || used_y != ys.size() || !std::isfinite(x) || !std::isfinite(y)) throw bad();
+    return {x, y};
+  } catch (const std::logic_error&) {
+    throw bad();
+  }
+}
+
+bool valid_map_name(const std::string& s) {
+  if (s.empty() || s.front() == '-') return false;
+  for (char ch : s) {
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int import_ros(const ImportRosOptions& o) {
+  const std::filesystem::path out(o.out);
+  if (out.extension() != ".yaml") throw std::invalid_argument("--out '" + o.out + "' must be a .yaml file");
+  const std::string name = out.stem().string();
+  if (!valid_map_name(name)) {
+    throw std::invalid_argument("--out '" + o.out + "': the file's stem is the map's name, so it must be lowercase letters, "
+                                "digits and '-'");
+  }
+  RosImportOptions options;
+  options.cell_m = o.cell_m;
+  options.spot_count = o.spots;
+  options.field_of_view.angle_degrees = o.fov_angle;
+  options.field_of_view.range_cells = o.fov_range;
+  options.name = name;
+  if (!o.keep_around.empty()) options.keep_around = parse_point(o.keep_around);
+
+  const RosImport imported = import_ros_map(o.ros_yaml, options);
+  {
+    std::ofstream f(out, std::ios::binary);
+    f << imported.yaml;
+    if (!f) throw std::runtime_error("cannot write " + out.string());
+  }
+  // Read back as any map file is, so that what was written is known to load.
+  const World world(load_map_file(out));
+  const Map& m = world.map();
+  const RosMapInfo& info = imported.occupancy.info;
+  std::cout << o.ros_yaml << ": " << imported.occupancy.width << " x " << imported.occupancy.height << " pixels of "
+            << info.resolution << " m, mode " << ros_map_mode_name(info.mode) << (info.negate ? ", negate" : "") << "\n";
+  std::cout << "wrote " << out.string() << ": " << m.grid.rows() << "x" << m.grid.cols() << " cells of " << m.cell_size_m
+            << " m (about " << imported.pixels_per_cell_side << " pixels a side), " << world.node_count()
+            << " playable; " << (options.keep_around ? "kept the free region around the point" : "kept the largest free region")
+            << ", dropped " << imported.other_regions << " other" << (imported.other_regions == 1 ? "" : "s") << " ("
+            << imported.dropped_cells << " cells)\n";
+  std::cout << "start areas: hider " << m.hider_spawn.size() << " cells, seeker " << m.seeker_spawn.size() << " cells\n";
+  std::cout << "hiding spots (by occlusion):\n";
+  for (std::size_t k = 0; k < m.hiding_spots.size(); ++k) {
+    const auto& s = m.hiding_spots[k];
+    std::cout << "  " << k << " " << s.name << " [" << s.cell.row << ", " << s.cell.col << "], seen from "
+              << imported.spot_scores[k] << " cells\n";
+  }
+  return 0;
+}
+
+}  // namespace cdp::sim

@@ -1,0 +1,621 @@
+// ROS map_server maps: the yaml's fields and their errors, every pixel rule of nav2_map_server
+// (trinary, scale, raw, negate, thresholds compared exactly, RGB averaged, alpha), the
+// down-sampling rule, the choice of region, spawn areas and hiding spots, and direct loading.
+// The fixtures are small PGM and PNG files written here; a last test reads the real maps of
+// $CDP_ROS_MAPS_DIR (default: ../shared/maps/ros beside the repository) and skips without them.
+
+#include "cdp/io/ros_map.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cdp/io/map_file.hpp"
+#include "cdp/world/hiding_spots.hpp"
+#include "cdp/world/world.hpp"
+#include "tiny_map.hpp"
+
+namespace cdp {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool contains(const std::string& haystack, std::string_view needle) { return haystack.find(needle) != std::string::npos; }
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("cdp-ros-map-test-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path write(const std::string& name, std::string_view text) const {
+    const fs::path file = path_ / name;
+    std::ofstream(file, std::ios::binary) << text;
+    return file;
+  }
+
+ private:
+  fs::path path_;
+};
+
+// A binary PGM (P5) with `#` comment lines in its header, as map_saver writes them.
+fs::path write_pgm(const TempDir& dir, const std::string& name, int width, int height,
+                   const std::vector<std::uint8_t>& pixels, int maxval = 255) {
+  std::string text = "P5\n# CREATOR: a test 0.050 m/pix\n" + std::to_string(width) + " " + std::to_string(height) +
+                     "\n# a comment between the size and maxval\n" + std::to_string(maxval) + "\n";
+  text.append(pixels.begin(), pixels.end());
+  return dir.write(name, text);
+}
+
+std::string yaml_text(const std::string& image, const std::string& extra = "", double free_thresh = 0.196,
+                      double occupied_thresh = 0.65, int negate = 0, double resolution = 0.05) {
+  std::ostringstream y;
+  y << "image: " << image << "\nresolution: " << resolution << "\norigin: [0.0, 0.0, 0.0]\nnegate: " << negate
+    << "\noccupied_thresh: " << occupied_thresh << "\nfree_thresh: " << free_thresh << "\n"
+    << extra;
+  return y.str();
+}
+
+std::vector<int> row_values(const RosOccupancy& o, int row) {
+  std::vector<int> v;
+  for (int c = 0; c < o.width; ++c) v.push_back(o.at(row, c));
+  return v;
+}
+
+// The message of the MapError `f` throws; a failure when it throws none.
+template <typename F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const MapError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no MapError";
+  return "";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The yaml.
+
+TEST(RosMapInfo, ReadsEveryFieldAndResolvesTheImageAgainstTheYamlsFolder) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "sub");
+  const fs::path y = dir.write("sub/lab.yaml", R"(image: "pictures/lab.pgm"
+resolution: 0.025
+origin: [-1.5, 2.25, 0.5]
+negate: 1
+occupied_thresh: 0.7
+free_thresh: 0.2
+mode: "scale"
+unrelated_key: ignored as map_server ignores it
+)");
+  const RosMapInfo info = read_ros_map_info(y);
+  EXPECT_EQ(info.image, dir.path() / "sub" / "pictures" / "lab.pgm");
+  EXPECT_EQ(info.resolution, 0.025);
+  EXPECT_EQ(info.origin_x, -1.5);
+  EXPECT_EQ(info.origin_y, 2.25);
+  EXPECT_EQ(info.origin_yaw, 0.5);
+  EXPECT_TRUE(info.negate);
+  EXPECT_EQ(info.occupied_thresh, 0.7);
+  EXPECT_EQ(info.free_thresh, 0.2);
+  EXPECT_EQ(info.mode, RosMapMode::Scale);
+  // No mode: trinary; negate as a bool; an absolute image path stays as it is.
+  const RosMapInfo plain = parse_ros_map_info(
+      "image: /maps/x.png\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: false\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+      dir.path() / "x.yaml");
+  EXPECT_EQ(plain.mode, RosMapMode::Trinary);
+  EXPECT_FALSE(plain.negate);
+  EXPECT_EQ(plain.image, fs::path("/maps/x.png"));
+}
+
+TEST(RosMapInfo, IsDetectedByItsImageField) {
+  EXPECT_TRUE(is_ros_map_yaml("image: a.pgm\nresolution: 0.05\n"));
+  EXPECT_FALSE(is_ros_map_yaml("name: x\nlegend: {}\n"));
+  EXPECT_FALSE(is_ros_map_yaml("- image: a.pgm\n"));  // a list, not a mapping
+  EXPECT_FALSE(is_ros_map_yaml("image: [unclosed\n"));
+}
+
+TEST(RosMapInfo, MissingFieldsAreNamed) {
+  const std::string good = yaml_text("a.pgm");
+  for (const char* field : {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh"}) {
+    std::string text;
+    std::istringstream in(good);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind(std::string(field) + ":", 0) != 0) text += line + "\n";
+    }
+    const std::string what = error_of([&] { parse_ros_map_info(text, "m.yaml"); });
+    EXPECT_EQ(what, std::string("m.yaml:1:1: missing required field '") + field + "'") << text;
+  }
+}
+
+TEST(RosMapInfo, BadValuesArePlacedAtTheirLine) {
+  const auto err = [](const std::string& text) { return error_of([&] { parse_ros_map_info(text, "m.yaml"); }); };
+  // Thresholds out of order: line 6 is free_thresh.
+  EXPECT_EQ(err(yaml_text("a.pgm", "", 0.7, 0.65)),
+            "m.yaml:6:14: thresholds out of order: free_thresh (0.7) must be below occupied_thresh (0.65)");
+  EXPECT_EQ(err(yaml_text("a.pgm", "", 0.5, 0.5)),
+            "m.yaml:6:14: thresholds out of order: free_thresh (0.5) must be below occupied_thresh (0.5)");
+  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", 0.1, 1.5)), "m.yaml:5:18: occupied_thresh must be in [0, 1]"));
+  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", -0.1, 0.5)), "m.yaml:6:14: free_thresh must be in [0, 1]"));
+  EXPECT_EQ(err(yaml_text("a.pgm", "mode: ternary\n")), "m.yaml:7:7: mode must be trinary, scale or raw, not 'ternary'");
+  EXPECT_EQ(err(yaml_text("a.pgm", "", 0.196, 0.65, 2)), "m.yaml:4:9: negate must be 0 or 1 (or false/true), not '2'");
+  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", 0.196, 0.65, 0, -1)), "m.yaml:2:13: resolution must be a positive"));
+  EXPECT_TRUE(contains(err("image: a.pgm\nresolution: 0.05\norigin: [0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n"),
+                       "m.yaml:3:9: origin must be [x, y, yaw]"));
+  EXPECT_TRUE(contains(err("image: a.pgm\nresolution: fine\n"), "m.yaml:2:13: resolution must be a number, not 'fine'"));
+  EXPECT_TRUE(contains(err("image: ''\n"), "m.yaml:1:8: image must name the map's image file"));
+  EXPECT_TRUE(contains(err("image: [a\n"), "m.yaml:2:1: not valid YAML"));
+}
+
+TEST(RosMapImage, MissingOrUnreadableImagesAreNamed) {
+  TempDir dir;
+  const fs::path y = dir.write("m.yaml", yaml_text("nowhere.pgm"));
+  const std::string missing = error_of([&] { load_ros_occupancy(y); });
+  EXPECT_EQ(missing, y.string() + ":1:8: image '" + (dir.path() / "nowhere.pgm").string() + "' does not exist");
+  dir.write("junk.png", "this is not a picture");
+  const fs::path j = dir.write("j.yaml", yaml_text("junk.png"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(j); }), "junk.png' cannot be read"));
+  fs::create_directories(dir.path() / "folder.pgm");
+  const fs::path f = dir.write("f.yaml", yaml_text("folder.pgm"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(f); }), "folder.pgm' is not a file"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(dir.path() / "absent.yaml"); }), "cannot open the file"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pixels.
+
+TEST(RosMapPixels, TrinaryComparesTheDocumentedProbabilityExactly) {
+  TempDir dir;
+  // p = (255 - x) / 255. With free_thresh 0.2 and occupied_thresh 0.6: x = 204 gives p = 0.2
+  // exactly (not below free: unknown), 205 gives 0.196 (free), 102 gives 0.6 exactly (not above
+  // occupied: unknown), 101 gives 0.604 (occupied). 0 is occupied, 255 free.
+  write_pgm(dir, "t.pgm", 6, 1, {204, 205, 102, 101, 0, 255});
+  const auto o = load_ros_occupancy(dir.write("t.yaml", yaml_text("t.pgm", "", 0.2, 0.6)));
+  EXPECT_EQ(o.width, 6);
+  EXPECT_EQ(o.height, 1);
+  EXPECT_EQ(row_values(o, 0), (std::vector<int>{-1, 0, -1, 100, 100, 0}));
+  // The map_saver grey 205 is just above free_thresh 0.196: unknown, as in the TurtleBot3 map.
+  const auto t = load_ros_occupancy(dir.write("u.yaml", yaml_text("t.pgm")));
+  EXPECT_EQ(row_values(t, 0), (std::vector<int>{-1, -1, -1, -1, 100, 0}));
+}
+
+TEST(RosMapPixels, NegateTurnsBlackFreeAndWhiteOccupied) {
+  TempDir dir;
+  write_pgm(dir, "n.pgm", 4, 1, {0, 255, 51, 205});
+  // negate: p = x / 255: 0 free, 255 occupied, 51 -> 0.2 exactly (unknown with free 0.2), 205 -> 0.804.
+  const auto o = load_ros_occupancy(dir.write("n.yaml", yaml_text("n.pgm", "", 0.2, 0.65, 1)));
+  EXPECT_EQ(row_values(o, 0), (std::vector<int>{0, 100, -1, 100}));
+}
+
+TEST(RosMapPixels, RowZeroIsTheTopOfTheImageAndHeaderCommentsAreSkipped) {
+  TempDir dir;
+  write_pgm(dir, "r.pgm", 2, 3, {0, 0, 255, 255, 205, 205});
+  const auto o = load_ros_occupancy(dir.write("r.yaml", yaml_text("r.pgm")));
+  ASSERT_EQ(o.height, 3);
+  EXPECT_EQ(row_values(o, 0), (std::vector<int>{100, 100}));
+  EXPECT_EQ(row_values(o, 1), (std::vector<int>{0, 0}));
+  EXPECT_EQ(row_values(o, 2), (std::vector<int>{-1, -1}));
+}
+
+TEST(RosMapPixels, APgmMaxvalScalesItsSamples) {
+  TempDir dir;
+  // maxval 100: 100 is white (free), 0 black (occupied), 80 -> p = 0.2 (unknown with free 0.196).
+  write_pgm(dir, "m.pgm", 3, 1, {100, 0, 80}, 100);
+  const auto o = load_ros_occupancy(dir.write("m.yaml", yaml_text("m.pgm")));
+  EXPECT_EQ(row_values(o, 0), (std::vector<int>{0, 100, -1}));
+}
+
+TEST(RosMapPixels, ScaleKeepsIntermediateValues) {
+  TempDir dir;
+  // free 0.25, occupied 0.75: between them, rint((p - 0.25) / 0.5 * 100). x = 128: p = 0.498 ->
+  // 50; x = 180: p = 0.294 -> 9; x = 64: p = 0.749 -> 100 (at the top of the range, not above it).
+  write_pgm(dir, "s.pgm", 5, 1, {255, 0, 128, 64, 180});
+  const auto o = load_ros_occupancy(dir.write("s.yaml", yaml_text("s.pgm", "mode: scale\n", 0.25, 0.75)));
+  const auto expect = [](int x) {
+    const double p = (255.0 - x) / 255.0;
+    return static_cast<int>(std::rint((p - 0.25) / 0.5 * 100.0));
+  };
+  EXPECT_EQ(row_values(o, 0), (std::vector<int>{0, 100, expect(128), expect(64), expect(180)}));
+  EXPECT_EQ(expect(128), 50);
+  EXPECT_EQ(expect(180), 9);
+  EXPECT_EQ(expect(64), 100);
+  // For the game only 100 blocks; intermediate values are passable, -1 is unknown.
+  EXPECT_EQ(classify(50), PixelClass::Free);
+  EXPECT_EQ(classify(99), PixelClass::Free);
+  EXPECT_EQ(classify(100), PixelClass::Occupied);
+  EXPECT_EQ(classify(-1), PixelClass::Unknown);
+}
+
+TEST(RosMapPixels, RawUsesTheValueAsIsAndIgnoresNegate) {
+  TempDir dir;
+  write_pgm(dir, "w.pgm", 5, 1, {0, 50, 100, 101, 255});
+  for (int negate : {0, 1}) {
+    const auto o = load_ros_occupancy(dir.write("w.yaml", yaml_text("w.pgm", "mode: raw\n", 0.196, 0.65, negate)));
+    EXPECT_EQ(row_values(o, 0), (std::vector<int>{0, 50, 100, -1, -1})) << "negate " << negate;
+  }
+}
+
+TEST(RosMapPixels, RgbPngsAverageTheirChannels) {
+  TempDir dir;
+  cv::Mat img(1, 4, CV_8UC3);
+  img.at<cv::Vec3b>(0, 0) = {255, 255, 255};  // white: free
+  img.at<cv::Vec3b>(0, 1) = {0, 0, 0};        // black: occupied
+  img.at<cv::Vec3b>(0, 2) = {0, 255, 255};    // average 170: p = 1/3, unknown
+  img.at<cv::Vec3b>(0, 3) = {0, 0, 255};      // average 85: p = 2/3, occupied
+  ASSERT_TRUE(cv::imwrite((dir.path() / "c.png").string(), img));
+  const auto o = load_ros_occupancy(dir.write("c.yaml", yaml_text("c.png")));
+  EXPECT_EQ(row_values(o, 0), (std::vector<int>{0, 100, -1, 100}));
+}
+
+TEST(RosMapPixels, AlphaIsAveragedInTrinaryAndMarksUnknownInScale) {
+  TempDir dir;
+  cv::Mat img(1, 3, CV_8UC4);
+  img.at<cv::Vec4b>(0, 0) = {255, 255, 255, 255};  // opaque white
+  img.at<cv::Vec4b>(0, 1) = {255, 255, 255, 0};    // transparent white
+  img.at<cv::Vec4b>(0, 2) = {0, 0, 0, 255};        // opaque black
+  ASSERT_TRUE(cv::imwrite((dir.path() / "a.png").string(), img));
+  // Trinary: (255 * 3 + 0) / 4 = 191.25 -> p = 0.25, unknown between 0.196 and 0.65.
+  const auto t = load_ros_occupancy(dir.write("t.yaml", yaml_text("a.png")));
+  EXPECT_EQ(row_values(t, 0), (std::vector<int>{0, -1, 100}));
+  // Scale: a pixel that is not opaque is unknown; the alpha is not averaged in.
+  const auto s = load_ros_occupancy(dir.write("s.yaml", yaml_text("a.png", "mode: scale\n")));
+  EXPECT_EQ(row_values(s, 0), (std::vector<int>{0, -1, 100}));
+  // A grey PNG reads like the PGM.
+  cv::Mat grey(1, 2, CV_8UC1);
+  grey.at<std::uint8_t>(0, 0) = 254;
+  grey.at<std::uint8_t>(0, 1) = 205;
+  ASSERT_TRUE(cv::imwrite((dir.path() / "g.png").string(), grey));
+  EXPECT_EQ(row_values(load_ros_occupancy(dir.write("g.yaml", yaml_text("g.png"))), 0), (std::vector<int>{0, -1}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Import.
+
+// A picture of the map, one character a pixel: '.' free (254), '#' occupied (0), '?' unknown (205).
+fs::path write_ascii_pgm(const TempDir& dir, const std::string& name, const std::vector<std::string>& rows) {
+  std::vector<std::uint8_t> px;
+  for (const auto& r : rows) {
+    for (char ch : r) px.push_back(ch == '.' ? 254 : ch == '#' ? 0 : 205);
+  }
+  return write_pgm(dir, name, static_cast<int>(rows.front().size()), static_cast<int>(rows.size()), px);
+}
+
+std::vector<std::string> room_pixels(int width, int height) {
+  std::vector<std::string> rows(static_cast<std::size_t>(height), std::string(static_cast<std::size_t>(width), '.'));
+  for (auto& r : rows) r.front() = r.back() = '#';
+  rows.front() = rows.back() = std::string(static_cast<std::size_t>(width), '#');
+  return rows;
+}
+
+TEST(RosMapImport, TheDownSamplingRule) {
+  TempDir dir;
+  // 0.05 m pixels, 0.1 m cells: 2 x 2 pixels a cell. A 44 x 44 pixel room (22 x 22 cells, the
+  // outer ring of cells walled by the 1-pixel wall), with test patterns in cells of the middle.
+  auto px = room_pixels(44, 44);
+  const auto set = [&](int cell_r, int cell_c, int dr, int dc, char ch) {
+    px[static_cast<std::size_t>(2 * cell_r + dr)][static_cast<std::size_t>(2 * cell_c + dc)] = ch;
+  };
+  set(5, 5, 1, 1, '#');                                // one occupied pixel of four: blocked
+  set(5, 10, 0, 0, '?'), set(5, 10, 1, 1, '?');        // half unknown: still free
+  set(5, 15, 0, 0, '?'), set(5, 15, 0, 1, '?'), set(5, 15, 1, 0, '?');  // mostly unknown: blocked
+  write_ascii_pgm(dir, "d.pgm", px);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 4;
+  const RosImport im = import_ros_map(dir.write("d.yaml", yaml_text("d.pgm")), o);
+  // The border cells hold a wall pixel, so the region is cells 1..20 of the raster; with one cell
+  // of wall around it after cropping, raster cell (r, c) is grid cell (r, c).
+  const Grid& g = im.map.grid;
+  ASSERT_EQ(g.rows(), 22);
+  ASSERT_EQ(g.cols(), 22);
+  EXPECT_TRUE(g.blocked({5, 5}));
+  EXPECT_FALSE(g.blocked({5, 10}));
+  EXPECT_TRUE(g.blocked({5, 15}));
+  EXPECT_FALSE(g.blocked({5, 6}));
+  EXPECT_TRUE(g.blocked({0, 7}));
+  EXPECT_EQ(im.region_cells, 20 * 20 - 2);
+  EXPECT_EQ(im.pixels_per_cell_side, 2);
+}
+
+TEST(RosMapImport, CellsPastTheImageEdgeCountTheirMissingPixelsAsUnknown) {
+  TempDir dir;
+  // 21 pixels wide at 0.05 m with 0.1 m cells: the last column of cells has one pixel column in
+  // the image, so at most half its area is free: still free when those pixels are free.
+  auto px = room_pixels(21, 30);
+  for (auto& r : px) r.back() = '.';
+  for (std::size_t k = 1; k + 1 < px.size(); ++k) px[k][19] = '.';
+  write_ascii_pgm(dir, "e.pgm", px);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 2;
+  const RosImport im = import_ros_map(dir.write("e.yaml", yaml_text("e.pgm")), o);
+  // Raster columns 0..10; column 10 covers pixel 20 (free) and a column past the edge.
+  EXPECT_EQ(im.map.grid.cols(), 10 + 2);  // columns 1..10 kept, one wall each side
+  EXPECT_TRUE(im.map.grid.free({5, 10}));
+}
+
+// Two rooms side by side: the west one 30 x 30 pixels, the east one 20 x 20, a wall between.
+fs::path two_rooms(const TempDir& dir) {
+  std::vector<std::string> px(32, std::string(56, '#'));
+  for (int r = 1; r <= 30; ++r) {
+    for (int c = 1; c <= 30; ++c) px[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = '.';
+  }
+  for (int r = 1; r <= 20; ++r) {
+    for (int c = 34; c <= 53; ++c) px[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = '.';
+  }
+  write_ascii_pgm(dir, "two.pgm", px);
+  // 0.1 m pixels, 0.1 m cells: one pixel a cell; the image's bottom-left corner at (1, 2).
+  return dir.write("two.yaml", "image: two.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
+                               "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+}
+
+TEST(RosMapImport, KeepsTheLargestRegionOrTheOneAroundAPoint) {
+  TempDir dir;
+  const fs::path y = two_rooms(dir);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 6;
+  const RosImport west = import_ros_map(y, o);
+  EXPECT_EQ(west.region_cells, 900);
+  EXPECT_EQ(west.other_regions, 1);
+  EXPECT_EQ(west.dropped_cells, 400);
+  EXPECT_EQ(west.map.grid.rows(), 32);
+  EXPECT_EQ(west.map.grid.cols(), 32);
+  // The east room holds pixel columns 34..53 and rows 1..20 (from the top of 32): x from 1 + 3.4,
+  // y from 2 + (32 - 21) * 0.1.
+  o.keep_around = {{1.0 + 4.0, 2.0 + 2.0}};
+  const RosImport east = import_ros_map(y, o);
+  EXPECT_EQ(east.region_cells, 400);
+  EXPECT_EQ(east.map.grid.rows(), 22);
+  EXPECT_EQ(east.map.grid.cols(), 22);
+  // The description says where the cells are: grid cell [0, 0] (the wall around the room) is
+  // pixel (row 0, col 33), whose centre is at x = 1 + 33.5 * 0.1, y = 2 + (32 - 0.5) * 0.1.
+  EXPECT_TRUE(contains(east.yaml, "x = 4.35 + 0.1 col, y = 5.15 - 0.1 row in the map frame")) << east.yaml;
+  // A point in the wall, and one outside the map.
+  o.keep_around = {{1.0 + 3.25, 2.0 + 2.0}};
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "the point (4.25, 4) is in a blocked game cell"));
+  o.keep_around = {{-5.0, 0.0}};
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "the point (-5, 0) is outside the map"));
+}
+
+TEST(RosMapImport, WritesAValidMapWithSpawnAreasAndNamedSpots) {
+  TempDir dir;
+  const fs::path y = two_rooms(dir);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 7;
+  o.name = "west-room";
+  const RosImport im = import_ros_map(y, o);
+  const World w(im.map);
+  EXPECT_EQ(im.map.name, "west-room");
+  EXPECT_EQ(im.map.cell_size_m, 0.1);
+  ASSERT_EQ(im.map.hiding_spots.size(), 7u);
+  ASSERT_EQ(im.spot_scores.size(), 7u);
+  EXPECT_FALSE(im.map.hider_spawn.empty());
+  EXPECT_FALSE(im.map.seeker_spawn.empty());
+  std::set<std::string> names;
+  std::set<Cell> spawn(im.map.hider_spawn.begin(), im.map.hider_spawn.end());
+  for (const Cell& c : im.map.seeker_spawn) EXPECT_TRUE(spawn.insert(c).second) << "spawn areas overlap";
+  for (std::size_t k = 0; k < im.map.hiding_spots.size(); ++k) {
+    const auto& s = im.map.hiding_spots[k];
+    EXPECT_TRUE(names.insert(s.name).second) << s.name;
+    EXPECT_TRUE(w.playable(s.cell));
+    EXPECT_FALSE(spawn.count(s.cell)) << s.name << " is in a start area";
+    EXPECT_EQ(w.visibility().score(w.node_of(s.cell)), im.spot_scores[k]);
+    EXPECT_TRUE(contains(im.yaml, "- name: " + s.name));
+  }
+  // In a bare square room the four corners are the least visible cells; the spots start there.
+  EXPECT_TRUE(names.count("north-west") || names.count("north-east") || names.count("south-west") ||
+              names.count("south-east"));
+  // The text written is the map returned, and it loads as a file of its own name.
+  const fs::path file = dir.write("west-room.yaml", im.yaml);
+  const Map again = load_map_file(file);
+  EXPECT_EQ(again.grid.rows(), im.map.grid.rows());
+  EXPECT_EQ(again.hiding_spots.size(), 7u);
+  // The same import twice gives the same text.
+  EXPECT_EQ(import_ros_map(y, o).yaml, im.yaml);
+}
+
+TEST(RosMapImport, NoPlayableAreaAndTooSmallAreasAreErrors) {
+  TempDir dir;
+  write_ascii_pgm(dir, "u.pgm", std::vector<std::string>(20, std::string(20, '?')));
+  const fs::path u = dir.write("u.yaml", yaml_text("u.pgm"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(u, {}); }), u.string() + ": no playable area: none of the"));
+  // A room of 3 x 3 cells (9 pixels: the cells of pixels 0 and 8 hold the wall) has no two start
+  // areas apart.
+  write_ascii_pgm(dir, "s.pgm", room_pixels(9, 9));
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  const fs::path s = dir.write("s.yaml", yaml_text("s.pgm"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(s, o); }), "too small for two separate start areas"));
+  // A corridor of 1 x 8 cells: room for the start areas at its ends, and only 2 cells for spots.
+  write_ascii_pgm(dir, "c.pgm", room_pixels(20, 6));
+  const fs::path c = dir.write("c.yaml", yaml_text("c.pgm"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }), "(8 cells) has room for only 2 hiding spots"));
+  // Cells smaller than a pixel.
+  o.cell_m = 0.01;
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }), "must be at least the map's resolution (0.05 m)"));
+}
+
+TEST(RosMapImport, LoadMapFileImportsARosYamlDirectly) {
+  TempDir dir;
+  write_ascii_pgm(dir, "Lab_Map.pgm", room_pixels(120, 90));  // 6 m x 4.5 m: 20 x 15 cells of 0.3 m
+  const fs::path y = dir.write("Lab_Map.yaml", yaml_text("Lab_Map.pgm"));
+  const Map m = load_map_file(y);
+  EXPECT_EQ(m.name, "lab-map");
+  EXPECT_EQ(m.cell_size_m, 0.3);
+  EXPECT_EQ(m.hiding_spots.size(), 7u);
+  EXPECT_EQ(m.source, y.string());
+  // It is listed and resolved like our own maps.
+  EXPECT_EQ(list_map_files(dir.path()), (std::vector<fs::path>{y}));
+  EXPECT_EQ(resolve_map("Lab_Map", dir.path()), y);
+  // A bad one reports its own error through load_map_file.
+  const fs::path bad = dir.write("bad.yaml", yaml_text("missing.pgm"));
+  EXPECT_TRUE(contains(error_of([&] { load_map_file(bad); }), "missing.pgm' does not exist"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Spawn areas and hiding spots on their own.
+
+TEST(HidingSpots, OccludedPlacesComeFirstAndSpotsStayApart) {
+  // A room with two alcoves, one cell wide and three deep, in the middles of its north and south
+  // walls: their ends are the cells fewest others see.
+  const auto closed = testing::tiny_world({
+      "###################",
+      "#########.#########",
+      "#########.#########",
+      "#########.#########",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#.................#",
+      "#########.#########",
+      "#########.#########",
+      "#########.#########",
+      "###################",
+  });
+  const auto one = choose_hiding_spots(*closed, 1, {}, 0);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_TRUE(one[0].cell == (Cell{1, 9}) || one[0].cell == (Cell{16, 9})) << one[0].cell.row << "," << one[0].cell.col;
+  int least = closed->visibility().score(0);
+  for (int v = 0; v < closed->node_count(); ++v) least = std::min(least, closed->visibility().score(v));
+  EXPECT_EQ(one[0].score, least);
+  // Two spots: both alcove ends, far apart.
+  const auto two = choose_hiding_spots(*closed, 2, {}, 0);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(std::set<Cell>({two[0].cell, two[1].cell}), (std::set<Cell>{{1, 9}, {16, 9}}));
+  // Six spots are pairwise apart and none is within keep_off of the avoided cell.
+  const Cell avoid{9, 9};
+  const auto six = choose_hiding_spots(*closed, 6, {avoid}, 3);
+  ASSERT_EQ(six.size(), 6u);
+  for (const auto& a : six) {
+    EXPECT_GT(closed->distance(a.cell, avoid), 3);
+    for (const auto& b : six) {
+      if (a.cell != b.cell) {
+        EXPECT_GE(closed->distance(a.cell, b.cell), 2);
+      }
+    }
+  }
+  // Asking for more spots than cells returns what fits.
+  EXPECT_LT(choose_hiding_spots(*closed, 1000, {}, 0).size(), 1000u);
+}
+
+TEST(HidingSpots, SpawnAreasSitAtTheFarEndsOfTheRegion) {
+  // An L-shaped corridor: its two ends are the farthest cells.
+  const auto w = testing::tiny_world({
+      "##########",
+      "#........#",
+      "########.#",
+      "########.#",
+      "########.#",
+      "##########",
+  });
+  const SpawnAreas s = choose_spawn_areas(*w);
+  EXPECT_EQ(std::set<Cell>({s.hider_centre, s.seeker_centre}), (std::set<Cell>{{1, 1}, {4, 8}}));
+  EXPECT_EQ(s.hider.size(), 2u);  // an end cell and its one neighbour
+  EXPECT_EQ(s.seeker.size(), 2u);
+  const auto tiny = testing::tiny_world({"####", "#..#", "####"});
+  EXPECT_THROW(choose_spawn_areas(*tiny), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The real maps, when they are beside the repository.
+
+fs::path ros_maps_dir() {
+  if (const char* env = std::getenv("CDP_ROS_MAPS_DIR"); env && *env) return env;
+  return fs::path(CDP_MAPS_DIR) / ".." / ".." / "shared" / "maps" / "ros";
+}
+
+TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
+  const fs::path dir = ros_maps_dir();
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no ROS maps at " << dir << " (set CDP_ROS_MAPS_DIR)";
+  int maps = 0;
+  for (const auto& sub : fs::directory_iterator(dir)) {
+    if (!sub.is_directory()) continue;
+    for (const auto& f : fs::directory_iterator(sub.path())) {
+      if (f.path().extension() != ".yaml") continue;
+      SCOPED_TRACE(f.path().string());
+      ++maps;
+      const RosOccupancy o = load_ros_occupancy(f.path());
+      EXPECT_GT(o.width, 0);
+      EXPECT_GT(o.height, 0);
+      EXPECT_EQ(o.data.size(), static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height));
+      // Each of these maps has free and occupied pixels.
+      EXPECT_TRUE(std::count(o.data.begin(), o.data.end(), kRosFree) > 0);
+      EXPECT_TRUE(std::count(o.data.begin(), o.data.end(), kRosOccupied) > 0);
+    }
+  }
+  EXPECT_GT(maps, 0);
+  const fs::path tb3 = dir / "tb3_nav2_map" / "map.yaml";
+  if (fs::exists(tb3)) {
+    // The map_saver grey 205 (p = 0.19608, just above free_thresh 0.196) is unknown: the
+    // TurtleBot3 map is mostly unknown around the arena.
+    const RosOccupancy o = load_ros_occupancy(tb3);
+    EXPECT_EQ(o.width, 384);
+    EXPECT_EQ(o.height, 384);
+    const cv::Mat img = cv::imread((dir / "tb3_nav2_map" / "map.pgm").string(), cv::IMREAD_GRAYSCALE);
+    long grey = 0;
+    for (int r = 0; r < img.rows; ++r) {
+      for (int c = 0; c < img.cols; ++c) {
+        if (img.at<std::uint8_t>(r, c) == 205) {
+          ++grey;
+          EXPECT_EQ(o.at(r, c), kRosUnknown);
+        }
+      }
+    }
+    EXPECT_GT(grey, 384L * 384L / 2);
+  }
+  // The two imported maps shipped in maps/ are what importing them again gives.
+  const struct {
+    const char* yaml;
+    const char* name;
+    double cell;
+  } shipped[] = {{"tb3_nav2_map/map.yaml", "tb3-world", 0.2}, {"nav2_depot/depot.yaml", "depot", 0.75}};
+  for (const auto& s : shipped) {
+    const fs::path y = dir / s.yaml;
+    const fs::path ours = fs::path(CDP_MAPS_DIR) / (std::string(s.name) + ".yaml");
+    if (!fs::exists(y) || !fs::exists(ours)) continue;
+    SCOPED_TRACE(s.name);
+    RosImportOptions o;
+    o.cell_m = s.cell;
+    o.name = s.name;
+    const RosImport im = import_ros_map(y, o);
+    std::ifstream in(ours, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(im.yaml, text.str()) << "maps/" << s.name << ".yaml differs from a fresh import";
+    EXPECT_EQ(im.map.hiding_spots.size(), 7u);
+  }
+}
+
+}  // namespace
+}  // namespace cdp
