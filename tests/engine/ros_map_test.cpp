@@ -451,10 +451,11 @@ TEST(RosMapImport, NoPlayableAreaAndTooSmallAreasAreErrors) {
   o.cell_m = 0.1;
   const fs::path s = dir.write("s.yaml", yaml_text("s.pgm"));
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(s, o); }), "too small for two separate start areas"));
-  // A corridor of 1 x 8 cells: room for the start areas at its ends, and only 2 cells for spots.
-  write_ascii_pgm(dir, "c.pgm", room_pixels(20, 6));
+  // A corridor of 1 x 10 cells: room for the start areas at its ends, and only the middle two
+  // cells, more than 3 steps from both ends, for spots.
+  write_ascii_pgm(dir, "c.pgm", room_pixels(24, 6));
   const fs::path c = dir.write("c.yaml", yaml_text("c.pgm"));
-  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }), "(8 cells) has room for only 2 hiding spots"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }), "(10 cells) has room for only 2 hiding spots"));
   // Cells smaller than a pixel.
   o.cell_m = 0.01;
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }), "must be at least the map's resolution (0.05 m)"));
@@ -541,8 +542,8 @@ TEST(HidingSpots, SpawnAreasSitAtTheFarEndsOfTheRegion) {
   });
   const SpawnAreas s = choose_spawn_areas(*w);
   EXPECT_EQ(std::set<Cell>({s.hider_centre, s.seeker_centre}), (std::set<Cell>{{1, 1}, {4, 8}}));
-  EXPECT_EQ(s.hider.size(), 2u);  // an end cell and its one neighbour
-  EXPECT_EQ(s.seeker.size(), 2u);
+  EXPECT_EQ(s.hider.size(), 3u);  // an end cell and the two next to it along the corridor
+  EXPECT_EQ(s.seeker.size(), 3u);
   const auto tiny = testing::tiny_world({"####", "#..#", "####"});
   EXPECT_THROW(choose_spawn_areas(*tiny), std::invalid_argument);
 }
@@ -599,7 +600,7 @@ TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
     const char* yaml;
     const char* name;
     double cell;
-  } shipped[] = {{"tb3_nav2_map/map.yaml", "tb3-world", 0.2}, {"nav2_depot/depot.yaml", "depot", 0.75}};
+  } shipped[] = {{"tb3_nav2_map/map.yaml", "tb3-world", 0.2}, {"nav2_depot/depot.yaml", "depot", 0.8}};
   for (const auto& s : shipped) {
     const fs::path y = dir / s.yaml;
     const fs::path ours = fs::path(CDP_MAPS_DIR) / (std::string(s.name) + ".yaml");

@@ -9,6 +9,8 @@ set(cdp_cli_cases
   play_seed_matters
   play_bad_strategy
   play_bad_map
+  import_ros
+  import_ros_errors
 )
 foreach(case IN LISTS cdp_cli_cases)
   add_test(NAME cdp_sim_cli.${case}

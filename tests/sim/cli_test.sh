@@ -188,8 +188,113 @@ case_play_bad_map() {
   for m in $paper_maps; do expect_in "$tmp/err" "$m"; done
 }
 
+# A ROS map_server map in DIR: NAME.yaml and NAME.pgm, a binary PGM with a map_saver comment of
+# W x H pixels of 0.05 m: a free room (254) inside a one-pixel occupied wall (0), or all unknown
+# grey (205) with FILL=unknown.
+write_ros_map() {
+  local dir=$1 name=$2 w=$3 h=$4 fill=${5:-room} r
+  {
+    printf 'P5\n# CREATOR: map_saver.cpp 0.050 m/pix\n%d %d\n255\n' "$w" "$h"
+    for ((r = 0; r < h; r++)); do
+      if [ "$fill" = unknown ]; then
+        printf '\315%.0s' $(seq "$w")
+      elif [ "$r" -eq 0 ] || [ "$r" -eq $((h - 1)) ]; then
+        printf '\000%.0s' $(seq "$w")
+      else
+        printf '\000'
+        printf '\376%.0s' $(seq $((w - 2)))
+        printf '\000'
+      fi
+    done
+  } >"$dir/$name.pgm"
+  printf 'image: %s.pgm\nresolution: 0.05\norigin: [-1.0, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' \
+    "$name" >"$dir/$name.yaml"
+}
+
+case_import_ros() {
+  mkdir -p "$tmp/ros" "$tmp/maps"
+  # 5 m x 4 m: 20 x 16 cells of 0.25 m, the outer ring holding the wall pixels, so 18 x 14 free
+  # cells, cropped with a wall around them to 16 x 20 (rows x columns).
+  write_ros_map "$tmp/ros" lab 100 80
+  run import-ros "$tmp/ros/lab.yaml" --cell 0.25 --out "$tmp/maps/lab-room.yaml"
+  expect_rc 0
+  expect_in "$tmp/out" "100 x 80 pixels of 0.05 m, mode trinary"
+  expect_in "$tmp/out" "wrote $tmp/maps/lab-room.yaml: 16x20 cells of 0.25 m"
+  expect_in "$tmp/out" "hiding spots (by occlusion):"
+  if [ ! -s "$tmp/maps/lab-room.yaml" ]; then
+    fail "import-ros wrote no map"
+    return
+  fi
+  expect_in "$tmp/maps/lab-room.yaml" "name: lab-room"
+  local spots
+  spots=$(grep -c '^  - name: ' "$tmp/maps/lab-room.yaml")
+  [ "$spots" -eq 7 ] || fail "$spots hiding spots written, 7 expected"
+  run validate "$tmp/maps/lab-room.yaml"
+  expect_rc 0
+  expect_in "$tmp/out" "lab-room.yaml: ok (16x20, 252 playable cells, 7 hiding spots)"
+  run import-ros "$tmp/ros/lab.yaml" --cell 0.25 --spots 6 --out "$tmp/maps/six.yaml"
+  expect_rc 0
+  spots=$(grep -c '^  - name: ' "$tmp/maps/six.yaml")
+  [ "$spots" -eq 6 ] || fail "--spots 6 wrote $spots spots"
+  # The ROS yaml itself is a map for every command, imported with the defaults: 0.3 m cells, so
+  # 17 x 14 over the image, 15 x 12 free inside the walled ring, 17 x 14 again with the new wall.
+  run play --map "$tmp/ros/lab.yaml" --strategy 0 --seed 3 --quiet
+  expect_rc 0
+  run render --map "$tmp/ros/lab.yaml" --out "$tmp/lab.png"
+  expect_rc 0
+  [ -s "$tmp/lab.png" ] || fail "render of a ROS yaml wrote no picture"
+  "$sim" --maps-dir "$tmp/ros" maps >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  expect_rc 0
+  expect_in "$tmp/out" "lab  14x17 cells, 180 playable"
+}
+
+case_import_ros_errors() {
+  mkdir -p "$tmp/ros" "$tmp/maps"
+  write_ros_map "$tmp/ros" lab 100 80
+  # No image.
+  sed 's/^image: .*/image: gone.pgm/' "$tmp/ros/lab.yaml" >"$tmp/ros/gone.yaml"
+  run import-ros "$tmp/ros/gone.yaml" --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/ros/gone.yaml:1:8: image '$tmp/ros/gone.pgm' does not exist"
+  # A field missing, thresholds out of order.
+  grep -v '^resolution:' "$tmp/ros/lab.yaml" >"$tmp/ros/nores.yaml"
+  run import-ros "$tmp/ros/nores.yaml" --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/ros/nores.yaml:1:1: missing required field 'resolution'"
+  sed 's/^free_thresh: .*/free_thresh: 0.8/' "$tmp/ros/lab.yaml" >"$tmp/ros/order.yaml"
+  run import-ros "$tmp/ros/order.yaml" --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/ros/order.yaml:6:14: thresholds out of order: free_thresh (0.8) must be below occupied_thresh (0.65)"
+  # Nothing playable.
+  write_ros_map "$tmp/ros" fog 60 60 unknown
+  run import-ros "$tmp/ros/fog.yaml" --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/ros/fog.yaml: no playable area"
+  # Bad options: a name that is no map name, a malformed point, one in the wall, cells below a pixel.
+  run import-ros "$tmp/ros/lab.yaml" --out "$tmp/maps/Lab_Room.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "must be lowercase letters, digits and '-'"
+  run import-ros "$tmp/ros/lab.yaml" --keep-around 1.5 --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "--keep-around '1.5': expected X,Y in metres"
+  run import-ros "$tmp/ros/lab.yaml" --keep-around=-0.99,-1.99 --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "the point (-0.99, -1.99) is in a blocked game cell"
+  run import-ros "$tmp/ros/lab.yaml" --cell 0.01 --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "must be at least the map's resolution (0.05 m)"
+  [ ! -e "$tmp/maps/x.yaml" ] || fail "a failed import wrote $tmp/maps/x.yaml"
+  # A broken ROS yaml among the maps is named by the command that lists them; the good one is listed.
+  "$sim" --maps-dir "$tmp/ros" maps >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  expect_rc 1
+  expect_in "$tmp/out" "lab  14x17 cells, 180 playable"
+  expect_in "$tmp/err" "gone.yaml:1:8: image"
+}
+
 cases="validate_shipped validate_bad maps render play_deterministic play_seed_matters"
-cases="$cases play_bad_strategy play_bad_map"
+cases="$cases play_bad_strategy play_bad_map import_ros import_ros_errors"
 if [ "$case_name" = all ]; then
   selected=$cases
 else

@@ -521,8 +521,10 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
   }
   for (const Cell& c : spawns.hider) grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 'h';
   for (const Cell& c : spawns.seeker) grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 's';
-  // Spots keep two steps off each spawn centre: outside the start areas and not on their edge.
-  const auto spots = choose_hiding_spots(world, options.spot_count, {spawns.hider_centre, spawns.seeker_centre}, 2);
+  // Spots keep one step more than the start areas off their centres: outside them, and not on
+  // their edge, where a strategy would be over before it began.
+  const auto spots =
+      choose_hiding_spots(world, options.spot_count, {spawns.hider_centre, spawns.seeker_centre}, kSpawnRadius + 1);
   if (static_cast<int>(spots.size()) < options.spot_count) {
     throw MapError(file, 0, 0, "the playable region (" + std::to_string(world.node_count()) + " cells) has room for only " +
                                    std::to_string(spots.size()) + " hiding spots apart from the start areas, not " +

@@ -21,10 +21,10 @@ int farthest_from(const World& w, int from) {
   return best;
 }
 
-std::vector<Cell> one_step_area(const World& w, int centre) {
+std::vector<Cell> area_around(const World& w, int centre) {
   std::vector<Cell> area;
   for (int v = 0; v < w.node_count(); ++v) {
-    if (w.distances().between(centre, v) <= 1) area.push_back(w.cell_of(v));
+    if (w.distances().between(centre, v) <= kSpawnRadius) area.push_back(w.cell_of(v));
   }
   return area;
 }
@@ -45,13 +45,16 @@ SpawnAreas choose_spawn_areas(const World& w) {
   }
   const int hider = farthest_from(w, centre);
   const int seeker = farthest_from(w, hider);
-  // Two areas of one step each are disjoint only when their centres are at least 3 steps apart.
-  if (w.distances().between(hider, seeker) < 3) {
+  // Two areas of kSpawnRadius steps are disjoint only when their centres are farther apart than
+  // twice that.
+  const int needed = 2 * kSpawnRadius + 1;
+  if (w.distances().between(hider, seeker) < needed) {
     throw std::invalid_argument("the playable region (" + std::to_string(n) +
                                 " cells) is too small for two separate start areas: its two farthest cells are " +
-                                std::to_string(w.distances().between(hider, seeker)) + " steps apart, 3 are needed");
+                                std::to_string(w.distances().between(hider, seeker)) + " steps apart, " +
+                                std::to_string(needed) + " are needed");
   }
-  return {w.cell_of(hider), w.cell_of(seeker), one_step_area(w, hider), one_step_area(w, seeker)};
+  return {w.cell_of(hider), w.cell_of(seeker), area_around(w, hider), area_around(w, seeker)};
 }
 
 std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count, const std::vector<Cell>& avoid, int keep_off) {

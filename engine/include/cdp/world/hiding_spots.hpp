@@ -10,10 +10,14 @@
 
 namespace cdp {
 
+// A start area is the playable cells within this many steps of its centre: a 5 x 5 block in the
+// open, 3 x 3 in a corner, about the 3 x 3 areas of the shipped maps, so that starts vary.
+inline constexpr int kSpawnRadius = 2;
+
 struct SpawnAreas {
   Cell hider_centre;
   Cell seeker_centre;
-  std::vector<Cell> hider;   // the centre and its playable neighbours one step away
+  std::vector<Cell> hider;   // the playable cells within kSpawnRadius steps of the centre
   std::vector<Cell> seeker;  // likewise; disjoint from `hider`
 };
 
