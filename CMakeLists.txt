@@ -53,6 +53,7 @@ set(CDP_MAPS_DIR ${CMAKE_SOURCE_DIR}/maps)
 
 add_subdirectory(engine)
 add_subdirectory(server)
+add_subdirectory(client/desktop)
 
 include(CTest)
 if(BUILD_TESTING)

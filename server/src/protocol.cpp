@@ -489,6 +489,26 @@ json error_message(ErrorCode code, std::string message) {
 
 json pong_message() { return {{"type", "pong"}}; }
 
+json to_json(const Hello& m) {
+  json j = {{"type", "hello"},
+            {"version", m.version},
+            {"role", std::string(role_name(m.role))},
+            {"room", m.room}};
+  if (m.token) j["token"] = *m.token;
+  if (m.resume) j["resume"] = *m.resume;
+  return j;
+}
+
+json to_json(const ActionInput& m) {
+  return {{"type", "action"}, {"step", m.step}, {"action", std::string(action_name(m.action))}};
+}
+
+json to_json(const Control& m) {
+  return {{"type", "control"}, {"command", std::string(control_name(m.command))}};
+}
+
+json ping_message() { return {{"type", "ping"}}; }
+
 }  // namespace cdp::server
 
 // ---- the server's messages, read back -------------------------------------------------------

@@ -365,6 +365,29 @@ TEST(ProtocolServerMessages, CdpMapEndErrorPongRoundTrip) {
     EXPECT_EQ(parse_error_code(error_code_name(static_cast<ErrorCode>(i))), static_cast<ErrorCode>(i));
 }
 
+TEST(Protocol, ClientMessagesRoundTrip) {
+  Hello h;
+  h.role = Role::Inspector;
+  h.room = "KQWZB";
+  h.token = "secret";
+  const auto ph = parse_client_message(to_json(h).dump());
+  ASSERT_TRUE(ph.ok());
+  EXPECT_EQ(std::get<Hello>(ph.value()).role, Role::Inspector);
+  EXPECT_EQ(std::get<Hello>(ph.value()).room, "KQWZB");
+  EXPECT_EQ(std::get<Hello>(ph.value()).token, "secret");
+  EXPECT_FALSE(std::get<Hello>(ph.value()).resume);
+  const auto pa = parse_client_message(to_json(ActionInput{7, Action::SW}).dump());
+  ASSERT_TRUE(pa.ok());
+  EXPECT_EQ(std::get<ActionInput>(pa.value()).step, 7);
+  EXPECT_EQ(std::get<ActionInput>(pa.value()).action, Action::SW);
+  for (auto c : {ControlCommand::Pause, ControlCommand::Resume, ControlCommand::Step}) {
+    const auto pc = parse_client_message(to_json(Control{c}).dump());
+    ASSERT_TRUE(pc.ok());
+    EXPECT_EQ(std::get<Control>(pc.value()).command, c);
+  }
+  EXPECT_TRUE(std::holds_alternative<Ping>(parse_client_message(ping_message().dump()).value()));
+}
+
 TEST(ProtocolServerMessages, BadServerMessagesNameWhatIsWrong) {
   EXPECT_EQ(parse_server_message("{").error().code, ErrorCode::BadJson);
   EXPECT_EQ(parse_server_message("[]").error().code, ErrorCode::BadJson);

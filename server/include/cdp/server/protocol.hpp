@@ -123,6 +123,13 @@ using ClientMessage = std::variant<Hello, ActionInput, Control, Ping>;
 
 Parsed<ClientMessage> parse_client_message(std::string_view text) noexcept;
 
+// The client's messages as a client sends them (the desktop client, the tests);
+// parse_client_message() reads them back to the same fields.
+nlohmann::json to_json(const Hello& m);
+nlohmann::json to_json(const ActionInput& m);
+nlohmann::json to_json(const Control& m);
+nlohmann::json ping_message();
+
 // ---- room creation (POST /api/rooms) ---------------------------------------------------------
 
 enum class HiderKind { Person, Simulated };

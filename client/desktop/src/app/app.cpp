@@ -1,0 +1,175 @@
+#include "app/app.hpp"
+
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include "app/screenshot.hpp"
+#include "panels/belief_panel.hpp"
+#include "panels/controls_panel.hpp"
+#include "panels/first_person_panel.hpp"
+#include "panels/map_panel.hpp"
+#include "panels/replay_panel.hpp"
+#include "panels/timings_panel.hpp"
+#include "panels/tree_panel.hpp"
+
+namespace cdp::client {
+
+namespace {
+
+void glfw_error(int code, const char* text) { std::cerr << "cdp-client: GLFW error " << code << ": " << text << "\n"; }
+
+// The panels of one window, and where they sit at first (in shares of the window's size).
+struct Panels {
+  MapPanel map;
+  BeliefPanel belief;
+  TreePanel tree;
+  TimingsPanel timings;
+  ControlsPanel controls;
+  ReplayPanel replay;
+  FirstPersonPanel first_person;
+
+  void draw_inspector(Frame& f, float w, float h, const Replay* r, double dt, bool& replay_moved) {
+    const float left = std::min(w * 0.4f, h * 0.78f);
+    const float top = h * 0.36f;
+    const float bottom_h = r ? h * 0.25f : h * 0.2f;
+    map.draw(f, {0, 0, left, h - bottom_h});
+    belief.draw(f, {left, 0, (w - left) * 0.5f, top});
+    timings.draw(f, {left + (w - left) * 0.5f, 0, (w - left) * 0.5f, top});
+    tree.draw(f, {left, top, w - left, h - top});
+    if (r) {
+      replay_moved = replay.draw(*r, dt, {0, h - bottom_h, left, bottom_h * 0.6f});
+      controls.draw(f, {0, h - bottom_h * 0.4f, left, bottom_h * 0.4f});
+    } else {
+      controls.draw(f, {0, h - bottom_h, left, bottom_h});
+    }
+  }
+
+  void draw_hider(Frame& f, GLFWwindow* window, float w, float h) {
+    const float right = std::min(w * 0.34f, h * 0.62f);
+    first_person.draw(f, window, {0, 0, w - right, h});
+    map.draw(f, {w - right, 0, right, h * 0.62f});
+    controls.draw(f, {w - right, h * 0.62f, right, h * 0.38f});
+  }
+};
+
+}  // namespace
+
+int run_app(const AppOptions& options, Connection* connection, const Replay* replay) {
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) {
+    std::cerr << "cdp-client: cannot start GLFW (is there a display? set DISPLAY, or run under xvfb-run)\n";
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  if (options.screenshot) glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height, "cdp-client", nullptr, nullptr);
+  if (!window) {
+    std::cerr << "cdp-client: cannot open a " << options.width << " x " << options.height
+              << " window with OpenGL 3.0\n";
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is the program's: a screenshot always looks the same
+  io.FontGlobalScale = 1.0f;
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 3;
+  style.FrameRounding = 2;
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 130");
+
+  Panels panels;
+  std::vector<Request> requests;
+  Snapshot replay_snapshot;
+  if (replay) {
+    panels.replay.frame = Replay::clamp_frame(options.replay_frame, replay->frame_count());
+    replay_snapshot = replay->snapshot(panels.replay.frame);
+  }
+  bool welcomed = false;
+  int frame_index = 0;
+  int code = 0;
+  auto last = std::chrono::steady_clock::now();
+  std::string title;
+  while (!glfwWindowShouldClose(window)) {
+    const auto frame_start = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(frame_start - last).count();
+    last = frame_start;
+    glfwPollEvents();
+
+    // The sync point: hand over last frame's requests, take this frame's snapshot.
+    const Snapshot snapshot = connection ? connection->sync(requests) : replay_snapshot;
+    welcomed = welcomed || snapshot.map.has_value();
+    const std::string want = "cdp-client: " + (replay ? replay->title() : snapshot.connection);
+    if (want != title) {
+      title = want;
+      glfwSetWindowTitle(window, title.c_str());
+    }
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    Frame frame{snapshot, requests, connection != nullptr};
+    const float w = io.DisplaySize.x, h = io.DisplaySize.y;
+    bool replay_moved = false;
+    if (snapshot.role == Role::Hider)
+      panels.draw_hider(frame, window, w, h);
+    else
+      panels.draw_inspector(frame, w, h, replay, dt, replay_moved);
+    if (replay_moved) replay_snapshot = replay->snapshot(panels.replay.frame);
+
+    ImGui::Render();
+    glViewport(0, 0, fb_w, fb_h);
+    glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    ++frame_index;
+    if (options.screenshot && frame_index >= options.frames) {
+      try {
+        write_screenshot(*options.screenshot, fb_w, fb_h);
+        std::cout << "cdp-client: wrote " << options.screenshot->string() << " (" << fb_w << " x " << fb_h
+                  << ", frame " << frame_index << ")\n";
+      } catch (const std::exception& e) {
+        std::cerr << "cdp-client: " << e.what() << "\n";
+        code = 1;
+      }
+      if (connection && !welcomed) {
+        std::cerr << "cdp-client: no welcome from the server in " << frame_index << " frames: " << snapshot.connection
+                  << "\n";
+        code = 1;
+      }
+      break;
+    }
+    glfwSwapBuffers(window);
+    if (options.screenshot) {
+      // Off screen (Xvfb) the swap may not wait for a vertical blank; hold to about 60 frames a
+      // second so that N frames span the same time everywhere.
+      std::this_thread::sleep_until(frame_start + std::chrono::microseconds(16667));
+    }
+  }
+
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return code;
+}
+
+}  // namespace cdp::client

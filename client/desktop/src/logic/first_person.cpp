@@ -1,0 +1,80 @@
+#include "logic/first_person.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace cdp::client {
+
+namespace {
+
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+bool blocks(char s) { return s != '.' && s != ' '; }
+
+}  // namespace
+
+std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, const FieldOfView& fov,
+                              int columns) {
+  std::vector<RayHit> out;
+  if (columns <= 0) return out;
+  out.reserve(static_cast<std::size_t>(columns));
+  const double heading = radians(heading_degrees(hider.heading));
+  const double half = radians(std::min(fov.angle_degrees, 179.0)) / 2;  // a screen shows < 180 degrees
+  const double ox = hider.cell.col + 0.5;
+  const double oy = hider.cell.row + 0.5;
+  for (int i = 0; i < columns; ++i) {
+    const double offset = half - (i + 0.5) / columns * 2 * half;  // left of the screen: counter-clockwise
+    const double a = heading + offset;
+    const double dx = std::cos(a);
+    const double dy = -std::sin(a);  // rows grow downwards
+    // Digital differential analysis: step from cell border to cell border.
+    int cx = hider.cell.col, cy = hider.cell.row;
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    const double tdx = std::abs(dx) < 1e-12 ? 1e30 : std::abs(1 / dx);
+    const double tdy = std::abs(dy) < 1e-12 ? 1e30 : std::abs(1 / dy);
+    double tx = (dx > 0 ? (cx + 1 - ox) : (ox - cx)) * tdx;
+    double ty = (dy > 0 ? (cy + 1 - oy) : (oy - cy)) * tdy;
+    RayHit hit;
+    for (;;) {
+      bool vertical = false;
+      double t = 0;
+      if (tx < ty) {
+        t = tx;
+        tx += tdx;
+        cx += sx;
+        vertical = true;
+      } else {
+        t = ty;
+        ty += tdy;
+        cy += sy;
+      }
+      if (t > fov.range_cells) break;
+      const char s = symbol_at({cy, cx});
+      if (blocks(s)) {
+        hit.hit = true;
+        hit.distance = std::max(1e-3, t * std::cos(offset));
+        hit.symbol = s;
+        hit.vertical_face = vertical;
+        break;
+      }
+    }
+    if (!hit.hit) hit.distance = fov.range_cells * std::cos(offset);
+    out.push_back(hit);
+  }
+  return out;
+}
+
+std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target, const FieldOfView& fov) {
+  const double dx = target.col - hider.cell.col;
+  const double dy = -(target.row - hider.cell.row);
+  const double dist = std::hypot(dx, dy);
+  if (dist < 1e-9) return std::nullopt;
+  double rel = std::atan2(dy, dx) - radians(heading_degrees(hider.heading));
+  while (rel > std::numbers::pi) rel -= 2 * std::numbers::pi;
+  while (rel < -std::numbers::pi) rel += 2 * std::numbers::pi;
+  const double half = radians(std::min(fov.angle_degrees, 179.0)) / 2;
+  if (std::abs(rel) > half + 1e-9 || dist > fov.range_cells + 1e-9) return std::nullopt;
+  return SpritePlace{0.5 - rel / (2 * half), dist * std::cos(rel)};
+}
+
+}  // namespace cdp::client

@@ -1,0 +1,39 @@
+#pragma once
+// The hider's first-person view, apart from drawing: a ray cast over the grid as the hider knows
+// it (the layout when the room shows it, else the walls and objects the server said were in its
+// cone), limited to the paper's cone: rays only across the cone's angle, and nothing beyond its
+// range. Positions are cell centres, (col + 0.5, row + 0.5); headings count counter-clockwise
+// from east with rows growing downwards, as in the engine.
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "cdp/world/grid.hpp"
+#include "cdp/world/map.hpp"
+
+namespace cdp::client {
+
+struct RayHit {
+  bool hit = false;       // a wall or an object within range; else the ray ran out of the cone
+  double distance = 0;    // along the heading (no fish-eye), in cells
+  char symbol = '#';      // what it hit
+  bool vertical_face = false;  // hit a face running north-south (shaded darker)
+};
+
+// A symbol per cell: '.' (or ' ', unknown) lets sight through; anything else blocks it.
+using SymbolAt = std::function<char(Cell)>;
+
+// One ray per screen column, left to right.
+std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, const FieldOfView& fov,
+                              int columns);
+
+// Where the seeker appears on screen, if it is in front within the cone: x in [0, 1] from the
+// left edge and its distance along the heading.
+struct SpritePlace {
+  double x = 0.5;
+  double distance = 1;
+};
+std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target, const FieldOfView& fov);
+
+}  // namespace cdp::client

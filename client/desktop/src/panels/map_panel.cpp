@@ -1,0 +1,209 @@
+#include "panels/map_panel.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "logic/heatmap.hpp"
+
+namespace cdp::client {
+
+namespace {
+
+struct Grid2Screen {
+  ImVec2 origin;
+  float cell = 10;
+  ImVec2 centre(const Cell& c) const {
+    return {origin.x + (static_cast<float>(c.col) + 0.5f) * cell, origin.y + (static_cast<float>(c.row) + 0.5f) * cell};
+  }
+  ImVec2 corner(int row, int col) const {
+    return {origin.x + static_cast<float>(col) * cell, origin.y + static_cast<float>(row) * cell};
+  }
+};
+
+ImVec2 heading_vector(Heading h) {
+  const double a = heading_degrees(h) * std::numbers::pi / 180.0;
+  return {static_cast<float>(std::cos(a)), static_cast<float>(-std::sin(a))};
+}
+
+void draw_cone(ImDrawList* dl, const Grid2Screen& g, const Pose& p, const FieldOfView& fov, ImU32 colour) {
+  const double a = heading_degrees(p.heading) * std::numbers::pi / 180.0;
+  const double half = std::min(fov.angle_degrees, 360.0) * std::numbers::pi / 360.0;
+  const ImVec2 c = g.centre(p.cell);
+  const float r = static_cast<float>(fov.range_cells) * g.cell;
+  // Screen angles run clockwise (y down): the engine's counter-clockwise angle a is -a here.
+  dl->PathLineTo(c);
+  dl->PathArcTo(c, r, static_cast<float>(-a - half), static_cast<float>(-a + half), 32);
+  dl->PathFillConvex(colour);
+}
+
+void draw_agent(ImDrawList* dl, const Grid2Screen& g, const Pose& p, ImU32 colour, const char* label) {
+  const ImVec2 c = g.centre(p.cell);
+  const float r = std::max(3.0f, g.cell * 0.42f);
+  dl->AddCircleFilled(c, r, colour, 20);
+  dl->AddCircle(c, r, IM_COL32(20, 20, 20, 255), 20, 1.5f);
+  const ImVec2 v = heading_vector(p.heading);
+  dl->AddLine(c, ImVec2(c.x + v.x * r * 1.6f, c.y + v.y * r * 1.6f), IM_COL32(20, 20, 20, 255), 2.5f);
+  const ImVec2 ts = ImGui::CalcTextSize(label);
+  dl->AddText(ImVec2(c.x - ts.x / 2, c.y - ts.y / 2), IM_COL32(255, 255, 255, 255), label);
+}
+
+}  // namespace
+
+void MapPanel::draw(Frame& frame, const PanelPlace& place) {
+  const Snapshot& s = frame.snapshot;
+  place_next_window(place);
+  if (!ImGui::Begin("Map")) {
+    ImGui::End();
+    return;
+  }
+  if (!s.map) {
+    ImGui::TextWrapped("No map yet: %s", s.connection.c_str());
+    ImGui::End();
+    return;
+  }
+  const MapLayout& map = *s.map;
+  const bool inspector = s.role == Role::Inspector;
+  if (inspector) {
+    ImGui::Checkbox("CDP heatmap", &show_heatmap);
+    ImGui::SameLine();
+    ImGui::Checkbox("plan", &show_plan);
+    ImGui::SameLine();
+  }
+  ImGui::Checkbox("cones", &show_cones);
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s, %d x %d", map.name.c_str(), map.rows, map.cols);
+
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float legend_h = ImGui::GetTextLineHeightWithSpacing() * 2;
+  const float cell = std::max(2.0f, std::floor(std::min(avail.x / static_cast<float>(map.cols),
+                                                         (avail.y - legend_h) / static_cast<float>(map.rows))));
+  Grid2Screen g{ImGui::GetCursorScreenPos(), cell};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 size(cell * static_cast<float>(map.cols), cell * static_cast<float>(map.rows));
+  ImGui::InvisibleButton("map-canvas", size);
+  const bool hovered = ImGui::IsItemHovered();
+
+  // The layout (or, for a hider without it, what it has seen).
+  for (int r = 0; r < map.rows; ++r) {
+    for (int c = 0; c < map.cols; ++c) {
+      dl->AddRectFilled(g.corner(r, c), g.corner(r + 1, c + 1), symbol_colour(s.symbol_at({r, c})));
+    }
+  }
+  // The hider's cone as the server sent it (hider, spectator): the cells it sees.
+  if (s.state && show_cones) {
+    for (const Cell& v : s.state->view)
+      dl->AddRectFilled(g.corner(v.row, v.col), g.corner(v.row + 1, v.col + 1), IM_COL32(80, 200, 120, 90));
+  }
+  // The heatmap.
+  if (inspector && show_heatmap && s.cdp) {
+    int top = 1;
+    for (const auto& [c, d] : s.cdp->divergence) top = std::max(top, d);
+    for (const auto& [c, d] : s.cdp->divergence) {
+      const Rgba col = heat_colour(d, top, s.cdp->theta);
+      if (col.a) dl->AddRectFilled(g.corner(c.row, c.col), g.corner(c.row + 1, c.col + 1), pack(col));
+    }
+    for (const Cell& c : s.cdp->critical)
+      dl->AddRect(g.corner(c.row, c.col), g.corner(c.row + 1, c.col + 1), IM_COL32(120, 0, 0, 255), 0, 0, 1.5f);
+  }
+  // Object letters, where the cells are big enough to read them.
+  if (cell >= 14 && map.has_layout()) {
+    for (int r = 0; r < map.rows; ++r) {
+      for (int c = 0; c < map.cols; ++c) {
+        const char sym = s.symbol_at({r, c});
+        if (sym == '.' || sym == '#' || sym == ' ') continue;
+        const char text[2] = {sym, 0};
+        const ImVec2 ts = ImGui::CalcTextSize(text);
+        const ImVec2 at = g.centre({r, c});
+        dl->AddText(ImVec2(at.x - ts.x / 2, at.y - ts.y / 2), IM_COL32(255, 255, 255, 140), text);
+      }
+    }
+  }
+  // Grid lines, light, only when the cells are big enough to tell apart.
+  if (cell >= 8) {
+    for (int r = 0; r <= map.rows; ++r) dl->AddLine(g.corner(r, 0), g.corner(r, map.cols), IM_COL32(0, 0, 0, 30));
+    for (int c = 0; c <= map.cols; ++c) dl->AddLine(g.corner(0, c), g.corner(map.rows, c), IM_COL32(0, 0, 0, 30));
+  }
+  // Hiding spots, numbered as the strategies are.
+  for (std::size_t i = 0; i < map.hiding_spots.size(); ++i) {
+    const ImVec2 c = g.centre(map.hiding_spots[i].cell);
+    const bool asked = (s.hider_strategy && *s.hider_strategy == map.hiding_spots[i].name) ||
+                       (s.your_strategy && *s.your_strategy == map.hiding_spots[i].name);
+    dl->AddCircleFilled(c, cell * 0.3f, asked ? IM_COL32(255, 215, 0, 255) : IM_COL32(255, 255, 255, 220), 12);
+    const std::string n = std::to_string(i);
+    const ImVec2 ts = ImGui::CalcTextSize(n.c_str());
+    dl->AddText(ImVec2(c.x - ts.x / 2, c.y - ts.y / 2), IM_COL32(0, 0, 0, 255), n.c_str());
+  }
+
+  const FieldOfView& fov = map.field_of_view;
+  if (inspector && s.inspect) {
+    const InspectMessage& in = *s.inspect;
+    if (show_cones) {
+      draw_cone(dl, g, in.hider, fov, IM_COL32(60, 180, 90, 60));
+      draw_cone(dl, g, in.seeker, fov, IM_COL32(220, 60, 60, 60));
+    }
+    if (show_plan && s.plan && !s.plan->tree.empty()) {
+      const PlanView& p = *s.plan;
+      int chosen = 0;
+      for (std::size_t i = 0; i < s.strategies.size(); ++i)
+        if (s.strategies[i] == p.strategy) chosen = static_cast<int>(i);
+      // The chosen path through the tree: the seeker's planned poses and the hider's predicted
+      // ones under the plan's strategy.
+      std::vector<ImVec2> seeker_path, hider_path;
+      int node = 0;
+      for (;;) {
+        const auto& n = p.tree[static_cast<std::size_t>(node)];
+        seeker_path.push_back(g.centre(n.seeker.cell));
+        if (static_cast<std::size_t>(chosen) < n.hider.size()) hider_path.push_back(g.centre(n.hider[static_cast<std::size_t>(chosen)].cell));
+        int next = -1;
+        for (std::size_t i = 0; i < p.tree.size(); ++i)
+          if (p.tree[i].parent == node && p.tree[i].chosen) next = static_cast<int>(i);
+        if (next < 0) break;
+        node = next;
+      }
+      const bool stale = s.plan_step != in.step;
+      const int alpha = stale ? 110 : 255;
+      dl->AddPolyline(seeker_path.data(), static_cast<int>(seeker_path.size()), IM_COL32(200, 30, 30, alpha), 0, 3.0f);
+      dl->AddPolyline(hider_path.data(), static_cast<int>(hider_path.size()), IM_COL32(20, 130, 50, alpha), 0, 3.0f);
+      for (const ImVec2& v : seeker_path) dl->AddCircleFilled(v, cell * 0.15f, IM_COL32(200, 30, 30, alpha));
+      for (const ImVec2& v : hider_path) dl->AddCircleFilled(v, cell * 0.15f, IM_COL32(20, 130, 50, alpha));
+      for (const Cell& c : p.critical_in_radius)
+        dl->AddCircle(g.centre(c), cell * 0.45f, IM_COL32(255, 255, 255, alpha), 16, 2.0f);
+    }
+    draw_agent(dl, g, in.hider, IM_COL32(40, 170, 70, 255), "H");
+    draw_agent(dl, g, in.seeker, IM_COL32(210, 50, 50, 255), "S");
+  } else if (s.state) {
+    draw_agent(dl, g, s.state->hider, IM_COL32(40, 170, 70, 255), "H");
+    if (s.state->seeker) draw_agent(dl, g, *s.state->seeker, IM_COL32(210, 50, 50, 255), "S");
+  }
+
+  if (hovered) {
+    const ImVec2 m = ImGui::GetMousePos();
+    const Cell c{static_cast<int>((m.y - g.origin.y) / cell), static_cast<int>((m.x - g.origin.x) / cell)};
+    if (s.on_map(c)) {
+      ImGui::BeginTooltip();
+      ImGui::Text("[%d, %d] '%c'", c.row, c.col, s.symbol_at(c));
+      for (const auto& [legend_symbol, meaning] : map.legend)
+        if (legend_symbol == s.symbol_at(c)) ImGui::Text("%s", meaning.c_str());
+      if (s.cdp) {
+        for (const auto& [dc, d] : s.cdp->divergence)
+          if (dc == c) ImGui::Text("strategy divergence %d%s", d, d >= s.cdp->theta ? " (a CDP)" : "");
+      }
+      for (std::size_t i = 0; i < map.hiding_spots.size(); ++i)
+        if (map.hiding_spots[i].cell == c) ImGui::Text("spot %zu: %s", i, map.hiding_spots[i].name.c_str());
+      ImGui::EndTooltip();
+    }
+  }
+  if (inspector) {
+    ImGui::TextDisabled("H hider, S seeker, numbers the hiding spots (gold: the one asked)");
+    ImGui::TextDisabled("heat: strategy divergence, CDPs outlined; red/green: planned seeker / predicted hider");
+  } else {
+    ImGui::TextDisabled("H you, S the seeker (only when you see it); green: your cone");
+  }
+  ImGui::End();
+}
+
+}  // namespace cdp::client

@@ -1,0 +1,297 @@
+#include "replay/replay.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cdp/game/match.hpp"
+#include "cdp/inference/environment.hpp"
+#include "cdp/io/map_file.hpp"
+#include "cdp/server/session_log.hpp"
+
+namespace cdp::client {
+
+using nlohmann::json;
+
+namespace {
+
+const json& config_field(const json& obj, const std::string& path, const char* key) {
+  if (!obj.is_object()) throw ReplayError("config_json: \"" + path + "\" must be an object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) throw ReplayError("config_json: missing field \"" + path + "." + key + "\"");
+  return *it;
+}
+
+int config_int(const json& obj, const std::string& path, const char* key) {
+  const json& v = config_field(obj, path, key);
+  if (!v.is_number_integer()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be an integer");
+  return v.get<int>();
+}
+
+double config_number(const json& obj, const std::string& path, const char* key) {
+  const json& v = config_field(obj, path, key);
+  if (!v.is_number()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be a number");
+  return v.get<double>();
+}
+
+bool config_bool(const json& obj, const std::string& path, const char* key) {
+  const json& v = config_field(obj, path, key);
+  if (!v.is_boolean()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be true or false");
+  return v.get<bool>();
+}
+
+std::string config_string(const json& obj, const std::string& path, const char* key) {
+  const json& v = config_field(obj, path, key);
+  if (!v.is_string()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be a string");
+  return v.get<std::string>();
+}
+
+Pose logged_pose(int row, int col, int heading, const std::string& what, int step) {
+  if (heading < 0 || heading >= kHeadingCount)
+    throw ReplayError("step " + std::to_string(step) + ": the " + what + "'s heading " +
+                      std::to_string(heading) + " is not 0..7");
+  return {{row, col}, static_cast<Heading>(heading)};
+}
+
+std::optional<Action> logged_action(const std::string& name, const std::string& what, int step) {
+  if (name.empty()) return std::nullopt;
+  const auto a = parse_action(name);
+  if (!a)
+    throw ReplayError("step " + std::to_string(step) + ": the " + what + " \"" + name +
+                      "\" is not an action");
+  return a;
+}
+
+}  // namespace
+
+SeekerConfig parse_seeker_config(const std::string& config_json) {
+  const json j = json::parse(config_json, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw ReplayError("config_json is not a JSON object");
+  SeekerConfig c;
+  const json& rhp = config_field(j, "config", "rhp");
+  c.rhp.horizon = config_int(rhp, "rhp", "horizon");
+  c.rhp.lambda_cdp = config_number(rhp, "rhp", "lambda_cdp");
+  c.rhp.lambda_task = config_number(rhp, "rhp", "lambda_task");
+  c.rhp.cdp_radius = config_int(rhp, "rhp", "cdp_radius");
+  c.rhp.approach_distance = config_int(rhp, "rhp", "approach_distance");
+  c.rhp.cone_penalty = config_int(rhp, "rhp", "cone_penalty");
+  c.rhp.cost_offset = config_number(rhp, "rhp", "cost_offset");
+  c.rhp.influence = config_bool(rhp, "rhp", "influence");
+  c.rhp.alternatives = config_int(rhp, "rhp", "alternatives");
+  if (c.rhp.horizon < 1 || c.rhp.horizon > 64)
+    throw ReplayError("config_json: \"rhp.horizon\" must be between 1 and 64");
+  const json& belief = config_field(j, "config", "belief");
+  const std::string likelihood = config_string(belief, "belief", "likelihood");
+  if (likelihood == likelihood_name(Likelihood::StateVisitation)) {
+    c.belief.likelihood = Likelihood::StateVisitation;
+  } else if (likelihood == likelihood_name(Likelihood::Action)) {
+    c.belief.likelihood = Likelihood::Action;
+  } else {
+    throw ReplayError("config_json: \"belief.likelihood\" must be state or action, not \"" + likelihood + "\"");
+  }
+  c.belief.floor = config_number(belief, "belief", "floor");
+  c.belief.switching = config_number(belief, "belief", "switching");
+  const std::string search = config_string(j, "config", "search");
+  if (search == "merged") {
+    c.search = SearchKind::Merged;
+  } else if (search == "tree") {
+    c.search = SearchKind::Tree;
+  } else {
+    throw ReplayError("config_json: \"search\" must be merged or tree, not \"" + search + "\"");
+  }
+  return c;
+}
+
+int Replay::clamp_frame(int frame, int frame_count) {
+  if (frame_count <= 0) return 0;
+  return frame < 0 ? 0 : (frame >= frame_count ? frame_count - 1 : frame);
+}
+
+Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std::filesystem::path& maps_dir)
+    : session_(session) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(db, ec))
+    throw ReplayError("the session log " + db.string() + " does not exist");
+  std::optional<server::SessionLog> log;
+  try {
+    log.emplace(db);
+  } catch (const std::exception& e) {
+    throw ReplayError(e.what());
+  }
+  std::optional<server::SessionLog::Session> found;
+  std::vector<server::SessionLog::Session> sessions = log->sessions();
+  for (auto& s : sessions)
+    if (s.id == session) found = s;
+  if (!found) {
+    std::string ids;
+    for (const auto& s : sessions) ids += (ids.empty() ? "" : ", ") + std::to_string(s.id);
+    throw ReplayError("the session log " + db.string() + " has no session " + std::to_string(session) +
+                      (ids.empty() ? " (it has none)" : " (it has " + ids + ")"));
+  }
+  const std::vector<server::StepRecord> records = log->steps(session);
+  const server::SessionInfo& info = found->info;
+  outcome_ = found->outcome.value_or("not ended");
+  title_ = "session " + std::to_string(session) + ": " + info.map + ", " + info.method + ", " +
+           info.hider_kind + " hider" + (info.strategy_asked.empty() ? "" : " (" + info.strategy_asked + ")") +
+           (info.participant.empty() ? "" : ", participant " + info.participant) + ", seed " +
+           std::to_string(info.seed) + ", " + outcome_;
+
+  std::shared_ptr<const Environment> env;
+  try {
+    env = Environment::build(load_map_file(resolve_map(info.map, maps_dir)));
+  } catch (const std::exception& e) {
+    throw ReplayError("session " + std::to_string(session) + " was played on the map \"" + info.map +
+                      "\", which cannot be loaded: " + e.what());
+  }
+  bool known_method = false;
+  for (const auto& m : seeker_methods()) known_method = known_method || m == info.method;
+  if (!known_method) throw ReplayError("session " + std::to_string(session) + " has the unknown method \"" + info.method + "\"");
+  const SeekerConfig config = parse_seeker_config(info.config_json);
+  if (info.step_limit < 1) throw ReplayError("session " + std::to_string(session) + " has the step limit " + std::to_string(info.step_limit));
+
+  // The base snapshot: what the inspector's welcome and cdp_map carried.
+  base_.role = Role::Inspector;
+  base_.connection = "replay of " + db.filename().string();
+  base_.room = info.room;
+  const auto layout = server::parse_map_layout(server::map_layout_json(env->world->map()));
+  if (!layout) throw ReplayError("the map \"" + info.map + "\": " + layout.error().message);
+  base_.map = layout.value();
+  base_.method = info.method;
+  if (!info.strategy_asked.empty()) base_.hider_strategy = info.strategy_asked;
+  for (const auto& s : env->bank->strategies()) base_.strategies.push_back(s.name());
+  base_.step_limit = info.step_limit;
+  base_.step_period_ms = info.step_period_ms;
+  const auto cdp = server::parse_server_message(
+      server::cdp_map_message(*env->cdp, *env->world, config.rhp.cdp_radius).dump());
+  if (cdp) base_.cdp = std::get<CdpMapMessage>(cdp.value());
+  if (found->outcome) base_.end = EndMessage{*found->outcome, found->steps};
+
+  // The game again: the room's order of draws (start poses, then the seeker's choices).
+  Rng rng(info.seed);
+  Match match = Match::random_start(env->world, rng, info.step_limit);
+  auto seeker = make_seeker(info.method, *env->bank, *env->cdp, config);
+  const std::size_t n = base_.strategies.size();
+  auto belief_of = [&]() {
+    std::vector<std::pair<std::string, double>> b;
+    if (const Belief* bel = seeker->belief()) {
+      const Eigen::VectorXd p = bel->probabilities();
+      for (std::size_t i = 0; i < n; ++i) b.emplace_back(base_.strategies[i], p(static_cast<Eigen::Index>(i)));
+    }
+    return b;
+  };
+  auto diverge = [&](int step, std::string why) {
+    if (!diverged_at_) {
+      diverged_at_ = step;
+      divergence_ = "step " + std::to_string(step) + ": " + std::move(why);
+    }
+  };
+
+  ReplayStep start;
+  start.inspect.step = 0;
+  start.inspect.step_limit = info.step_limit;
+  start.inspect.hider = match.state().hider;
+  start.inspect.seeker = match.state().seeker;
+  start.inspect.hider_sees_seeker = match.hider_sees_seeker();
+  start.inspect.seeker_sees_hider = match.seeker_sees_hider();
+  start.inspect.belief = belief_of();
+  start.inspect.mode = "start";
+  start.inspect.status = records.empty() ? "waiting" : "running";
+  start.inspect.plan = nullptr;
+  steps_.push_back(std::move(start));
+
+  int expected = 1;
+  for (const server::StepRecord& r : records) {
+    if (r.step != expected)
+      throw ReplayError("session " + std::to_string(session) + ": step " + std::to_string(r.step) +
+                        " follows step " + std::to_string(expected - 1));
+    ++expected;
+    const Pose hider = logged_pose(r.hider_row, r.hider_col, r.hider_heading, "hider", r.step);
+    const Pose seeker_pose = logged_pose(r.seeker_row, r.seeker_col, r.seeker_heading, "seeker", r.step);
+    for (const Pose& p : {hider, seeker_pose}) {
+      if (!env->world->playable(p.cell))
+        throw ReplayError("step " + std::to_string(r.step) + ": the cell [" + std::to_string(p.cell.row) + "," +
+                          std::to_string(p.cell.col) + "] is not playable on " + info.map);
+    }
+    const auto hider_action = logged_action(r.hider_action, "hider action", r.step);
+    const auto seeker_action = logged_action(r.seeker_action, "seeker action", r.step);
+    if (r.belief.size() != n)
+      throw ReplayError("step " + std::to_string(r.step) + ": the belief has " + std::to_string(r.belief.size()) +
+                        " entries, the map's bank " + std::to_string(n));
+
+    ReplayStep s;
+    s.inspect.step = r.step;
+    s.inspect.step_limit = info.step_limit;
+    s.inspect.hider = hider;
+    s.inspect.seeker = seeker_pose;
+    s.inspect.hider_sees_seeker = r.hider_sees_seeker;
+    s.inspect.seeker_sees_hider = r.seeker_sees_hider;
+    s.inspect.hider_action = hider_action;
+    s.inspect.seeker_action = seeker_action;
+    if (!r.hider_input.empty()) s.inspect.hider_input = r.hider_input;
+    for (std::size_t i = 0; i < n; ++i) s.inspect.belief.emplace_back(base_.strategies[i], r.belief[i]);
+    s.inspect.mode = r.seeker_mode;
+    s.inspect.planning_ms = r.planning_ms;
+    s.inspect.overrun = info.step_period_ms > 0 && r.planning_ms > info.step_period_ms;
+    s.inspect.plan = nullptr;
+    s.inspect.status = (found->outcome && r.step == found->steps) ? "ended" : "running";
+
+    if (!diverged_at_ && !match.over()) {
+      const Action a = seeker->act(match.seeker_observation(), rng);
+      const std::string mode(seeker->last_mode());
+      if (seeker_action && a != *seeker_action) {
+        diverge(r.step, "the replayed seeker chose " + std::string(action_name(a)) + ", the log " + r.seeker_action);
+      } else if (mode != r.seeker_mode) {
+        diverge(r.step, "the replayed seeker decided by " + mode + ", the log by " + r.seeker_mode);
+      } else if (!hider_action || !env->world->grid().is_legal(match.state().hider.cell, *hider_action)) {
+        diverge(r.step, "the logged hider action \"" + r.hider_action + "\" is not legal there");
+      } else {
+        match.step(*hider_action, a);
+        const auto replayed = belief_of();
+        double worst = 0;
+        for (std::size_t i = 0; i < n && i < replayed.size(); ++i)
+          worst = std::max(worst, std::abs(replayed[i].second - r.belief[i]));
+        if (match.state().hider != hider || match.state().seeker != seeker_pose) {
+          diverge(r.step, "the replayed poses differ from the logged ones");
+        } else if (worst > 1e-9) {
+          diverge(r.step, "the replayed belief differs from the logged one by " + std::to_string(worst));
+        } else if (const Plan* plan = seeker->last_plan(); plan && mode == "plan") {
+          const auto view = server::parse_plan(server::plan_json(*plan, *env->bank));
+          if (view) {
+            s.plan = view.value();
+            s.inspect.plan = server::plan_json(*plan, *env->bank);
+          }
+        }
+      }
+    }
+    steps_.push_back(std::move(s));
+  }
+}
+
+const ReplayStep& Replay::step(int frame) const {
+  return steps_[static_cast<std::size_t>(clamp_frame(frame, frame_count()))];
+}
+
+Snapshot Replay::snapshot(int frame) const {
+  const int f = clamp_frame(frame, frame_count());
+  Snapshot s = base_;
+  for (int i = 0; i <= f; ++i) {
+    const ReplayStep& st = steps_[static_cast<std::size_t>(i)];
+    StepHistory h;
+    h.step = st.inspect.step;
+    for (const auto& [name, p] : st.inspect.belief) h.belief.push_back(p);
+    h.planning_ms = st.inspect.planning_ms;
+    h.mode = st.inspect.mode;
+    h.overrun = st.inspect.overrun;
+    s.history.push_back(std::move(h));
+    if (st.plan) {
+      s.plan = st.plan;
+      s.plan_step = st.inspect.step;
+    }
+  }
+  s.inspect = steps_[static_cast<std::size_t>(f)].inspect;
+  s.status = s.inspect->status;
+  if (f != frame_count() - 1) s.end.reset();  // the end is shown at the last step only
+  s.version = static_cast<std::uint64_t>(f) + 1;
+  return s;
+}
+
+}  // namespace cdp::client
