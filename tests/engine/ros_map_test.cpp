@@ -283,6 +283,13 @@ TEST(RosMapPixels, AlphaIsAveragedInTrinaryAndMarksUnknownInScale) {
   // Scale: a pixel that is not opaque is unknown; the alpha is not averaged in.
   const auto s = load_ros_occupancy(dir.write("s.yaml", yaml_text("a.png", "mode: scale\n")));
   EXPECT_EQ(row_values(s, 0), (std::vector<int>{0, -1, 100}));
+  // A 16-bit grey PNG is scaled by its maximum, 65535: 205 * 257 is the grey 205 again.
+  cv::Mat deep(1, 3, CV_16UC1);
+  deep.at<std::uint16_t>(0, 0) = 65535;
+  deep.at<std::uint16_t>(0, 1) = 0;
+  deep.at<std::uint16_t>(0, 2) = 205 * 257;
+  ASSERT_TRUE(cv::imwrite((dir.path() / "d.png").string(), deep));
+  EXPECT_EQ(row_values(load_ros_occupancy(dir.write("d.yaml", yaml_text("d.png"))), 0), (std::vector<int>{0, 100, -1}));
   // A grey PNG reads like the PGM.
   cv::Mat grey(1, 2, CV_8UC1);
   grey.at<std::uint8_t>(0, 0) = 254;
