@@ -49,8 +49,8 @@ SpawnAreas choose_spawn_areas(const World& w) {
   // twice that.
   const int needed = 2 * kSpawnRadius + 1;
   if (w.distances().between(hider, seeker) < needed) {
-    throw std::invalid_argument("the playable region (" + std::to_string(n) +
-                                " cells) is too small for two separate start areas: its two farthest cells are " +
+    throw std::invalid_argument("the playable region (" + std::to_string(n) + (n == 1 ? " cell" : " cells") +
+                                ") is too small for two separate start areas: its two farthest cells are " +
                                 std::to_string(w.distances().between(hider, seeker)) + " steps apart, " +
                                 std::to_string(needed) + " are needed");
   }
