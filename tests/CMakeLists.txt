@@ -34,3 +34,7 @@ add_subdirectory(sim)
 
 # The game server: the session log, and what else the server adds (see server/CMakeLists.txt).
 add_subdirectory(server)
+add_subdirectory(desktop)
+
+# The web client: unit tests and browser tests (see tests/web/CMakeLists.txt).
+add_subdirectory(web)

@@ -150,7 +150,7 @@ std::optional<std::string> apply_one(Snapshot&, const server::Pong&) { return st
 
 }  // namespace
 
-std::optional<std::string> apply(Snapshot& snapshot, const ServerMessage& message) {
+std::optional<std::string> apply_message(Snapshot& snapshot, const ServerMessage& message) {
   auto error = std::visit([&](const auto& m) { return apply_one(snapshot, m); }, message);
   if (error) {
     note_error(snapshot, *error);

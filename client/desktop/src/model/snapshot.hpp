@@ -76,7 +76,7 @@ inline constexpr std::size_t kMaxErrorsKept = 8;
 // Applies one server message. A message that contradicts what the client knows (a cell off the
 // map, a belief of the wrong size, a step going backwards) is not applied: the returned text
 // says what was wrong, and it is also kept in snapshot.errors.
-std::optional<std::string> apply(Snapshot& snapshot, const ServerMessage& message);
+std::optional<std::string> apply_message(Snapshot& snapshot, const ServerMessage& message);
 // Records a message that could not be parsed at all.
 void note_error(Snapshot& snapshot, std::string text);
 

@@ -153,7 +153,7 @@ struct Connection::Impl {
       {
         std::lock_guard lock(mutex);
         if (message) {
-          apply(snapshot, message.value());
+          apply_message(snapshot, message.value());
         } else {
           note_error(snapshot, "a message from the server could not be read: " +
                                    message.error().message);

@@ -1,0 +1,321 @@
+// cdp-client as a user runs it: against a cdp-server started as a child on a free loopback port,
+// under Xvfb with Mesa's software OpenGL (xvfb-run), as inspector and as hider, and in replay of
+// the session log that server wrote; each writes a screenshot, which must have the window's size
+// and show more than one colour. And the command line's errors, which name what was wrong.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace net = boost::asio;
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+constexpr const char* kToken = "xvfb-test-token";
+constexpr int kWidth = 1280, kHeight = 720;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "cdp-client-xvfb-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// A child process with its stdout and stderr in files.
+class Child {
+ public:
+  Child(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err) : out_(out), err_(err) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    const int rc = posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
+  }
+  ~Child() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  // The exit code, or -1 after killing a child that outran the timeout.
+  int wait(std::chrono::seconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    return -1;
+  }
+  void terminate() {
+    if (pid_ > 0) kill(pid_, SIGTERM);
+  }
+  std::string out() const { return read_text(out_); }
+  std::string err() const { return read_text(err_); }
+
+ private:
+  pid_t pid_ = -1;
+  fs::path out_, err_;
+};
+
+struct HttpAnswer {
+  int status = 0;
+  std::string body;
+};
+
+HttpAnswer http_request(unsigned short port, http::verb verb, const std::string& target, const std::string& body = "") {
+  net::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  stream.expires_after(10s);
+  stream.connect(net::ip::tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  http::request<http::string_body> req{verb, target, 11};
+  req.set(http::field::host, "127.0.0.1");
+  if (!body.empty()) {
+    req.set(http::field::content_type, "application/json");
+    req.body() = body;
+  }
+  req.prepare_payload();
+  http::write(stream, req);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> res;
+  http::read(stream, buffer, res);
+  beast::error_code ec;
+  stream.socket().shutdown(net::ip::tcp::socket::shutdown_both, ec);
+  return {static_cast<int>(res.result_int()), res.body()};
+}
+
+// The screenshot has the window's size and is a picture, not a blank: many colours.
+void expect_picture(const fs::path& png) {
+  ASSERT_TRUE(fs::exists(png)) << png;
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty()) << png;
+  EXPECT_EQ(image.cols, kWidth);
+  EXPECT_EQ(image.rows, kHeight);
+  std::set<std::uint32_t> colours;
+  for (int r = 0; r < image.rows; r += 3) {
+    for (int c = 0; c < image.cols; c += 3) {
+      const auto& p = image.at<cv::Vec3b>(r, c);
+      colours.insert(static_cast<std::uint32_t>(p[0]) << 16 | static_cast<std::uint32_t>(p[1]) << 8 | p[2]);
+    }
+  }
+  EXPECT_GT(colours.size(), 50u) << png << " is nearly one colour";
+}
+
+class ClientUnderXvfb : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    server_ = new Child({CDP_SERVER, "--port", "0", "--bind", "127.0.0.1", "--db", (dir_->path() / "sessions.sqlite").string(),
+                         "--inspector-token", kToken, "--log-level", "warn", "--resume-seconds", "5"},
+                        dir_->path() / "server.out", dir_->path() / "server.err");
+    const std::regex url(R"(http://127\.0\.0\.1:(\d+)/)");
+    for (int i = 0; i < 1000 && port_ == 0; ++i) {
+      std::smatch m;
+      const std::string out = server_->out();
+      if (std::regex_search(out, m, url)) port_ = static_cast<unsigned short>(std::stoi(m[1]));
+      else std::this_thread::sleep_for(20ms);
+    }
+  }
+  static void TearDownTestSuite() {
+    server_->terminate();
+    const int rc = server_->wait(20s);
+    EXPECT_EQ(rc, 0) << server_->err();
+    delete server_;
+    delete dir_;
+  }
+  void SetUp() override {
+    if (std::string(XVFB_RUN).empty()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup installs it)";
+    ASSERT_NE(port_, 0) << "cdp-server did not print its port: " << server_->err();
+  }
+
+  static json make_room(const json& request) {
+    const HttpAnswer a = http_request(port_, http::verb::post, "/api/rooms", request.dump());
+    EXPECT_EQ(a.status, 201) << a.body;
+    return json::parse(a.body);
+  }
+  static json room_summary(const std::string& code) {
+    const json rooms = json::parse(http_request(port_, http::verb::get, "/api/rooms").body);
+    for (const json& r : rooms)
+      if (r.at("code") == code) return r;
+    return json();
+  }
+
+  // Runs cdp-client under xvfb-run; returns its exit code.
+  static int run_client(std::vector<std::string> args, const std::string& name, std::string* out = nullptr,
+                        std::string* err = nullptr) {
+    std::vector<std::string> argv{XVFB_RUN, "-a", "-s", "-screen 0 " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + "x24",
+                                  CDP_CLIENT, "--width", std::to_string(kWidth), "--height", std::to_string(kHeight)};
+    argv.insert(argv.end(), args.begin(), args.end());
+    Child client(argv, dir_->path() / (name + ".out"), dir_->path() / (name + ".err"));
+    const int rc = client.wait(120s);
+    if (out) *out = client.out();
+    if (err) *err = client.err();
+    if (rc != 0) ADD_FAILURE() << name << " exited with " << rc << ":\n" << client.out() << client.err();
+    return rc;
+  }
+
+  static std::string url() { return "ws://127.0.0.1:" + std::to_string(port_) + "/ws"; }
+
+  static TempDir* dir_;
+  static Child* server_;
+  static unsigned short port_;
+};
+
+TempDir* ClientUnderXvfb::dir_ = nullptr;
+Child* ClientUnderXvfb::server_ = nullptr;
+unsigned short ClientUnderXvfb::port_ = 0;
+
+TEST_F(ClientUnderXvfb, InspectorScreenshot) {
+  const json room = make_room({{"map", "small-dense-room"}, {"hider", "simulated"}, {"strategy", "behind-desk"},
+                               {"step_period_ms", 100}, {"seed", 21}});
+  const fs::path png = dir_->path() / "inspector.png";
+  std::string out;
+  ASSERT_EQ(run_client({"--connect", url(), "--role", "inspector", "--room", room.at("code"), "--token", kToken,
+                        "--screenshot", png.string(), "--frames", "90"},
+                       "inspector", &out),
+            0);
+  EXPECT_NE(out.find("wrote"), std::string::npos) << out;
+  expect_picture(png);
+  const json summary = room_summary(room.at("code"));
+  EXPECT_GE(summary.value("step", 0), 1) << summary.dump();
+}
+
+TEST_F(ClientUnderXvfb, HiderScreenshotJoinsTheRoom) {
+  const json room = make_room({{"map", "small-dense-room"}, {"hider", "person"}, {"strategy", "behind-desk"}, {"seed", 4}});
+  EXPECT_EQ(room_summary(room.at("code")).at("status"), "waiting");
+  const fs::path png = dir_->path() / "hider.png";
+  // Without --room: the newest room waiting for a person hider, which is this one.
+  ASSERT_EQ(run_client({"--connect", url(), "--role", "hider", "--screenshot", png.string(), "--frames", "30"}, "hider"), 0);
+  expect_picture(png);
+  // The hider's hello started the session; its leaving made the room wait for it to rejoin.
+  const json summary = room_summary(room.at("code"));
+  EXPECT_NE(summary.at("status"), "waiting") << summary.dump();
+  EXPECT_GE(summary.value("session", -1), 1) << summary.dump();
+}
+
+TEST_F(ClientUnderXvfb, ReplayOfTheServersLog) {
+  const json room = make_room({{"map", "small-dense-room"}, {"hider", "simulated"}, {"strategy", "behind-cabinet"},
+                               {"step_period_ms", 0}, {"seed", 9}, {"step_limit", 60}});
+  json summary;
+  for (int i = 0; i < 1500; ++i) {
+    summary = room_summary(room.at("code"));
+    if (summary.value("status", "") == "ended") break;
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_EQ(summary.value("status", ""), "ended") << summary.dump();
+  const int session = summary.at("session").get<int>();
+  const int steps = summary.at("step").get<int>();
+  const fs::path png = dir_->path() / "replay.png";
+  std::string err;
+  ASSERT_EQ(run_client({"--replay", (dir_->path() / "sessions.sqlite").string(), "--session", std::to_string(session),
+                        "--step", std::to_string(steps / 2), "--screenshot", png.string(), "--frames", "5"},
+                       "replay", nullptr, &err),
+            0);
+  // The server's game replays exactly: the seed and the logged hider actions make the same game.
+  EXPECT_EQ(err.find("diverged"), std::string::npos) << err;
+  expect_picture(png);
+}
+
+TEST_F(ClientUnderXvfb, NoServerIsAnErrorInScreenshotMode) {
+  // A port nobody listens on: the one the server had, after binding another socket to find one.
+  net::io_context ioc;
+  net::ip::tcp::acceptor a(ioc, net::ip::tcp::endpoint(net::ip::make_address("127.0.0.1"), 0));
+  const unsigned short closed = a.local_endpoint().port();
+  a.close();
+  std::vector<std::string> argv{XVFB_RUN, "-a", CDP_CLIENT, "--connect", "ws://127.0.0.1:" + std::to_string(closed) + "/ws",
+                                "--role", "inspector", "--room", "NOPE1", "--token", kToken, "--screenshot",
+                                (dir_->path() / "none.png").string(), "--frames", "20"};
+  Child client(argv, dir_->path() / "none.out", dir_->path() / "none.err");
+  EXPECT_EQ(client.wait(60s), 1);
+  EXPECT_NE(client.err().find("no welcome"), std::string::npos) << client.err();
+  EXPECT_NE(client.err().find("cannot connect"), std::string::npos) << client.err();
+}
+
+// The command line's errors come before any window: no Xvfb needed.
+struct PlainRun {
+  int code;
+  std::string err;
+};
+PlainRun run_plain(const std::vector<std::string>& args) {
+  TempDir d;
+  std::vector<std::string> argv{CDP_CLIENT};
+  argv.insert(argv.end(), args.begin(), args.end());
+  Child c(argv, d.path() / "out", d.path() / "err");
+  const int code = c.wait(60s);
+  return {code, c.err() + c.out()};
+}
+
+TEST(ClientCommandLine, BadFlagsNameWhatIsWrong) {
+  auto expect_error = [](const std::vector<std::string>& args, const std::vector<std::string>& words) {
+    const PlainRun r = run_plain(args);
+    EXPECT_NE(r.code, 0) << args.front();
+    for (const auto& w : words) EXPECT_NE(r.err.find(w), std::string::npos) << "missing \"" << w << "\" in: " << r.err;
+  };
+  expect_error({"--connect", "http://127.0.0.1:8080/ws", "--role", "hider"}, {"--connect", "ws://", "http://127.0.0.1:8080/ws"});
+  expect_error({"--connect", "ws://127.0.0.1:99999/ws", "--role", "hider"}, {"--connect", "99999"});
+  expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--role", "thief"}, {"--role", "thief"});
+  expect_error({"--frobnicate"}, {"--frobnicate"});
+  expect_error({}, {"--connect", "--replay"});
+  expect_error({"--replay", "x.sqlite"}, {"--session"});
+  expect_error({"--replay", "no-such-file.sqlite", "--session", "1"}, {"no-such-file.sqlite", "does not exist"});
+  expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--role", "inspector"}, {"--token"});
+  expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--role", "hider", "--screenshot", "shot.jpg"}, {"--screenshot", ".png"});
+  expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--replay", "x.sqlite", "--session", "1"}, {"--connect", "--replay"});
+}
+
+}  // namespace
