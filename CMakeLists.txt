@@ -54,6 +54,7 @@ set(CDP_MAPS_DIR ${CMAKE_SOURCE_DIR}/maps)
 add_subdirectory(engine)
 add_subdirectory(server)
 add_subdirectory(client/desktop)
+add_subdirectory(client/web)
 
 include(CTest)
 if(BUILD_TESTING)

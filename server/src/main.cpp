@@ -1,7 +1,8 @@
 // cdp-server: the game server (rooms, HTTP + WebSocket, the session log), and its export command.
 //
 //   cdp-server --port 8080 --bind 127.0.0.1 --maps DIR --db sessions.sqlite --inspector-token TOKEN
-//   --web-root DIR cdp-server export --db FILE [--session N] --format csv|jsonl
+//              [--web-root DIR]
+//   cdp-server export --db FILE [--session N] --format csv|jsonl
 //
 // main only wires: the flags into a ServerConfig, the Server, the export command.
 
@@ -10,14 +11,20 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
 #include "cdp/server/export_command.hpp"
+#include "room.hpp"
 #include "server.hpp"
 
 #ifndef CDP_MAPS_DIR
 #define CDP_MAPS_DIR "maps"
+#endif
+// The web client built with this server (client/web, built into the build's web/ folder).
+#ifndef CDP_WEB_ROOT
+#define CDP_WEB_ROOT ""
 #endif
 
 int main(int argc, char** argv) {
@@ -26,7 +33,7 @@ int main(int argc, char** argv) {
   config.maps_dir = CDP_MAPS_DIR;
   std::string maps = config.maps_dir.string();
   std::string db = "sessions.sqlite";
-  std::string web_root;
+  std::string web_root = CDP_WEB_ROOT;
   std::string log_level = "info";
   app.add_option("--port", config.port, "TCP port (0: any free port)")->capture_default_str();
   app.add_option("--bind", config.bind, "Address to listen on")->capture_default_str();
@@ -35,7 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--inspector-token", config.inspector_token,
                  "The inspector's token (default: generated, printed)");
   app.add_option("--web-root", web_root,
-                 "Folder of the web client's static files (default: none served)");
+                 "Folder of the web client's static files (\"\": none served)")
+      ->capture_default_str();
   app.add_option("--threads", config.io_threads, "Network threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -47,6 +55,10 @@ int main(int argc, char** argv) {
                  "How long a room waits for a disconnected hider to rejoin")
       ->check(CLI::Range(0, 86400))
       ->capture_default_str();
+  std::string open_room;
+  app.add_option("--open-room", open_room,
+                 "Open a room on this map at the start (a person hider, the cdp seeker, lock-step) "
+                 "and print its play and inspector addresses");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
       ->capture_default_str();
@@ -69,14 +81,38 @@ int main(int argc, char** argv) {
   config.limits.resume_window = std::chrono::seconds(resume_seconds);
   config.maps_dir = maps;
   config.db = db;
-  if (!web_root.empty()) config.web_root = web_root;
+  if (!web_root.empty()) {
+    // A web root that is not there would answer every page with 404; say so at the start.
+    std::error_code ec;
+    if (!std::filesystem::is_directory(web_root, ec)) {
+      std::cerr << "cdp-server: --web-root " << web_root << " is not a folder\n";
+      return 1;
+    }
+    config.web_root = web_root;
+  }
   try {
     cdp::server::Server server(std::move(config));
     const auto& cfg = server.state().config();
-    std::cout << "cdp-server: http://" << cfg.bind << ":" << server.port()
-              << "/  (WebSocket at /ws)\n"
-              << "inspector token: " << server.inspector_token() << "\n"
-              << std::flush;
+    const std::string url = "http://" + cfg.bind + ":" + std::to_string(server.port()) + "/";
+    std::cout << "cdp-server: " << url << "  (WebSocket at /ws)\n"
+              << (cfg.web_root ? "web client: " + cfg.web_root->string() + "\n"
+                               : std::string("web client: none (no --web-root)\n"))
+              << "inspector token: " << server.inspector_token() << "\n";
+    if (!open_room.empty()) {
+      cdp::server::RoomRequest request;
+      request.map = open_room;
+      const auto room = server.state().create_room(request);
+      if (!room) {
+        std::cerr << "cdp-server: --open-room: " << room.error().message << "\n";
+        return 1;
+      }
+      const std::string& code = room.value()->code();
+      std::cout << "room " << code << " on " << open_room << ":\n"
+                << "  play:    " << url << "play/?room=" << code << "\n"
+                << "  inspect: " << url << "inspect/?room=" << code
+                << "&token=" << server.inspector_token() << "\n";
+    }
+    std::cout << std::flush;
     server.run(/*handle_signals=*/true);
     server.stop();
   } catch (const std::exception& e) {

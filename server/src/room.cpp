@@ -233,6 +233,12 @@ void Room::broadcast_state(std::shared_ptr<const std::string> state,
   }
 }
 
+void Room::broadcast_status() {
+  broadcast_state(shared_text(to_json(state_message())),
+                  shared_text(to_json(inspect_message(last_hider_action_, last_seeker_action_,
+                                                      last_hider_input_))));
+}
+
 void Room::broadcast_all(const std::shared_ptr<const std::string>& message) {
   if (auto h = hider_.lock()) h->send(message);
   for (const auto* list : {&spectators_, &inspectors_}) {
@@ -338,11 +344,15 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
     }
     switch (command.command) {
       case ControlCommand::Pause:
-        if (self->status_ == Status::Running) self->status_ = Status::Paused;
+        if (self->status_ == Status::Running) {
+          self->status_ = Status::Paused;
+          self->broadcast_status();
+        }
         break;
       case ControlCommand::Resume:
         if (self->status_ == Status::Paused) {
           self->status_ = Status::Running;
+          self->broadcast_status();
           self->try_step();
         }
         break;
@@ -513,6 +523,9 @@ void Room::play_step() {
   last_planning_ms_ = d.planning_ms;
   last_mode_ = d.mode;
   last_plan_ = d.plan;
+  last_hider_action_ = hider_action;
+  last_seeker_action_ = d.action;
+  last_hider_input_ = hider_input;
 
   const MatchState& s = match_.state();
   StepRecord rec;

@@ -135,6 +135,9 @@ class Room : public std::enable_shared_from_this<Room> {
   void broadcast_state(std::shared_ptr<const std::string> state,
                        std::shared_ptr<const std::string> inspect);
   void broadcast_all(const std::shared_ptr<const std::string>& message);
+  // The current step's state and inspect again, with a new status (paused, running), so that
+  // every client learns of a pause when it happens rather than at the next step.
+  void broadcast_status();
   void update_summary();
   SessionInfo session_info() const;
 
@@ -168,6 +171,9 @@ class Room : public std::enable_shared_from_this<Room> {
   double last_planning_ms_ = 0;
   std::string last_mode_ = "start";
   nlohmann::json last_plan_;
+  std::optional<Action> last_hider_action_;  // the latest step's, for broadcast_status
+  std::optional<Action> last_seeker_action_;
+  std::optional<std::string> last_hider_input_;
 
   std::weak_ptr<WebsocketSession> hider_;
   std::string resume_token_;  // the person hider's, made when it first joins

@@ -402,8 +402,10 @@ TEST(Room, InspectorPausesStepsAndResumes) {
             "welcome");
   inspector.read();  // cdp_map
   inspector.send({{"type", "control"}, {"command", "pause"}});
-  // Drain what was in flight, then nothing comes while paused.
+  // Drain what was in flight, then nothing comes while paused. The last message is the pause's
+  // announcement: the current step again, with status paused.
   int step = -1;
+  json last;
   for (;;) {
     std::optional<json> m;
     try {
@@ -413,15 +415,23 @@ TEST(Room, InspectorPausesStepsAndResumes) {
     }
     ASSERT_TRUE(m);
     if (m->at("type") == "end") GTEST_SKIP() << "the game ended before the pause";
-    if (m->at("type") == "inspect") step = m->at("step");
+    if (m->at("type") == "inspect") {
+      step = m->at("step");
+      last = *m;
+    }
   }
   ASSERT_GE(step, 0);
+  EXPECT_EQ(last.at("status"), "paused");
+  EXPECT_EQ(static_cast<int>(last.at("belief").size()), env->bank->size());
   EXPECT_EQ(server.server().state().rooms_json().at(0).at("status"), "paused");
   inspector.send({{"type", "control"}, {"command", "step"}});
   const json one = inspector.read_until("inspect", 2s);
   EXPECT_EQ(one.at("step"), step + 1);
   EXPECT_EQ(one.at("status"), "paused");
   inspector.send({{"type", "control"}, {"command", "resume"}});
+  const json resumed = inspector.read_until("inspect", 2s);
+  EXPECT_EQ(resumed.at("step"), step + 1);
+  EXPECT_EQ(resumed.at("status"), "running");
   const json end = inspector.read_until("end");
   EXPECT_GT(end.at("step").get<int>(), step + 1);
 }

@@ -1,0 +1,92 @@
+// The researcher's side in a real browser: the live inspector of a room with a simulated hider —
+// the belief bars move, the RHP tree has nodes, pause and single step work — and the inspector
+// is refused without the token.
+
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { join } from "node:path";
+import { TOKEN, createRoom, launchBrowser, screenshots, startServer } from "./harness.mjs";
+
+let server;
+let browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+const beliefs = (page) => page.$$eval("#belief .belief-row", (rows) => rows.map((r) => Number(r.dataset.p)));
+const stepText = (page) => page.textContent("#step-label");
+const stepNumber = async (page) => Number((await stepText(page)).match(/step (\d+)/)?.[1] ?? -1);
+
+test("the inspector follows a game: belief bars change, the tree has nodes, pause and step work", async () => {
+  const room = await createRoom(server.url, {
+    // A game that lasts (caught at step 70 with this seed) and in which the seeker sees the hider
+    // early, so that the belief moves long before the end.
+    map: "large-sparse-room", method: "cdp", hider: "simulated", strategy: "1", step_period_ms: 150, seed: 2,
+    step_limit: 100,
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1200 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(`${server.url}inspect/?room=${room.code}&token=${TOKEN}`);
+  await page.waitForSelector("#belief .belief-row");
+  assert.ok(!page.url().includes(TOKEN), "the token is taken out of the address bar");
+  const first = await beliefs(page);
+  assert.ok(first.length >= 6, `one bar per strategy, got ${first.length}`);
+
+  // Until the belief moved and a plan was drawn (or the game ended).
+  let moved = false;
+  let nodes = 0;
+  for (let i = 0; i < 200 && !(moved && nodes > 0); i++) {
+    const ended = await page.evaluate(() => Boolean(document.body.dataset.outcome));
+    const now = await beliefs(page);
+    moved ||= now.some((p, k) => Math.abs(p - first[k]) > 1e-3);
+    nodes = Math.max(nodes, Number((await page.getAttribute("#tree", "data-nodes")) ?? 0));
+    if (ended) break;
+    await page.waitForTimeout(100);
+  }
+  assert.ok(moved, "the belief bars changed over the game");
+  assert.ok(nodes > 1, `the RHP tree was drawn with nodes (${nodes})`);
+  const sum = (await beliefs(page)).reduce((a, b) => a + b, 0);
+  assert.ok(Math.abs(sum - 1) < 0.01, `the belief sums to 1 (${sum})`);
+  assert.ok(!(await page.evaluate(() => document.body.dataset.outcome)), "the game is still on");
+  await page.click("#btn-pause");
+  await page.waitForFunction(() => /paused/.test(document.getElementById("step-label").textContent));
+  // Paused, the tree holds still to be read: a node's costs and predictions on hover.
+  await page.hover("#tree .node.chosen >> nth=-1 >> circle");
+  assert.match(await page.textContent("#tooltip"), /cost [\d.]+\n[\s\S]*predicted hider:\n/);
+  await page.screenshot({ path: join(screenshots, "web-inspect.png"), fullPage: true });
+  {
+    const paused = await stepNumber(page);
+    await page.waitForTimeout(500);
+    assert.equal(await stepNumber(page), paused, "no step is played while paused");
+    await page.click("#btn-step");
+    await page.waitForFunction((s) => new RegExp(`step ${s + 1} `).test(document.getElementById("step-label").textContent) || document.body.dataset.outcome, paused);
+    if (!(await page.evaluate(() => document.body.dataset.outcome))) {
+      await page.waitForTimeout(400);
+      assert.equal(await stepNumber(page), paused + 1, "single step plays exactly one step");
+      await page.click("#btn-resume");
+      await page.waitForFunction((s) => Number(document.getElementById("step-label").textContent.match(/step (\d+)/)?.[1]) > s + 1 || document.body.dataset.outcome, paused);
+    }
+  }
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("the inspector is refused without the right token", async () => {
+  const room = await createRoom(server.url, { map: "crossroad", hider: "simulated", strategy: "0", step_period_ms: 500 });
+  const page = await browser.newPage();
+  await page.goto(`${server.url}inspect/?room=${room.code}&token=wrong-token`);
+  await page.waitForSelector("#login:not([hidden])");
+  assert.match(await page.textContent("#login-error"), /not the server's inspector token/);
+  assert.ok(await page.$eval("#panels", (p) => p.hidden), "nothing of the room is shown");
+  // With the right token, from the form.
+  await page.fill("#login-form input[name=token]", TOKEN);
+  await page.click("#login-form button[type=submit]");
+  await page.waitForSelector("#belief .belief-row");
+  await page.close();
+});

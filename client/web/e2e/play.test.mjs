@@ -1,0 +1,164 @@
+// The participant's side in a real browser: the lobby makes a room, the hider plays a whole game
+// with the keyboard, and the hider's page never shows the seeker while it is out of view.
+
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { join } from "node:path";
+import { TOKEN, createRoom, launchBrowser, screenshots, startServer } from "./harness.mjs";
+
+let server;
+let browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+const stepOf = (page) => page.$eval("#view", (v) => Number(v.dataset.step));
+
+// Presses a key and waits for the server's answer: the next step, the end, or a refusal (an
+// illegal move). True when the game moved on.
+async function pressAndWait(page, key) {
+  const before = await page.$eval("#view", (v) => ({ step: Number(v.dataset.step), errors: Number(v.dataset.errors ?? 0) }));
+  await page.keyboard.press(key);
+  await page.waitForFunction(
+    (b) => {
+      const v = document.getElementById("view");
+      return Number(v.dataset.step) > b.step || v.dataset.status === "ended" || Number(v.dataset.errors ?? 0) > b.errors;
+    },
+    before,
+    { timeout: 10000 },
+  );
+  return page.$eval("#view", (v, b) => Number(v.dataset.step) > b.step || v.dataset.status === "ended", before);
+}
+
+test("the lobby makes a room and a whole game is played with the keyboard", async () => {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(server.url);
+  await page.waitForSelector("#map option", { state: "attached" });
+  await page.screenshot({ path: join(screenshots, "web-lobby.png") });
+
+  await page.selectOption("#map", "small-dense-room");
+  await page.selectOption("select[name=method]", "cdp");
+  await page.selectOption("#strategy", "behind-desk");
+  await page.fill("input[name=participant]", "E2E-1");
+  await page.fill("input[name=step_limit]", "30");
+  await page.fill("input[name=seed]", "11");
+  await page.click("#room-form button[type=submit]");
+  await page.waitForSelector("#created:not([hidden])");
+  assert.match(await page.textContent("#created-instructions"), /behind desk/);
+
+  await page.click("#link-play");
+  await page.waitForSelector('#view[data-step="0"]');
+  assert.match(await page.textContent("#instructions"), /Reach the hiding spot "behind desk"/);
+
+  // A person who walks about: forward while it can, else turns. Lock-step, so each key press
+  // that is legal plays one step; an illegal one is answered with an error and nothing moves.
+  const keys = ["KeyW", "KeyW", "KeyQ", "KeyW", "KeyE", "KeyA", "KeyW", "KeyD", "KeyS"];
+  let pressed = 0;
+  for (let guard = 0; guard < 400; guard++) {
+    const status = await page.$eval("#view", (v) => v.dataset.status);
+    if (status === "ended") break;
+    await pressAndWait(page, keys[pressed++ % keys.length]); // an illegal move: the next key
+    if (pressed === 8) await page.screenshot({ path: join(screenshots, "web-play.png") });
+  }
+  await page.waitForSelector("#end:not([hidden])");
+  const outcome = await page.$eval("#view", (v) => v.dataset.outcome);
+  assert.ok(outcome === "caught" || outcome === "escaped", `outcome ${outcome}`);
+  const title = await page.textContent("#end-title");
+  if (outcome === "escaped") assert.equal(title, "Escaped!");
+  else assert.match(title, /^Caught at step \d+$/);
+  assert.ok((await stepOf(page)) >= 1);
+  await page.screenshot({ path: join(screenshots, "web-play-end.png") });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("the hider's page shows the seeker exactly while it is in the hider's view", async () => {
+  const room = await createRoom(server.url, {
+    map: "small-dense-room", method: "cdp", hider: "person", strategy: "behind-cabinet", seed: 5, step_limit: 60,
+  });
+  // The inspector's view of the same room is the ground truth: the server's engine says, each
+  // step, whether the hider sees the seeker.
+  const inspector = await browser.newPage();
+  const truth = new Map(); // step -> {sees, seeker}
+  inspector.on("websocket", (ws) =>
+    ws.on("framereceived", ({ payload }) => {
+      const m = JSON.parse(payload);
+      if (m.type === "inspect") truth.set(m.step, { sees: m.hider_sees_seeker, seeker: m.seeker, hider: m.hider });
+    }),
+  );
+  await inspector.goto(`${server.url}inspect/?room=${room.code}&token=${TOKEN}`);
+
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const sent = []; // every state the hider's page was sent
+  page.on("websocket", (ws) =>
+    ws.on("framereceived", ({ payload }) => {
+      const m = JSON.parse(payload);
+      sent.push(m);
+    }),
+  );
+  await page.goto(`${server.url}play/?room=${room.code}`);
+  await page.waitForSelector('#view[data-step="0"]');
+  await page.check("#compass");
+
+  // A scripted person who walks towards the seeker (it knows where the seeker is from the
+  // inspector, the test's god view), so that the seeker comes into view and the game ends.
+  const shown = new Map(); // step -> what the page shows
+  const keyFor = (dr, dc) =>
+    ({ "-1,-1": "KeyQ", "-1,0": "KeyW", "-1,1": "KeyE", "0,-1": "KeyA", "0,1": "KeyD", "1,-1": "KeyZ", "1,0": "KeyS", "1,1": "KeyC" })[
+      `${dr},${dc}`
+    ];
+  const fallbacks = ["KeyW", "KeyA", "KeyD", "KeyS", "KeyQ", "KeyE", "KeyZ", "KeyC"];
+  let tries = 0;
+  for (let guard = 0; guard < 300; guard++) {
+    const v = await page.$eval("#view", (el) => ({
+      step: Number(el.dataset.step),
+      visible: el.dataset.seekerVisible === "true",
+      status: el.dataset.status,
+      alert: !document.getElementById("seeker-alert").hidden,
+    }));
+    shown.set(v.step, v);
+    if (v.status === "ended") break;
+    for (let i = 0; i < 50 && !truth.has(v.step); i++) await page.waitForTimeout(10); // the inspector's frame
+    const t = truth.get(v.step);
+    let key = fallbacks[tries % fallbacks.length];
+    if (t && tries === 0) key = keyFor(Math.sign(t.seeker.row - t.hider.row), Math.sign(t.seeker.col - t.hider.col)) ?? "Space";
+    const moved = await pressAndWait(page, key);
+    tries = moved ? 0 : tries + 1;
+  }
+  await page.waitForSelector("#end:not([hidden])");
+  await inspector.waitForTimeout(300);
+
+  const states = sent.filter((m) => m.type === "state");
+  assert.ok(states.length >= 2, "the hider was sent states");
+  let visibleSteps = 0;
+  for (const s of states) {
+    const t = truth.get(s.step);
+    assert.ok(t, `the inspector saw step ${s.step}`);
+    assert.equal("seeker" in s, t.sees, `step ${s.step}: the seeker's pose is sent iff the hider sees it`);
+    if (t.sees) {
+      visibleSteps += 1;
+      assert.deepEqual(s.seeker, t.seeker);
+    }
+    const v = shown.get(s.step);
+    if (v && v.status !== "ended") {
+      assert.equal(v.visible, t.sees, `step ${s.step}: the page shows the seeker iff the hider sees it`);
+      assert.equal(v.alert, t.sees, `step ${s.step}: the alert shows iff the hider sees it`);
+    }
+  }
+  assert.ok(visibleSteps > 0, "the walk towards the seeker brought it into view");
+  assert.ok(states.some((s) => !("seeker" in s)), "some steps had the seeker out of view");
+  // Nothing of the seeker's mind ever reaches the hider.
+  for (const m of sent) {
+    for (const secret of ["belief", "plan", "cdp_map", "divergence", "strategies", "hider_strategy"])
+      assert.ok(!(secret in m) && m.type !== secret, `a ${m.type} message to the hider carries ${secret}`);
+  }
+  await page.close();
+  await inspector.close();
+});

@@ -1,0 +1,130 @@
+// The lobby: make a room (map, seeker, hider, the strategy a participant is asked to follow,
+// participant id, step period, step limit, whether the plan is shown) or join one by its code.
+
+import "./style.css";
+import type { MapSummary, RoomInfo, RoomListing, RoomRequest } from "./protocol";
+import { instructionsFor } from "./instructions";
+
+// The map the lobby offers first: the paper's small dense room, which the real-world
+// demonstration resembles.
+const DEFAULT_MAP = "small-dense-room";
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+
+let maps: MapSummary[] = [];
+
+async function loadMaps(): Promise<void> {
+  const res = await fetch("/api/maps");
+  maps = (await res.json()) as MapSummary[];
+  const select = $<HTMLSelectElement>("map");
+  select.replaceChildren(
+    ...maps.map((m) => new Option(`${m.name} (${m.rows}x${m.cols}, ${m.strategies.length} spots)`, m.name)),
+  );
+  select.value = maps.some((m) => m.name === DEFAULT_MAP) ? DEFAULT_MAP : (maps[0]?.name ?? "");
+  onMapChange();
+}
+
+function onMapChange(): void {
+  const m = maps.find((x) => x.name === $<HTMLSelectElement>("map").value);
+  $("map-description").textContent = m?.description ?? "";
+  const strategy = $<HTMLSelectElement>("strategy");
+  strategy.replaceChildren(...(m?.strategies ?? []).map((s) => new Option(s, s)));
+}
+
+function onHiderChange(): void {
+  // A simulated hider plays on a clock by default, so that a watcher can follow it.
+  const simulated = $<HTMLSelectElement>("hider").value === "simulated";
+  const period = $<HTMLSelectElement>("period");
+  if (simulated && period.value === "0") period.value = "500";
+  if (!simulated && period.value === "500") period.value = "0";
+}
+
+async function createRoom(ev: SubmitEvent): Promise<void> {
+  ev.preventDefault();
+  const form = new FormData(ev.target as HTMLFormElement);
+  const req: RoomRequest = {
+    map: String(form.get("map")),
+    method: String(form.get("method")) as RoomRequest["method"],
+    hider: String(form.get("hider")) as RoomRequest["hider"],
+    strategy: String(form.get("strategy")),
+    participant: String(form.get("participant") ?? "").trim(),
+    step_period_ms: Number(form.get("step_period_ms")),
+    step_limit: Number(form.get("step_limit")),
+    show_map: form.get("show_map") === "on",
+  };
+  const seed = String(form.get("seed") ?? "").trim();
+  if (seed !== "") req.seed = Number(seed);
+  $("form-error").textContent = "";
+  const res = await fetch("/api/rooms", {
+    method: "POST",
+    headers: { "Content-Type": "application/json" },
+    body: JSON.stringify(req),
+  });
+  const body = await res.json();
+  if (!res.ok) {
+    $("form-error").textContent = body.message ?? `the server answered ${res.status}`;
+    return;
+  }
+  const room = body as RoomInfo;
+  $("created").hidden = false;
+  $("created-code").textContent = room.code;
+  $("created-instructions").textContent =
+    room.hider === "person"
+      ? instructionsFor(room.strategy)
+      : `A simulated hider follows the strategy "${room.strategy}". Watch it, or open the inspector.`;
+  const play = $<HTMLAnchorElement>("link-play");
+  play.href = `/play/?room=${room.code}`;
+  play.hidden = room.hider !== "person";
+  $<HTMLAnchorElement>("link-watch").href = `/play/?room=${room.code}&role=spectator`;
+  $<HTMLAnchorElement>("link-inspect").href = `/inspect/?room=${room.code}`;
+  void refreshRooms();
+}
+
+function joinRoom(ev: SubmitEvent): void {
+  ev.preventDefault();
+  const form = new FormData(ev.target as HTMLFormElement);
+  const code = String(form.get("code")).trim().toUpperCase();
+  const role = String(form.get("role"));
+  location.href = role === "inspector" ? `/inspect/?room=${code}` : `/play/?room=${code}&role=${role}`;
+}
+
+async function refreshRooms(): Promise<void> {
+  try {
+    const rooms = (await (await fetch("/api/rooms")).json()) as RoomListing[];
+    const body = document.querySelector("#rooms tbody")!;
+    body.replaceChildren(
+      ...rooms
+        .slice()
+        .reverse()
+        .map((r) => {
+          const tr = document.createElement("tr");
+          const status = r.status === "ended" ? `ended (${r.outcome ?? ""})` : r.status;
+          for (const text of [r.code, r.map, r.method, r.hider, status, `${r.step}/${r.step_limit}`]) {
+            const td = document.createElement("td");
+            td.textContent = text;
+            tr.append(td);
+          }
+          const links = document.createElement("td");
+          const watch = document.createElement("a");
+          watch.href = `/play/?room=${r.code}&role=spectator`;
+          watch.textContent = "watch";
+          const inspect = document.createElement("a");
+          inspect.href = `/inspect/?room=${r.code}`;
+          inspect.textContent = "inspect";
+          links.append(watch, " ", inspect);
+          tr.append(links);
+          return tr;
+        }),
+    );
+  } catch {
+    // The list is a convenience; a failed refresh is retried on the next tick.
+  }
+}
+
+$<HTMLSelectElement>("map").addEventListener("change", onMapChange);
+$<HTMLSelectElement>("hider").addEventListener("change", onHiderChange);
+$<HTMLFormElement>("room-form").addEventListener("submit", (ev) => void createRoom(ev));
+$<HTMLFormElement>("join-form").addEventListener("submit", joinRoom);
+void loadMaps().catch((e) => ($("form-error").textContent = `could not load the maps: ${e}`));
+void refreshRooms();
+window.setInterval(() => void refreshRooms(), 3000);

@@ -1,0 +1,187 @@
+// The hider's page (and a spectator's, who sees exactly what the hider sees): the first-person
+// view, the step and its timer, the keyboard and gamepad, the top-down plan when the room shows
+// it, and the end screen. Everything drawn comes from the server's `state` messages; this page
+// never learns more than the hider may know.
+
+import "./style.css";
+import { Connection, param } from "./connection";
+import { GridModel, FLOOR } from "./grid";
+import { renderFirstPerson } from "./first_person";
+import { drawMap } from "./map_view";
+import { actionForKey, readGamepad } from "./controls";
+import { instructionsFor } from "./instructions";
+import type { Action, CellRC, End, Role, ServerMessage, State, Welcome } from "./protocol";
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const view = $<HTMLCanvasElement>("view");
+const plan = $<HTMLCanvasElement>("plan");
+
+const room = (param("room") ?? "").toUpperCase();
+const role: Role = param("role") === "spectator" ? "spectator" : "hider";
+
+let welcome: Welcome | null = null;
+let grid: GridModel | null = null;
+let state: State | null = null;
+let target: CellRC | undefined;
+let sentForStep = -1; // lock-step: one action per step
+let lastSent: Action | null = null;
+let stateArrived = 0; // performance.now() of the latest state, for the step timer
+let ended = false;
+
+const say = (text: string) => ($("message").textContent = text);
+
+const conn = new Connection({
+  role,
+  room,
+  onMessage: handle,
+  onClose: (reason) => say(reason),
+});
+
+function handle(msg: ServerMessage): void {
+  switch (msg.type) {
+    case "welcome":
+      onWelcome(msg);
+      break;
+    case "state":
+      onState(msg);
+      break;
+    case "end":
+      onEnd(msg);
+      break;
+    case "error":
+      // For whoever drives the page (a test, an accessibility tool): the latest refusal.
+      view.dataset.errors = String(Number(view.dataset.errors ?? 0) + 1);
+      view.dataset.lastError = msg.code;
+      if (msg.code === "illegal_move") sentForStep = -1; // let the participant try another move
+      say(msg.code === "illegal_move" ? "You cannot move there." : msg.message);
+      if (msg.code === "unknown_room" || msg.code === "role_taken" || msg.code === "game_over")
+        view.dataset.status = msg.code;
+      break;
+    default:
+      break;
+  }
+}
+
+function onWelcome(w: Welcome): void {
+  welcome = w;
+  grid = new GridModel(w.map);
+  $("room-label").textContent = `Room ${w.room} · ${w.map.name}${role === "spectator" ? " · watching" : ""}`;
+  const spot = w.map.hiding_spots?.find((s) => s.name === w.your_strategy);
+  target = spot?.cell;
+  $("instructions").textContent = w.your_strategy
+    ? instructionsFor(w.your_strategy, spot)
+    : "Stay out of the robot's sight.";
+  plan.hidden = !w.show_map;
+  $("timer").hidden = w.step_period_ms <= 0;
+  view.dataset.status = w.status;
+  say(w.status === "waiting" ? "Waiting for the game to start..." : "");
+}
+
+function onState(s: State): void {
+  if (!grid || !welcome) return;
+  state = s;
+  stateArrived = performance.now();
+  for (const [r, c] of s.view) grid.learn(r, c, FLOOR);
+  for (const [r, c, sym] of s.blocked_in_view ?? []) grid.learn(r, c, sym);
+  $("step-label").textContent = `step ${s.step} / ${s.step_limit}`;
+  $("heading-label").textContent = `You face ${s.hider.heading}.`;
+  $("seeker-alert").hidden = !s.seeker;
+  view.dataset.step = String(s.step);
+  view.dataset.seekerVisible = String(Boolean(s.seeker));
+  view.dataset.status = s.status;
+  if (s.status === "paused") say("The researcher paused the game.");
+  else if (s.status === "hider_away") say("The hider's connection dropped; the game waits for them.");
+  else say("");
+  draw();
+  // A held key or stick keeps moving: one action per step.
+  if (heldAction) send(heldAction());
+}
+
+function onEnd(e: End): void {
+  ended = true;
+  const box = $("end");
+  box.hidden = false;
+  box.className = e.outcome;
+  const you = role === "hider" ? "You were" : "The hider was";
+  $("end-title").textContent =
+    e.outcome === "caught" ? `Caught at step ${e.step}` : e.outcome === "escaped" ? "Escaped!" : "Game abandoned";
+  $("end-text").textContent =
+    e.outcome === "caught"
+      ? `${you} caught by the robot after ${e.step} steps.`
+      : e.outcome === "escaped"
+        ? `${you} not caught in ${e.step} steps.`
+        : "The hider left and did not come back in time.";
+  view.dataset.status = "ended";
+  view.dataset.outcome = e.outcome;
+  $("timer").hidden = true;
+}
+
+function draw(): void {
+  if (!grid || !welcome || !state) return;
+  renderFirstPerson(view, { grid, fov: welcome.map.field_of_view, state, target });
+  if (welcome.show_map) {
+    const agents = [
+      { pose: state.hider, colour: "#3cc0ff", label: "you", coneCells: state.view },
+      ...(state.seeker ? [{ pose: state.seeker, colour: "#ff5a4e", label: "robot" }] : []),
+    ];
+    drawMap(plan, { grid, agents, target, labels: true });
+  }
+}
+
+function send(action: Action | null): void {
+  if (!action || !state || !welcome || ended || role !== "hider") return;
+  if (state.status !== "running") return;
+  const lockStep = welcome.step_period_ms <= 0;
+  // Lock-step: the first action for a step is the one played. Timed: the latest one counts, so a
+  // change of mind within the period is sent.
+  if (lockStep && sentForStep === state.step) return;
+  if (!lockStep && sentForStep === state.step && lastSent === action) return;
+  conn.send({ type: "action", step: state.step, action });
+  sentForStep = state.step;
+  lastSent = action;
+}
+
+const compass = $<HTMLInputElement>("compass");
+let heldKey: string | null = null;
+let heldAction: (() => Action | null) | null = null;
+
+window.addEventListener("keydown", (ev) => {
+  if (!state) return;
+  const action = actionForKey(ev.code, state.hider.heading, compass.checked);
+  if (!action) return;
+  ev.preventDefault();
+  heldKey = ev.code;
+  heldAction = () => (state ? actionForKey(ev.code, state.hider.heading, compass.checked) : null);
+  send(action);
+});
+window.addEventListener("keyup", (ev) => {
+  if (ev.code === heldKey) {
+    heldKey = null;
+    heldAction = null;
+  }
+});
+window.addEventListener("blur", () => {
+  heldKey = null;
+  heldAction = null;
+});
+
+// The gamepad is polled once a frame; the step timer is drawn there too.
+function frame(): void {
+  if (state && !ended) {
+    const pad = readGamepad(state.hider.heading, compass.checked);
+    if (pad.action) send(pad.action);
+    if (welcome && welcome.step_period_ms > 0 && state.status === "running") {
+      const f = Math.min(1, (performance.now() - stateArrived) / welcome.step_period_ms);
+      $("timer-fill").style.width = `${(100 * f).toFixed(1)}%`;
+    }
+  }
+  requestAnimationFrame(frame);
+}
+
+if (!room) {
+  say("No room given: make or join one in the lobby.");
+  view.dataset.status = "no_room";
+} else {
+  conn.open();
+  requestAnimationFrame(frame);
+}

@@ -1,0 +1,20 @@
+// Three pages, served by cdp-server from the build's output folder: the lobby (/), the hider's
+// play page (/play/) and the inspector (/inspect/). CDP_WEB_OUT_DIR is set by the CMake build.
+import { defineConfig } from "vitest/config";
+import { resolve } from "node:path";
+
+export default defineConfig({
+  // Unit tests only; the browser tests in e2e/ run under node --test (tests/web/CMakeLists.txt).
+  test: { include: ["src/**/*.test.ts"] },
+  build: {
+    outDir: process.env.CDP_WEB_OUT_DIR ?? "dist",
+    emptyOutDir: true,
+    rollupOptions: {
+      input: {
+        lobby: resolve(__dirname, "index.html"),
+        play: resolve(__dirname, "play/index.html"),
+        inspect: resolve(__dirname, "inspect/index.html"),
+      },
+    },
+  },
+});

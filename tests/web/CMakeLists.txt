@@ -1,0 +1,17 @@
+# The web client's tests, kept beside its code in client/web (they use its npm packages):
+#   web_unit          the client's logic (ray casting, controls, tree layout) in Node, with Vitest
+#   web_e2e_play      the lobby, a whole game with the keyboard, the hider's information hiding
+#   web_e2e_inspect   the live inspector (belief, tree, pause and step), the token
+# The browser tests drive Debian's Chromium (playwright-core) against this build's cdp-server and
+# write their screenshots to build/screenshots/.
+find_program(NODE node REQUIRED)
+set(WEB_DIR ${CMAKE_SOURCE_DIR}/client/web)
+
+add_test(NAME web_unit COMMAND ${WEB_DIR}/node_modules/.bin/vitest run --reporter=verbose
+         WORKING_DIRECTORY ${WEB_DIR})
+foreach(suite play inspect)
+  add_test(NAME web_e2e_${suite} COMMAND ${NODE} --test e2e/${suite}.test.mjs WORKING_DIRECTORY ${WEB_DIR})
+  set_tests_properties(web_e2e_${suite} PROPERTIES
+    TIMEOUT 300
+    ENVIRONMENT "CDP_SERVER=$<TARGET_FILE:cdp-server>;CDP_WEB_ROOT=${CMAKE_BINARY_DIR}/web;CDP_SCREENSHOTS=${CMAKE_BINARY_DIR}/screenshots")
+endforeach()
