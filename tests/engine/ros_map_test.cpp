@@ -406,6 +406,18 @@ TEST(RosMapImport, KeepsTheLargestRegionOrTheOneAroundAPoint) {
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "the point (4.25, 4) is in a blocked game cell"));
   o.keep_around = {{-5.0, 0.0}};
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "the point (-5, 0) is outside the map"));
+  // With the origin turned by a quarter turn, the image's x axis is the map's y axis and its y
+  // axis the map's -x: the east room's point (4, 2) from the origin is at (1 - 2, 2 + 4).
+  std::string turned = two_rooms(dir).string();
+  std::ifstream in(turned);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("[1.0, 2.0, 0.0]"), 15, "[1.0, 2.0, 1.5707963267948966]");
+  const fs::path t = dir.write("turned.yaml", text);
+  o.keep_around = {{-1.0, 6.0}};
+  EXPECT_EQ(import_ros_map(t, o).region_cells, 400);
+  EXPECT_TRUE(contains(import_ros_map(t, o).yaml, "along the axes of the map's origin (rotated by its yaw)"));
+  o.keep_around = {{1.0 + 4.0, 2.0 + 2.0}};  // the unturned point is outside the turned map
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(t, o); }), "is outside the map"));
 }
 
 TEST(RosMapImport, WritesAValidMapWithSpawnAreasAndNamedSpots) {
