@@ -52,6 +52,8 @@ int import_ros(const ImportRosOptions& o) {
     throw std::invalid_argument("--out '" + o.out + "': the file's stem is the map's name, so it must be lowercase letters, "
                                 "digits and '-'");
   }
+  // The map format's own bounds (docs/maps.md), checked here so the message names the option.
+  if (!(o.fov_angle > 0 && o.fov_angle <= 360)) throw std::invalid_argument("--fov-angle must be in (0, 360] degrees");
   RosImportOptions options;
   options.cell_m = o.cell_m;
   options.spot_count = o.spots;

@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   ros_cmd->add_option("--spots", ros.spots, "Hiding spots to choose by occlusion")->capture_default_str()->check(CLI::Range(1, 26));
   ros_cmd->add_option("--fov-angle", ros.fov_angle, "The field of view's angle in degrees")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 360.0));
+      ->check(CLI::Range(0.0, 360.0));
   ros_cmd->add_option("--fov-range", ros.fov_range, "The field of view's range in cells")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

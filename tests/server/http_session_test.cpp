@@ -24,7 +24,9 @@ TEST(HttpSession, MapsListsNamesSizesAndStrategies) {
   const auto r = http_request(server.port(), http::verb::get, "/api/maps");
   ASSERT_EQ(r.status, 200);
   const json maps = r.body_json();
-  ASSERT_EQ(maps.size(), 4u);
+  // Every map file of the folder the server was given: the paper's four and the imported ones.
+  ASSERT_EQ(maps.size(), list_map_files(CDP_MAPS_DIR).size());
+  ASSERT_GE(maps.size(), 4u);
   for (const auto& m : maps) {
     const auto env = environment(m.at("name"));
     EXPECT_EQ(m.at("rows"), env->world->grid().rows());

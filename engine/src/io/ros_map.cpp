@@ -213,6 +213,8 @@ std::int8_t occupancy_of(const RosMapInfo& info, long sum, long alpha, long max)
 }  // namespace
 
 bool is_ros_map_yaml(std::string_view text) {
+  // Every map file loaded passes here; most are ours, which never say "image".
+  if (text.find("image") == std::string_view::npos) return false;
   try {
     const YAML::Node root = YAML::Load(std::string(text));
     return root.IsMap() && root["image"].IsDefined();
