@@ -55,6 +55,11 @@ int main(int argc, char** argv) {
                  "How long a room waits for a disconnected hider to rejoin")
       ->check(CLI::Range(0, 86400))
       ->capture_default_str();
+  int keep_ended_seconds = 600;
+  app.add_option("--keep-ended-seconds", keep_ended_seconds,
+                 "How long an ended room stays listed and joinable before it is removed")
+      ->check(CLI::Range(0, 7 * 86400))
+      ->capture_default_str();
   std::string open_room;
   app.add_option("--open-room", open_room,
                  "Open a room on this map at the start (a person hider, the cdp seeker, lock-step) "
@@ -79,6 +84,7 @@ int main(int argc, char** argv) {
 
   spdlog::set_level(spdlog::level::from_str(log_level));
   config.limits.resume_window = std::chrono::seconds(resume_seconds);
+  config.limits.ended_room_retention = std::chrono::seconds(keep_ended_seconds);
   config.maps_dir = maps;
   config.db = db;
   if (!web_root.empty()) {

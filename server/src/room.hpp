@@ -70,6 +70,7 @@ struct RoomSummary {
   int inspectors = 0;
   std::optional<std::string> outcome;
   std::int64_t session = -1;  // the session log's id, once started
+  std::optional<std::chrono::steady_clock::time_point> ended_at;  // when the game ended
 };
 
 class Room : public std::enable_shared_from_this<Room> {

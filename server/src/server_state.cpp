@@ -81,10 +81,20 @@ json ServerState::maps_json() const {
   return out;
 }
 
-json ServerState::rooms_json() const {
+void ServerState::sweep_ended_rooms() {
+  const auto now = std::chrono::steady_clock::now();
+  const auto removed = std::erase_if(rooms_, [&](const auto& entry) {
+    const auto ended = entry.second->summary().ended_at;
+    return ended && now - *ended >= config_.limits.ended_room_retention;
+  });
+  if (removed > 0) spdlog::debug("{} ended rooms removed", removed);
+}
+
+json ServerState::rooms_json() {
   std::vector<std::shared_ptr<Room>> rooms;
   {
     std::lock_guard lock(mutex_);
+    sweep_ended_rooms();
     for (const auto& [code, room] : rooms_) rooms.push_back(room);
   }
   json out = json::array();
@@ -108,7 +118,7 @@ json ServerState::rooms_json() const {
   return out;
 }
 
-json ServerState::stats_json() const {
+json ServerState::stats_json() {
   json by_status = json::object();
   for (const auto& r : rooms_json())
     by_status[r.at("status").get<std::string>()] =
@@ -176,6 +186,7 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
   std::shared_ptr<Room> room;
   {
     std::lock_guard lock(mutex_);
+    sweep_ended_rooms();
     setup.code = new_code();
     try {
       room = std::make_shared<Room>(ioc_, planners_, env, log_, stats_, setup);

@@ -44,6 +44,9 @@ struct Limits {
   // How long a room waits, paused, for a hider who disconnected mid-game to rejoin with its
   // resume token; after that the session ends as abandoned.
   std::chrono::milliseconds resume_window{60'000};
+  // How long an ended room stays (for a late spectator or inspector to see the outcome, for the
+  // lobby's list) before it is removed and its memory freed; its session stays in the log.
+  std::chrono::milliseconds ended_room_retention{10 * 60'000};
 };
 
 struct ServerConfig {
@@ -75,8 +78,8 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
 
   // GET /api/maps, GET /api/rooms and GET /api/stats.
   nlohmann::json maps_json() const;
-  nlohmann::json rooms_json() const;
-  nlohmann::json stats_json() const;
+  nlohmann::json rooms_json();  // also sweeps the ended rooms past their retention
+  nlohmann::json stats_json();
 
   // POST /api/rooms: checks the map and the strategy, builds the map's environment if it is the
   // first room on it, makes and starts the room.
@@ -100,6 +103,9 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   };
   std::shared_ptr<const Environment> environment(const std::string& name);
   std::string new_code();
+  // Removes the rooms that ended longer ago than the retention; called with mutex_ held, on every
+  // room listing and creation, so that a server that runs for weeks keeps only live rooms.
+  void sweep_ended_rooms();
 
   boost::asio::io_context& ioc_;
   ServerConfig config_;

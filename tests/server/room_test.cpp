@@ -436,6 +436,37 @@ TEST(Room, InspectorPausesStepsAndResumes) {
   EXPECT_GT(end.at("step").get<int>(), step + 1);
 }
 
+TEST(Room, AnEndedRoomIsRemovedAfterItsRetentionAndItsSessionStaysLogged) {
+  Limits limits = TestServer::fast_limits();
+  limits.ended_room_retention = 200ms;
+  TestServer server(limits);
+  const auto env = environment(kMap);
+  const json room = create_room(server.port(), {{"map", kMap},
+                                                {"hider", "simulated"},
+                                                {"strategy", env->bank->strategy(1).name()},
+                                                {"step_period_ms", 0},
+                                                {"step_limit", 5},
+                                                {"seed", 4}});
+  WsClient watcher(server.port());
+  const json welcome = watcher.hello("spectator", room.at("code"));
+  ASSERT_EQ(welcome.at("type"), "welcome");
+  watcher.read_until("end");
+  // Within the retention the ended room is listed and can still be joined to see the outcome.
+  ASSERT_EQ(server.server().state().rooms_json().size(), 1u);
+  EXPECT_EQ(server.server().state().rooms_json().at(0).at("status"), "ended");
+  std::this_thread::sleep_for(300ms);
+  EXPECT_TRUE(server.server().state().rooms_json().empty());
+  WsClient late(server.port());
+  EXPECT_EQ(late.hello("spectator", room.at("code")).at("code"), "unknown_room");
+  // The session itself is in the log, whole.
+  SessionLog log(server.db());
+  const auto sessions = log.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0].info.room, room.at("code"));
+  EXPECT_TRUE(sessions[0].outcome.has_value());
+  EXPECT_EQ(static_cast<int>(log.steps(sessions[0].id).size()), sessions[0].steps);
+}
+
 TEST(Room, AHiderWhoLeavesAndDoesNotComeBackAbandonsTheSession) {
   Limits limits = TestServer::fast_limits();
   limits.resume_window = 150ms;
