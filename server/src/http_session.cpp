@@ -213,6 +213,7 @@ void HttpSession::handle(http::request<http::string_body>&& req) {
                  {"step_limit", setup.request.step_limit},
                  {"seed", setup.seed},
                  {"show_map", setup.request.show_map},
+                 {"seeker", to_json(seeker_settings_of(setup.seeker))},
                  {"websocket", "/ws"}};
     return send(json_response(req, http::status::created, body));
   }

@@ -101,6 +101,14 @@ TEST(HttpSession, BadRoomRequestsGet400WithAClearError) {
       {R"({"map":"crossroad","seed":-1})", "bad_field", "seed"},
       {R"({"map":"crossroad","show_map":"yes"})", "bad_field", "show_map"},
       {R"({"map":"crossroad","step_period":100})", "bad_field", "step_period"},
+      {R"({"map":"crossroad","seeker":5})", "bad_field", "seeker"},
+      {R"({"map":"crossroad","seeker":{"horizon":0}})", "bad_field", "horizon"},
+      {R"({"map":"crossroad","seeker":{"horizon":13}})", "bad_field", "between 1 and 12"},
+      {R"({"map":"crossroad","seeker":{"lambda_cdp":-1}})", "bad_field", "lambda_cdp"},
+      {R"({"map":"crossroad","seeker":{"lambda_task":"x"}})", "bad_field", "lambda_task"},
+      {R"({"map":"crossroad","seeker":{"likelihood":"vibes"}})", "bad_field", "vibes"},
+      {R"({"map":"crossroad","seeker":{"switching":1.5}})", "bad_field", "switching"},
+      {R"({"map":"crossroad","seeker":{"theta":3}})", "bad_field", "theta"},
   };
   for (const auto& c : cases) {
     const auto r = http_request(server.port(), http::verb::post, "/api/rooms", c.body);
@@ -114,6 +122,37 @@ TEST(HttpSession, BadRoomRequestsGet400WithAClearError) {
   EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/rooms").body_json(), json::array());
   EXPECT_EQ(http_request(server.port(), http::verb::delete_, "/api/rooms").status, 405);
   EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/nothing").status, 404);
+}
+
+TEST(HttpSession, ARoomRunsWithItsOwnSeekerSettingsAndLogsThem) {
+  TestServer server;
+  const json room = create_room(server.port(), {{"map", "crossroad"},
+                                                {"method", "distance"},
+                                                {"seeker", {{"horizon", 3}, {"lambda_task", 2.5},
+                                                            {"likelihood", "action"}}}});
+  // The answer shows every setting the room runs with: the ones asked for, the server's others.
+  const json& s = room.at("seeker");
+  EXPECT_EQ(s.at("horizon"), 3);
+  EXPECT_EQ(s.at("lambda_task"), 2.5);
+  EXPECT_EQ(s.at("likelihood"), "action");
+  EXPECT_EQ(s.at("lambda_cdp"), 1.0);
+  EXPECT_EQ(s.at("cone_penalty"), 4);
+  // Another room on the same map keeps the server's settings.
+  const json other = create_room(server.port(), {{"map", "crossroad"}});
+  EXPECT_EQ(other.at("seeker").at("horizon"), 5);
+  EXPECT_EQ(other.at("seeker").at("likelihood"), "state");
+  // The session log holds the room's configuration once its session starts.
+  WsClient hider(server.port());
+  ASSERT_EQ(hider.hello("hider", room.at("code")).at("type"), "welcome");
+  ASSERT_EQ(hider.read().at("type"), "state");
+  SessionLog log(server.db());
+  const auto sessions = log.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  const json config = json::parse(sessions[0].info.config_json);
+  EXPECT_EQ(config.at("rhp").at("horizon"), 3);
+  EXPECT_EQ(config.at("rhp").at("lambda_task"), 2.5);
+  EXPECT_EQ(config.at("rhp").at("influence"), false);
+  EXPECT_EQ(config.at("belief").at("likelihood"), "action");
 }
 
 TEST(HttpSession, StaticFilesComeFromTheWebRoot) {

@@ -49,8 +49,14 @@ test("the lobby makes a room and a whole game is played with the keyboard", asyn
   await page.fill("input[name=participant]", "E2E-1");
   await page.fill("input[name=step_limit]", "30");
   await page.fill("input[name=seed]", "11");
+  await page.click(".seeker-settings summary");
+  await page.fill("input[name=horizon]", "4");
   await page.click("#room-form button[type=submit]");
   await page.waitForSelector("#created:not([hidden])");
+  // The room runs with the horizon asked for, and the server's other settings.
+  const seeker = await page.textContent("#created-seeker");
+  assert.match(seeker, /\bhorizon 4\b/);
+  assert.match(seeker, /\bcone_penalty 4\b/);
   assert.match(await page.textContent("#created-instructions"), /behind desk/);
 
   await page.click("#link-play");
@@ -116,6 +122,7 @@ test("the hider's page shows the seeker exactly while it is in the hider's view"
     ];
   const fallbacks = ["KeyW", "KeyA", "KeyD", "KeyS", "KeyQ", "KeyE", "KeyZ", "KeyC"];
   let tries = 0;
+  let shotTaken = false;
   for (let guard = 0; guard < 300; guard++) {
     const v = await page.$eval("#view", (el) => ({
       step: Number(el.dataset.step),
@@ -125,6 +132,10 @@ test("the hider's page shows the seeker exactly while it is in the hider's view"
     }));
     shown.set(v.step, v);
     if (v.status === "ended") break;
+    if (v.visible && !shotTaken) {
+      await page.screenshot({ path: join(screenshots, "web-play-seeker.png") });
+      shotTaken = true;
+    }
     for (let i = 0; i < 50 && !truth.has(v.step); i++) await page.waitForTimeout(10); // the inspector's frame
     const t = truth.get(v.step);
     let key = fallbacks[tries % fallbacks.length];

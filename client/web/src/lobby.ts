@@ -2,7 +2,7 @@
 // participant id, step period, step limit, whether the plan is shown) or join one by its code.
 
 import "./style.css";
-import type { MapSummary, RoomInfo, RoomListing, RoomRequest } from "./protocol";
+import type { MapSummary, RoomInfo, RoomListing, RoomRequest, SeekerSettings } from "./protocol";
 import { instructionsFor } from "./instructions";
 
 // The map the lobby offers first: the paper's small dense room, which the real-world
@@ -54,6 +54,14 @@ async function createRoom(ev: SubmitEvent): Promise<void> {
   };
   const seed = String(form.get("seed") ?? "").trim();
   if (seed !== "") req.seed = Number(seed);
+  const seeker: SeekerSettings = {};
+  for (const key of ["horizon", "lambda_cdp", "lambda_task", "cdp_radius", "cone_penalty"] as const) {
+    const v = String(form.get(key) ?? "").trim();
+    if (v !== "") seeker[key] = Number(v);
+  }
+  const likelihood = String(form.get("likelihood") ?? "");
+  if (likelihood === "state" || likelihood === "action") seeker.likelihood = likelihood;
+  if (Object.keys(seeker).length > 0) req.seeker = seeker;
   $("form-error").textContent = "";
   const res = await fetch("/api/rooms", {
     method: "POST",
@@ -68,6 +76,9 @@ async function createRoom(ev: SubmitEvent): Promise<void> {
   const room = body as RoomInfo;
   $("created").hidden = false;
   $("created-code").textContent = room.code;
+  $("created-seeker").textContent = `Seeker ${room.method}: ${Object.entries(room.seeker)
+    .map(([k, v]) => `${k} ${v}`)
+    .join(", ")}`;
   $("created-instructions").textContent =
     room.hider === "person"
       ? instructionsFor(room.strategy)

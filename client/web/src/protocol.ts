@@ -216,6 +216,20 @@ export interface RoomRequest {
   step_limit?: number;
   seed?: number;
   show_map?: boolean;
+  seeker?: SeekerSettings;
+}
+
+// A room's seeker settings (docs/protocol.md); what is absent keeps the server's.
+export interface SeekerSettings {
+  horizon?: number;
+  lambda_cdp?: number;
+  lambda_task?: number;
+  cdp_radius?: number;
+  approach?: number;
+  cone_penalty?: number;
+  likelihood?: "state" | "action";
+  switching?: number;
+  belief_floor?: number;
 }
 
 export interface RoomInfo extends Required<Omit<RoomRequest, "participant" | "seed">> {

@@ -135,6 +135,23 @@ nlohmann::json ping_message();
 enum class HiderKind { Person, Simulated };
 std::string_view hider_kind_name(HiderKind k);
 
+// The seeker's settings for one room (POST /api/rooms, "seeker"), each optional: an absent one
+// keeps the server's (the paper's values unless the server was started otherwise). The ranges are
+// those of cdp-sim's options. Eq. 1's theta is not among them: a map's CDP map is built once and
+// shared by all its rooms.
+struct SeekerSettings {
+  std::optional<int> horizon;              // RHP's D, 1..12
+  std::optional<double> lambda_cdp;        // Eq. 2's lambda1, >= 0
+  std::optional<double> lambda_task;       // Eq. 2's lambda2, >= 0
+  std::optional<int> cdp_radius;           // 0..1000 steps
+  std::optional<int> approach;             // 0..1000 steps
+  std::optional<int> cone_penalty;         // 0..1000000
+  std::optional<std::string> likelihood;   // "state" (the paper) or "action"
+  std::optional<double> switching;         // 0..1
+  std::optional<double> belief_floor;      // 0..0.1
+};
+nlohmann::json to_json(const SeekerSettings& s);  // only the fields given
+
 // The body of POST /api/rooms. Unknown fields are refused, so that a misspelt field does not
 // silently fall back to its default.
 struct RoomRequest {
@@ -147,6 +164,7 @@ struct RoomRequest {
   int step_limit = kPaperStepLimit;
   std::optional<std::uint64_t> seed;  // absent: drawn from std::random_device (and logged)
   bool show_map = true;               // may the hider see the static top-down layout?
+  SeekerSettings seeker;              // the seeker's settings for this room
 
   int period_ms() const {
     return step_period_ms >= 0 ? step_period_ms : (hider == HiderKind::Person ? 0 : 200);
