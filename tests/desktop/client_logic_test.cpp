@@ -497,6 +497,42 @@ TEST(Replay, RebuildsTheGameAndItsPlans) {
   EXPECT_EQ(r.snapshot(100000).step(), game.steps);
 }
 
+TEST(Replay, TheHidersViewHoldsOnlyWhatTheHiderWasSent) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  LoggedGame game;
+  {
+    server::SessionLog log(db);
+    game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
+  }
+  const Replay r(db, game.session, CDP_MAPS_DIR);
+  const auto env = environment("small-dense-room");
+  int in_view = 0;
+  for (int f = 0; f < r.frame_count(); ++f) {
+    const Snapshot h = r.snapshot(f, Role::Hider);
+    EXPECT_EQ(h.role, Role::Hider);
+    EXPECT_FALSE(h.inspect);
+    EXPECT_FALSE(h.plan);
+    EXPECT_FALSE(h.cdp);
+    EXPECT_TRUE(h.history.empty());
+    ASSERT_TRUE(h.state);
+    const InspectMessage& truth = r.step(f).inspect;
+    EXPECT_EQ(h.state->hider, truth.hider);
+    // The seeker exactly when the hider saw it, as the server's state carries it.
+    EXPECT_EQ(h.state->seeker.has_value(), env->world->sees(truth.hider, truth.seeker.cell)) << f;
+    if (f > 0) {
+      EXPECT_EQ(h.state->seeker.has_value(), truth.hider_sees_seeker) << f;
+    }
+    if (h.state->seeker) {
+      EXPECT_EQ(*h.state->seeker, truth.seeker);
+      ++in_view;
+    }
+    for (const Cell& c : h.state->view) EXPECT_TRUE(env->world->playable(c));
+    EXPECT_FALSE(h.state->view.empty());
+  }
+  EXPECT_GT(in_view, 0) << "pick a game in which the hider sees the seeker";
+}
+
 TEST(Replay, ClampsTheTimeline) {
   EXPECT_EQ(Replay::clamp_frame(-1, 10), 0);
   EXPECT_EQ(Replay::clamp_frame(3, 10), 3);

@@ -38,24 +38,29 @@ struct Panels {
   void draw_inspector(Frame& f, float w, float h, const Replay* r, double dt, bool& replay_moved) {
     const float left = std::min(w * 0.4f, h * 0.78f);
     const float top = h * 0.36f;
-    const float bottom_h = r ? h * 0.25f : h * 0.2f;
+    const float bottom_h = r ? h * 0.34f : h * 0.22f;
     map.draw(f, {0, 0, left, h - bottom_h});
     belief.draw(f, {left, 0, (w - left) * 0.5f, top});
     timings.draw(f, {left + (w - left) * 0.5f, 0, (w - left) * 0.5f, top});
     tree.draw(f, {left, top, w - left, h - top});
     if (r) {
-      replay_moved = replay.draw(*r, dt, {0, h - bottom_h, left, bottom_h * 0.6f});
-      controls.draw(f, {0, h - bottom_h * 0.4f, left, bottom_h * 0.4f});
+      replay_moved = replay.draw(*r, dt, {0, h - bottom_h, left, bottom_h * 0.45f});
+      controls.draw(f, {0, h - bottom_h * 0.55f, left, bottom_h * 0.55f});
     } else {
       controls.draw(f, {0, h - bottom_h, left, bottom_h});
     }
   }
 
-  void draw_hider(Frame& f, GLFWwindow* window, float w, float h) {
+  void draw_hider(Frame& f, GLFWwindow* window, float w, float h, const Replay* r, double dt, bool& replay_moved) {
     const float right = std::min(w * 0.34f, h * 0.62f);
     first_person.draw(f, window, {0, 0, w - right, h});
     map.draw(f, {w - right, 0, right, h * 0.62f});
-    controls.draw(f, {w - right, h * 0.62f, right, h * 0.38f});
+    if (r) {
+      replay_moved = replay.draw(*r, dt, {w - right, h * 0.62f, right, h * 0.2f});
+      controls.draw(f, {w - right, h * 0.82f, right, h * 0.18f});
+    } else {
+      controls.draw(f, {w - right, h * 0.62f, right, h * 0.38f});
+    }
   }
 };
 
@@ -97,7 +102,7 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
   Snapshot replay_snapshot;
   if (replay) {
     panels.replay.frame = Replay::clamp_frame(options.replay_frame, replay->frame_count());
-    replay_snapshot = replay->snapshot(panels.replay.frame);
+    replay_snapshot = replay->snapshot(panels.replay.frame, options.replay_role);
   }
   bool welcomed = false;
   int frame_index = 0;
@@ -127,11 +132,12 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
     Frame frame{snapshot, requests, connection != nullptr};
     const float w = io.DisplaySize.x, h = io.DisplaySize.y;
     bool replay_moved = false;
-    if (snapshot.role == Role::Hider)
-      panels.draw_hider(frame, window, w, h);
+    // A spectator is sent exactly what the hider is, and sees it as the hider does.
+    if (snapshot.role == Role::Hider || snapshot.role == Role::Spectator)
+      panels.draw_hider(frame, window, w, h, replay, dt, replay_moved);
     else
       panels.draw_inspector(frame, w, h, replay, dt, replay_moved);
-    if (replay_moved) replay_snapshot = replay->snapshot(panels.replay.frame);
+    if (replay_moved) replay_snapshot = replay->snapshot(panels.replay.frame, options.replay_role);
 
     ImGui::Render();
     glViewport(0, 0, fb_w, fb_h);
@@ -143,8 +149,13 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
     if (options.screenshot && frame_index >= options.frames) {
       try {
         write_screenshot(*options.screenshot, fb_w, fb_h);
+        // What the picture shows, in words, for the bug report or the test that asked for it.
+        std::string shows = "step " + std::to_string(snapshot.step()) + ", status " +
+                            (snapshot.status.empty() ? "-" : snapshot.status);
+        if (snapshot.state) shows += snapshot.state->seeker ? ", the seeker in view" : ", the seeker not in view";
+        if (snapshot.plan) shows += ", the plan of step " + std::to_string(snapshot.plan_step);
         std::cout << "cdp-client: wrote " << options.screenshot->string() << " (" << fb_w << " x " << fb_h
-                  << ", frame " << frame_index << ")\n";
+                  << ", frame " << frame_index << "): " << shows << "\n";
       } catch (const std::exception& e) {
         std::cerr << "cdp-client: " << e.what() << "\n";
         code = 1;

@@ -1,7 +1,7 @@
 // cdp-client: the desktop client of cdp-server (Dear ImGui, GLFW, OpenGL 3).
 //
 //   cdp-client --connect ws://127.0.0.1:8080/ws --role hider|inspector|spectator [--room R] [--token T]
-//   cdp-client --replay sessions.sqlite --session N [--step K] [--maps DIR]
+//   cdp-client --replay sessions.sqlite --session N [--step K] [--maps DIR] [--role hider]
 //   either with --screenshot FILE.png --frames N: render N frames, write the last, exit.
 //
 // main only reads the flags and wires the connection or the replay into the render loop.
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
                             return std::holds_alternative<std::string>(u) ? std::get<std::string>(u) : std::string();
                           },
                           "URL"));
-  auto* role = app.add_option("--role", role_name, "hider, inspector or spectator")
+  auto* role = app.add_option("--role", role_name, "hider, inspector or spectator (in replay: whose view)")
                    ->check(CLI::IsMember({"hider", "inspector", "spectator"}))
                    ->capture_default_str();
   auto* room_opt = app.add_option("--room", room, "The room's code (default: the newest the role can join)");
@@ -53,7 +53,6 @@ int main(int argc, char** argv) {
   step_opt->needs(replay);
   room_opt->needs(connect);
   token_opt->needs(connect);
-  role->needs(connect);
   CLI11_PARSE(app, argc, argv);
 
   if (!connect->count() && !replay->count()) {
@@ -80,6 +79,8 @@ int main(int argc, char** argv) {
                   << r.frame_count() - 1 << "\n";
         return 2;
       }
+      options.replay_role = *cdp::server::parse_role(role_name);
+      if (role->count() && role_name == "spectator") options.replay_role = cdp::server::Role::Hider;
       if (r.diverged_at()) std::cerr << "cdp-client: the replay diverged from the log at " << r.divergence() << "\n";
       return run_app(options, nullptr, &r);
     }

@@ -52,7 +52,9 @@ void BeliefPanel::draw(Frame& frame, const PanelPlace& place) {
   dl->AddRectFilled(o, ImVec2(o.x + size.x, o.y + size.y), IM_COL32(30, 30, 36, 255));
   for (float q : {0.25f, 0.5f, 0.75f})
     dl->AddLine(ImVec2(o.x, o.y + size.y * (1 - q)), ImVec2(o.x + size.x, o.y + size.y * (1 - q)), IM_COL32(255, 255, 255, 30));
-  const int limit = std::max(1, std::max(s.step_limit, s.history.empty() ? 1 : s.history.back().step));
+  // The x axis grows with the game (at least 20 steps wide), so that a young game is not
+  // squeezed into the left edge of a 100-step axis.
+  const int limit = std::max(std::min(20, std::max(1, s.step_limit)), s.history.empty() ? 1 : s.history.back().step);
   auto at = [&](int step, double p) {
     return ImVec2(o.x + size.x * static_cast<float>(step) / static_cast<float>(limit),
                   o.y + size.y * (1 - static_cast<float>(std::clamp(p, 0.0, 1.0))));

@@ -12,8 +12,11 @@ void ControlsPanel::draw(Frame& frame, const PanelPlace& place) {
     return;
   }
   ImGui::TextWrapped("%s", s.connection.c_str());
-  ImGui::Text("room %s  as %s  method %s", s.room.empty() ? "-" : s.room.c_str(),
-              std::string(server::role_name(s.role)).c_str(), s.method.value_or("-").c_str());
+  ImGui::Text("room %s  as %s", s.room.empty() ? "-" : s.room.c_str(), std::string(server::role_name(s.role)).c_str());
+  if (s.method) {  // the inspector's: the hider is not told which seeker it plays
+    ImGui::SameLine();
+    ImGui::Text("  method %s", s.method->c_str());
+  }
   ImGui::Text("status %s   step %d / %d", s.status.empty() ? "-" : s.status.c_str(), s.step(), s.step_limit);
   if (s.inspect && s.inspect->seeker_action) {
     ImGui::Text("last step: hider %s%s, seeker %s", std::string(action_name(*s.inspect->hider_action)).c_str(),

@@ -139,7 +139,7 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
       const float w = height * 0.32f;
       dl->AddRectFilled(ImVec2(x - w, foot - height * 0.8f), ImVec2(x + w, foot), IM_COL32(200, 40, 40, 255), w * 0.4f);
       dl->AddCircleFilled(ImVec2(x, foot - height * 0.88f), w * 0.7f, IM_COL32(230, 80, 70, 255), 24);
-      dl->AddText(ImVec2(x - ImGui::CalcTextSize("seeker").x / 2, foot - height - ImGui::GetTextLineHeight()),
+      dl->AddText(ImVec2(x - ImGui::CalcTextSize("seeker").x / 2, foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2),
                   IM_COL32(255, 255, 255, 255), "seeker");
     }
   }

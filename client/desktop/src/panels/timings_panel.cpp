@@ -62,7 +62,9 @@ void TimingsPanel::draw(Frame& frame, const PanelPlace& place) {
   ImGui::InvisibleButton("timings-chart", size);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(o, ImVec2(o.x + size.x, o.y + size.y), IM_COL32(30, 30, 36, 255));
-  const int limit = std::max(1, std::max(s.step_limit, s.history.empty() ? 1 : s.history.back().step));
+  // The x axis grows with the game (at least 20 steps wide), so that a young game is not
+  // squeezed into the left edge of a 100-step axis.
+  const int limit = std::max(std::min(20, std::max(1, s.step_limit)), s.history.empty() ? 1 : s.history.back().step);
   // Scaled to the worst step: the period (often 100 times longer) is drawn only when in range.
   const double top = worst * 1.15 + 1e-3;
   const float bar = std::max(1.0f, size.x / static_cast<float>(limit) - 1);

@@ -61,6 +61,22 @@ std::optional<Action> logged_action(const std::string& name, const std::string& 
   return a;
 }
 
+// What the server sent the hider after a step (Room::state_message, with the layout shown): the
+// playable cells of its cone and the seeker's pose only when the engine says the hider sees it.
+StateMessage hider_state(const World& world, const Pose& hider, const Pose& seeker, int step, int step_limit,
+                         const std::string& status) {
+  StateMessage m;
+  m.step = step;
+  m.step_limit = step_limit;
+  m.hider = hider;
+  const NodeSet seen = world.visibility().visible(world.node_of(hider.cell), hider.heading);
+  for (int n = 0; n < world.node_count(); ++n)
+    if (seen.contains(n)) m.view.push_back(world.cell_of(n));
+  if (world.sees(hider, seeker.cell)) m.seeker = seeker;
+  m.status = status;
+  return m;
+}
+
 }  // namespace
 
 SeekerConfig parse_seeker_config(const std::string& config_json) {
@@ -196,6 +212,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
   start.inspect.mode = "start";
   start.inspect.status = records.empty() ? "waiting" : "running";
   start.inspect.plan = nullptr;
+  start.state = hider_state(*env->world, start.inspect.hider, start.inspect.seeker, 0, info.step_limit,
+                            start.inspect.status);
   steps_.push_back(std::move(start));
 
   int expected = 1;
@@ -233,6 +251,10 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
     s.inspect.overrun = info.step_period_ms > 0 && r.planning_ms > info.step_period_ms;
     s.inspect.plan = nullptr;
     s.inspect.status = (found->outcome && r.step == found->steps) ? "ended" : "running";
+    s.state = hider_state(*env->world, hider, seeker_pose, r.step, info.step_limit, s.inspect.status);
+    if (s.state.seeker.has_value() != r.hider_sees_seeker)
+      diverge(r.step, "the log says the hider " + std::string(r.hider_sees_seeker ? "saw" : "did not see") +
+                          " the seeker, the map says otherwise");
 
     if (!diverged_at_ && !match.over()) {
       const Action a = seeker->act(match.seeker_observation(), rng);
@@ -270,8 +292,24 @@ const ReplayStep& Replay::step(int frame) const {
   return steps_[static_cast<std::size_t>(clamp_frame(frame, frame_count()))];
 }
 
-Snapshot Replay::snapshot(int frame) const {
+Snapshot Replay::snapshot(int frame, Role role) const {
   const int f = clamp_frame(frame, frame_count());
+  if (role != Role::Inspector) {
+    // Only what the hider was sent: no belief, no plan, no CDP map, no true seeker pose.
+    Snapshot h;
+    h.role = role;
+    h.connection = base_.connection;
+    h.room = base_.room;
+    h.map = base_.map;
+    h.your_strategy = base_.hider_strategy;
+    h.step_limit = base_.step_limit;
+    h.step_period_ms = base_.step_period_ms;
+    h.state = steps_[static_cast<std::size_t>(f)].state;
+    h.status = h.state->status;
+    if (f == frame_count() - 1) h.end = base_.end;
+    h.version = static_cast<std::uint64_t>(f) + 1;
+    return h;
+  }
   Snapshot s = base_;
   for (int i = 0; i <= f; ++i) {
     const ReplayStep& st = steps_[static_cast<std::size_t>(i)];

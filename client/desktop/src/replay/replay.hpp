@@ -37,6 +37,7 @@ SeekerConfig parse_seeker_config(const std::string& config_json);
 struct ReplayStep {
   InspectMessage inspect;       // what the inspector was shown after this step (step 0: the start)
   std::optional<PlanView> plan;  // the plan behind this step's seeker action, replayed
+  StateMessage state;            // what the hider was shown: its cone's cells, the seeker only in view
 };
 
 class Replay {
@@ -51,8 +52,10 @@ class Replay {
   // The step shown at a slider position, clamped into range.
   static int clamp_frame(int frame, int frame_count);
   // The inspector's snapshot at frame i (clamped): the poses, the belief and its history up to
-  // that step, the latest plan made at or before it, the CDP map.
-  Snapshot snapshot(int frame) const;
+  // that step, the latest plan made at or before it, the CDP map. With Role::Hider (or
+  // Spectator), the hider's: its pose, its cone, the seeker only while in view, the layout (the
+  // log does not say whether the room hid it; the researcher may see it) and nothing else.
+  Snapshot snapshot(int frame, Role role = Role::Inspector) const;
   const ReplayStep& step(int frame) const;
 
   // The first step whose replay differed from the log, if any: from there on no plans.
