@@ -2,7 +2,7 @@
 // with a fresh session log, and Debian's Chromium driven headless by playwright-core.
 //
 //   CDP_SERVER       the cdp-server binary (default: ../../build/bin/cdp-server)
-//   CDP_WEB_ROOT     the built web client (default: ./dist)
+//   CDP_WEB_ROOT     the built web client (default: ../../build/web, where the build puts it)
 //   CDP_SCREENSHOTS  where screenshots are written (default: ../../build/screenshots)
 //   CHROMIUM         the browser (default: /usr/bin/chromium)
 
@@ -21,7 +21,7 @@ mkdirSync(screenshots, { recursive: true });
 
 export async function startServer() {
   const bin = process.env.CDP_SERVER ?? join(repo, "build/bin/cdp-server");
-  const webRoot = process.env.CDP_WEB_ROOT ?? resolve(here, "../dist");
+  const webRoot = process.env.CDP_WEB_ROOT ?? join(repo, "build/web");
   const dir = mkdtempSync(join(tmpdir(), "cdp-web-e2e-"));
   const child = spawn(
     bin,

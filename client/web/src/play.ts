@@ -118,7 +118,10 @@ function onEnd(e: End): void {
 
 function draw(): void {
   if (!grid || !welcome || !state) return;
+  const t0 = performance.now();
   renderFirstPerson(view, { grid, fov: welcome.map.field_of_view, state, target });
+  // How long the view took to draw, for the render benchmark (bench/render_bench.mjs).
+  view.dataset.renderMs = (performance.now() - t0).toFixed(3);
   if (welcome.show_map) {
     const agents = [
       { pose: state.hider, colour: "#3cc0ff", label: "you", coneCells: state.view },
