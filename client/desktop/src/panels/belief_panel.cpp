@@ -23,9 +23,15 @@ void BeliefPanel::draw(Frame& frame, const PanelPlace& place) {
   const auto& belief = s.inspect->belief;
   float label_w = 0;
   for (const auto& [name, p] : belief) label_w = std::max(label_w, ImGui::CalcTextSize(name.c_str()).x);
+  // The most likely strategy, labelled only when it is alone at the top: on a uniform belief (the
+  // start, or a hider never seen) no strategy is "most likely".
   int best = 0;
   for (std::size_t i = 0; i < belief.size(); ++i)
     if (belief[i].second > belief[static_cast<std::size_t>(best)].second) best = static_cast<int>(i);
+  bool alone = true;
+  for (std::size_t i = 0; i < belief.size(); ++i)
+    if (static_cast<int>(i) != best && belief[i].second == belief[static_cast<std::size_t>(best)].second) alone = false;
+  if (!alone) best = -1;
   for (std::size_t i = 0; i < belief.size(); ++i) {
     const auto& [name, p] = belief[i];
     const bool asked = s.hider_strategy && *s.hider_strategy == name;
