@@ -255,6 +255,33 @@ std::string test_name(const ::testing::TestParamInfo<MapFile>& p) {
 }
 INSTANTIATE_TEST_SUITE_P(ShippedMaps, TreeAndMerged, ::testing::ValuesIn(map_files()), test_name);
 
+// (a) The paper's horizon D = 5, and D = 6, on every shipped map with random configurations: the
+// merged search's merge rules (a hider keyed by its chain of unseen moves rather than by its
+// memory, the seeker's heading dropped where no sighting can follow) merge the most at long
+// horizons, so they are held to the literal tree there too.
+TEST_P(TreeAndMerged, SamePlanAtHorizonsFiveAndSix) {
+  const Environment& env = shipped(GetParam().path);
+  const World& w = *env.world;
+  const int n = env.bank->size();
+  std::uint64_t seed = 0x5eed5eedULL;
+  for (char ch : GetParam().path.stem().string()) seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  Rng rng(seed);
+  for (int D : {5, 6}) {
+    const int situations = D == 5 ? 40 / kScale : 4 / kScale + 1;
+    for (int k = 0; k < situations; ++k) {
+      const Situation s = random_situation(w, n, rng);
+      for (bool influence : {true, false}) {
+        const RhpConfig config = random_config(D, influence, rng);
+        const RhpPlanner planner(*env.bank, *env.cdp, config);
+        ASSERT_TRUE(same_plan(planner.search_tree(s.seeker, s.hider, s.belief),
+                              planner.search_merged(s.seeker, s.hider, s.belief)))
+            << "D " << D << " influence " << influence << " situation " << k << " (" << s.kind << "): seeker "
+            << text(s.seeker) << " hider " << text(s.hider);
+      }
+    }
+  }
+}
+
 // (a) The paper's horizon, D = 5, on a few hundred situations of one map.
 TEST(TreeAndMergedAtThePapersHorizon, SamePlanOnTheSmallRoom) {
   const Environment& env = shipped(std::string(CDP_MAPS_DIR) + "/small-dense-room.yaml");

@@ -54,6 +54,20 @@ class StampedMap {
     size_ = 0;
   }
   // The value of `key`, made by make() and stored when the key is new (`inserted` tells).
+  // The value of `key`, or null.
+  const Value* find(std::uint64_t key) const {
+    if (keys_.empty()) return nullptr;
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t i = mix(key) & mask; stamp_[i] == current_; i = (i + 1) & mask) {
+      if (keys_[i] == key) return &vals_[i];
+    }
+    return nullptr;
+  }
+  // Stores a key known to be new.
+  void insert(std::uint64_t key, const Value& value) {
+    bool inserted = false;
+    find_or_emplace(key, [&] { return value; }, inserted);
+  }
   template <typename Make>
   const Value& find_or_emplace(std::uint64_t key, Make&& make, bool& inserted) {
     if (2 * (size_ + 1) > keys_.size()) grow();
@@ -249,6 +263,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   const int D = config_.horizon;
   const int n = bank_.size();
   const bool cdp_term = config_.influence && !ctx.critical.empty();
+  const bool near_term = config_.influence && !ctx.critical.empty();
   Plan plan;
 
   // Everything on node numbers: the same rules as predict() and the literal tree, without
@@ -262,13 +277,28 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     Heading heading = Heading::E;
     int estimate = -1;  // the remembered seeker pose as node * 8 + heading, or -1
   };
-  const auto hider_code = [](const Hider& h) -> std::uint64_t {
-    return (static_cast<std::uint64_t>(h.node * kHeadingCount + static_cast<int>(h.heading)) << 21) |
-           static_cast<std::uint64_t>(h.estimate + 1);
+  const auto pose_code = [](int node, Heading heading) -> std::uint64_t {
+    return static_cast<std::uint64_t>(node) * kHeadingCount + static_cast<std::uint64_t>(heading);
   };
-  const auto move = [&](int node, Heading heading, Action a, int& to, Heading& facing) {
-    to = w.neighbor(node, a);
-    facing = is_move(a) ? action_heading(a) : heading;
+  const auto hider_code = [&](const Hider& h) -> std::uint64_t {
+    return (pose_code(h.node, h.heading) << 21) | static_cast<std::uint64_t>(h.estimate + 1);
+  };
+  // The strategy enters the search only through its unseen actions, bank_.unseen_action(i,
+  // node), and the search asks for them here alone: every node it asks about is noted (once)
+  // in `asked`. See the sharing of a search between strategies below.
+  thread_local std::vector<std::uint32_t> asked_mark;  // node -> the run that noted it
+  thread_local std::uint32_t asked_run = 0;
+  thread_local std::vector<int> asked;
+  if (asked_mark.size() != static_cast<std::size_t>(w.node_count())) {
+    asked_mark.assign(static_cast<std::size_t>(w.node_count()), 0);
+    asked_run = 0;
+  }
+  const auto unseen_action = [&](int i, int node) {
+    if (asked_mark[static_cast<std::size_t>(node)] != asked_run) {
+      asked_mark[static_cast<std::size_t>(node)] = asked_run;
+      asked.push_back(node);
+    }
+    return bank_.unseen_action(i, node);
   };
   // The hider's step given the seeker pose it sees now (or -1): predict() on nodes.
   const auto respond_node = [&](int i, const Hider& h, int seen) {
@@ -280,28 +310,113 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     }
     const Action a = next.estimate >= 0 ? evasive_action(w, h.node, next.estimate / kHeadingCount,
                                                          static_cast<Heading>(next.estimate % kHeadingCount))
-                                        : bank_.unseen_action(i, h.node);
-    move(h.node, h.heading, a, next.node, next.heading);
+                                        : unseen_action(i, h.node);
+    next.node = w.neighbor(h.node, a);
+    if (is_move(a)) next.heading = action_heading(a);
     return next;
   };
-  // What a hider that does not see the seeker does next, by hider key, for one strategy: the
-  // chains of stays revisit the same hider states many times, and an evading hider's step costs
-  // a scan of its moves.
-  thread_local StampedMap<Hider> unseen_memo;
-  const auto hider_next = [&](int i, const Hider& h, const Seeker& s) -> Hider {
-    if (s.node >= 0 && vis.sees(h.node, h.heading, s.node)) {
-      return respond_node(i, h, s.node * kHeadingCount + static_cast<int>(s.heading));
-    }
-    bool inserted = false;
-    return unseen_memo.find_or_emplace(hider_code(h), [&] { return respond_node(i, h, -1); }, inserted);
+
+  // The hider's chains. Until it sees the seeker, the hider moves the same whatever the seeker
+  // does: from a hider state (pose, remembered seeker pose) at depth t, its poses at depths
+  // t .. D when it sees nothing are one sequence, its chain. Two hider states with the same
+  // chain have the same future under every seeker action sequence, by induction over the
+  // depth: at each depth both stand on the same pose, so both see the seeker or neither does;
+  // if both see it, both remember that same seeker pose and are the same state from then on;
+  // if neither does, both take the next pose of their common chain, and their chains from
+  // there are the rest of it. What a branch costs (catches, cone penalties, distances at the
+  // end) depends only on the poses, so both give every branch the same parts and value, and
+  // the same best branch with the same tie-breaking. The merged search therefore keys a state
+  // by its chain, not by the hider's memory: a remembered seeker pose counts only as far as it
+  // changes the hider's moves before the horizon. Chains are numbered per depth, exactly: a
+  // chain at depth t is its pose at t and the number of its rest at depth t + 1, and at depth
+  // D its pose alone, so two hider states get the same number exactly when their chains are
+  // the same sequence. Each chain keeps one hider state that has it (any does, by the above),
+  // the number of its rest, and the union of what the hider sees from its poses at depths
+  // t .. D - 1 (where the hider still decides), as bits over nodes.
+  struct Chain {
+    Hider hider;
+    int next;            // the chain of depth t + 1 it continues in, -1 at depth D
+    std::size_t sees;    // offset of the union's words in chain_bits
   };
-  const auto penalised = [&](const Hider& h, const Seeker& s) {
-    return config_.influence && !ctx.critical.empty() && ctx.distance_to_critical(h.node) <= config_.approach_distance &&
-           vis.sees(h.node, h.heading, s.node);
+  const std::size_t words = (static_cast<std::size_t>(w.node_count()) + 63) / 64;
+  thread_local std::vector<std::vector<Chain>> chains;
+  thread_local std::vector<StampedMap<int>> chain_of;      // per depth: hider code -> chain
+  thread_local std::vector<StampedMap<int>> chain_named;   // per depth: (pose, next chain) -> chain
+  thread_local std::vector<std::uint64_t> chain_bits;
+  std::vector<std::uint64_t> view(words);
+  if (chains.size() < static_cast<std::size_t>(D) + 1) {
+    chains.resize(static_cast<std::size_t>(D) + 1);
+    chain_of.resize(static_cast<std::size_t>(D) + 1);
+    chain_named.resize(static_cast<std::size_t>(D) + 1);
+  }
+  // The chain of hider state h at depth t, numbering it (and its rest) when new.
+  const auto chain_at = [&](int i, int t, const Hider& h) -> int {
+    const auto number = [&](const auto& self, int depth, const Hider& state) -> int {
+      const auto u = static_cast<std::size_t>(depth);
+      const std::uint64_t code = hider_code(state);
+      if (const int* known = chain_of[u].find(code)) return *known;
+      const int next = depth < D ? self(self, depth + 1, respond_node(i, state, -1)) : -1;
+      const std::uint64_t name = (pose_code(state.node, state.heading) << 32) | static_cast<std::uint64_t>(next + 1);
+      int id;
+      if (const int* named = chain_named[u].find(name)) {
+        id = *named;
+      } else {
+        id = static_cast<int>(chains[u].size());
+        const std::size_t at = chain_bits.size();
+        if (depth < D) {
+          std::fill(view.begin(), view.end(), 0);
+          vis.visible(state.node, state.heading).add_to(view);
+          chain_bits.insert(chain_bits.end(), view.begin(), view.end());
+          if (depth + 1 < D) {
+            const std::size_t rest = chains[u + 1][static_cast<std::size_t>(next)].sees;
+            for (std::size_t k = 0; k < words; ++k) chain_bits[at + k] |= chain_bits[rest + k];
+          }
+        }
+        chains[u].push_back(Chain{state, next, at});
+        chain_named[u].insert(name, id);
+      }
+      chain_of[u].insert(code, id);
+      return id;
+    };
+    return number(number, t, h);
   };
 
-  // The best branch below a state, packed: the integer parts and the value they give. Kept
-  // small because the backward pass reads one per edge.
+  // The seeker's reach: the nodes within D - 1 moves of its cell, numbered locally, with each
+  // one's neighbours (node, and local number or -1 beyond the reach). The states of a depth are
+  // indexed densely by (local seeker node, heading code, chain).
+  thread_local std::vector<int> local_of;  // node -> local number, -1 outside the reach
+  thread_local std::vector<int> reach;     // local number -> node
+  thread_local std::vector<int> nb_node, nb_local;
+  if (local_of.size() != static_cast<std::size_t>(w.node_count())) local_of.assign(static_cast<std::size_t>(w.node_count()), -1);
+  const int root_node = w.node_of(seeker.cell);
+  reach.assign(1, root_node);
+  local_of[static_cast<std::size_t>(root_node)] = 0;
+  for (std::size_t begin = 0, depth = 0; depth + 1 < static_cast<std::size_t>(D); ++depth) {
+    const std::size_t end = reach.size();
+    for (std::size_t k = begin; k < end; ++k) {
+      for (Action a : kAllActions) {
+        const int to = w.neighbor(reach[k], a);
+        if (to >= 0 && local_of[static_cast<std::size_t>(to)] < 0) {
+          local_of[static_cast<std::size_t>(to)] = static_cast<int>(reach.size());
+          reach.push_back(to);
+        }
+      }
+    }
+    begin = end;
+  }
+  const std::size_t L = reach.size();
+  nb_node.resize(L * kActionCount);
+  nb_local.resize(L * kActionCount);
+  for (std::size_t k = 0; k < L; ++k) {
+    for (Action a : kAllActions) {
+      const int to = w.neighbor(reach[k], a);
+      nb_node[k * kActionCount + static_cast<std::size_t>(a)] = to;
+      nb_local[k * kActionCount + static_cast<std::size_t>(a)] = to >= 0 ? local_of[static_cast<std::size_t>(to)] : -1;
+    }
+  }
+  for (int v : reach) local_of[static_cast<std::size_t>(v)] = -1;  // clean for the next call
+
+  // The best branch below a state, packed: the integer parts and the value they give.
   struct Best {
     double value = std::numeric_limits<double>::infinity();
     std::int32_t task = 0;
@@ -309,43 +424,27 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     std::uint8_t cone = 0;
     std::uint8_t end = std::numeric_limits<std::uint8_t>::max();  // depth of the end; 0x80 set: a catch
   };
-  const auto better_best = [](double value, int end, const Best& b) {
-    return value < b.value || (value == b.value && end < (b.end & 0x7f));
-  };
   struct Node {
-    Seeker s;
-    Hider h;
-    int penalty = 0;                       // 1 when arriving here draws the cone penalty
-    std::array<int, kActionCount> child;   // -1 illegal, -2 a catch, else index in the next layer
-    Best best;
+    int local;                 // the seeker's node, locally numbered
+    Heading heading;           // the seeker's heading
     Action best_action = Action::Stay;
+    bool penalty = false;      // arriving here draws the cone penalty
+    int chain = 0;             // the hider's chain at this depth
+    int same = -1;             // the next state of this depth with the same seeker code
+    int best_child = -2;       // the state below the best action, -2 for a catch or a leaf
+    Best in;                   // the best branch below, with the penalty of arriving here
   };
-  constexpr int kIllegal = -1, kCaught = -2;
-  // A seeker pose in a key. Its heading matters to the future only through the hider: a hider
-  // that sees the seeker remembers its pose, heading included, and evades out of that cone. A
-  // move sets a new heading, so an old heading can only reach a sighting through a chain of
-  // stays. When the hider, predicted along that chain to the horizon, never sees the seeker's
-  // cell, every heading of the seeker there has the same future, and the key drops it (code 8).
-  const auto seeker_code = [](const Seeker& p, bool heading_matters) -> std::size_t {
-    return static_cast<std::size_t>(p.node) * (kHeadingCount + 1) +
-           (heading_matters ? static_cast<std::size_t>(p.heading) : kHeadingCount);
+  constexpr int kEnd = -2;
+  // Dense index of a depth's states: (local node, heading code 0..8) -> the first state with
+  // that seeker code, valid when stamped with the current run.
+  struct Slot {
+    std::uint32_t stamp = 0;
+    int head = -1;
   };
-  // Until it sees the seeker, the hider moves the same whatever the seeker does; so the hider
-  // poses along a chain of seeker stays, up to the first sighting, are one list per state,
-  // shared by all its children.
-  // The union of what the hider sees along that chain, as bits over nodes.
-  const std::size_t words = (static_cast<std::size_t>(w.node_count()) + 63) / 64;
-  std::vector<std::uint64_t> chain_sees(words);
-  const auto chain_from = [&](int i, Hider h, int decisions) {
-    std::fill(chain_sees.begin(), chain_sees.end(), 0);
-    for (int k = 0; k < decisions; ++k) {
-      vis.visible(h.node, h.heading).add_to(chain_sees);
-      if (k + 1 < decisions) h = hider_next(i, h, Seeker{-1, Heading::E});
-    }
-  };
-  const auto heading_matters = [&](int seeker_node) {
-    return (chain_sees[static_cast<std::size_t>(seeker_node) >> 6] >> (seeker_node & 63)) & 1u;
-  };
+  thread_local std::vector<Slot> slots;
+  thread_local std::uint32_t stamp = 0;
+  const std::size_t per_depth = L * (kHeadingCount + 1);
+  if (slots.size() < per_depth * static_cast<std::size_t>(D)) slots.resize(per_depth * static_cast<std::size_t>(D));
 
   std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
                                                   std::vector<CostParts>(kActionCount, worst()));
@@ -354,126 +453,200 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   // Reused across calls on this thread: the layers keep their capacity.
   thread_local std::vector<std::vector<Node>> layers;
   if (layers.size() < static_cast<std::size_t>(D)) layers.resize(static_cast<std::size_t>(D));
-  const Seeker root_seeker{w.node_of(seeker.cell), seeker.heading};
   const Hider root_hider{w.node_of(hider.cell), hider.heading, -1};
+  const double lc = config_.lambda_cdp, lt = config_.lambda_task;
+  const int cone_penalty = config_.cone_penalty;
+  const auto value_of = [&](bool caught, int cdp, int task) { return caught ? 0.0 : lc * cdp + lt * task; };
+
+  // Sharing a search between strategies. The search for strategy i is a deterministic
+  // function of the situation and of the strategy's unseen actions, which it reads only at the
+  // nodes it notes in `asked`, each one's answer deciding what it asks next. So when strategy j
+  // takes the same unseen action as an already searched strategy r at every node r's search
+  // asked about, j's search would ask the same questions in the same order, get the same
+  // answers and end with the same best branches, parts and paths: they are copied from r's.
+  // Near the hider, strategies bound for different spots often move alike (they part at the
+  // Critical Decision Points), so this saves whole searches. `searched` holds the strategies
+  // searched in full, with the ranges of `asked_log` their searches asked about.
+  thread_local std::vector<int> asked_log;
+  struct Searched {
+    int strategy;
+    std::size_t begin, end;
+  };
+  std::vector<Searched> searched;
+  asked_log.clear();
 
   for (int i = 0; i < n; ++i) {
-    for (auto& l : layers) l.clear();
-    unseen_memo.clear();
-    layers[0].push_back(Node{root_seeker, root_hider, 0, {}, {}, Action::Stay});
-    // Forward: the DAG of distinct states at depths 0 .. D-1 (the leaves are scored inline
-    // below). The hider's move depends on the state only, not on the seeker's action in the
-    // same step, since moves are simultaneous.
-    for (int d = 0; d + 1 < D; ++d) {
-      auto& here = layers[static_cast<std::size_t>(d)];
-      auto& next = layers[static_cast<std::size_t>(d) + 1];
-      // The states of the next layer by (seeker code, hider key).
-      thread_local StampedMap<int> index;
-      index.clear();
-      for (std::size_t k = 0; k < here.size(); ++k) {
-        ++plan.expanded;
-        const Seeker s = here[k].s;
-        const Hider h = here[k].h;
-        const Hider h1 = hider_next(i, h, s);
-        const std::uint64_t hkey = hider_code(h1);
-        chain_from(i, h1, D - d - 1);
-        for (Action a : kAllActions) {
-          int& slot = here[k].child[static_cast<std::size_t>(a)];
-          Seeker s1;
-          move(s.node, s.heading, a, s1.node, s1.heading);
-          if (s1.node < 0) {
-            slot = kIllegal;
-            continue;
-          }
-          if (s1.node == h1.node || (s1.node == h.node && h1.node == s.node)) {
-            slot = kCaught;
-            continue;
-          }
-          bool inserted = false;
-          const std::uint64_t key = (static_cast<std::uint64_t>(seeker_code(s1, heading_matters(s1.node))) << 40) ^ hkey;
-          const int fresh = static_cast<int>(next.size());
-          slot = index.find_or_emplace(key, [fresh] { return fresh; }, inserted);
-          if (inserted) next.push_back(Node{s1, h1, penalised(h1, s1) ? 1 : 0, {}, {}, Action::Stay});
-        }
+    bool shared = false;
+    for (const Searched& r : searched) {
+      bool same = true;
+      for (std::size_t q = r.begin; q < r.end && same; ++q) {
+        same = bank_.unseen_action(i, asked_log[q]) == bank_.unseen_action(r.strategy, asked_log[q]);
+      }
+      if (same) {
+        first_parts[static_cast<std::size_t>(i)] = first_parts[static_cast<std::size_t>(r.strategy)];
+        first_paths[static_cast<std::size_t>(i)] = first_paths[static_cast<std::size_t>(r.strategy)];
+        shared = true;
+        break;
       }
     }
-    // Backward: the best branch below every state; the children of depth D-1 are the leaves.
-    for (int d = D - 1; d >= 0; --d) {
-      const bool last = d == D - 1;
-      for (Node& node : layers[static_cast<std::size_t>(d)]) {
-        if (last) ++plan.expanded;
-        const Hider h1 = last ? hider_next(i, node.h, node.s) : Hider{};
-        // At the last depth every child shares the hider's next pose: its CDP distance, and
-        // whether it is near a CDP (for the cone penalty), are the same for all nine.
-        const int leaf_cdp = last && cdp_term ? ctx.distance_to_critical(h1.node) : 0;
-        const bool leaf_near = last && config_.influence && !ctx.critical.empty() &&
-                               ctx.distance_to_critical(h1.node) <= config_.approach_distance;
-        node.best = Best{};
+    if (shared) continue;
+    if (++asked_run == 0) {  // wrapped around: clear for real
+      std::fill(asked_mark.begin(), asked_mark.end(), 0);
+      asked_run = 1;
+    }
+    asked.clear();
+    for (auto& l : layers) l.clear();
+    for (int t = 0; t <= D; ++t) {
+      chains[static_cast<std::size_t>(t)].clear();
+      chain_of[static_cast<std::size_t>(t)].clear();
+      chain_named[static_cast<std::size_t>(t)].clear();
+    }
+    chain_bits.clear();
+    if (++stamp == 0) {  // wrapped around: clear for real
+      std::fill(slots.begin(), slots.end(), Slot{});
+      stamp = 1;
+    }
+    std::array<int, kActionCount> root_child;
+    root_child.fill(kEnd);
+    CostParts* const first = first_parts[static_cast<std::size_t>(i)].data();
+
+    // The best branch below state k of depth d, depth first: a state's children are solved
+    // before it, and a child met again (merged) is already solved, since a state's
+    // descendants lie deeper than it. The best is the first in action order among the equal,
+    // as in the tree.
+    const auto solve = [&](const auto& self, int d, int k) -> void {
+      ++plan.expanded;
+      const auto ud = static_cast<std::size_t>(d);
+      const Node node = layers[ud][static_cast<std::size_t>(k)];
+      const int s_node = reach[static_cast<std::size_t>(node.local)];
+      const Chain& chain = chains[ud][static_cast<std::size_t>(node.chain)];
+      const Hider h = chain.hider;
+      const bool sighted = vis.sees(h.node, h.heading, s_node);
+      const int* nbn = &nb_node[static_cast<std::size_t>(node.local) * kActionCount];
+      Best best;
+      Action best_action = Action::Stay;
+      int best_child = kEnd;
+      const auto consider = [&](Action a, bool caught, int end, int cdp, int task, int cone, double value, int child) {
+        if (d == 0) {
+          CostParts& p = first[static_cast<std::size_t>(a)];
+          p.cdp_distance = cdp;
+          p.task = task;
+          p.cone_steps = cone;
+          p.end_depth = end;
+          p.caught = caught;
+          p.value = value;
+          root_child[static_cast<std::size_t>(a)] = child;
+        }
+        if (value < best.value || (value == best.value && end < (best.end & 0x7f))) {
+          best = Best{value, task, static_cast<std::int16_t>(cdp), static_cast<std::uint8_t>(cone),
+                      static_cast<std::uint8_t>(end | (caught ? 0x80 : 0))};
+          best_action = a;
+          best_child = child;
+        }
+      };
+      if (d + 1 == D) {
+        // The leaves, scored inline. Every one shares the hider's next pose: its CDP distance,
+        // and whether it is near a CDP (for the cone penalty), are the same for all nine.
+        const Hider h1 = sighted ? respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading)))
+                                 : chains[static_cast<std::size_t>(D)][static_cast<std::size_t>(chain.next)].hider;
+        const int leaf_cdp = cdp_term ? ctx.distance_to_critical(h1.node) : 0;
+        const bool leaf_near = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
         for (Action a : kAllActions) {
-          // The candidate branch's parts, in registers.
-          bool caught = false;
-          int end = D, task = 0, cdp = 0, cone = 0;
-          if (last) {
-            Seeker s1;
-            move(node.s.node, node.s.heading, a, s1.node, s1.heading);
-            if (s1.node < 0) continue;
-            if (s1.node == h1.node || (s1.node == node.h.node && h1.node == node.s.node)) {
-              caught = true;
-            } else {
-              cdp = leaf_cdp;
-              task = dist.between(s1.node, h1.node);
-              if (leaf_near && vis.sees(h1.node, h1.heading, s1.node)) {  // penalised(h1, s1)
-                task += config_.cone_penalty;
-                ++cone;
+          const int s1 = nbn[static_cast<std::size_t>(a)];
+          if (s1 < 0) continue;
+          if (s1 == h1.node || (s1 == h.node && h1.node == s_node)) {
+            consider(a, true, D, 0, 0, 0, 0.0, kEnd);
+            continue;
+          }
+          int task = dist.between(s1, h1.node), cone = 0;
+          if (leaf_near && vis.sees(h1.node, h1.heading, s1)) {  // the cone penalty
+            task += cone_penalty;
+            cone = 1;
+          }
+          consider(a, false, D, leaf_cdp, task, cone, value_of(false, leaf_cdp, task), kEnd);
+        }
+      } else {
+        const int c1 = sighted ? chain_at(i, d + 1, respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading))))
+                               : chain.next;
+        const Chain& chain1 = chains[ud + 1][static_cast<std::size_t>(c1)];
+        const Hider h1 = chain1.hider;
+        const std::size_t sees1 = chain1.sees;  // an offset: deeper states may grow chain_bits
+        const bool near1 = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
+        auto& next = layers[ud + 1];
+        Slot* const depth_slots = &slots[(ud + 1) * per_depth];
+        const int* nbl = &nb_local[static_cast<std::size_t>(node.local) * kActionCount];
+        for (Action a : kAllActions) {
+          const int s1 = nbn[static_cast<std::size_t>(a)];
+          if (s1 < 0) continue;
+          if (s1 == h1.node || (s1 == h.node && h1.node == s_node)) {
+            consider(a, true, d + 1, 0, 0, 0, 0.0, kEnd);
+            continue;
+          }
+          const Heading heading1 = is_move(a) ? action_heading(a) : node.heading;
+          // A seeker pose in a key. Its heading matters to the future only through the hider:
+          // a hider that sees the seeker remembers its pose, heading included, and evades out
+          // of that cone. A move sets a new heading, so an old heading can only reach a
+          // sighting through a chain of stays, along which the hider follows its chain (it
+          // sees nothing before it sees the seeker). When no pose of the chain at depths
+          // d+1 .. D-1 sees the seeker's cell, every heading of the seeker there has the same
+          // future, and the key drops it (code 8): whatever the seeker does, the hider follows
+          // the same chain until the seeker's first move, after which both seekers have the
+          // same pose.
+          const bool heading_matters = (chain_bits[sees1 + (static_cast<std::size_t>(s1) >> 6)] >> (s1 & 63)) & 1u;
+          Slot& slot = depth_slots[static_cast<std::size_t>(nbl[static_cast<std::size_t>(a)]) * (kHeadingCount + 1) +
+                                   (heading_matters ? static_cast<std::size_t>(heading1) : kHeadingCount)];
+          int c = -1;
+          if (slot.stamp == stamp) {
+            for (int j = slot.head; j >= 0; j = next[static_cast<std::size_t>(j)].same) {
+              if (next[static_cast<std::size_t>(j)].chain == c1) {
+                c = j;
+                break;
               }
             }
           } else {
-            const int c = node.child[static_cast<std::size_t>(a)];
-            if (c == kIllegal) continue;
-            if (c == kCaught) {
-              caught = true;
-              end = d + 1;
-            } else {
-              const Node& ch = layers[static_cast<std::size_t>(d) + 1][static_cast<std::size_t>(c)];
-              caught = (ch.best.end & 0x80) != 0;
-              end = ch.best.end & 0x7f;
-              cdp = ch.best.cdp;
-              task = ch.best.task + ch.penalty * config_.cone_penalty;
-              cone = ch.best.cone + ch.penalty;
-            }
+            slot.stamp = stamp;
+            slot.head = -1;
           }
-          const double value = caught ? 0.0 : config_.lambda_cdp * cdp + config_.lambda_task * task;
-          if (d == 0) {
-            // The best branch under each first action, for the returned tree.
-            CostParts& p = first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
-            p.cdp_distance = cdp;
-            p.task = task;
-            p.cone_steps = cone;
-            p.end_depth = end;
-            p.caught = caught;
-            p.value = value;
+          if (c < 0) {
+            c = static_cast<int>(next.size());
+            Node child{nbl[static_cast<std::size_t>(a)], heading1, Action::Stay,
+                       near1 && vis.sees(h1.node, h1.heading, s1), c1, slot.head, kEnd, Best{}};
+            slot.head = c;
+            next.push_back(child);
+            self(self, d + 1, c);
           }
-          if (better_best(value, end, node.best)) {
-            node.best = Best{value, task, static_cast<std::int16_t>(cdp), static_cast<std::uint8_t>(cone),
-                             static_cast<std::uint8_t>(end | (caught ? 0x80 : 0))};
-            node.best_action = a;
-          }
+          const Best& b = next[static_cast<std::size_t>(c)].in;
+          consider(a, (b.end & 0x80) != 0, b.end & 0x7f, b.cdp, b.task, b.cone, b.value, c);
         }
       }
-    }
-    // The branch under each first action, followed down the best children; a catch ends it,
-    // and the states of depth D-1 keep no children (their leaves were scored inline).
+      // What the state offers the one above: its best with the penalty of arriving here.
+      Node& out = layers[ud][static_cast<std::size_t>(k)];
+      out.best_action = best_action;
+      out.best_child = best_child;
+      if (node.penalty) {  // a caught branch keeps its penalties in its parts, as in the tree
+        best.task += cone_penalty;
+        best.cone = static_cast<std::uint8_t>(best.cone + 1);
+        best.value = value_of((best.end & 0x80) != 0, best.cdp, best.task);
+      }
+      out.in = best;
+    };
+    layers[0].push_back(Node{0, seeker.heading, Action::Stay, false, chain_at(i, 0, root_hider), -1, kEnd, Best{}});
+    solve(solve, 0, 0);
+
+    // The branch under each first action, followed down the best children; a catch or a leaf
+    // ends it.
     for (Action a : kAllActions) {
-      if (w.neighbor(root_seeker.node, a) < 0) continue;
+      if (w.neighbor(root_node, a) < 0) continue;
       auto& path = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
       path.push_back(a);
-      int c = D > 1 ? layers[0][0].child[static_cast<std::size_t>(a)] : kCaught;
-      for (int d = 1; c >= 0; ++d) {
+      for (int d = 1, c = root_child[static_cast<std::size_t>(a)]; c >= 0; ++d) {
         const Node& node = layers[static_cast<std::size_t>(d)][static_cast<std::size_t>(c)];
         path.push_back(node.best_action);
-        c = d + 1 < D ? node.child[static_cast<std::size_t>(node.best_action)] : kCaught;
+        c = node.best_child;
       }
     }
+    searched.push_back(Searched{i, asked_log.size(), asked_log.size() + asked.size()});
+    asked_log.insert(asked_log.end(), asked.begin(), asked.end());
   }
   return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths);
 }
