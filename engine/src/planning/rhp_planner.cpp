@@ -1,8 +1,10 @@
 #include "cdp/planning/rhp_planner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace cdp {
 
@@ -333,10 +335,12 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   // the same sequence. Each chain keeps one hider state that has it (any does, by the above),
   // the number of its rest, and the union of what the hider sees from its poses at depths
   // t .. D - 1 (where the hider still decides), as bits over nodes.
+  static constexpr std::size_t kNoSlots = std::numeric_limits<std::size_t>::max();
   struct Chain {
     Hider hider;
     int next;            // the chain of depth t + 1 it continues in, -1 at depth D
     std::size_t sees;    // offset of the union's words in chain_bits
+    std::size_t slots = kNoSlots;  // offset of the index of the states with this chain, when any
   };
   const std::size_t words = (static_cast<std::size_t>(w.node_count()) + 63) / 64;
   thread_local std::vector<std::vector<Chain>> chains;
@@ -416,35 +420,46 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   }
   for (int v : reach) local_of[static_cast<std::size_t>(v)] = -1;  // clean for the next call
 
-  // The best branch below a state, packed: the integer parts and the value they give.
+  // The best branch below a state, packed: its value, and its integer parts in one word (task
+  // in bits 0-31, CDP distance 32-47, cone steps 48-55, end depth 56-62, bit 63 a catch), so
+  // that choosing the best of nine is a few conditional moves rather than branches.
   struct Best {
     double value = std::numeric_limits<double>::infinity();
-    std::int32_t task = 0;
-    std::int16_t cdp = 0;
-    std::uint8_t cone = 0;
-    std::uint8_t end = std::numeric_limits<std::uint8_t>::max();  // depth of the end; 0x80 set: a catch
+    std::uint64_t info = std::uint64_t{0x7f} << 56;  // no branch yet: an end beyond every depth
   };
+  const auto pack = [](int task, int cdp, int cone, int end, bool caught) -> std::uint64_t {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(task)) |
+           (static_cast<std::uint64_t>(static_cast<std::uint16_t>(cdp)) << 32) |
+           (static_cast<std::uint64_t>(static_cast<std::uint8_t>(cone)) << 48) |
+           (static_cast<std::uint64_t>(end) << 56) | (caught ? std::uint64_t{1} << 63 : 0);
+  };
+  const auto task_of = [](std::uint64_t info) { return static_cast<int>(static_cast<std::uint32_t>(info)); };
+  const auto cdp_of = [](std::uint64_t info) { return static_cast<int>((info >> 32) & 0xffff); };
+  const auto cone_of = [](std::uint64_t info) { return static_cast<int>((info >> 48) & 0xff); };
+  const auto end_of = [](std::uint64_t info) { return static_cast<int>((info >> 56) & 0x7f); };
+  const auto caught_of = [](std::uint64_t info) { return (info >> 63) != 0; };
   struct Node {
     int local;                 // the seeker's node, locally numbered
     Heading heading;           // the seeker's heading
     Action best_action = Action::Stay;
     bool penalty = false;      // arriving here draws the cone penalty
     int chain = 0;             // the hider's chain at this depth
-    int same = -1;             // the next state of this depth with the same seeker code
     int best_child = -2;       // the state below the best action, -2 for a catch or a leaf
     Best in;                   // the best branch below, with the penalty of arriving here
   };
   constexpr int kEnd = -2;
-  // Dense index of a depth's states: (local node, heading code 0..8) -> the first state with
-  // that seeker code, valid when stamped with the current run.
+  // Dense index of the states: each chain that states of the next depth have gets a block of
+  // slots, one per seeker code (local node, heading code 0..8), each holding the state with
+  // that seeker and that chain, valid when stamped with the current run. Blocks are handed
+  // out from one pool per run, so nothing is cleared between runs.
   struct Slot {
     std::uint32_t stamp = 0;
-    int head = -1;
+    int state = -1;
   };
   thread_local std::vector<Slot> slots;
   thread_local std::uint32_t stamp = 0;
-  const std::size_t per_depth = L * (kHeadingCount + 1);
-  if (slots.size() < per_depth * static_cast<std::size_t>(D)) slots.resize(per_depth * static_cast<std::size_t>(D));
+  const std::size_t per_chain = L * (kHeadingCount + 1);
+  std::size_t slots_used = 0;
 
   std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
                                                   std::vector<CostParts>(kActionCount, worst()));
@@ -457,6 +472,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   const double lc = config_.lambda_cdp, lt = config_.lambda_task;
   const int cone_penalty = config_.cone_penalty;
   const auto value_of = [&](bool caught, int cdp, int task) { return caught ? 0.0 : lc * cdp + lt * task; };
+  const bool fast_leaves = lt > 0 && std::isfinite(lt) && std::isfinite(lc);
 
   // Sharing a search between strategies. The search for strategy i is a deterministic
   // function of the situation and of the strategy's unseen actions, which it reads only at the
@@ -506,6 +522,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       std::fill(slots.begin(), slots.end(), Slot{});
       stamp = 1;
     }
+    slots_used = 0;
     std::array<int, kActionCount> root_child;
     root_child.fill(kEnd);
     CostParts* const first = first_parts[static_cast<std::size_t>(i)].data();
@@ -513,8 +530,10 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     // The best branch below state k of depth d, depth first: a state's children are solved
     // before it, and a child met again (merged) is already solved, since a state's
     // descendants lie deeper than it. The best is the first in action order among the equal,
-    // as in the tree.
-    const auto solve = [&](const auto& self, int d, int k) -> void {
+    // as in the tree. `leaf` (std::true_type or std::false_type) tells whether d is D - 1, so
+    // that the leaf states, half of all, are solved by a separate, non-recursive body that
+    // the compiler can inline.
+    const auto solve = [&](const auto& self, auto leaf, int d, int k) -> void {
       ++plan.expanded;
       const auto ud = static_cast<std::size_t>(d);
       const Node node = layers[ud][static_cast<std::size_t>(k)];
@@ -524,62 +543,98 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       const bool sighted = vis.sees(h.node, h.heading, s_node);
       const int* nbn = &nb_node[static_cast<std::size_t>(node.local) * kActionCount];
       Best best;
-      Action best_action = Action::Stay;
-      int best_child = kEnd;
-      const auto consider = [&](Action a, bool caught, int end, int cdp, int task, int cone, double value, int child) {
-        if (d == 0) {
+      std::uint64_t best_move = static_cast<std::uint32_t>(kEnd);  // the child in bits 0-31, the action above
+      // Takes the candidate branch under action a when strictly better than the best so far:
+      // a smaller value, or an equal value ending sooner, as better() in the tree, so that the
+      // first in action order wins among equals.
+      const auto consider = [&](bool legal, Action a, double value, std::uint64_t info, int child) {
+        if (d == 0 && legal) {
           CostParts& p = first[static_cast<std::size_t>(a)];
-          p.cdp_distance = cdp;
-          p.task = task;
-          p.cone_steps = cone;
-          p.end_depth = end;
-          p.caught = caught;
+          p.cdp_distance = cdp_of(info);
+          p.task = task_of(info);
+          p.cone_steps = cone_of(info);
+          p.end_depth = end_of(info);
+          p.caught = caught_of(info);
           p.value = value;
           root_child[static_cast<std::size_t>(a)] = child;
         }
-        if (value < best.value || (value == best.value && end < (best.end & 0x7f))) {
-          best = Best{value, task, static_cast<std::int16_t>(cdp), static_cast<std::uint8_t>(cone),
-                      static_cast<std::uint8_t>(end | (caught ? 0x80 : 0))};
-          best_action = a;
-          best_child = child;
+        if (legal && (value < best.value || (value == best.value && end_of(info) < end_of(best.info)))) {
+          best.value = value;
+          best.info = info;
+          best_move = static_cast<std::uint32_t>(child) | (static_cast<std::uint64_t>(a) << 32);
         }
       };
-      if (d + 1 == D) {
+      if constexpr (decltype(leaf)::value) {
         // The leaves, scored inline. Every one shares the hider's next pose: its CDP distance,
         // and whether it is near a CDP (for the cone penalty), are the same for all nine.
         const Hider h1 = sighted ? respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading)))
                                  : chains[static_cast<std::size_t>(D)][static_cast<std::size_t>(chain.next)].hider;
         const int leaf_cdp = cdp_term ? ctx.distance_to_critical(h1.node) : 0;
         const bool leaf_near = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
+        const bool swap = h1.node == s_node;  // the hider steps onto the seeker's cell
+        // The nine leaves as integer keys, task * 16 + action, or the action alone for a catch,
+        // the least key being the best leaf: with lambda2 > 0 a leaf's value, lambda1 * cdp +
+        // lambda2 * task, never decreases with its task (cdp is the same for all nine), and a
+        // catch (value 0) beats every other leaf (value >= lambda2 > 0, the task being at least
+        // 1 away from the hider); among equals the first in action order wins, as in the tree.
+        // Two tasks could only give the same value if rounding merged them, which the check
+        // below rules out (else, and at the root, the leaves are compared by value one by one).
+        int least = std::numeric_limits<int>::max();
         for (Action a : kAllActions) {
-          const int s1 = nbn[static_cast<std::size_t>(a)];
-          if (s1 < 0) continue;
-          if (s1 == h1.node || (s1 == h.node && h1.node == s_node)) {
-            consider(a, true, D, 0, 0, 0, 0.0, kEnd);
-            continue;
+          const int to = nbn[static_cast<std::size_t>(a)];
+          const bool legal = to >= 0;
+          const int s1 = legal ? to : s_node;  // an illegal move reads a real node, and is dropped
+          const bool caught = (s1 == h1.node) | (swap & (s1 == h.node));
+          const bool cone = leaf_near & vis.sees(h1.node, h1.heading, s1);  // the cone penalty
+          const int task = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
+          const int key = (caught ? 0 : task * 16) + static_cast<int>(a);
+          least = legal ? std::min(least, key) : least;
+        }
+        const int task = least >> 4;
+        if (fast_leaves && d > 0 && (least < 16 || value_of(false, leaf_cdp, task + 1) > value_of(false, leaf_cdp, task))) {
+          const auto a = static_cast<Action>(least & 15);
+          if (least < 16) {
+            best = Best{0.0, pack(0, 0, 0, D, true)};
+          } else {
+            const int s1 = nbn[static_cast<std::size_t>(a)];
+            const bool cone = leaf_near && vis.sees(h1.node, h1.heading, s1);
+            best = Best{value_of(false, leaf_cdp, task), pack(task, leaf_cdp, cone, D, false)};
           }
-          int task = dist.between(s1, h1.node), cone = 0;
-          if (leaf_near && vis.sees(h1.node, h1.heading, s1)) {  // the cone penalty
-            task += cone_penalty;
-            cone = 1;
+          best_move = static_cast<std::uint32_t>(kEnd) | (static_cast<std::uint64_t>(a) << 32);
+        } else {
+          for (Action a : kAllActions) {
+            const int s1 = nbn[static_cast<std::size_t>(a)];
+            if (s1 < 0) continue;
+            if (s1 == h1.node || (swap && s1 == h.node)) {
+              consider(true, a, 0.0, pack(0, 0, 0, D, true), kEnd);
+              continue;
+            }
+            const bool cone = leaf_near && vis.sees(h1.node, h1.heading, s1);  // the cone penalty
+            const int t = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
+            consider(true, a, value_of(false, leaf_cdp, t), pack(t, leaf_cdp, cone, D, false), kEnd);
           }
-          consider(a, false, D, leaf_cdp, task, cone, value_of(false, leaf_cdp, task), kEnd);
         }
       } else {
         const int c1 = sighted ? chain_at(i, d + 1, respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading))))
                                : chain.next;
-        const Chain& chain1 = chains[ud + 1][static_cast<std::size_t>(c1)];
+        Chain& chain1 = chains[ud + 1][static_cast<std::size_t>(c1)];
         const Hider h1 = chain1.hider;
         const std::size_t sees1 = chain1.sees;  // an offset: deeper states may grow chain_bits
         const bool near1 = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
         auto& next = layers[ud + 1];
-        Slot* const depth_slots = &slots[(ud + 1) * per_depth];
+        if (chain1.slots == kNoSlots) {
+          chain1.slots = slots_used;
+          slots_used += per_chain;
+          if (slots.size() < slots_used) slots.resize(slots_used);  // new slots carry stamp 0
+        }
+        // An offset too: deeper states may grow the pool.
+        const std::size_t chain_slots = chain1.slots;
         const int* nbl = &nb_local[static_cast<std::size_t>(node.local) * kActionCount];
         for (Action a : kAllActions) {
           const int s1 = nbn[static_cast<std::size_t>(a)];
           if (s1 < 0) continue;
           if (s1 == h1.node || (s1 == h.node && h1.node == s_node)) {
-            consider(a, true, d + 1, 0, 0, 0, 0.0, kEnd);
+            consider(true, a, 0.0, pack(0, 0, 0, d + 1, true), kEnd);
             continue;
           }
           const Heading heading1 = is_move(a) ? action_heading(a) : node.heading;
@@ -593,51 +648,49 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           // the same chain until the seeker's first move, after which both seekers have the
           // same pose.
           const bool heading_matters = (chain_bits[sees1 + (static_cast<std::size_t>(s1) >> 6)] >> (s1 & 63)) & 1u;
-          Slot& slot = depth_slots[static_cast<std::size_t>(nbl[static_cast<std::size_t>(a)]) * (kHeadingCount + 1) +
-                                   (heading_matters ? static_cast<std::size_t>(heading1) : kHeadingCount)];
-          int c = -1;
-          if (slot.stamp == stamp) {
-            for (int j = slot.head; j >= 0; j = next[static_cast<std::size_t>(j)].same) {
-              if (next[static_cast<std::size_t>(j)].chain == c1) {
-                c = j;
-                break;
-              }
-            }
-          } else {
-            slot.stamp = stamp;
-            slot.head = -1;
-          }
-          if (c < 0) {
+          Slot& slot = slots[chain_slots + static_cast<std::size_t>(nbl[static_cast<std::size_t>(a)]) * (kHeadingCount + 1) +
+                             (heading_matters ? static_cast<std::size_t>(heading1) : kHeadingCount)];
+          int c = slot.state;
+          if (slot.stamp != stamp) {
             c = static_cast<int>(next.size());
-            Node child{nbl[static_cast<std::size_t>(a)], heading1, Action::Stay,
-                       near1 && vis.sees(h1.node, h1.heading, s1), c1, slot.head, kEnd, Best{}};
-            slot.head = c;
-            next.push_back(child);
-            self(self, d + 1, c);
+            slot.stamp = stamp;
+            slot.state = c;  // before solving it: that may grow the pool, and move `slot`
+            next.push_back(Node{nbl[static_cast<std::size_t>(a)], heading1, Action::Stay,
+                                near1 && vis.sees(h1.node, h1.heading, s1), c1, kEnd, Best{}});
+            if (d + 2 == D) {
+              self(self, std::true_type{}, d + 1, c);
+            } else {
+              self(self, std::false_type{}, d + 1, c);
+            }
           }
           const Best& b = next[static_cast<std::size_t>(c)].in;
-          consider(a, (b.end & 0x80) != 0, b.end & 0x7f, b.cdp, b.task, b.cone, b.value, c);
+          consider(true, a, b.value, b.info, c);
         }
       }
       // What the state offers the one above: its best with the penalty of arriving here.
       Node& out = layers[ud][static_cast<std::size_t>(k)];
-      out.best_action = best_action;
-      out.best_child = best_child;
+      out.best_action = static_cast<Action>(best_move >> 32);
+      out.best_child = static_cast<int>(static_cast<std::uint32_t>(best_move));
       if (node.penalty) {  // a caught branch keeps its penalties in its parts, as in the tree
-        best.task += cone_penalty;
-        best.cone = static_cast<std::uint8_t>(best.cone + 1);
-        best.value = value_of((best.end & 0x80) != 0, best.cdp, best.task);
+        const std::uint64_t info = best.info;
+        best.info = pack(task_of(info) + cone_penalty, cdp_of(info), cone_of(info) + 1, end_of(info), caught_of(info));
+        best.value = value_of(caught_of(info), cdp_of(info), task_of(info) + cone_penalty);
       }
       out.in = best;
     };
-    layers[0].push_back(Node{0, seeker.heading, Action::Stay, false, chain_at(i, 0, root_hider), -1, kEnd, Best{}});
-    solve(solve, 0, 0);
+    layers[0].push_back(Node{0, seeker.heading, Action::Stay, false, chain_at(i, 0, root_hider), kEnd, Best{}});
+    if (D == 1) {
+      solve(solve, std::true_type{}, 0, 0);
+    } else {
+      solve(solve, std::false_type{}, 0, 0);
+    }
 
     // The branch under each first action, followed down the best children; a catch or a leaf
     // ends it.
     for (Action a : kAllActions) {
       if (w.neighbor(root_node, a) < 0) continue;
       auto& path = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
+      path.reserve(static_cast<std::size_t>(D));  // one allocation per path
       path.push_back(a);
       for (int d = 1, c = root_child[static_cast<std::size_t>(a)]; c >= 0; ++d) {
         const Node& node = layers[static_cast<std::size_t>(d)][static_cast<std::size_t>(c)];
