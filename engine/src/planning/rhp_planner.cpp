@@ -302,6 +302,18 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     }
     return bank_.unseen_action(i, node);
   };
+  // The evasive step of a hider on `node` from a seeker believed at pose code `seen`: the same
+  // for every strategy, and asked again and again (by every strategy, at every depth), so kept
+  // for the whole decision.
+  thread_local StampedMap<int> evasions;
+  evasions.clear();
+  const auto evasive = [&](int node, int seen) -> Action {
+    bool inserted = false;
+    return static_cast<Action>(evasions.find_or_emplace(
+        static_cast<std::uint64_t>(node) << 32 | static_cast<std::uint32_t>(seen),
+        [&] { return static_cast<int>(evasive_action(w, node, seen / kHeadingCount, static_cast<Heading>(seen % kHeadingCount))); },
+        inserted));
+  };
   // The hider's step given the seeker pose it sees now (or -1): predict() on nodes.
   const auto respond_node = [&](int i, const Hider& h, int seen) {
     Hider next = h;
@@ -310,9 +322,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     } else if (h.estimate >= 0 && !vis.sees(h.estimate / kHeadingCount, static_cast<Heading>(h.estimate % kHeadingCount), h.node)) {
       next.estimate = -1;
     }
-    const Action a = next.estimate >= 0 ? evasive_action(w, h.node, next.estimate / kHeadingCount,
-                                                         static_cast<Heading>(next.estimate % kHeadingCount))
-                                        : unseen_action(i, h.node);
+    const Action a = next.estimate >= 0 ? evasive(h.node, next.estimate) : unseen_action(i, h.node);
     next.node = w.neighbor(h.node, a);
     if (is_move(a)) next.heading = action_heading(a);
     return next;
@@ -390,7 +400,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   // indexed densely by (local seeker node, heading code, chain).
   thread_local std::vector<int> local_of;  // node -> local number, -1 outside the reach
   thread_local std::vector<int> reach;     // local number -> node
-  thread_local std::vector<int> nb_node, nb_local;
+  thread_local std::vector<int> nb_node, nb_local, nb_safe;  // nb_safe: an illegal move stays put
   if (local_of.size() != static_cast<std::size_t>(w.node_count())) local_of.assign(static_cast<std::size_t>(w.node_count()), -1);
   const int root_node = w.node_of(seeker.cell);
   reach.assign(1, root_node);
@@ -411,10 +421,12 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   const std::size_t L = reach.size();
   nb_node.resize(L * kActionCount);
   nb_local.resize(L * kActionCount);
+  nb_safe.resize(L * kActionCount);
   for (std::size_t k = 0; k < L; ++k) {
     for (Action a : kAllActions) {
       const int to = w.neighbor(reach[k], a);
       nb_node[k * kActionCount + static_cast<std::size_t>(a)] = to;
+      nb_safe[k * kActionCount + static_cast<std::size_t>(a)] = to >= 0 ? to : reach[k];
       nb_local[k * kActionCount + static_cast<std::size_t>(a)] = to >= 0 ? local_of[static_cast<std::size_t>(to)] : -1;
     }
   }
@@ -449,7 +461,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   };
   constexpr int kEnd = -2;
   // Dense index of the states: each chain that states of the next depth have gets a block of
-  // slots, one per seeker code (local node, heading code 0..8), each holding the state with
+  // slots, one per seeker code (local node, heading code 0..17), each holding the state with
   // that seeker and that chain, valid when stamped with the current run. Blocks are handed
   // out from one pool per run, so nothing is cleared between runs.
   struct Slot {
@@ -458,7 +470,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   };
   thread_local std::vector<Slot> slots;
   thread_local std::uint32_t stamp = 0;
-  const std::size_t per_chain = L * (kHeadingCount + 1);
+  constexpr std::size_t kCodes = 2 * kHeadingCount + 2;  // seeker codes per node, see below
+  const std::size_t per_chain = L * kCodes;
   std::size_t slots_used = 0;
 
   std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
@@ -542,6 +555,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       const Hider h = chain.hider;
       const bool sighted = vis.sees(h.node, h.heading, s_node);
       const int* nbn = &nb_node[static_cast<std::size_t>(node.local) * kActionCount];
+      const int* nbs = &nb_safe[static_cast<std::size_t>(node.local) * kActionCount];
       Best best;
       std::uint64_t best_move = static_cast<std::uint32_t>(kEnd);  // the child in bits 0-31, the action above
       // Takes the candidate branch under action a when strictly better than the best so far:
@@ -581,9 +595,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         // below rules out (else, and at the root, the leaves are compared by value one by one).
         int least = std::numeric_limits<int>::max();
         for (Action a : kAllActions) {
-          const int to = nbn[static_cast<std::size_t>(a)];
-          const bool legal = to >= 0;
-          const int s1 = legal ? to : s_node;  // an illegal move reads a real node, and is dropped
+          const bool legal = nbn[static_cast<std::size_t>(a)] >= 0;
+          const int s1 = nbs[static_cast<std::size_t>(a)];  // an illegal move reads a real node, and is dropped
           const bool caught = (s1 == h1.node) | (swap & (s1 == h.node));
           const bool cone = leaf_near & vis.sees(h1.node, h1.heading, s1);  // the cone penalty
           const int task = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
@@ -647,9 +660,32 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           // future, and the key drops it (code 8): whatever the seeker does, the hider follows
           // the same chain until the seeker's first move, after which both seekers have the
           // same pose.
-          const bool heading_matters = (chain_bits[sees1 + (static_cast<std::size_t>(s1) >> 6)] >> (s1 & 63)) & 1u;
-          Slot& slot = slots[chain_slots + static_cast<std::size_t>(nbl[static_cast<std::size_t>(a)]) * (kHeadingCount + 1) +
-                             (heading_matters ? static_cast<std::size_t>(heading1) : kHeadingCount)];
+          //   When some pose of the chain sees the seeker's cell, let m be the first depth at
+          // which one does. A seeker staying there until m is seen at m, and the hider
+          // remembers its heading from then on; one that moves before m is never seen with its
+          // old heading. If m is D - 1, the hider's last decision, the heading counts only
+          // through that decision, the evasive step from the seeker's pose: two headings with
+          // the same evasive step there give the hider the same pose at D, and nothing after D
+          // is decided, so they have the same future. The key then holds that step (codes
+          // 9 .. 17) instead of the heading. Otherwise (m < D - 1) it holds the heading
+          // (codes 0 .. 7). Which of the three kinds of code a state gets depends on its cell
+          // and chain only, so states of one kind are never merged with states of another.
+          std::size_t code = kHeadingCount;
+          if ((chain_bits[sees1 + (static_cast<std::size_t>(s1) >> 6)] >> (s1 & 63)) & 1u) {
+            int m = d + 1, cm = c1;
+            for (;;) {
+              const Hider& hm = chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)].hider;
+              if (vis.sees(hm.node, hm.heading, s1)) break;
+              cm = chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)].next;
+              ++m;  // a pose at depth <= D - 1 sees the cell, so this stops by then
+            }
+            code = m + 1 == D
+                       ? kHeadingCount + 1 +
+                             static_cast<std::size_t>(evasive(chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)].hider.node,
+                                                              static_cast<int>(pose_code(s1, heading1))))
+                       : static_cast<std::size_t>(heading1);
+          }
+          Slot& slot = slots[chain_slots + static_cast<std::size_t>(nbl[static_cast<std::size_t>(a)]) * kCodes + code];
           int c = slot.state;
           if (slot.stamp != stamp) {
             c = static_cast<int>(next.size());
