@@ -737,7 +737,102 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     searched.push_back(Searched{i, asked_log.size(), asked_log.size() + asked.size()});
     asked_log.insert(asked_log.end(), asked.begin(), asked.end());
   }
-  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths);
+  // The plan from the best branches: what finish() does, with the same predict() walks, but
+  // allocating each vector once (finish() is shared with the tree and left as it is).
+  if (belief.size() != n) throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
+  plan.critical_in_radius = ctx.critical;
+  const auto walk_seeker = [&](const std::vector<Action>& actions, std::vector<Pose>& seekers) {
+    seekers.clear();
+    seekers.reserve(actions.size() + 1);
+    seekers.push_back(seeker);
+    for (Action a : actions) seekers.push_back(Grid::apply(seekers.back(), a));
+  };
+  // The hider under strategy i along the seeker poses `seekers` (one fewer step than poses).
+  const auto walk_hider = [&](int i, const std::vector<Pose>& seekers, std::vector<Pose>& out) {
+    out.clear();
+    out.reserve(seekers.size());
+    out.push_back(hider);
+    PredictedHider h{hider, std::nullopt};
+    for (std::size_t d = 0; d + 1 < seekers.size(); ++d) {
+      h = predict(i, h, seekers[d]);
+      out.push_back(h.pose);
+    }
+  };
+  plan.strategies.resize(static_cast<std::size_t>(n));
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    StrategyPlan& sp = plan.strategies[static_cast<std::size_t>(i)];
+    sp.parts = worst();
+    Action first = Action::Stay;
+    for (Action a : kAllActions) {
+      const CostParts& p = first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
+      if (better(p, sp.parts)) {
+        sp.parts = p;
+        first = a;
+      }
+    }
+    sp.actions = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(first)];
+    const double bel = belief(i);
+    sp.cost = bel > 0 ? (sp.parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
+    walk_seeker(sp.actions, sp.seeker);
+    walk_hider(i, sp.seeker, sp.hider);
+    if (sp.cost < best_cost) {  // Alg. 1, line 25: the strategy of least cost, first on ties
+      best_cost = sp.cost;
+      plan.strategy = i;
+    }
+  }
+  const StrategyPlan& chosen = plan.strategies[static_cast<std::size_t>(plan.strategy)];
+  plan.cost = chosen.cost;
+  plan.action = chosen.actions.empty() ? Action::Stay : chosen.actions.front();
+  plan.queue.assign(chosen.actions.size() > 1 ? chosen.actions.begin() + 1 : chosen.actions.end(), chosen.actions.end());
+
+  // The tree for the inspector: the chosen first action and the best alternatives, each with
+  // its best branch under the chosen strategy.
+  std::array<Action, kActionCount> firsts_buf;
+  std::size_t firsts_count = 0;
+  const auto& cp = first_parts[static_cast<std::size_t>(plan.strategy)];
+  for (Action a : kAllActions) {
+    if (std::isfinite(cp[static_cast<std::size_t>(a)].value)) firsts_buf[firsts_count++] = a;
+  }
+  std::stable_sort(firsts_buf.begin(), firsts_buf.begin() + static_cast<std::ptrdiff_t>(firsts_count), [&](Action x, Action y) {
+    return better(cp[static_cast<std::size_t>(x)], cp[static_cast<std::size_t>(y)]);
+  });
+  firsts_count = std::min(firsts_count, static_cast<std::size_t>(config_.alternatives) + 1);
+  const double bel = belief(plan.strategy);
+  plan.tree.reserve(firsts_count * static_cast<std::size_t>(D) + 1);
+  PlanNode root;
+  root.seeker = seeker;
+  root.hider.assign(static_cast<std::size_t>(n), hider);
+  root.parts = chosen.parts;
+  root.cost = chosen.cost;
+  root.chosen = true;
+  plan.tree.push_back(std::move(root));
+  std::vector<Pose> seekers;
+  std::vector<std::vector<Pose>> hiders(static_cast<std::size_t>(n));
+  for (std::size_t f = 0; f < firsts_count; ++f) {
+    const Action a = firsts_buf[f];
+    const auto& actions = first_paths[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)];
+    const CostParts& parts = cp[static_cast<std::size_t>(a)];
+    const bool on_chosen = a == plan.action;
+    walk_seeker(actions, seekers);
+    for (int i = 0; i < n; ++i) walk_hider(i, seekers, hiders[static_cast<std::size_t>(i)]);
+    int parent = 0;
+    for (std::size_t d = 0; d < actions.size(); ++d) {
+      PlanNode node;
+      node.parent = parent;
+      node.depth = static_cast<int>(d) + 1;
+      node.action = actions[d];
+      node.seeker = seekers[d + 1];
+      node.hider.reserve(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) node.hider.push_back(hiders[static_cast<std::size_t>(i)][d + 1]);
+      node.parts = parts;
+      node.cost = bel > 0 ? (parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
+      node.chosen = on_chosen;
+      plan.tree.push_back(std::move(node));
+      parent = static_cast<int>(plan.tree.size()) - 1;
+    }
+  }
+  return plan;
 }
 
 Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider,
