@@ -351,6 +351,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     int next;            // the chain of depth t + 1 it continues in, -1 at depth D
     std::size_t sees;    // offset of the union's words in chain_bits
     std::size_t slots = kNoSlots;  // offset of the index of the states with this chain, when any
+    int cdp = 0;                   // the CDP term of its pose at t (0 without one)
+    bool near = false;             // whether that pose is near a CDP (for the cone penalty)
   };
   const std::size_t words = (static_cast<std::size_t>(w.node_count()) + 63) / 64;
   thread_local std::vector<std::vector<Chain>> chains;
@@ -386,7 +388,10 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
             for (std::size_t k = 0; k < words; ++k) chain_bits[at + k] |= chain_bits[rest + k];
           }
         }
-        chains[u].push_back(Chain{state, next, at});
+        Chain made{state, next, at};
+        made.cdp = cdp_term ? ctx.distance_to_critical(state.node) : 0;
+        made.near = near_term && ctx.distance_to_critical(state.node) <= config_.approach_distance;
+        chains[u].push_back(made);
         chain_named[u].insert(name, id);
       }
       chain_of[u].insert(code, id);
@@ -581,10 +586,19 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       if constexpr (decltype(leaf)::value) {
         // The leaves, scored inline. Every one shares the hider's next pose: its CDP distance,
         // and whether it is near a CDP (for the cone penalty), are the same for all nine.
-        const Hider h1 = sighted ? respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading)))
-                                 : chains[static_cast<std::size_t>(D)][static_cast<std::size_t>(chain.next)].hider;
-        const int leaf_cdp = cdp_term ? ctx.distance_to_critical(h1.node) : 0;
-        const bool leaf_near = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
+        Hider h1;
+        int leaf_cdp;
+        bool leaf_near;
+        if (sighted) {
+          h1 = respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading)));
+          leaf_cdp = cdp_term ? ctx.distance_to_critical(h1.node) : 0;
+          leaf_near = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
+        } else {
+          const Chain& end = chains[static_cast<std::size_t>(D)][static_cast<std::size_t>(chain.next)];
+          h1 = end.hider;
+          leaf_cdp = end.cdp;
+          leaf_near = end.near;
+        }
         const bool swap = h1.node == s_node;  // the hider steps onto the seeker's cell
         // The nine leaves as integer keys, task * 16 + action, or the action alone for a catch,
         // the least key being the best leaf: with lambda2 > 0 a leaf's value, lambda1 * cdp +
@@ -633,7 +647,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         Chain& chain1 = chains[ud + 1][static_cast<std::size_t>(c1)];
         const Hider h1 = chain1.hider;
         const std::size_t sees1 = chain1.sees;  // an offset: deeper states may grow chain_bits
-        const bool near1 = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
+        const bool near1 = chain1.near;
         auto& next = layers[ud + 1];
         if (chain1.slots == kNoSlots) {
           chain1.slots = slots_used;
@@ -747,15 +761,17 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     seekers.push_back(seeker);
     for (Action a : actions) seekers.push_back(Grid::apply(seekers.back(), a));
   };
-  // The hider under strategy i along the seeker poses `seekers` (one fewer step than poses).
+  // The hider under strategy i along the seeker poses `seekers` (one fewer step than poses):
+  // predict() step by step, on node numbers (respond_node, with the decision's evasive steps).
   const auto walk_hider = [&](int i, const std::vector<Pose>& seekers, std::vector<Pose>& out) {
     out.clear();
     out.reserve(seekers.size());
     out.push_back(hider);
-    PredictedHider h{hider, std::nullopt};
+    Hider h = root_hider;
     for (std::size_t d = 0; d + 1 < seekers.size(); ++d) {
-      h = predict(i, h, seekers[d]);
-      out.push_back(h.pose);
+      const int s = w.node_of(seekers[d].cell);
+      h = respond_node(i, h, vis.sees(h.node, h.heading, s) ? static_cast<int>(pose_code(s, seekers[d].heading)) : -1);
+      out.push_back(Pose{w.cell_of(h.node), h.heading});
     }
   };
   plan.strategies.resize(static_cast<std::size_t>(n));
