@@ -31,9 +31,11 @@
 //   C = dist(seeker, hider at t+D) / bel.
 //
 // Two searches give the same plan: `search_tree` expands the literal tree of Alg. 1, running
-// the behaviour trees at every node; `search_merged` merges repeated states (seeker pose, hider
-// pose, hider memory) at each depth, a dynamic programme over a DAG, with the bank's
-// precomputed action tables. A test holds them to the same action and cost.
+// the behaviour trees at every node; `search_merged` merges states with the same future at each
+// depth (the seeker's pose, its heading only where the hider can still see it, and the hider's
+// chain of unseen moves to the horizon rather than its memory), a dynamic programme over a DAG
+// with the bank's precomputed action tables, and shares one search between strategies that
+// agree wherever it looked (see rhp_planner.cpp). A test holds them to the same plan.
 
 #include <Eigen/Core>
 
