@@ -21,8 +21,21 @@ target_link_libraries(client_xvfb_test PRIVATE Boost::headers nlohmann_json::nlo
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(client_xvfb_test PRIVATE -Wno-maybe-uninitialized)
 endif()
+# Under LeakSanitizer the client is started with Mesa's software driver preloaded. Mesa loads
+# that driver with dlopen and unloads it at exit, before the leak check; the blocks it keeps
+# until then would be reported with frames in an unmapped module, which no suppression can name.
+# Preloaded, the driver stays mapped, its frames carry its name and lsan.supp's swrast_dri.so
+# line matches them. Nothing of ours is hidden by it.
+set(GL_DRIVER_TO_KEEP "")
+if(CDP_SANITIZE)
+  find_file(MESA_SWRAST_DRI swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(MESA_SWRAST_DRI)
+    set(GL_DRIVER_TO_KEEP "${MESA_SWRAST_DRI}")
+  endif()
+endif()
 target_compile_definitions(client_xvfb_test PRIVATE CDP_CLIENT="$<TARGET_FILE:cdp-client>"
-                                                    CDP_SERVER="$<TARGET_FILE:cdp-server>" XVFB_RUN="${XVFB_RUN}")
+                                                    CDP_SERVER="$<TARGET_FILE:cdp-server>" XVFB_RUN="${XVFB_RUN}"
+                                                    GL_DRIVER_TO_KEEP="${GL_DRIVER_TO_KEEP}")
 add_dependencies(client_xvfb_test cdp-client cdp-server)
 # Mesa, GLFW and X allocate for the process's life and leave it to the exit; LeakSanitizer is
 # told so for those libraries only (lsan.supp), never for ours. One X server at a time: xvfb-run

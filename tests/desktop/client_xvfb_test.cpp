@@ -15,6 +15,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -195,11 +196,23 @@ class ClientUnderXvfb : public ::testing::Test {
     return json();
   }
 
+  // The sanitizer build: keep Mesa's driver mapped until the leak check (tests/desktop/
+  // CMakeLists.txt says why), by starting the client through `env` with it preloaded. A
+  // preloaded library comes before ASan's runtime, which ASan accepts when told.
+  static void add_gl_driver_to_keep(std::vector<std::string>& argv) {
+    if (std::string(GL_DRIVER_TO_KEEP).empty()) return;
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    argv.insert(argv.end(), {"env", std::string("LD_PRELOAD=") + GL_DRIVER_TO_KEEP,
+                             std::string("ASAN_OPTIONS=") + (asan && *asan ? std::string(asan) + ":" : "") +
+                                 "verify_asan_link_order=0"});
+  }
+
   // Runs cdp-client under xvfb-run; returns its exit code.
   static int run_client(std::vector<std::string> args, const std::string& name, std::string* out = nullptr,
                         std::string* err = nullptr) {
-    std::vector<std::string> argv{XVFB_RUN, "-a", "-s", "-screen 0 " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + "x24",
-                                  CDP_CLIENT, "--width", std::to_string(kWidth), "--height", std::to_string(kHeight)};
+    std::vector<std::string> argv{XVFB_RUN, "-a", "-s", "-screen 0 " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + "x24"};
+    add_gl_driver_to_keep(argv);
+    argv.insert(argv.end(), {CDP_CLIENT, "--width", std::to_string(kWidth), "--height", std::to_string(kHeight)});
     argv.insert(argv.end(), args.begin(), args.end());
     Child client(argv, dir_->path() / (name + ".out"), dir_->path() / (name + ".err"));
     const int rc = client.wait(120s);
@@ -277,9 +290,11 @@ TEST_F(ClientUnderXvfb, NoServerIsAnErrorInScreenshotMode) {
   net::ip::tcp::acceptor a(ioc, net::ip::tcp::endpoint(net::ip::make_address("127.0.0.1"), 0));
   const unsigned short closed = a.local_endpoint().port();
   a.close();
-  std::vector<std::string> argv{XVFB_RUN, "-a", CDP_CLIENT, "--connect", "ws://127.0.0.1:" + std::to_string(closed) + "/ws",
-                                "--role", "inspector", "--room", "NOPE1", "--token", kToken, "--screenshot",
-                                (dir_->path() / "none.png").string(), "--frames", "20"};
+  std::vector<std::string> argv{XVFB_RUN, "-a"};
+  add_gl_driver_to_keep(argv);
+  argv.insert(argv.end(), {CDP_CLIENT, "--connect", "ws://127.0.0.1:" + std::to_string(closed) + "/ws", "--role",
+                           "inspector", "--room", "NOPE1", "--token", kToken, "--screenshot",
+                           (dir_->path() / "none.png").string(), "--frames", "20"});
   Child client(argv, dir_->path() / "none.out", dir_->path() / "none.err");
   EXPECT_EQ(client.wait(60s), 1);
   EXPECT_NE(client.err().find("no welcome"), std::string::npos) << client.err();
