@@ -254,7 +254,16 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen:
     };
     expand(expand, 0, seeker, hider, HiderMemory{}, CostParts{});
   }
-  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths);
+  // The hider along a branch's seeker poses, as the tree predicts it: predict() step by step.
+  const auto walk_hider = [&](int i, const std::vector<Pose>& seekers, std::vector<Pose>& out) {
+    out.assign(1, hider);
+    PredictedHider h{hider, std::nullopt};
+    for (std::size_t d = 0; d + 1 < seekers.size(); ++d) {
+      h = predict(i, h, seekers[d]);
+      out.push_back(h.pose);
+    }
+  };
+  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths, walk_hider);
 }
 
 Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const {
@@ -751,16 +760,6 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     searched.push_back(Searched{i, asked_log.size(), asked_log.size() + asked.size()});
     asked_log.insert(asked_log.end(), asked.begin(), asked.end());
   }
-  // The plan from the best branches: what finish() does, with the same predict() walks, but
-  // allocating each vector once (finish() is shared with the tree and left as it is).
-  if (belief.size() != n) throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
-  plan.critical_in_radius = ctx.critical;
-  const auto walk_seeker = [&](const std::vector<Action>& actions, std::vector<Pose>& seekers) {
-    seekers.clear();
-    seekers.reserve(actions.size() + 1);
-    seekers.push_back(seeker);
-    for (Action a : actions) seekers.push_back(Grid::apply(seekers.back(), a));
-  };
   // The hider under strategy i along the seeker poses `seekers` (one fewer step than poses):
   // predict() step by step, on node numbers (respond_node, with the decision's evasive steps).
   const auto walk_hider = [&](int i, const std::vector<Pose>& seekers, std::vector<Pose>& out) {
@@ -773,6 +772,23 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       h = respond_node(i, h, vis.sees(h.node, h.heading, s) ? static_cast<int>(pose_code(s, seekers[d].heading)) : -1);
       out.push_back(Pose{w.cell_of(h.node), h.heading});
     }
+  };
+  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths, walk_hider);
+}
+
+Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider,
+                        const Eigen::VectorXd& belief, const std::vector<std::vector<CostParts>>& first_parts,
+                        const std::vector<std::vector<std::vector<Action>>>& first_paths,
+                        const HiderWalk& walk_hider) const {
+  const int n = bank_.size();
+  const int D = config_.horizon;
+  if (belief.size() != n) throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
+  plan.critical_in_radius = ctx.critical;
+  const auto walk_seeker = [&](const std::vector<Action>& actions, std::vector<Pose>& seekers) {
+    seekers.clear();
+    seekers.reserve(actions.size() + 1);
+    seekers.push_back(seeker);
+    for (Action a : actions) seekers.push_back(Grid::apply(seekers.back(), a));
   };
   plan.strategies.resize(static_cast<std::size_t>(n));
   double best_cost = std::numeric_limits<double>::infinity();
@@ -840,104 +856,6 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       node.action = actions[d];
       node.seeker = seekers[d + 1];
       node.hider.reserve(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i) node.hider.push_back(hiders[static_cast<std::size_t>(i)][d + 1]);
-      node.parts = parts;
-      node.cost = bel > 0 ? (parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
-      node.chosen = on_chosen;
-      plan.tree.push_back(std::move(node));
-      parent = static_cast<int>(plan.tree.size()) - 1;
-    }
-  }
-  return plan;
-}
-
-Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider,
-                        const Eigen::VectorXd& belief, const std::vector<std::vector<CostParts>>& first_parts,
-                        const std::vector<std::vector<std::vector<Action>>>& first_paths) const {
-  const int n = bank_.size();
-  if (belief.size() != n) throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
-  plan.critical_in_radius = ctx.critical;
-
-  // Walks a seeker action sequence, predicting the hider along it under the strategies in
-  // [first, last).
-  const auto walk = [&](const std::vector<Action>& actions, int first, int last, std::vector<Pose>& seekers,
-                        std::vector<std::vector<Pose>>& hiders) {
-    seekers.assign(1, seeker);
-    hiders.assign(static_cast<std::size_t>(n), std::vector<Pose>{hider});
-    std::vector<PredictedHider> h(static_cast<std::size_t>(n), PredictedHider{hider, std::nullopt});
-    for (Action a : actions) {
-      for (int i = first; i < last; ++i) {
-        h[static_cast<std::size_t>(i)] = predict(i, h[static_cast<std::size_t>(i)], seekers.back());
-        hiders[static_cast<std::size_t>(i)].push_back(h[static_cast<std::size_t>(i)].pose);
-      }
-      seekers.push_back(Grid::apply(seekers.back(), a));
-    }
-  };
-
-  plan.strategies.resize(static_cast<std::size_t>(n));
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    StrategyPlan& sp = plan.strategies[static_cast<std::size_t>(i)];
-    sp.parts = worst();
-    Action first = Action::Stay;
-    for (Action a : kAllActions) {
-      const CostParts& p = first_parts[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
-      if (better(p, sp.parts)) {
-        sp.parts = p;
-        first = a;
-      }
-    }
-    sp.actions = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(first)];
-    const double bel = belief(i);
-    sp.cost = bel > 0 ? (sp.parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
-    std::vector<std::vector<Pose>> hiders;
-    walk(sp.actions, i, i + 1, sp.seeker, hiders);
-    sp.hider = hiders[static_cast<std::size_t>(i)];
-    if (sp.cost < best_cost) {  // Alg. 1, line 25: the strategy of least cost, first on ties
-      best_cost = sp.cost;
-      plan.strategy = i;
-    }
-  }
-  const StrategyPlan& chosen = plan.strategies[static_cast<std::size_t>(plan.strategy)];
-  plan.cost = chosen.cost;
-  plan.action = chosen.actions.empty() ? Action::Stay : chosen.actions.front();
-  plan.queue.assign(chosen.actions.size() > 1 ? chosen.actions.begin() + 1 : chosen.actions.end(), chosen.actions.end());
-
-  // The tree for the inspector: the chosen first action and the best alternatives, each with
-  // its best branch under the chosen strategy.
-  std::vector<Action> firsts;
-  for (Action a : kAllActions) {
-    if (std::isfinite(first_parts[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)].value)) {
-      firsts.push_back(a);
-    }
-  }
-  const auto& cp = first_parts[static_cast<std::size_t>(plan.strategy)];
-  std::stable_sort(firsts.begin(), firsts.end(), [&](Action x, Action y) {
-    return better(cp[static_cast<std::size_t>(x)], cp[static_cast<std::size_t>(y)]);
-  });
-  if (static_cast<int>(firsts.size()) > config_.alternatives + 1) firsts.resize(static_cast<std::size_t>(config_.alternatives) + 1);
-  const double bel = belief(plan.strategy);
-  PlanNode root;
-  root.seeker = seeker;
-  root.hider.assign(static_cast<std::size_t>(n), hider);
-  root.parts = chosen.parts;
-  root.cost = chosen.cost;
-  root.chosen = true;
-  plan.tree.push_back(root);
-  for (Action a : firsts) {
-    const auto& actions = first_paths[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)];
-    const CostParts& parts = cp[static_cast<std::size_t>(a)];
-    const bool on_chosen = a == plan.action;
-    std::vector<Pose> seekers;
-    std::vector<std::vector<Pose>> hiders;
-    walk(actions, 0, n, seekers, hiders);
-    int parent = 0;
-    for (std::size_t d = 0; d < actions.size(); ++d) {
-      PlanNode node;
-      node.parent = parent;
-      node.depth = static_cast<int>(d) + 1;
-      node.action = actions[d];
-      node.seeker = seekers[d + 1];
       for (int i = 0; i < n; ++i) node.hider.push_back(hiders[static_cast<std::size_t>(i)][d + 1]);
       node.parts = parts;
       node.cost = bel > 0 ? (parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();

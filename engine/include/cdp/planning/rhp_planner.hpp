@@ -39,6 +39,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -131,9 +132,15 @@ class RhpPlanner {
   PredictedHider respond(int strategy, const PredictedHider& hider, const std::optional<Pose>& seen) const;
   // Does the seeker at `seeker` stand in the cone of a hider at `hider` that approaches a CDP?
   bool draws_penalty(const Context& ctx, const Pose& hider, const Pose& seeker) const;
+  // The hider's predicted poses under a strategy along a branch's seeker poses (depth 0 .. end),
+  // the tree walks with predict(), the merged search with the same rules on node numbers.
+  using HiderWalk = std::function<void(int strategy, const std::vector<Pose>& seekers, std::vector<Pose>& hider)>;
+  // The plan from each strategy's best branch under each first action: Alg. 1, line 25, the
+  // queue, and the bounded tree for the inspector.
   Plan finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief,
               const std::vector<std::vector<CostParts>>& first_action_parts,
-              const std::vector<std::vector<std::vector<Action>>>& first_action_paths) const;
+              const std::vector<std::vector<std::vector<Action>>>& first_action_paths,
+              const HiderWalk& walk_hider) const;
 
   const PolicyBank& bank_;
   const CdpMap& cdp_;
