@@ -616,15 +616,33 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         // 1 away from the hider); among equals the first in action order wins, as in the tree.
         // Two tasks could only give the same value if rounding merged them, which the check
         // below rules out (else, and at the root, the leaves are compared by value one by one).
+        //   Where the seeker is gap >= 2 steps from the hider's pose at D, no leaf catches, and
+        // each move's distance to it is gap - 1, gap or gap + 1 (the distance table counts the
+        // same moves, which go both ways, so some move gains a step and none gains two): the
+        // least key is then that of the first move in action order that gains a step without
+        // drawing a cone penalty, when there is one, and the search for it stops there (most
+        // leaf states end after a few moves instead of nine).
         int least = std::numeric_limits<int>::max();
-        for (Action a : kAllActions) {
-          const bool legal = nbn[static_cast<std::size_t>(a)] >= 0;
-          const int s1 = nbs[static_cast<std::size_t>(a)];  // an illegal move reads a real node, and is dropped
-          const bool caught = (s1 == h1.node) | (swap & (s1 == h.node));
-          const bool cone = leaf_near & vis.sees(h1.node, h1.heading, s1);  // the cone penalty
-          const int task = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
-          const int key = (caught ? 0 : task * 16) + static_cast<int>(a);
-          least = legal ? std::min(least, key) : least;
+        if (const int gap = dist.between(s_node, h1.node); gap >= 2) {
+          const bool avoid_cone = leaf_near && cone_penalty > 0;  // a penalty of 0 costs nothing
+          for (Action a : kAllActions) {
+            const int s1 = nbn[static_cast<std::size_t>(a)];
+            if (s1 >= 0 && dist.between(s1, h1.node) == gap - 1 && !(avoid_cone && vis.sees(h1.node, h1.heading, s1))) {
+              least = (gap - 1) * 16 + static_cast<int>(a);
+              break;
+            }
+          }
+        }
+        if (least == std::numeric_limits<int>::max()) {  // else found above
+          for (Action a : kAllActions) {
+            const bool legal = nbn[static_cast<std::size_t>(a)] >= 0;
+            const int s1 = nbs[static_cast<std::size_t>(a)];  // an illegal move reads a real node, and is dropped
+            const bool caught = (s1 == h1.node) | (swap & (s1 == h.node));
+            const bool cone = leaf_near & vis.sees(h1.node, h1.heading, s1);  // the cone penalty
+            const int task = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
+            const int key = (caught ? 0 : task * 16) + static_cast<int>(a);
+            least = legal ? std::min(least, key) : least;
+          }
         }
         const int task = least >> 4;
         if (fast_leaves && d > 0 && (least < 16 || value_of(false, leaf_cdp, task + 1) > value_of(false, leaf_cdp, task))) {
