@@ -488,11 +488,17 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   const std::size_t per_chain = L * kCodes;
   std::size_t slots_used = 0;
 
-  std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
-                                                  std::vector<CostParts>(kActionCount, worst()));
-  std::vector<std::vector<std::vector<Action>>> first_paths(
-      static_cast<std::size_t>(n), std::vector<std::vector<Action>>(kActionCount));
-  // Reused across calls on this thread: the layers keep their capacity.
+  // Reused across calls on this thread, as the layers below: they keep their capacity, so that
+  // a decision allocates only the plan it returns.
+  thread_local std::vector<std::vector<CostParts>> first_parts;
+  thread_local std::vector<std::vector<std::vector<Action>>> first_paths;
+  first_parts.resize(static_cast<std::size_t>(n));
+  first_paths.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    first_parts[static_cast<std::size_t>(i)].assign(kActionCount, worst());
+    first_paths[static_cast<std::size_t>(i)].resize(kActionCount);
+    for (auto& path : first_paths[static_cast<std::size_t>(i)]) path.clear();
+  }
   thread_local std::vector<std::vector<Node>> layers;
   if (layers.size() < static_cast<std::size_t>(D)) layers.resize(static_cast<std::size_t>(D));
   const Hider root_hider{w.node_of(hider.cell), hider.heading, -1};
@@ -767,7 +773,6 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     for (Action a : kAllActions) {
       if (w.neighbor(root_node, a) < 0) continue;
       auto& path = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
-      path.reserve(static_cast<std::size_t>(D));  // one allocation per path
       path.push_back(a);
       for (int d = 1, c = root_child[static_cast<std::size_t>(a)]; c >= 0; ++d) {
         const Node& node = layers[static_cast<std::size_t>(d)][static_cast<std::size_t>(c)];
@@ -857,8 +862,9 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
   root.cost = chosen.cost;
   root.chosen = true;
   plan.tree.push_back(std::move(root));
-  std::vector<Pose> seekers;
-  std::vector<std::vector<Pose>> hiders(static_cast<std::size_t>(n));
+  thread_local std::vector<Pose> seekers;  // reused across calls on this thread
+  thread_local std::vector<std::vector<Pose>> hiders;
+  hiders.resize(static_cast<std::size_t>(n));
   for (std::size_t f = 0; f < firsts_count; ++f) {
     const Action a = firsts_buf[f];
     const auto& actions = first_paths[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)];
