@@ -565,8 +565,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     // descendants lie deeper than it. The best is the first in action order among the equal,
     // as in the tree. `leaf` (std::true_type or std::false_type) tells whether d is D - 1, so
     // that the leaf states, half of all, are solved by a separate, non-recursive body that
-    // the compiler can inline.
-    const auto solve = [&](const auto& self, auto leaf, int d, int k) -> void {
+    // the compiler can inline; `root` whether d is 0, the one state that also keeps the best
+    // branch under each first action.
+    const auto solve = [&](const auto& self, auto leaf, auto root, int d, int k) -> void {
       ++plan.expanded;
       const auto ud = static_cast<std::size_t>(d);
       const Node node = layers[ud][static_cast<std::size_t>(k)];
@@ -582,7 +583,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       // a smaller value, or an equal value ending sooner, as better() in the tree, so that the
       // first in action order wins among equals.
       const auto consider = [&](bool legal, Action a, double value, std::uint64_t info, int child) {
-        if (d == 0 && legal) {
+        if constexpr (decltype(root)::value) {
+          if (!legal) return;
           CostParts& p = first[static_cast<std::size_t>(a)];
           p.cdp_distance = cdp_of(info);
           p.task = task_of(info);
@@ -741,9 +743,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
             next.push_back(Node{nbl[static_cast<std::size_t>(a)], heading1, Action::Stay,
                                 near1 && vis.sees(h1.node, h1.heading, s1), c1, kEnd, Best{}});
             if (d + 2 == D) {
-              self(self, std::true_type{}, d + 1, c);
+              self(self, std::true_type{}, std::false_type{}, d + 1, c);
             } else {
-              self(self, std::false_type{}, d + 1, c);
+              self(self, std::false_type{}, std::false_type{}, d + 1, c);
             }
           }
           const Best& b = next[static_cast<std::size_t>(c)].in;
@@ -763,9 +765,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     };
     layers[0].push_back(Node{0, seeker.heading, Action::Stay, false, chain_at(i, 0, root_hider), kEnd, Best{}});
     if (D == 1) {
-      solve(solve, std::true_type{}, 0, 0);
+      solve(solve, std::true_type{}, std::true_type{}, 0, 0);
     } else {
-      solve(solve, std::false_type{}, 0, 0);
+      solve(solve, std::false_type{}, std::true_type{}, 0, 0);
     }
 
     // The branch under each first action, followed down the best children; a catch or a leaf
