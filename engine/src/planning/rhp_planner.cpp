@@ -415,6 +415,11 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   thread_local std::vector<int> local_of;  // node -> local number, -1 outside the reach
   thread_local std::vector<int> reach;     // local number -> node
   thread_local std::vector<int> nb_node, nb_local, nb_safe;  // nb_safe: an illegal move stays put
+  // Each local node's legal actions in action order, kActionCount slots per node and their
+  // count: the states loop over these rather than test every action (a test whose outcome
+  // changes from node to node, which the processor mispredicts).
+  thread_local std::vector<Action> nb_legal;
+  thread_local std::vector<std::uint8_t> nb_count;
   if (local_of.size() != static_cast<std::size_t>(w.node_count())) local_of.assign(static_cast<std::size_t>(w.node_count()), -1);
   const int root_node = w.node_of(seeker.cell);
   reach.assign(1, root_node);
@@ -436,9 +441,12 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   nb_node.resize(L * kActionCount);
   nb_local.resize(L * kActionCount);
   nb_safe.resize(L * kActionCount);
+  nb_legal.resize(L * kActionCount);
+  nb_count.assign(L, 0);
   for (std::size_t k = 0; k < L; ++k) {
     for (Action a : kAllActions) {
       const int to = w.neighbor(reach[k], a);
+      if (to >= 0) nb_legal[k * kActionCount + nb_count[k]++] = a;
       nb_node[k * kActionCount + static_cast<std::size_t>(a)] = to;
       nb_safe[k * kActionCount + static_cast<std::size_t>(a)] = to >= 0 ? to : reach[k];
       nb_local[k * kActionCount + static_cast<std::size_t>(a)] = to >= 0 ? local_of[static_cast<std::size_t>(to)] : -1;
@@ -594,11 +602,12 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           p.value = value;
           root_child[static_cast<std::size_t>(a)] = child;
         }
-        if (legal && (value < best.value || (value == best.value && end_of(info) < end_of(best.info)))) {
-          best.value = value;
-          best.info = info;
-          best_move = static_cast<std::uint32_t>(child) | (static_cast<std::uint64_t>(a) << 32);
-        }
+        // As selects rather than a branch: which candidate wins is hard to predict, and a
+        // mispredicted branch costs more than the selects.
+        const bool take = legal & ((value < best.value) | ((value == best.value) & (end_of(info) < end_of(best.info))));
+        best.value = take ? value : best.value;
+        best.info = take ? info : best.info;
+        best_move = take ? static_cast<std::uint32_t>(child) | (static_cast<std::uint64_t>(a) << 32) : best_move;
       };
       if constexpr (decltype(leaf)::value) {
         // The leaves, scored inline. Every one shares the hider's next pose: its CDP distance,
@@ -692,9 +701,10 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         // An offset too: deeper states may grow the pool.
         const std::size_t chain_slots = chain1.slots;
         const int* nbl = &nb_local[static_cast<std::size_t>(node.local) * kActionCount];
-        for (Action a : kAllActions) {
+        const Action* moves = &nb_legal[static_cast<std::size_t>(node.local) * kActionCount];
+        for (std::size_t j = 0, count = nb_count[static_cast<std::size_t>(node.local)]; j < count; ++j) {
+          const Action a = moves[j];
           const int s1 = nbn[static_cast<std::size_t>(a)];
-          if (s1 < 0) continue;
           if (s1 == h1.node || (s1 == h.node && h1.node == s_node)) {
             consider(true, a, 0.0, pack(0, 0, 0, d + 1, true), kEnd);
             continue;
