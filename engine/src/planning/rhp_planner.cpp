@@ -642,10 +642,11 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         int least = std::numeric_limits<int>::max();
         if (const int gap = dist.between(s_node, h1.node); gap >= 2) {
           const bool avoid_cone = leaf_near && cone_penalty > 0;  // a penalty of 0 costs nothing
-          for (Action a : kAllActions) {
-            const int s1 = nbn[static_cast<std::size_t>(a)];
-            if (s1 >= 0 && dist.between(s1, h1.node) == gap - 1 && !(avoid_cone && vis.sees(h1.node, h1.heading, s1))) {
-              least = (gap - 1) * 16 + static_cast<int>(a);
+          const Action* moves = &nb_legal[static_cast<std::size_t>(node.local) * kActionCount];
+          for (std::size_t j = 0, count = nb_count[static_cast<std::size_t>(node.local)]; j < count; ++j) {
+            const int s1 = nbn[static_cast<std::size_t>(moves[j])];
+            if (dist.between(s1, h1.node) == gap - 1 && !(avoid_cone && vis.sees(h1.node, h1.heading, s1))) {
+              least = (gap - 1) * 16 + static_cast<int>(moves[j]);
               break;
             }
           }
