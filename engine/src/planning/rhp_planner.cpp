@@ -1,6 +1,8 @@
 #include "cdp/planning/rhp_planner.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -409,50 +411,37 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     return number(number, t, h);
   };
 
-  // The seeker's reach: the nodes within D - 1 moves of its cell, numbered locally, with each
-  // one's neighbours (node, and local number or -1 beyond the reach). The states of a depth are
-  // indexed densely by (local seeker node, heading code, chain).
-  thread_local std::vector<int> local_of;  // node -> local number, -1 outside the reach
-  thread_local std::vector<int> reach;     // local number -> node
-  thread_local std::vector<int> nb_node, nb_local, nb_safe;  // nb_safe: an illegal move stays put
-  // Each local node's legal actions in action order, kActionCount slots per node and their
-  // count: the states loop over these rather than test every action (a test whose outcome
-  // changes from node to node, which the processor mispredicts).
-  thread_local std::vector<Action> nb_legal;
-  thread_local std::vector<std::uint8_t> nb_count;
-  if (local_of.size() != static_cast<std::size_t>(w.node_count())) local_of.assign(static_cast<std::size_t>(w.node_count()), -1);
+  // The seeker's reach, numbered locally: the states of a depth are indexed densely by (local
+  // seeker node, heading code, chain). A move changes the row and the column by at most one,
+  // so the seeker's cells at depths 0 .. D - 1 (the states' depths) lie in the square of side
+  // 2D - 1 around its cell; a cell's local number is its place in that square, and a move adds
+  // a fixed offset to it. No search of the reach is needed, and a state's neighbours are the
+  // world's own table.
+  const int side = 2 * D - 1;
+  const std::size_t L = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  thread_local std::vector<int> box_node;  // local number -> node, -1 where no playable cell
+  box_node.resize(L);
+  for (int r = 0; r < side; ++r) {
+    for (int c = 0; c < side; ++c) {
+      box_node[static_cast<std::size_t>(r * side + c)] = w.node_of(Cell{seeker.cell.row + r - (D - 1), seeker.cell.col + c - (D - 1)});
+    }
+  }
+  std::array<int, kActionCount> local_step{};  // the change of local number a move makes
+  for (Action a : kAllActions) {
+    if (!is_move(a)) continue;
+    const Offset o = heading_offset(action_heading(a));
+    local_step[static_cast<std::size_t>(a)] = o.drow * side + o.dcol;
+  }
   const int root_node = w.node_of(seeker.cell);
-  reach.assign(1, root_node);
-  local_of[static_cast<std::size_t>(root_node)] = 0;
-  for (std::size_t begin = 0, depth = 0; depth + 1 < static_cast<std::size_t>(D); ++depth) {
-    const std::size_t end = reach.size();
-    for (std::size_t k = begin; k < end; ++k) {
-      for (Action a : kAllActions) {
-        const int to = w.neighbor(reach[k], a);
-        if (to >= 0 && local_of[static_cast<std::size_t>(to)] < 0) {
-          local_of[static_cast<std::size_t>(to)] = static_cast<int>(reach.size());
-          reach.push_back(to);
-        }
-      }
-    }
-    begin = end;
-  }
-  const std::size_t L = reach.size();
-  nb_node.resize(L * kActionCount);
-  nb_local.resize(L * kActionCount);
-  nb_safe.resize(L * kActionCount);
-  nb_legal.resize(L * kActionCount);
-  nb_count.assign(L, 0);
-  for (std::size_t k = 0; k < L; ++k) {
-    for (Action a : kAllActions) {
-      const int to = w.neighbor(reach[k], a);
-      if (to >= 0) nb_legal[k * kActionCount + nb_count[k]++] = a;
-      nb_node[k * kActionCount + static_cast<std::size_t>(a)] = to;
-      nb_safe[k * kActionCount + static_cast<std::size_t>(a)] = to >= 0 ? to : reach[k];
-      nb_local[k * kActionCount + static_cast<std::size_t>(a)] = to >= 0 ? local_of[static_cast<std::size_t>(to)] : -1;
-    }
-  }
-  for (int v : reach) local_of[static_cast<std::size_t>(v)] = -1;  // clean for the next call
+  const int root_local = (D - 1) * side + (D - 1);
+  // The legal moves of a node, one bit per action: the states loop over its set bits rather
+  // than test every action (a test whose outcome changes from node to node, which the
+  // processor mispredicts).
+  const auto legal_moves = [](const int* neighbors) {
+    std::uint32_t mask = 0;
+    for (Action a : kAllActions) mask |= std::uint32_t{neighbors[static_cast<std::size_t>(a)] >= 0} << static_cast<int>(a);
+    return mask;
+  };
 
   // The best branch below a state, packed: its value, and its integer parts in one word (task
   // in bits 0-31, CDP distance 32-47, cone steps 48-55, end depth 56-62, bit 63 a catch), so
@@ -579,12 +568,12 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       ++plan.expanded;
       const auto ud = static_cast<std::size_t>(d);
       const Node node = layers[ud][static_cast<std::size_t>(k)];
-      const int s_node = reach[static_cast<std::size_t>(node.local)];
+      const int s_node = box_node[static_cast<std::size_t>(node.local)];
       const Chain& chain = chains[ud][static_cast<std::size_t>(node.chain)];
       const Hider h = chain.hider;
       const bool sighted = vis.sees(h.node, h.heading, s_node);
-      const int* nbn = &nb_node[static_cast<std::size_t>(node.local) * kActionCount];
-      const int* nbs = &nb_safe[static_cast<std::size_t>(node.local) * kActionCount];
+      const int* nbn = w.neighbors(s_node);
+      const std::uint32_t legal_mask = legal_moves(nbn);
       Best best;
       std::uint64_t best_move = static_cast<std::uint32_t>(kEnd);  // the child in bits 0-31, the action above
       // Takes the candidate branch under action a when strictly better than the best so far:
@@ -642,24 +631,24 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         int least = std::numeric_limits<int>::max();
         if (const int gap = dist.between(s_node, h1.node); gap >= 2) {
           const bool avoid_cone = leaf_near && cone_penalty > 0;  // a penalty of 0 costs nothing
-          const Action* moves = &nb_legal[static_cast<std::size_t>(node.local) * kActionCount];
-          for (std::size_t j = 0, count = nb_count[static_cast<std::size_t>(node.local)]; j < count; ++j) {
-            const int s1 = nbn[static_cast<std::size_t>(moves[j])];
+          for (std::uint32_t moves = legal_mask; moves != 0; moves &= moves - 1) {
+            const int a = std::countr_zero(moves);
+            const int s1 = nbn[a];
             if (dist.between(s1, h1.node) == gap - 1 && !(avoid_cone && vis.sees(h1.node, h1.heading, s1))) {
-              least = (gap - 1) * 16 + static_cast<int>(moves[j]);
+              least = (gap - 1) * 16 + a;
               break;
             }
           }
         }
         if (least == std::numeric_limits<int>::max()) {  // else found above
           for (Action a : kAllActions) {
-            const bool legal = nbn[static_cast<std::size_t>(a)] >= 0;
-            const int s1 = nbs[static_cast<std::size_t>(a)];  // an illegal move reads a real node, and is dropped
+            const bool legal_move = nbn[static_cast<std::size_t>(a)] >= 0;
+            const int s1 = legal_move ? nbn[static_cast<std::size_t>(a)] : s_node;  // an illegal move reads a real node, and is dropped
             const bool caught = (s1 == h1.node) | (swap & (s1 == h.node));
             const bool cone = leaf_near & vis.sees(h1.node, h1.heading, s1);  // the cone penalty
             const int task = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
             const int key = (caught ? 0 : task * 16) + static_cast<int>(a);
-            least = legal ? std::min(least, key) : least;
+            least = legal_move ? std::min(least, key) : least;
           }
         }
         const int task = least >> 4;
@@ -701,10 +690,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         }
         // An offset too: deeper states may grow the pool.
         const std::size_t chain_slots = chain1.slots;
-        const int* nbl = &nb_local[static_cast<std::size_t>(node.local) * kActionCount];
-        const Action* moves = &nb_legal[static_cast<std::size_t>(node.local) * kActionCount];
-        for (std::size_t j = 0, count = nb_count[static_cast<std::size_t>(node.local)]; j < count; ++j) {
-          const Action a = moves[j];
+        for (std::uint32_t moves = legal_mask; moves != 0; moves &= moves - 1) {
+          const auto a = static_cast<Action>(std::countr_zero(moves));
+          const int local1 = node.local + local_step[static_cast<std::size_t>(a)];
           const int s1 = nbn[static_cast<std::size_t>(a)];
           if (s1 == h1.node || (s1 == h.node && h1.node == s_node)) {
             consider(true, a, 0.0, pack(0, 0, 0, d + 1, true), kEnd);
@@ -745,13 +733,13 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
                                                               static_cast<int>(pose_code(s1, heading1))))
                        : static_cast<std::size_t>(heading1);
           }
-          Slot& slot = slots[chain_slots + static_cast<std::size_t>(nbl[static_cast<std::size_t>(a)]) * kCodes + code];
+          Slot& slot = slots[chain_slots + static_cast<std::size_t>(local1) * kCodes + code];
           int c = slot.state;
           if (slot.stamp != stamp) {
             c = static_cast<int>(next.size());
             slot.stamp = stamp;
             slot.state = c;  // before solving it: that may grow the pool, and move `slot`
-            next.push_back(Node{nbl[static_cast<std::size_t>(a)], heading1, Action::Stay,
+            next.push_back(Node{local1, heading1, Action::Stay,
                                 near1 && vis.sees(h1.node, h1.heading, s1), c1, kEnd, Best{}});
             if (d + 2 == D) {
               self(self, std::true_type{}, std::false_type{}, d + 1, c);
@@ -774,7 +762,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       }
       out.in = best;
     };
-    layers[0].push_back(Node{0, seeker.heading, Action::Stay, false, chain_at(i, 0, root_hider), kEnd, Best{}});
+    layers[0].push_back(Node{root_local, seeker.heading, Action::Stay, false, chain_at(i, 0, root_hider), kEnd, Best{}});
     if (D == 1) {
       solve(solve, std::true_type{}, std::true_type{}, 0, 0);
     } else {

@@ -41,6 +41,8 @@ class World {
   int neighbor(int node, Action a) const {
     return neighbor_[static_cast<std::size_t>(node) * kActionCount + static_cast<std::size_t>(a)];
   }
+  // All nine of a node's neighbours in action order, -1 where the move is illegal.
+  const int* neighbors(int node) const { return &neighbor_[static_cast<std::size_t>(node) * kActionCount]; }
 
   int distance(Cell a, Cell b) const { return distances_.between(node_of(a), node_of(b)); }
   const DistanceTable& distances() const { return distances_; }
