@@ -434,14 +434,6 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   }
   const int root_node = w.node_of(seeker.cell);
   const int root_local = (D - 1) * side + (D - 1);
-  // The legal moves of a node, one bit per action: the states loop over its set bits rather
-  // than test every action (a test whose outcome changes from node to node, which the
-  // processor mispredicts).
-  const auto legal_moves = [](const int* neighbors) {
-    std::uint32_t mask = 0;
-    for (Action a : kAllActions) mask |= std::uint32_t{neighbors[static_cast<std::size_t>(a)] >= 0} << static_cast<int>(a);
-    return mask;
-  };
 
   // The best branch below a state, packed: its value, and its integer parts in one word (task
   // in bits 0-31, CDP distance 32-47, cone steps 48-55, end depth 56-62, bit 63 a catch), so
@@ -573,7 +565,10 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       const Hider h = chain.hider;
       const bool sighted = vis.sees(h.node, h.heading, s_node);
       const int* nbn = w.neighbors(s_node);
-      const std::uint32_t legal_mask = legal_moves(nbn);
+      // The legal moves, one bit per action: the states loop over the set bits rather than
+      // test every action (a test whose outcome changes from node to node, which the
+      // processor mispredicts).
+      const std::uint32_t legal_mask = w.legal_moves(s_node);
       Best best;
       std::uint64_t best_move = static_cast<std::uint32_t>(kEnd);  // the child in bits 0-31, the action above
       // Takes the candidate branch under action a when strictly better than the best so far:
