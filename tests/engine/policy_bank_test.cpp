@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "cdp/io/map_file.hpp"
 #include "tiny_map.hpp"
@@ -76,6 +77,30 @@ TEST(PolicyBank, UnseenActionIsTheStrategysActionOnEveryNode) {
         }
       }
     }
+  }
+}
+
+// The table of evasive steps holds evasive_action for every hider node, seeker node and heading
+// within its square, and evasive_step computes the rest: the same step everywhere.
+TEST(PolicyBank, EvasiveStepIsEvasiveActionEverywhere) {
+  for (const char* name : {"small-dense-room", "crossroad"}) {
+    SCOPED_TRACE(name);
+    const auto w = World::build(load_map_file(std::filesystem::path(CDP_MAPS_DIR) / (std::string(name) + ".yaml")));
+    const PolicyBank bank(w, small_config());
+    long compared = 0, differ_by_heading = 0;
+    for (int v = 0; v < w->node_count(); ++v) {
+      for (int s = 0; s < w->node_count(); ++s) {
+        const Action first = bank.evasive_step(v, s, Heading::E);
+        for (int h = 0; h < kHeadingCount; ++h) {
+          const Action a = bank.evasive_step(v, s, static_cast<Heading>(h));
+          ASSERT_EQ(a, evasive_action(*w, v, s, static_cast<Heading>(h))) << "hider " << v << " seeker " << s << " heading " << h;
+          differ_by_heading += a != first;
+          ++compared;
+        }
+      }
+    }
+    EXPECT_GT(differ_by_heading, 0);  // the seeker's heading matters, and the table keeps it
+    EXPECT_EQ(compared, static_cast<long>(w->node_count()) * w->node_count() * kHeadingCount);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "cdp/inference/policy_bank.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "cdp/planning/random_exploration.hpp"
@@ -23,6 +24,38 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
     for (int v = 0; v < nodes; ++v) {
       unseen_[static_cast<std::size_t>(i) * static_cast<std::size_t>(nodes) + static_cast<std::size_t>(v)] =
           strategies_[static_cast<std::size_t>(i)].unseen_action(world_->cell_of(v));
+    }
+  }
+
+  // evasive_step's table: a byte per (hider node, seeker cell of its square, heading), built
+  // when it stays under 64 MiB (a view range of 8 gives 2 312 bytes a node); with a wider view
+  // on a large map the steps are computed when asked. Only the cells within the range itself
+  // (the disk inside the square: the hider sees no farther, nor is seen from farther) are
+  // filled; the others hold kNoEvasion, and are computed if ever asked.
+  constexpr std::size_t kMaxEvasionBytes = std::size_t{64} << 20;
+  const double range = world_->map().field_of_view.range_cells;
+  if (range >= 0 && range < 1000) {
+    const int reach = static_cast<int>(std::floor(range));
+    const auto side = static_cast<std::size_t>(2 * reach + 1);
+    const std::size_t entries = static_cast<std::size_t>(nodes) * side * side * kHeadingCount;
+    if (entries <= kMaxEvasionBytes) {
+      evasion_reach_ = reach;
+      evasion_.assign(entries, kNoEvasion);
+      for (int v = 0; v < nodes; ++v) {
+        const Cell h = world_->cell_of(v);
+        for (std::size_t r = 0; r < side; ++r) {
+          for (std::size_t c = 0; c < side; ++c) {
+            const double dr = static_cast<double>(r) - reach, dc = static_cast<double>(c) - reach;
+            if (dr * dr + dc * dc > range * range) continue;
+            const int seeker = world_->node_of(Cell{h.row + static_cast<int>(r) - reach, h.col + static_cast<int>(c) - reach});
+            if (seeker < 0) continue;
+            for (int hd = 0; hd < kHeadingCount; ++hd) {
+              evasion_[((static_cast<std::size_t>(v) * side + r) * side + c) * kHeadingCount + static_cast<std::size_t>(hd)] =
+                  evasive_action(*world_, v, seeker, static_cast<Heading>(hd));
+            }
+          }
+        }
+      }
     }
   }
 

@@ -314,16 +314,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     return bank_.unseen_action(i, node);
   };
   // The evasive step of a hider on `node` from a seeker believed at pose code `seen`: the same
-  // for every strategy, and asked again and again (by every strategy, at every depth), so kept
-  // for the whole decision.
-  thread_local StampedMap<int> evasions;
-  evasions.clear();
+  // for every strategy, from the bank's table.
   const auto evasive = [&](int node, int seen) -> Action {
-    bool inserted = false;
-    return static_cast<Action>(evasions.find_or_emplace(
-        static_cast<std::uint64_t>(node) << 32 | static_cast<std::uint32_t>(seen),
-        [&] { return static_cast<int>(evasive_action(w, node, seen / kHeadingCount, static_cast<Heading>(seen % kHeadingCount))); },
-        inserted));
+    return bank_.evasive_step(node, seen / kHeadingCount, static_cast<Heading>(seen % kHeadingCount));
   };
   // The hider's step given the seeker pose it sees now (or -1): predict() on nodes.
   const auto respond_node = [&](int i, const Hider& h, int seen) {

@@ -67,6 +67,29 @@ class PolicyBank {
                    static_cast<std::size_t>(node)];
   }
 
+  // The hider's evasive step (evasive_action) on node `hider` from a seeker it believes at node
+  // `seeker` facing `heading`: the same for every strategy. A hider evades only from a seeker it
+  // sees, or remembers while that pose still sees it, so from within the view range; the bank
+  // keeps the step for every seeker cell whose row and column are within the range of the
+  // hider's and within the range (the disk in a square of (2R + 1)^2 cells per hider node, R the
+  // range rounded down), so that the planner reads it instead of computing it; any other it
+  // computes.
+  Action evasive_step(int hider, int seeker, Heading heading) const {
+    if (evasion_reach_ >= 0) {
+      const Cell h = world_->cell_of(hider), s = world_->cell_of(seeker);
+      const int side = 2 * evasion_reach_ + 1;
+      const int dr = s.row - h.row + evasion_reach_, dc = s.col - h.col + evasion_reach_;
+      if (dr >= 0 && dr < side && dc >= 0 && dc < side) {
+        const Action a = evasion_[((static_cast<std::size_t>(hider) * static_cast<std::size_t>(side) + static_cast<std::size_t>(dr)) *
+                                       static_cast<std::size_t>(side) +
+                                   static_cast<std::size_t>(dc)) *
+                                      kHeadingCount +
+                                  static_cast<std::size_t>(heading)];
+        if (a != kNoEvasion) return a;
+      }
+    }
+    return evasive_action(*world_, hider, seeker, heading);
+  }
   // Raw visit counts (states x strategies), for inspection and tests.
   const Table& visits() const { return visits_; }
 
@@ -78,6 +101,9 @@ class PolicyBank {
   Table log_state_;
   Table log_action_;
   std::vector<Action> unseen_;
+  static constexpr Action kNoEvasion = static_cast<Action>(kActionCount);  // not in the table
+  int evasion_reach_ = -1;       // R of evasive_step's table, -1 without one
+  std::vector<Action> evasion_;  // per hider node, seeker cell of its square and heading
 };
 
 }  // namespace cdp
