@@ -43,15 +43,14 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
       evasion_.assign(entries, kNoEvasion);
       for (int v = 0; v < nodes; ++v) {
         const Cell h = world_->cell_of(v);
-        for (std::size_t r = 0; r < side; ++r) {
-          for (std::size_t c = 0; c < side; ++c) {
-            const double dr = static_cast<double>(r) - reach, dc = static_cast<double>(c) - reach;
+        for (int r = 0; r <= 2 * reach; ++r) {
+          for (int c = 0; c <= 2 * reach; ++c) {
+            const double dr = r - reach, dc = c - reach;
             if (dr * dr + dc * dc > range * range) continue;
-            const int seeker = world_->node_of(Cell{h.row + static_cast<int>(r) - reach, h.col + static_cast<int>(c) - reach});
+            const int seeker = world_->node_of(Cell{h.row + r - reach, h.col + c - reach});
             if (seeker < 0) continue;
             for (int hd = 0; hd < kHeadingCount; ++hd) {
-              evasion_[((static_cast<std::size_t>(v) * side + r) * side + c) * kHeadingCount + static_cast<std::size_t>(hd)] =
-                  evasive_action(*world_, v, seeker, static_cast<Heading>(hd));
+              evasion_[evasion_index(v, r, c, static_cast<Heading>(hd))] = evasive_action(*world_, v, seeker, static_cast<Heading>(hd));
             }
           }
         }

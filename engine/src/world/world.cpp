@@ -57,11 +57,9 @@ World::World(Map map)
       distances_(map_.grid, nodes_, node_of_),
       visibility_(map_.grid, map_.field_of_view, nodes_) {
   neighbor_.assign(nodes_.size() * kActionCount, -1);
-  legal_moves_.assign(nodes_.size(), 0);
   for (std::size_t v = 0; v < nodes_.size(); ++v) {
     for (Action a : kAllActions) {
       if (map_.grid.is_legal(nodes_[v], a)) {
-        legal_moves_[v] = static_cast<std::uint16_t>(legal_moves_[v] | (1u << static_cast<int>(a)));
         neighbor_[v * kActionCount + static_cast<std::size_t>(a)] = node_of(Grid::apply({nodes_[v], Heading::E}, a).cell);
       }
     }

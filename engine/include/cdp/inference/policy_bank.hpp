@@ -80,11 +80,7 @@ class PolicyBank {
       const int side = 2 * evasion_reach_ + 1;
       const int dr = s.row - h.row + evasion_reach_, dc = s.col - h.col + evasion_reach_;
       if (dr >= 0 && dr < side && dc >= 0 && dc < side) {
-        const Action a = evasion_[((static_cast<std::size_t>(hider) * static_cast<std::size_t>(side) + static_cast<std::size_t>(dr)) *
-                                       static_cast<std::size_t>(side) +
-                                   static_cast<std::size_t>(dc)) *
-                                      kHeadingCount +
-                                  static_cast<std::size_t>(heading)];
+        const Action a = evasion_[evasion_index(hider, dr, dc, heading)];
         if (a != kNoEvasion) return a;
       }
     }
@@ -102,6 +98,13 @@ class PolicyBank {
   Table log_action_;
   std::vector<Action> unseen_;
   static constexpr Action kNoEvasion = static_cast<Action>(kActionCount);  // not in the table
+  // The place in evasion_ of a hider node, a seeker cell (row and column in its square) and a heading.
+  std::size_t evasion_index(int hider, int row, int col, Heading heading) const {
+    const auto side = static_cast<std::size_t>(2 * evasion_reach_ + 1);
+    return ((static_cast<std::size_t>(hider) * side + static_cast<std::size_t>(row)) * side + static_cast<std::size_t>(col)) *
+               kHeadingCount +
+           static_cast<std::size_t>(heading);
+  }
   int evasion_reach_ = -1;       // R of evasive_step's table, -1 without one
   std::vector<Action> evasion_;  // per hider node, seeker cell of its square and heading
 };
