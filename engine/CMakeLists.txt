@@ -5,6 +5,7 @@ add_library(cdp_engine
   src/world/visibility.cpp
   src/world/world.cpp
   src/world/hiding_spots.cpp
+  src/game/rules.cpp
   src/game/match.cpp
   src/hider/behavior_tree.cpp
   src/hider/strategy.cpp
@@ -16,8 +17,10 @@ add_library(cdp_engine
   src/planning/seekers.cpp
   src/study/episode.cpp
   src/study/experiment.cpp
+  src/study/paired.cpp
   src/io/map_file.cpp
   src/io/render.cpp
+  src/io/advantage_figure.cpp
   src/io/ros_map.cpp
 )
 target_include_directories(cdp_engine PUBLIC include)

@@ -8,6 +8,7 @@
 
 #include "cdp/inference/cdp_map.hpp"
 #include "cdp/planning/seekers.hpp"
+#include "cdp/study/episode.hpp"
 
 namespace CLI {
 class App;
@@ -22,10 +23,31 @@ struct MethodOptions {
   SeekerConfig seeker;
   int theta = kPaperTheta;
   std::string likelihood = "state";
+  std::string explore_ties = "nearest";
 };
 void add_method_options(CLI::App& command, MethodOptions& options);
-// Applies the parts that need checking after parsing (the likelihood's name).
+// Applies the parts that need checking after parsing (the likelihood's name, the ties').
 SeekerConfig seeker_config(const MethodOptions& options);
+
+// The rules and the study's design, shared by play, experiment and sweep: a rule set by name,
+// each of its rules overridable, how starts are drawn, and how the simulated hider departs
+// from the bank. The defaults are the paper's rule set and the study design of
+// docs/results.md.
+struct StudyOptions {
+  std::string rules = "paper";
+  std::string catch_rule;    // empty: the rule set's
+  std::string evasion;       // empty: the rule set's
+  std::string view_angle;    // degrees; empty: the rule set's
+  std::string view_range;    // cells, "unlimited" or "map"; empty: the rule set's
+  double noise = -1;         // < 0: the rule set's
+  std::string starts = "map";  // "map" (the whole playable area) or "spawn" (the map's spawn areas)
+  int min_start_distance = kStudyMinStartDistance;
+  HiderModel hider;
+};
+void add_study_options(CLI::App& command, StudyOptions& options);
+// Throw std::invalid_argument naming the flag and the value when one does not parse.
+Rules study_rules(const StudyOptions& options);
+EpisodeDesign episode_design(const StudyOptions& options, int step_limit);
 
 struct PlayOptions {
   std::string map;
@@ -36,6 +58,7 @@ struct PlayOptions {
   int delay_ms = 0;
   bool quiet = false;  // print only the outcome
   MethodOptions method_options;
+  StudyOptions study;
 };
 
 int play(const std::filesystem::path& map_file, const PlayOptions& options);
@@ -51,6 +74,7 @@ struct ExperimentOptions {
   int jobs = 0;                               // threads; 0: one per hardware thread
   int step_limit = 100;
   MethodOptions method_options;
+  StudyOptions study;
 };
 
 int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& options);

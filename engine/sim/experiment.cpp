@@ -73,6 +73,8 @@ void write_settings(const ExperimentOptions& o, const std::vector<std::string>& 
       {"step_limit", o.step_limit},
       {"theta", o.method_options.theta},
       {"seeker", nlohmann::json::parse(seeker_config_json(c))},
+      {"rules", nlohmann::json::parse(rules_json(study_rules(o.study)))},
+      {"design", nlohmann::json::parse(episode_design_json(episode_design(o.study, o.step_limit)))},
   };
   const auto file = std::filesystem::path(o.out) / "settings.json";
   std::ofstream out(file);
@@ -88,6 +90,8 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
   const std::vector<std::string> methods = parse_methods(o.methods);
   const Shard shard = parse_shard(o.shard);
   const auto files = chosen_maps(o.maps, maps_dir);
+  PolicyBankConfig bank;
+  bank.rules = study_rules(o.study);
 
   // Each map's environment (its policy bank rollouts and CDP map) is built once and then shared
   // read-only by all threads. Two files of the same name would share seeds and rows: refused.
@@ -98,7 +102,7 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
     if (!names.insert(map.name).second) throw std::invalid_argument("map '" + map.name + "' given twice in --maps");
     const auto tb = Clock::now();
     std::string name = map.name;
-    maps.push_back(StudyMap{name, Environment::build(std::move(map), {}, o.method_options.theta)});
+    maps.push_back(StudyMap{name, Environment::build(std::move(map), bank, o.method_options.theta)});
     std::cerr << "experiment: built " << name << " (" << maps.back().env->bank->size() << " strategies) in "
               << clock_text(seconds_since(tb)) << "\n";
   }
@@ -107,7 +111,7 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
   const auto items = select_shard(all, shard);
   RunOptions run;
   run.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  run.step_limit = o.step_limit;
+  run.design = episode_design(o.study, o.step_limit);
   run.config = seeker_config(o.method_options);
   std::cerr << "experiment: " << items.size() << " episodes";
   if (shard.count > 1) std::cerr << " (shard " << shard.index << "/" << shard.count << " of " << all.size() << ")";

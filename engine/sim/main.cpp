@@ -142,6 +142,7 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--delay-ms", play.delay_ms, "Pause between frames, for watching")->check(CLI::Range(0, 10000));
   play_cmd->add_flag("--quiet", play.quiet, "Print only the outcome");
   cdp::sim::add_method_options(*play_cmd, play.method_options);
+  cdp::sim::add_study_options(*play_cmd, play.study);
 
   cdp::sim::ExperimentOptions exp;
   auto* exp_cmd = app.add_subcommand("experiment", "Run the simulation study (paper IV.C, Fig. 5), or one shard of it");
@@ -157,6 +158,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   exp_cmd->add_option("--jobs", exp.jobs, "Threads (default: one per hardware thread)")->check(CLI::Range(1, 4096));
   cdp::sim::add_method_options(*exp_cmd, exp.method_options);
+  cdp::sim::add_study_options(*exp_cmd, exp.study);
   exp_cmd->add_option("--step-limit", exp.step_limit, "Steps before the hider has escaped (the paper: 100)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));

@@ -2,6 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <stdexcept>
+#include <string>
+
 #include "commands.hpp"
 
 namespace cdp::sim {
@@ -24,16 +27,92 @@ void add_method_options(CLI::App& c, MethodOptions& o) {
       ->check(CLI::Range(1, kActionCount))->capture_default_str();
   c.add_option("--likelihood", o.likelihood, "The belief's likelihood: state (P(s|pi), the paper) or action (P(a|s,pi))")
       ->check(CLI::IsMember({"state", "action"}))->capture_default_str();
-  c.add_option("--switching", b.switching, "Probability per step that the hider changes strategy (0: the paper)")
+  c.add_option("--switching", b.switching,
+               "The belief's transition: the probability per step the seeker assumes the hider changes strategy "
+               "(0: the paper's identity transition; the simulated hider switches only with --hider-switch)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   c.add_option("--belief-floor", b.floor, "The least probability a strategy keeps after an update")
       ->check(CLI::Range(0.0, 0.1))->capture_default_str();
+  c.add_option("--explore-ties", o.explore_ties,
+               "Exploration among equally likely spots: nearest (by path), random (seeded), order (the map file's)")
+      ->check(CLI::IsMember({"nearest", "random", "order"}))->capture_default_str();
 }
 
 SeekerConfig seeker_config(const MethodOptions& o) {
   SeekerConfig c = o.seeker;
   c.belief.likelihood = o.likelihood == "action" ? Likelihood::Action : Likelihood::StateVisitation;
+  c.explore_ties = parse_explore_ties(o.explore_ties);
   return c;
+}
+
+void add_study_options(CLI::App& c, StudyOptions& o) {
+  c.add_option("--rules", o.rules, "The rule set: paper (the paper's words, docs/game.md) or project (the game server's)")
+      ->check(CLI::IsMember(rule_set_names()))->capture_default_str();
+  c.add_option("--catch", o.catch_rule, "Override the rule set's catch: same-cell or same-cell-or-swap")
+      ->check(CLI::IsMember({"same-cell", "same-cell-or-swap"}));
+  c.add_option("--evasion", o.evasion, "Override the rule set's evasion: anywhere or on-the-way (not at the spot)")
+      ->check(CLI::IsMember({"anywhere", "on-the-way"}));
+  c.add_option("--view-angle", o.view_angle, "Override the field of view's angle, degrees in (0, 360], or 'map'");
+  c.add_option("--view-range", o.view_range, "Override the field of view's range: cells, 'unlimited' or 'map'");
+  c.add_option("--noise", o.noise, "Override the observation noise: the probability an observed pose is one cell off")
+      ->check(CLI::Range(0.0, 1.0));
+  c.add_option("--starts", o.starts, "Where starts are drawn: map (the whole playable area) or spawn (the map's areas)")
+      ->check(CLI::IsMember({"map", "spawn"}))->capture_default_str();
+  c.add_option("--min-start-distance", o.min_start_distance, "The least path distance between the two starts, steps")
+      ->check(CLI::Range(0, 100000))->capture_default_str();
+  c.add_option("--hider-switch", o.hider.switch_probability,
+               "Probability per step that the simulated hider changes to another strategy (0: the paper's)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  c.add_option("--hider-random", o.hider.random_moves,
+               "Share of the simulated hider's steps taken at random instead of by its strategy (0: the paper's)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+}
+
+namespace {
+
+double number_flag(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(v > 0)) throw std::invalid_argument(flag + " '" + text + "': expected a positive number");
+  return v;
+}
+
+}  // namespace
+
+Rules study_rules(const StudyOptions& o) {
+  Rules r = rules_named(o.rules);
+  if (!o.catch_rule.empty()) r.catch_rule = parse_catch_rule(o.catch_rule);
+  if (!o.evasion.empty()) r.evasion = parse_evasion_rule(o.evasion);
+  if (o.view_angle == "map") {
+    r.view_angle_degrees.reset();
+  } else if (!o.view_angle.empty()) {
+    const double a = number_flag("--view-angle", o.view_angle);
+    if (a > 360) throw std::invalid_argument("--view-angle '" + o.view_angle + "': at most 360 degrees");
+    r.view_angle_degrees = a;
+  }
+  if (o.view_range == "map") {
+    r.view_range_cells.reset();
+  } else if (o.view_range == "unlimited") {
+    r.view_range_cells = kUnlimitedRange;
+  } else if (!o.view_range.empty()) {
+    r.view_range_cells = number_flag("--view-range", o.view_range);
+  }
+  if (o.noise >= 0) r.observation_noise = o.noise;
+  return r;
+}
+
+EpisodeDesign episode_design(const StudyOptions& o, int step_limit) {
+  EpisodeDesign d;
+  d.step_limit = step_limit;
+  d.start.whole_map = o.starts == "map";
+  d.start.min_distance = o.min_start_distance;
+  d.hider = o.hider;
+  return d;
 }
 
 }  // namespace cdp::sim

@@ -30,7 +30,9 @@ void print_belief(const PolicyBank& bank, const Belief& belief, int truth) {
 }  // namespace
 
 int play(const std::filesystem::path& map_file, const PlayOptions& o) {
-  const auto env = Environment::build(load_map_file(map_file), {}, o.method_options.theta);
+  PolicyBankConfig bank;
+  bank.rules = study_rules(o.study);
+  const auto env = Environment::build(load_map_file(map_file), bank, o.method_options.theta);
   const World& world = *env->world;
   const int k = find_strategy(world, o.strategy);
   std::cout << "map " << world.map().name << ", hider strategy " << k << " (" << env->bank->strategy(k).name()
@@ -45,13 +47,14 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
               << pose_text(s.seeker) << "\n";
     std::cout << "hider sees seeker: " << (m.hider_sees_seeker() ? "yes" : "no")
               << "   seeker sees hider: " << (m.seeker_sees_hider() ? "yes" : "no") << "   hider: "
-              << (hider.evading() ? "evading" : s.hider.cell == hider.strategy().spot().cell ? "hidden" : "on its way")
+              << (s.hider.cell == hider.strategy().spot().cell ? "hidden" : hider.evading() ? "evading" : "on its way")
               << "   seeker: " << seeker.last_mode() << "\n";
     std::cout << ascii_frame(world, s);
     if (seeker.belief()) print_belief(*env->bank, *seeker.belief(), k);
     std::cout << std::endl;
   };
-  const EpisodeResult r = run_episode(*env, o.method, k, o.seed, seeker_config(o.method_options), o.step_limit, frame);
+  const EpisodeResult r =
+      run_episode(*env, o.method, k, o.seed, seeker_config(o.method_options), episode_design(o.study, o.step_limit), frame);
   if (r.caught) {
     std::cout << "caught at step " << r.steps;
   } else {

@@ -50,7 +50,10 @@ class Experiment : public ::testing::Test {
   static RunOptions options(int jobs) {
     RunOptions o;
     o.jobs = jobs;
-    o.step_limit = 30;  // short games; some end in escapes, which the rows must carry too
+    // Short games, some ending in escapes, which the rows must carry too; the study's starts,
+    // with a distance that the small room allows.
+    o.design = study_design(30);
+    o.design.start.min_distance = 4;
     return o;
   }
   static std::vector<StudyMap>* maps_;

@@ -41,6 +41,20 @@ const Environment& shipped(const std::filesystem::path& file) {
   return *env;
 }
 
+// The same maps under the paper's rule set (rules.hpp): unlimited view range, a catch on one
+// cell only, a hider that stays at its spot whatever it sees.
+const Environment& shipped_paper(const std::filesystem::path& file) {
+  static std::map<std::filesystem::path, std::shared_ptr<const Environment>> cache;
+  auto& env = cache[file];
+  if (!env) {
+    PolicyBankConfig c;
+    c.rules = paper_rules();
+    c.rollouts_per_strategy = 40;  // the tables the planner reads do not depend on the rollouts
+    env = Environment::build(load_map_file(file), c);
+  }
+  return *env;
+}
+
 std::shared_ptr<const Environment> tiny_env(const std::vector<std::string>& rows,
                                             const std::vector<testing::TinySpot>& spots) {
   PolicyBankConfig c;
@@ -254,6 +268,43 @@ std::string test_name(const ::testing::TestParamInfo<MapFile>& p) {
   return name;
 }
 INSTANTIATE_TEST_SUITE_P(ShippedMaps, TreeAndMerged, ::testing::ValuesIn(map_files()), test_name);
+
+// (a) Under the paper's rules the planner's model of the hider changes (no catch on a swap, a
+// hider at its spot stays, sight bounded by walls only), and the merged search must still give
+// the literal tree's plan. A third of the situations put the hider on its spot with the seeker
+// in its view: the one place where the evasion rule decides.
+TEST_P(TreeAndMerged, SamePlanUnderThePapersRules) {
+  const Environment& env = shipped_paper(GetParam().path);
+  const World& w = *env.world;
+  const int n = env.bank->size();
+  std::uint64_t seed = 0x9a9e5ULL;
+  for (char ch : GetParam().path.stem().string()) seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  Rng rng(seed);
+  int compared = 0, at_spot = 0, swaps = 0;
+  for (int D = 1; D <= 4; ++D) {
+    for (int k = 0; k < 500 / kScale; ++k) {
+      Situation s = random_situation(w, n, rng);
+      if (k % 3 == 0) {
+        const int i = static_cast<int>(rng.uniform_int(0, n - 1));
+        s.hider.cell = env.bank->strategy(i).spot().cell;
+        if (s.seeker.cell == s.hider.cell) continue;
+        at_spot += w.sees(s.hider, s.seeker.cell);
+      }
+      swaps += w.distance(s.hider.cell, s.seeker.cell) == 1;
+      for (bool influence : {true, false}) {
+        const RhpPlanner planner(*env.bank, *env.cdp, random_config(D, influence, rng));
+        ASSERT_TRUE(same_plan(planner.search_tree(s.seeker, s.hider, s.belief),
+                              planner.search_merged(s.seeker, s.hider, s.belief)))
+            << "D " << D << " influence " << influence << " situation " << k << " (" << s.kind << "): seeker "
+            << text(s.seeker) << " hider " << text(s.hider);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(at_spot, 20);  // the rule was exercised
+  EXPECT_GT(swaps, 20);
+  EXPECT_GT(compared, 1000 / kScale);
+}
 
 // (a) The paper's horizon D = 5, and D = 6, on every shipped map with random configurations: the
 // merged search's merge rules (a hider keyed by its chain of unseen moves rather than by its

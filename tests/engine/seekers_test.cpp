@@ -179,10 +179,12 @@ TEST(Seekers, ASpotReachedEmptyIsSetAsideForTheNextMostLikely) {
   const World& w = *env.world;
   const auto seeker = make_seeker("cdp", *env.bank, *env.cdp);
   Drive drive{w, *seeker, {{3, 3}, Heading::E}};
-  // Walk to the west spot (the most likely of equals) without seeing anyone.
+  // Walk to the west spot (the nearest of equally likely ones) without seeing anyone.
   for (int k = 0; k < 3; ++k) drive.act(std::nullopt);
   ASSERT_EQ(drive.self.cell, (Cell{3, 0}));
-  // There, empty: on to the next of equal belief, east.
+  // There, empty: on to the nearest other of equal belief. East and the corner are both 13
+  // steps away; the tie goes to the first in the map's order, east.
+  ASSERT_EQ(w.distance({3, 0}, {3, 13}), w.distance({3, 0}, {0, 13}));
   const Action a = drive.act(std::nullopt);
   EXPECT_EQ(seeker->last_mode(), "explore");
   EXPECT_EQ(a, w.step_towards({3, 0}, {3, 13}));
@@ -196,8 +198,8 @@ TEST(Seekers, ASpotReachedEmptyIsSetAsideForTheNextMostLikely) {
     ASSERT_LT(drive.step, 60);
     drive.act(std::nullopt);
   }
-  // All three tried: it starts over with the first, west.
-  EXPECT_EQ(drive.act(std::nullopt), w.step_towards({0, 13}, {3, 0}));
+  // All three tried: it starts over with the nearest, east.
+  EXPECT_EQ(drive.act(std::nullopt), w.step_towards({0, 13}, {3, 13}));
 }
 
 TEST(Seekers, TheBeliefUpdatesOnlyOnStepsWithASighting) {

@@ -14,8 +14,8 @@ std::string_view outcome_name(Outcome o) {
   return "unknown";
 }
 
-Match::Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit)
-    : world_(std::move(world)), state_{hider, seeker, 0, Outcome::Running}, step_limit_(step_limit) {
+Match::Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit, const Rules& rules)
+    : world_(std::move(world)), state_{hider, seeker, 0, Outcome::Running}, step_limit_(step_limit), rules_(rules) {
   if (!world_) throw std::invalid_argument("Match: no world");
   if (!world_->playable(hider.cell)) throw std::invalid_argument("Match: the hider's start cell is not playable");
   if (!world_->playable(seeker.cell)) throw std::invalid_argument("Match: the seeker's start cell is not playable");
@@ -23,20 +23,35 @@ Match::Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int st
   if (step_limit_ <= 0) throw std::invalid_argument("Match: the step limit must be positive");
 }
 
-Match Match::random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit) {
-  const auto& hs = world->hider_spawn();
-  const auto& ss = world->seeker_spawn();
+std::pair<Pose, Pose> draw_start(const World& world, Rng& rng, const StartRule& start) {
+  const auto& hs = start.whole_map ? world.nodes() : world.hider_spawn();
+  const auto& ss = start.whole_map ? world.nodes() : world.seeker_spawn();
   auto heading = [&] { return static_cast<Heading>(rng.uniform_int(0, kHeadingCount - 1)); };
-  // Rejection sampling; a map where every pair sees each other falls back to distinct cells.
-  constexpr int kTries = 1000;
-  for (int attempt = 0; attempt < 2 * kTries; ++attempt) {
+  // Rejection sampling. The game's own rule falls back to distinct cells on a map where every
+  // pair sees each other; a study's distance is a promise about every start, so it never does.
+  const bool strict = start.min_distance > 0;
+  const int tries = strict ? 100000 : 1000;
+  for (int attempt = 0; attempt < (strict ? tries : 2 * tries); ++attempt) {
     const Pose h{rng.pick(std::span<const Cell>(hs)), heading()};
     const Pose s{rng.pick(std::span<const Cell>(ss)), heading()};
     if (h.cell == s.cell) continue;
-    if (attempt < kTries && (world->sees(h, s.cell) || world->sees(s, h.cell))) continue;
-    return Match(std::move(world), h, s, step_limit);
+    if (strict && world.distance(h.cell, s.cell) < start.min_distance) continue;
+    if (attempt < tries && (world.sees(h, s.cell) || world.sees(s, h.cell))) continue;
+    return {h, s};
+  }
+  if (strict) {
+    throw std::invalid_argument("map '" + world.map().name + "': no two start cells " +
+                                (start.whole_map ? "on the playable area" : "of the spawn areas") +
+                                " out of each other's view and at least " + std::to_string(start.min_distance) +
+                                " steps apart");
   }
   throw std::invalid_argument("Match: the map's spawn cells leave no two distinct start cells");
+}
+
+Match Match::random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit, const Rules& rules,
+                          const StartRule& start) {
+  const auto [h, s] = draw_start(*world, rng, start);
+  return Match(std::move(world), h, s, step_limit, rules);
 }
 
 void Match::step(Action hider, Action seeker) {
@@ -52,9 +67,7 @@ void Match::step(Action hider, Action seeker) {
   state_.hider = Grid::apply(h0, hider);
   state_.seeker = Grid::apply(s0, seeker);
   ++state_.step;
-  const bool same_cell = state_.hider.cell == state_.seeker.cell;
-  const bool swapped = state_.hider.cell == s0.cell && state_.seeker.cell == h0.cell;
-  if (same_cell || swapped) {
+  if (is_catch(rules_.catch_rule, s0.cell, state_.seeker.cell, h0.cell, state_.hider.cell)) {
     state_.outcome = Outcome::Caught;
   } else if (state_.step >= step_limit_) {
     state_.outcome = Outcome::Escaped;

@@ -39,8 +39,8 @@ void update_memory(const World& world, const HiderObservation& obs, HiderMemory&
   }
 }
 
-HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot)
-    : world_(std::move(world)), spot_(spot) {
+HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot, EvasionRule evasion)
+    : world_(std::move(world)), spot_(spot), evasion_(evasion) {
   if (!world_) throw std::invalid_argument("HiderStrategy: no world");
   const auto& spots = world_->map().hiding_spots;
   if (spot < 0 || static_cast<std::size_t>(spot) >= spots.size()) {
@@ -65,9 +65,16 @@ HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot)
     return std::optional<ActionNode::Result>({Action::Stay, Status::Success});
   }));
 
+  // The paper's rule: "if the hider were to spot the seeker while navigating to a pre-defined
+  // location", so at the spot staying hidden comes first. The project's: evading does.
   std::vector<BehaviorPtr> root;
-  root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
-  root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
+  if (evasion_ == EvasionRule::OnTheWay) {
+    root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
+    root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
+  } else {
+    root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
+    root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
+  }
   root.push_back(std::make_unique<ActionNode>("go to " + name + " by the shortest path", [goal](HiderContext& ctx) {
     return std::optional<ActionNode::Result>(
         {ctx.world.step_towards(ctx.observation.self.cell, goal), Status::Running});
@@ -89,11 +96,41 @@ Action HiderStrategy::unseen_action(Cell cell) const {
   return act(HiderObservation{{cell, Heading::E}, std::nullopt, 0}, none);
 }
 
-std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world) {
+SimulatedHider::SimulatedHider(std::vector<HiderStrategy> strategies, int start, const HiderModel& model,
+                               std::uint64_t seed)
+    : strategies_(std::move(strategies)), current_(start), model_(model), rng_(seed) {
+  if (start < 0 || static_cast<std::size_t>(start) >= strategies_.size()) {
+    throw std::invalid_argument("SimulatedHider: no strategy " + std::to_string(start));
+  }
+  if (!(model.switch_probability >= 0 && model.switch_probability <= 1) ||
+      !(model.random_moves >= 0 && model.random_moves <= 1)) {
+    throw std::invalid_argument("SimulatedHider: the switch probability and random-move share must be in [0, 1]");
+  }
+}
+
+Action SimulatedHider::act(const HiderObservation& obs) {
+  const int n = static_cast<int>(strategies_.size());
+  if (n > 1 && model_.switch_probability > 0 && rng_.uniform01() < model_.switch_probability) {
+    const int other = static_cast<int>(rng_.uniform_int(0, n - 2));  // uniform among the n - 1 others
+    current_ = other < current_ ? other : other + 1;
+    ++switches_;
+  }
+  const Action planned = strategy().act(obs, memory_);
+  if (!(model_.random_moves > 0) || rng_.uniform01() >= model_.random_moves) return planned;
+  const Grid& g = strategy().world().grid();
+  Action legal[kActionCount];
+  int count = 0;
+  for (Action a : kAllActions) {
+    if (g.is_legal(obs.self.cell, a)) legal[count++] = a;
+  }
+  return legal[rng_.uniform_int(0, count - 1)];
+}
+
+std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world, EvasionRule evasion) {
   std::vector<HiderStrategy> out;
   const int n = static_cast<int>(world->map().hiding_spots.size());
   out.reserve(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) out.emplace_back(world, k);
+  for (int k = 0; k < n; ++k) out.emplace_back(world, k, evasion);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "cdp/inference/policy_bank.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,7 +14,7 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
   if (config_.rollouts_per_strategy <= 0 || config_.rollout_steps <= 0 || !(config_.pseudo_count > 0)) {
     throw std::invalid_argument("PolicyBank: rollouts, steps and pseudo-count must be positive");
   }
-  strategies_ = make_strategies(world_);
+  strategies_ = make_strategies(world_, config_.rules.evasion);
   const int n = size();
   const int nodes = world_->node_count();
   if (n == 0 || nodes < 2) throw std::invalid_argument("PolicyBank: the map needs hiding spots and two playable cells");
@@ -31,11 +32,13 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
   // when it stays under 64 MiB (a view range of 8 gives 2 312 bytes a node); with a wider view
   // on a large map the steps are computed when asked. Only the cells within the range itself
   // (the disk inside the square: the hider sees no farther, nor is seen from farther) are
-  // filled; the others hold kNoEvasion, and are computed if ever asked.
+  // filled; the others hold kNoEvasion, and are computed if ever asked. A range wider than
+  // the grid (the paper's rules: unlimited) is cut to the grid: the square then holds it all.
   constexpr std::size_t kMaxEvasionBytes = std::size_t{64} << 20;
   const double range = world_->map().field_of_view.range_cells;
-  if (range >= 0 && range < 1000) {
-    const int reach = static_cast<int>(std::floor(range));
+  const int grid_reach = std::max(world_->grid().rows(), world_->grid().cols()) - 1;
+  if (range >= 0) {
+    const int reach = static_cast<int>(std::min<double>(std::floor(range), grid_reach));
     const auto side = static_cast<std::size_t>(2 * reach + 1);
     const std::size_t entries = static_cast<std::size_t>(nodes) * side * side * kHeadingCount;
     if (entries <= kMaxEvasionBytes) {
@@ -76,7 +79,7 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
         s = random_pose();
       }
       if (s.cell == h.cell) continue;
-      Match m(world_, h, s, config_.rollout_steps);
+      Match m(world_, h, s, config_.rollout_steps, config_.rules);
       SimulatedHider hider(strategies_[static_cast<std::size_t>(i)]);
       RandomExploration seeker(world_);
       while (!m.over()) {

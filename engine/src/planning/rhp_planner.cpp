@@ -39,9 +39,6 @@ CostParts worst() {
   return p;
 }
 
-bool is_catch(const Pose& s0, const Pose& s1, const Pose& h0, const Pose& h1) {
-  return s1.cell == h1.cell || (s1.cell == h0.cell && h1.cell == s0.cell);
-}
 
 // A hash map from 64-bit keys, open-addressed, whose clear() is O(1): a slot counts only when
 // it carries the current stamp. The merged search clears its tables once per layer or strategy,
@@ -167,12 +164,12 @@ PredictedHider RhpPlanner::respond(int strategy, const PredictedHider& hider, co
   } else if (next.estimate && !w.sees(*next.estimate, hider.pose.cell)) {
     next.estimate.reset();
   }
-  Action a;
-  if (next.estimate) {
-    a = evasive_action(w, hider.pose.cell, *next.estimate);
-  } else {
-    a = bank_.unseen_action(strategy, w.node_of(hider.pose.cell));
-  }
+  // The strategy's unseen action is Stay at its spot alone (a shortest path's first move
+  // elsewhere), so "at its spot" reads as that; under the paper's evasion rule the hider there
+  // stays hidden whatever it sees.
+  const Action unseen = bank_.unseen_action(strategy, w.node_of(hider.pose.cell));
+  const bool stays = bank_.rules().evasion == EvasionRule::OnTheWay && unseen == Action::Stay;
+  const Action a = next.estimate && !stays ? evasive_action(w, hider.pose.cell, *next.estimate) : unseen;
   next.pose = Grid::apply(hider.pose, a);
   return next;
 }
@@ -189,6 +186,7 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen:
   const int D = config_.horizon;
   const int n = bank_.size();
   const bool cdp_term = config_.influence && !ctx.critical.empty();
+  const CatchRule catch_rule = bank_.rules().catch_rule;
   Plan plan;
 
   std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
@@ -228,7 +226,7 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen:
         }
         const Pose s1 = Grid::apply(s, a);
         path.push_back(a);
-        if (is_catch(s, s1, h, h1)) {
+        if (is_catch(catch_rule, s.cell, s1.cell, h.cell, h1.cell)) {
           ++plan.expanded;
           CostParts c = acc;
           c.caught = true;
@@ -277,6 +275,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   const int n = bank_.size();
   const bool cdp_term = config_.influence && !ctx.critical.empty();
   const bool near_term = config_.influence && !ctx.critical.empty();
+  const bool swap_catches = bank_.rules().catch_rule == CatchRule::SameCellOrSwap;
+  const bool stay_at_spot = bank_.rules().evasion == EvasionRule::OnTheWay;
   Plan plan;
 
   // Everything on node numbers: the same rules as predict() and the literal tree, without
@@ -326,7 +326,16 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     } else if (h.estimate >= 0 && !vis.sees(h.estimate / kHeadingCount, static_cast<Heading>(h.estimate % kHeadingCount), h.node)) {
       next.estimate = -1;
     }
-    const Action a = next.estimate >= 0 ? evasive(h.node, next.estimate) : unseen_action(i, h.node);
+    // Under the paper's evasion rule a hider at its spot (the one node where its unseen action
+    // is Stay) stays whatever it sees. The rule reads the strategy only through its unseen
+    // action at this node, noted as asked, so sharing a search between strategies stays exact.
+    Action a;
+    if (next.estimate >= 0 && stay_at_spot) {
+      const Action unseen = unseen_action(i, h.node);
+      a = unseen == Action::Stay ? unseen : evasive(h.node, next.estimate);
+    } else {
+      a = next.estimate >= 0 ? evasive(h.node, next.estimate) : unseen_action(i, h.node);
+    }
     next.node = w.neighbor(h.node, a);
     if (is_move(a)) next.heading = action_heading(a);
     return next;
@@ -602,7 +611,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           leaf_cdp = end.cdp;
           leaf_near = end.near;
         }
-        const bool swap = h1.node == s_node;  // the hider steps onto the seeker's cell
+        const bool swap = swap_catches & (h1.node == s_node);  // the hider steps onto the seeker's cell, a catch if the rules say so
         // The nine leaves as integer keys, task * 16 + action, or the action alone for a catch,
         // the least key being the best leaf: with lambda2 > 0 a leaf's value, lambda1 * cdp +
         // lambda2 * task, never decreases with its task (cdp is the same for all nine), and a
@@ -682,7 +691,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           const auto a = static_cast<Action>(std::countr_zero(moves));
           const int local1 = node.local + local_step[static_cast<std::size_t>(a)];
           const int s1 = nbn[static_cast<std::size_t>(a)];
-          if (s1 == h1.node || (s1 == h.node && h1.node == s_node)) {
+          if (s1 == h1.node || (swap_catches && s1 == h.node && h1.node == s_node)) {
             consider(true, a, 0.0, pack(0, 0, 0, d + 1, true), kEnd);
             continue;
           }

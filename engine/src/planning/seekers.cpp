@@ -1,5 +1,6 @@
 #include "cdp/planning/seekers.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,23 @@ PlanningSeeker::PlanningSeeker(const PolicyBank& bank, const CdpMap& cdp, const 
       belief_(bank.size(), config.belief),
       tried_(static_cast<std::size_t>(bank.size()), false) {}
 
-Action PlanningSeeker::act(const SeekerObservation& obs, Rng& /*rng*/) {
+std::string_view explore_ties_name(ExploreTies t) {
+  switch (t) {
+    case ExploreTies::Nearest: return "nearest";
+    case ExploreTies::Random: return "random";
+    case ExploreTies::Order: return "order";
+  }
+  return "nearest";
+}
+
+ExploreTies parse_explore_ties(std::string_view name) {
+  if (name == "nearest") return ExploreTies::Nearest;
+  if (name == "random") return ExploreTies::Random;
+  if (name == "order") return ExploreTies::Order;
+  throw std::invalid_argument("no exploration tie-break '" + std::string(name) + "' (choices: nearest, random, order)");
+}
+
+Action PlanningSeeker::act(const SeekerObservation& obs, Rng& rng) {
   belief_.step(bank_, obs.hider, previous_);
   previous_ = obs.hider;
   planned_ = false;
@@ -40,17 +57,45 @@ Action PlanningSeeker::act(const SeekerObservation& obs, Rng& /*rng*/) {
   }
   queue_.clear();
   mode_ = "explore";
-  return explore(obs.self.cell);
+  return explore(obs.self.cell, rng);
 }
 
-Action PlanningSeeker::explore(const Cell& at) {
+int PlanningSeeker::next_spot(const Cell& at, Rng& rng) {
   const Eigen::VectorXd bel = belief_.probabilities();
+  double top = -1;
+  for (int i = 0; i < bank_.size(); ++i) {
+    if (!tried_[static_cast<std::size_t>(i)]) top = std::max(top, bel(i));
+  }
+  if (top < 0) return -1;
+  // Equally likely: equal up to rounding (strategies with the same observations so far have
+  // the same belief, computed along different sums).
+  std::vector<int> tied;
+  for (int i = 0; i < bank_.size(); ++i) {
+    if (!tried_[static_cast<std::size_t>(i)] && bel(i) >= top * (1 - 1e-9)) tied.push_back(i);
+  }
+  if (std::find(tied.begin(), tied.end(), target_) == tied.end()) target_ = choose_among(tied, at, rng);
+  return target_;
+}
+
+int PlanningSeeker::choose_among(const std::vector<int>& tied, const Cell& at, Rng& rng) const {
+  switch (config_.explore_ties) {
+    case ExploreTies::Order: return tied.front();
+    case ExploreTies::Random:
+      return tied[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(tied.size()) - 1))];
+    case ExploreTies::Nearest: break;
+  }
+  const World& w = bank_.world();
+  int best = tied.front();
+  for (int i : tied) {
+    if (w.distance(at, bank_.strategy(i).spot().cell) < w.distance(at, bank_.strategy(best).spot().cell)) best = i;
+  }
+  return best;
+}
+
+Action PlanningSeeker::explore(const Cell& at, Rng& rng) {
   // At most every spot once, a reset, and every spot once more.
   for (int attempt = 0; attempt < 2 * bank_.size() + 2; ++attempt) {
-    int best = -1;
-    for (int i = 0; i < bank_.size(); ++i) {
-      if (!tried_[static_cast<std::size_t>(i)] && (best < 0 || bel(i) > bel(best))) best = i;
-    }
+    const int best = next_spot(at, rng);
     if (best < 0) {  // every spot tried: start over
       std::fill(tried_.begin(), tried_.end(), false);
       continue;
@@ -98,7 +143,8 @@ std::string seeker_config_json(const SeekerConfig& c) {
        {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
         {"floor", c.belief.floor},
         {"switching", c.belief.switching}}},
-      {"search", c.search == SearchKind::Merged ? "merged" : "tree"}};
+      {"search", c.search == SearchKind::Merged ? "merged" : "tree"},
+      {"explore_ties", std::string(explore_ties_name(c.explore_ties))}};
   return j.dump();
 }
 

@@ -2,19 +2,60 @@
 
 #include <chrono>
 
+#include <nlohmann/json.hpp>
+
 namespace cdp {
 
+EpisodeDesign study_design(int step_limit) {
+  EpisodeDesign d;
+  d.step_limit = step_limit;
+  d.start.whole_map = true;
+  d.start.min_distance = kStudyMinStartDistance;
+  return d;
+}
+
+std::string episode_design_json(const EpisodeDesign& d) {
+  const nlohmann::json j = {{"step_limit", d.step_limit},
+                            {"starts", d.start.whole_map ? "map" : "spawn"},
+                            {"min_start_distance", d.start.min_distance},
+                            {"hider_switch", d.hider.switch_probability},
+                            {"hider_random", d.hider.random_moves}};
+  return j.dump();
+}
+
+namespace {
+
+// Does the belief's most likely strategy name the truth? A tie (as at the uniform start) does
+// not count.
+bool leads(const Belief* bel, int truth) {
+  if (!bel) return false;
+  const Eigen::VectorXd p = bel->probabilities();
+  for (int i = 0; i < p.size(); ++i) {
+    if (i != truth && p(i) >= p(truth)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy, std::uint64_t seed,
-                          const SeekerConfig& config, int step_limit, const EpisodeObserver& observer) {
+                          const SeekerConfig& config, const EpisodeDesign& design, const EpisodeObserver& observer) {
   Rng rng(seed);
-  Match match = Match::random_start(env.world, rng, step_limit);
-  SimulatedHider hider(env.bank->strategy(strategy));
+  const Rules& rules = env.rules();
+  Match match = Match::random_start(env.world, rng, design.step_limit, rules, design.start);
+  Rng streams(seed ^ 0x9e3779b97f4a7c15ULL);
+  SimulatedHider hider(env.bank->strategies(), strategy, design.hider, streams.split());
+  Rng noise(streams.split());
   auto seeker = make_seeker(method, *env.bank, *env.cdp, config);
+  const World& world = *env.world;
   EpisodeResult r;
   if (observer) observer(match, hider, *seeker);
   while (!match.over()) {
-    const SeekerObservation seen = match.seeker_observation();
-    const Action ha = hider.act(match.hider_observation());
+    SeekerObservation seen = match.seeker_observation();
+    HiderObservation hider_seen = match.hider_observation();
+    if (seen.hider) seen.hider = observed_pose(world, rules, *seen.hider, seen.self.cell, noise);
+    if (hider_seen.seeker) hider_seen.seeker = observed_pose(world, rules, *hider_seen.seeker, hider_seen.self.cell, noise);
+    const Action ha = hider.act(hider_seen);
     const auto t0 = std::chrono::steady_clock::now();
     const Action sa = seeker->act(seen, rng);
     const auto t1 = std::chrono::steady_clock::now();
@@ -23,16 +64,8 @@ EpisodeResult run_episode(const Environment& env, const std::string& method, int
       ++r.plans;
       r.planning_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
     }
-    // The belief after this step's update: does its top strategy match the truth?
-    // A tie (as at the uniform start) does not count as identified.
-    const Belief* bel = seeker->belief();
-    bool top = false;
-    if (bel) {
-      const Eigen::VectorXd p = bel->probabilities();
-      top = true;
-      for (int i = 0; i < p.size(); ++i) top = top && (i == strategy || p(i) < p(strategy));
-    }
-    if (top) {
+    // The belief after this step's update, against the strategy the hider follows now.
+    if (leads(seeker->belief(), hider.strategy_index())) {
       if (r.identified_step < 0) r.identified_step = match.state().step;
     } else {
       r.identified_step = -1;
@@ -43,6 +76,13 @@ EpisodeResult run_episode(const Environment& env, const std::string& method, int
   r.steps = match.state().step;
   r.caught = match.state().outcome == Outcome::Caught;
   return r;
+}
+
+EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy, std::uint64_t seed,
+                          const SeekerConfig& config, int step_limit, const EpisodeObserver& observer) {
+  EpisodeDesign design;
+  design.step_limit = step_limit;
+  return run_episode(env, method, strategy, seed, config, design, observer);
 }
 
 }  // namespace cdp

@@ -171,7 +171,7 @@ std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps, const std::v
         row.strategy_name = env.bank->strategy(it.strategy).name();
         row.episode = it.episode;
         row.seed = it.seed;
-        row.result = run_episode(env, it.method, it.strategy, it.seed, options.config, options.step_limit);
+        row.result = run_episode(env, it.method, it.strategy, it.seed, options.config, options.design);
         // Microseconds are all a wall-clock time here can tell, and the CSV stays readable.
         row.result.planning_ms = std::round(row.result.planning_ms * 1000.0) / 1000.0;
         const std::lock_guard lock(mutex);

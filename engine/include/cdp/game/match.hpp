@@ -1,12 +1,14 @@
 #pragma once
 // The game's rules, and the one authoritative step. Both sides move at once; the seeker catches
-// the hider when both end a step on one cell or when they swap cells (they would have passed
-// through each other). The game ends with a catch or at the step limit (100 in the paper).
+// the hider when both end a step on one cell or, under the project's rules, when they swap
+// cells (they would have passed through each other). The game ends with a catch or at the step limit (100 in the paper).
 // After each step each side observes the other's pose only when it is in its own field of view.
+// Where the paper leaves a rule open, Rules (rules.hpp) decides; the catch is one of those.
 
 #include <memory>
 #include <optional>
 
+#include "cdp/game/rules.hpp"
 #include "cdp/util/rng.hpp"
 #include "cdp/world/world.hpp"
 
@@ -39,14 +41,30 @@ struct SeekerObservation {
   int step = 0;
 };
 
+// Where the two sides start. The game's own rule (the default, what the server plays): each
+// on a cell of its spawn area. A study may draw from the whole playable area instead and keep
+// the two a path distance apart (the paper varies "starting locations on the map for both the
+// hider and the seeker"). Either way the two cells are distinct and the two poses out of each
+// other's view, so that no game is decided by its first frame.
+struct StartRule {
+  bool whole_map = false;  // every playable cell, not the spawn areas
+  int min_distance = 0;    // the least shortest-path distance between the two cells, in steps
+  friend bool operator==(const StartRule&, const StartRule&) = default;
+};
+
+// Start poses drawn by `start` with random headings (the headings drawn too). Throws
+// std::invalid_argument naming the map and the rule when no pair of cells satisfies it.
+std::pair<Pose, Pose> draw_start(const World& world, Rng& rng, const StartRule& start = {});
+
 class Match {
  public:
   // Precondition: both poses on playable cells, distinct cells, step_limit > 0.
-  Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit = kPaperStepLimit);
+  Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit = kPaperStepLimit,
+        const Rules& rules = {});
 
-  // Start poses drawn from the map's spawn cells with random headings: distinct cells, and the
-  // two not in each other's view, so that no game is decided by its first frame.
-  static Match random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit = kPaperStepLimit);
+  // A match from draw_start's poses.
+  static Match random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit = kPaperStepLimit,
+                            const Rules& rules = {}, const StartRule& start = {});
 
   // Plays one step. Throws std::invalid_argument when the game is over or an action is illegal
   // from its mover's cell; a caller with outside input checks is_legal first.
@@ -57,6 +75,7 @@ class Match {
   int step_limit() const { return step_limit_; }
   const World& world() const { return *world_; }
   const std::shared_ptr<const World>& world_ptr() const { return world_; }
+  const Rules& rules() const { return rules_; }
 
   bool hider_sees_seeker() const { return world_->sees(state_.hider, state_.seeker.cell); }
   bool seeker_sees_hider() const { return world_->sees(state_.seeker, state_.hider.cell); }
@@ -67,6 +86,7 @@ class Match {
   std::shared_ptr<const World> world_;
   MatchState state_;
   int step_limit_;
+  Rules rules_;
 };
 
 }  // namespace cdp

@@ -19,12 +19,18 @@
 // seeker's cell, take the first by (1) ending outside the seeker's field of view as the hider
 // last saw it, (2) the longest shortest-path distance from that seeker cell, (3) action order.
 // The hider keeps evading until its cell is out of that estimated field of view, then resumes.
+//
+// Under the paper's evasion rule (EvasionRule::OnTheWay, rules.hpp) the hider evades only
+// "while navigating to a pre-defined location": the "stay hidden" sequence comes before
+// "evade", so a hider at its spot stays there whatever it sees.
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cdp/game/rules.hpp"
 #include "cdp/hider/behavior_tree.hpp"
+#include "cdp/util/rng.hpp"
 
 namespace cdp {
 
@@ -40,9 +46,11 @@ void update_memory(const World& world, const HiderObservation& obs, HiderMemory&
 class HiderStrategy {
  public:
   // Precondition: spot is an index into world->map().hiding_spots.
-  HiderStrategy(std::shared_ptr<const World> world, int spot);
+  HiderStrategy(std::shared_ptr<const World> world, int spot, EvasionRule evasion = EvasionRule::Anywhere);
 
   int spot_index() const { return spot_; }
+  EvasionRule evasion() const { return evasion_; }
+  const World& world() const { return *world_; }
   const HidingSpot& spot() const { return world_->map().hiding_spots[static_cast<std::size_t>(spot_)]; }
   const std::string& name() const { return spot().name; }
   const BehaviorNode& tree() const { return *tree_; }
@@ -57,27 +65,53 @@ class HiderStrategy {
  private:
   std::shared_ptr<const World> world_;
   int spot_;
+  EvasionRule evasion_;
   std::shared_ptr<const BehaviorNode> tree_;  // immutable, so copies of a strategy share it
 };
 
 // One strategy per hiding spot, in the map's order.
-std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world);
+std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world,
+                                           EvasionRule evasion = EvasionRule::Anywhere);
 
 // Finds a strategy by the spot's name or by its index written as a number.
 // Throws std::invalid_argument naming the value and the choices when there is none.
 int find_strategy(const World& world, std::string_view name_or_index);
 
+// How a simulated hider departs from the bank's model of it: the paper's own limits (V: "relax
+// the assumption that the human's strategy is constant and sampled from a fixed policy bank").
+// With both 0 the hider is exactly one strategy of the bank, as in the paper's study.
+struct HiderModel {
+  // Per step, the probability that the hider drops its strategy for another of the bank,
+  // drawn uniformly among the others, before it acts. Its memory of the seeker is kept.
+  double switch_probability = 0;
+  // Per step, the probability that the hider takes a legal action drawn uniformly (stay
+  // included) instead of its tree's: a hider the bank does not predict exactly.
+  double random_moves = 0;
+  friend bool operator==(const HiderModel&, const HiderModel&) = default;
+};
+
 // A hider played by a strategy: the strategy plus the memory it carries through one game.
 class SimulatedHider {
  public:
-  explicit SimulatedHider(HiderStrategy strategy) : strategy_(std::move(strategy)) {}
-  Action act(const HiderObservation& obs) { return strategy_.act(obs, memory_); }
-  const HiderStrategy& strategy() const { return strategy_; }
+  explicit SimulatedHider(HiderStrategy strategy) : strategies_{std::move(strategy)}, rng_(0) {}
+  // A hider that starts with strategies[start] and departs from it as `model` says, drawing
+  // from its own generator (seeded here), so that its choices do not depend on the seeker's.
+  SimulatedHider(std::vector<HiderStrategy> strategies, int start, const HiderModel& model, std::uint64_t seed);
+
+  Action act(const HiderObservation& obs);
+  const HiderStrategy& strategy() const { return strategies_[static_cast<std::size_t>(current_)]; }
+  // The index of the strategy it follows now, into the strategies it was given.
+  int strategy_index() const { return current_; }
+  int switches() const { return switches_; }
   const HiderMemory& memory() const { return memory_; }
   bool evading() const { return memory_.seeker_estimate.has_value(); }
 
  private:
-  HiderStrategy strategy_;
+  std::vector<HiderStrategy> strategies_;
+  int current_ = 0;
+  HiderModel model_;
+  Rng rng_;
+  int switches_ = 0;
   HiderMemory memory_;
 };
 

@@ -15,9 +15,13 @@ struct Environment {
   std::shared_ptr<const World> world;
   std::shared_ptr<const PolicyBank> bank;
   std::shared_ptr<const CdpMap> cdp;
+  const Rules& rules() const { return bank->rules(); }
 
+  // The world sees through the field of view the bank's rules give (view_under: the map's,
+  // unless the rules replace it), so that visibility, the bank and the planner agree on it.
   static std::shared_ptr<const Environment> build(Map map, const PolicyBankConfig& bank_config = {},
                                                   int theta = kPaperTheta) {
+    map.field_of_view = view_under(bank_config.rules, map.field_of_view);
     auto env = std::make_shared<Environment>();
     env->world = World::build(std::move(map));
     env->bank = std::make_shared<const PolicyBank>(env->world, bank_config);

@@ -28,6 +28,9 @@
 namespace cdp {
 
 struct PolicyBankConfig {
+  // The rules the hider plays by (its evasion, the catch that ends a rollout): the bank's
+  // strategies, and so the planner's model of the hider, follow them.
+  Rules rules;
   int rollouts_per_strategy = 300;  // random starts per strategy
   int rollout_steps = 100;          // as long as a game
   double pseudo_count = 1.0;        // additive smoothing of every state's count
@@ -46,6 +49,7 @@ class PolicyBank {
   const HiderStrategy& strategy(int i) const { return strategies_[static_cast<std::size_t>(i)]; }
   const std::vector<HiderStrategy>& strategies() const { return strategies_; }
   const PolicyBankConfig& config() const { return config_; }
+  const Rules& rules() const { return config_.rules; }
 
   // The row index of a hider pose in the tables: node * 8 + heading.
   int state_index(const Pose& p) const { return world_->node_of(p.cell) * kHeadingCount + static_cast<int>(p.heading); }

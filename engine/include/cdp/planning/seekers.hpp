@@ -15,6 +15,13 @@
 // it"). Our addition: a spot reached without finding the hider is set aside and the next most
 // likely one taken, until the hider is seen again or all were tried; otherwise the seeker would
 // wait at an empty spot for the rest of the game.
+//
+// Among equally likely spots (every spot, under the uniform belief at the start) the paper
+// names no order. Taking them in the map file's order made every study's per-strategy means
+// rise with the spot's place in the file, the same for both planning seekers, which drowned
+// any difference between them. The default takes the nearest by path from the seeker (what a
+// searcher does, and the same on any file order); a seeded draw and the file's order remain
+// as options (ExploreTies).
 
 #include <memory>
 #include <string>
@@ -28,10 +35,21 @@ namespace cdp {
 
 enum class SearchKind { Merged, Tree };
 
+// How the default exploration chooses among equally likely hiding spots.
+enum class ExploreTies {
+  Nearest,  // the nearest by path from the seeker, then the first in the map's order
+  Random,   // drawn uniformly, from the seeker's generator
+  Order,    // the first in the map's order
+};
+std::string_view explore_ties_name(ExploreTies t);  // "nearest", "random", "order"
+// Throws std::invalid_argument naming the value and the choices.
+ExploreTies parse_explore_ties(std::string_view name);
+
 struct SeekerConfig {
   RhpConfig rhp;
   BeliefConfig belief;
   SearchKind search = SearchKind::Merged;
+  ExploreTies explore_ties = ExploreTies::Nearest;
 };
 
 class PlanningSeeker final : public SeekerController {
@@ -45,7 +63,12 @@ class PlanningSeeker final : public SeekerController {
   std::string_view last_mode() const override { return mode_; }
 
  private:
-  Action explore(const Cell& at);
+  Action explore(const Cell& at, Rng& rng);
+  // The spot to explore towards: the current target while it is untried and still among the
+  // most likely, else the most likely untried spot, ties broken as config_.explore_ties says
+  // (so a drawn target is kept until reached); -1 when every spot was tried.
+  int next_spot(const Cell& at, Rng& rng);
+  int choose_among(const std::vector<int>& tied, const Cell& at, Rng& rng) const;
   const PolicyBank& bank_;
   RhpPlanner planner_;
   SeekerConfig config_;
@@ -54,6 +77,7 @@ class PlanningSeeker final : public SeekerController {
   int last_seen_step_ = -1000;
   std::vector<Action> queue_;
   std::vector<bool> tried_;        // spots reached without finding the hider
+  int target_ = -1;                // the spot the exploration is heading for
   Plan plan_;
   bool planned_ = false;
   std::string_view mode_ = "explore";

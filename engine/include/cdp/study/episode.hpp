@@ -1,7 +1,9 @@
 #pragma once
 // One episode of the paper's simulation study (IV.C): a simulated hider following one strategy
 // of the bank against one seeker method, from seeded random starts, until the catch or the step
-// limit.
+// limit. The rules (catch, evasion, view, observation noise) are the environment's
+// (env.rules()); how starts are drawn and how the simulated hider departs from the bank are the
+// study's design (EpisodeDesign).
 
 #include <cstdint>
 #include <functional>
@@ -12,11 +14,29 @@
 
 namespace cdp {
 
+// The least path distance between the two starts of a study's episode, in steps: twice the
+// paper's horizon (D = 5), so that no start lets the seeker reach the hider within its first
+// plan unless the hider walks towards it.
+inline constexpr int kStudyMinStartDistance = 10;
+
+struct EpisodeDesign {
+  int step_limit = kPaperStepLimit;
+  StartRule start;   // the game's own rule by default; a study draws over the whole map
+  HiderModel hider;  // the paper's hider by default: one strategy of the bank, exactly
+  friend bool operator==(const EpisodeDesign&, const EpisodeDesign&) = default;
+};
+
+// The study's design: starts anywhere on the playable area, kStudyMinStartDistance apart.
+EpisodeDesign study_design(int step_limit = kPaperStepLimit);
+// The design as a JSON object (text), for the settings files of a study.
+std::string episode_design_json(const EpisodeDesign& design);
+
 struct EpisodeResult {
   int steps = 0;             // steps played
   bool caught = false;
-  // The step from which the belief's most likely strategy was the true one and stayed so to
-  // the end; -1 when it never settled on the truth.
+  // The step from which the belief's most likely strategy was the hider's (the one it
+  // follows at that step, for a switching hider) and stayed so to the end; -1 when it never
+  // settled on it.
   int identified_step = -1;
   int sightings = 0;         // steps on which the seeker saw the hider
   int plans = 0;             // planning decisions made
@@ -26,6 +46,13 @@ struct EpisodeResult {
 // Called after every step (and once before the first) with the match and the seeker.
 using EpisodeObserver = std::function<void(const Match&, const SimulatedHider&, const SeekerController&)>;
 
+// Randomness, all from `seed`: the start and then the seeker's own draws from one generator
+// (so the same seed gives every method the same start), and the hider's and the observation
+// noise's draws from generators of their own, so that they do not shift with the seeker's.
+EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy, std::uint64_t seed,
+                          const SeekerConfig& config, const EpisodeDesign& design,
+                          const EpisodeObserver& observer = {});
+// The same with the game's own start rule and the paper's hider.
 EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy, std::uint64_t seed,
                           const SeekerConfig& config = {}, int step_limit = kPaperStepLimit,
                           const EpisodeObserver& observer = {});

@@ -110,7 +110,7 @@ struct EpisodeRow {
 
 struct RunOptions {
   int jobs = 1;  // threads; values below 1 count as 1
-  int step_limit = kPaperStepLimit;
+  EpisodeDesign design = study_design();  // starts over the whole map, the paper's hider
   SeekerConfig config;
 };
 

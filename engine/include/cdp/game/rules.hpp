@@ -1,0 +1,95 @@
+#pragma once
+// The rules the paper leaves open, as one value that every part of the game reads: the match
+// (who is caught), the hider's behaviour trees (when it evades), the policy bank's rollouts and
+// the planner's model of the hider (both must play by the rules the real hider plays by), and
+// the world's visibility (how far the agents see). Two named sets:
+//
+// - `project`, the rules the engine has always played and the game server plays: the map's
+//   own field of view (90 degrees, 8 cells on every shipped map), a catch on one cell or on a
+//   swap, a hider that evades wherever it sees the seeker, exact observations.
+// - `paper`, the paper's words read as literally as they allow (docs/game.md quotes each):
+//   - view: "fields of view are restricted to all the cells in the direction they face" (IV.B,
+//     Fig. 4): a range bounded only by walls; the angle the words leave open, and this set
+//     keeps the map's (90 degrees); the sensitivity sweep covers 120 and 180.
+//   - catch: an episode "ends when the seeker lands on the same node as the hider" (IV.C):
+//     the same cell only, no catch on a swap.
+//   - evasion: "if the hider were to spot the seeker while navigating to a pre-defined
+//     location, the behavior tree would enable the hider to perform a fixed evasive
+//     maneuver" (IV.A): only on the way; a hider at its spot stays hidden.
+//   - observations: exact, like the project's; noise is an option of either set.
+//
+// Observation noise stands in for the paper's estimated poses ("the estimated position of the
+// seeker by the hider", IV.B; the seeker's pinhole-camera estimate of the hider). Our model,
+// since the paper gives none: with probability `observation_noise`, an observed pose's cell is
+// replaced by one of its legal neighbours, drawn uniformly, and the heading is kept.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cdp/util/rng.hpp"
+#include "cdp/world/map.hpp"
+
+namespace cdp {
+
+class World;
+
+enum class CatchRule {
+  SameCellOrSwap,  // the project's: one cell, or passing through each other
+  SameCell,        // the paper's: "lands on the same node"
+};
+
+enum class EvasionRule {
+  Anywhere,  // the project's: the hider evades wherever it sees the seeker, at its spot too
+  OnTheWay,  // the paper's: only "while navigating to a pre-defined location"
+};
+
+// A view range with no bound but the walls: a number, so that the cone test stays one
+// comparison; every map is far smaller.
+inline constexpr double kUnlimitedRange = 1e6;
+
+struct Rules {
+  CatchRule catch_rule = CatchRule::SameCellOrSwap;
+  EvasionRule evasion = EvasionRule::Anywhere;
+  // Replaces the map's field of view when set (the paper set's unlimited range); each part
+  // that is not set keeps the map's.
+  std::optional<double> view_angle_degrees;
+  std::optional<double> view_range_cells;
+  double observation_noise = 0;  // per observed pose, in [0, 1]
+  friend bool operator==(const Rules&, const Rules&) = default;
+};
+
+Rules project_rules();
+Rules paper_rules();
+
+// The names of the sets, as the command line takes them: "project", "paper".
+const std::vector<std::string>& rule_set_names();
+// Throws std::invalid_argument naming the value and the choices.
+Rules rules_named(std::string_view name);
+
+std::string_view catch_rule_name(CatchRule r);      // "same-cell-or-swap", "same-cell"
+std::string_view evasion_rule_name(EvasionRule r);  // "anywhere", "on-the-way"
+// Parse the names above; throw std::invalid_argument naming the value and the choices.
+CatchRule parse_catch_rule(std::string_view name);
+EvasionRule parse_evasion_rule(std::string_view name);
+
+// The field of view under the rules: the map's, with the parts the rules set replaced.
+FieldOfView view_under(const Rules& rules, const FieldOfView& map_view);
+
+// Is it a catch when the seeker moves s0 -> s1 and the hider h0 -> h1 in the same step?
+inline bool is_catch(CatchRule rule, Cell s0, Cell s1, Cell h0, Cell h1) {
+  return s1 == h1 || (rule == CatchRule::SameCellOrSwap && s1 == h0 && h1 == s0);
+}
+
+// An observed pose as a sensor with the rules' noise reports it: the true pose, or with
+// probability `observation_noise` its cell moved to a legal neighbour drawn uniformly (the
+// heading kept), never to `observer`, the observer's own cell (a sensor does not report the
+// other on top of itself). Draws from `rng` only when the noise is above 0.
+Pose observed_pose(const World& world, const Rules& rules, const Pose& truth, Cell observer,
+                   Rng& rng);
+
+// The rules as a JSON object (text), for the settings files of a study.
+std::string rules_json(const Rules& rules);
+
+}  // namespace cdp
