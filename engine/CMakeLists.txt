@@ -18,6 +18,7 @@ add_library(cdp_engine
   src/study/episode.cpp
   src/study/experiment.cpp
   src/study/paired.cpp
+  src/study/sweep.cpp
   src/io/map_file.cpp
   src/io/render.cpp
   src/io/advantage_figure.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of cdp-sim, one function each, so main.cpp only wires the command line.
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -9,6 +10,7 @@
 #include "cdp/inference/cdp_map.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/study/episode.hpp"
+#include "cdp/study/experiment.hpp"
 
 namespace CLI {
 class App;
@@ -78,6 +80,31 @@ struct ExperimentOptions {
 };
 
 int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& options);
+
+// cdp-sim sweep: the sensitivity sweep (study/sweep.hpp), one shard of it, or (with merge
+// folders) its shards joined.
+struct SweepOptions {
+  std::string maps = "small-dense-room,medium-dense-room,large-sparse-room,crossroad";
+  int episodes = 30;                 // per cell, map, method and strategy
+  std::uint64_t seed = 1;
+  std::string out;
+  std::string shard = "1/1";
+  int jobs = 0;
+  int step_limit = 100;
+  int resamples = 2000;              // bootstrap resamples per interval
+  std::vector<std::string> grid;     // "axis=v1,v2"; empty: the default sweep's
+  std::vector<std::string> vary;     // the same; empty: the default's; "none": no variants
+  std::vector<std::string> merge;    // shard folders to join instead of running
+  MethodOptions method_options;      // the base's seeker
+  StudyOptions study;                // the base's rules and design
+};
+
+int sweep(const std::filesystem::path& maps_dir, const SweepOptions& options);
+
+// What experiment and sweep share: the map files of --maps, a progress printer, and a clock.
+std::vector<std::filesystem::path> chosen_map_files(const std::string& maps, const std::filesystem::path& maps_dir);
+ProgressCallback progress_printer(const std::string& label, const std::string& unit = "episodes");
+double elapsed_seconds(std::chrono::steady_clock::time_point since);
 
 // cdp-sim merge: the shards' episodes.csv into one set of outputs in `out`.
 int merge(const std::filesystem::path& out, const std::vector<std::string>& shard_dirs);

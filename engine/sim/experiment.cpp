@@ -56,7 +56,9 @@ std::vector<std::filesystem::path> chosen_maps(const std::string& maps, const st
 
 void print_report(const OutputReport& report, const std::filesystem::path& out) {
   std::cout << summary_markdown_table(report.summary);
+  if (!report.paired_table.empty()) std::cout << "\n" << report.paired_table;
   std::cout << "\nwrote " << (out / "episodes.csv").string() << ", summary.json, summary.md, fig5.dat, fig5.gp";
+  if (!report.paired_table.empty()) std::cout << ", paired.md, paired.json";
   std::cout << (report.figure_drawn ? ", fig5.png\n" : "\n");
   if (!report.figure_drawn) std::cerr << "cdp-sim: warning: " << report.figure_warning << "\n";
 }
@@ -83,6 +85,28 @@ void write_settings(const ExperimentOptions& o, const std::vector<std::string>& 
 }
 
 }  // namespace
+
+ProgressCallback progress_printer(const std::string& label, const std::string& unit) {
+  // A line every 2 s at most, and the last one always: enough to see it move and to estimate
+  // the end, not so much that a long run's log drowns.
+  const auto start = Clock::now();
+  auto last = std::make_shared<Clock::time_point>(start);
+  return [label, unit, start, last](std::size_t done, std::size_t total) {
+    const auto now = Clock::now();
+    if (done < total && now - *last < std::chrono::seconds(2)) return;
+    *last = now;
+    const double elapsed = seconds_since(start);
+    const double eta = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    std::cerr << label << ": " << done << "/" << total << " " << unit << " (" << (100 * done / total) << "%), "
+              << clock_text(elapsed) << " elapsed, ETA " << clock_text(eta) << "\n";
+  };
+}
+
+std::vector<std::filesystem::path> chosen_map_files(const std::string& maps, const std::filesystem::path& maps_dir) {
+  return chosen_maps(maps, maps_dir);
+}
+
+double elapsed_seconds(std::chrono::steady_clock::time_point since) { return seconds_since(since); }
 
 int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o) {
   const auto t0 = Clock::now();
@@ -117,19 +141,7 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
   if (shard.count > 1) std::cerr << " (shard " << shard.index << "/" << shard.count << " of " << all.size() << ")";
   std::cerr << " on " << run.jobs << " thread" << (run.jobs == 1 ? "" : "s") << "\n";
 
-  // A line every 2 s at most, and the last one always: enough to see it move and to estimate
-  // the end, not so much that a long run's log drowns.
-  const auto tr = Clock::now();
-  auto last = tr;
-  const ProgressCallback progress = [&](std::size_t done, std::size_t total) {
-    const auto now = Clock::now();
-    if (done < total && now - last < std::chrono::seconds(2)) return;
-    last = now;
-    const double elapsed = seconds_since(tr);
-    const double eta = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
-    std::cerr << "experiment: " << done << "/" << total << " episodes (" << (100 * done / total) << "%), "
-              << clock_text(elapsed) << " elapsed, ETA " << clock_text(eta) << "\n";
-  };
+  const ProgressCallback progress = progress_printer("experiment");
   auto rows = run_work(maps, items, run, progress);
   const OutputReport report = write_outputs(o.out, std::move(rows), o.step_limit);
   write_settings(o, methods);

@@ -8,6 +8,7 @@
 //   cdp-sim experiment --maps all --methods cdp,distance,random --episodes 20 --out DIR
 //                                         the simulation study (Fig. 5); --shard i/N, --jobs J
 //   cdp-sim merge --out DIR SHARD_DIR...  the shards' results as one study
+//   cdp-sim sweep --out DIR               the sensitivity sweep over the open choices
 //   cdp-sim import-ros MAP.yaml --cell M --out maps/NAME.yaml
 //                                         a ROS map_server map as a map file of ours
 //
@@ -163,6 +164,33 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
 
+  cdp::sim::SweepOptions sw;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "The sensitivity sweep: CDP minus Baseline 2 over the open choices (grid axes crossed, the rest one at a time)");
+  sweep_cmd->add_option("--maps", sw.maps, "'all' or a comma list of map names or files")->capture_default_str();
+  sweep_cmd->add_option("--episodes", sw.episodes, "Episodes per cell, map, method and hider strategy")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  sweep_cmd->add_option("--seed", sw.seed, "Base seed; the same starts in every cell")->capture_default_str();
+  sweep_cmd->add_option("--out", sw.out, "Folder for sweep.md, sweep.csv, sweep.png, cells.json and cells/")->required();
+  sweep_cmd->add_option("--shard", sw.shard, "Run only shard i of N (1-based); join the shards with --merge")
+      ->capture_default_str();
+  sweep_cmd->add_option("--jobs", sw.jobs, "Threads (default: one per hardware thread)")->check(CLI::Range(1, 4096));
+  sweep_cmd->add_option("--step-limit", sw.step_limit, "Steps before the hider has escaped (the paper: 100)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  sweep_cmd->add_option("--resamples", sw.resamples, "Bootstrap resamples per interval")
+      ->capture_default_str()
+      ->check(CLI::Range(100, 1000000));
+  sweep_cmd->add_option("--grid", sw.grid, "A crossed axis, AXIS=V1,V2,... (repeat; default angle=90,120,180 range=8,12,unlimited)");
+  sweep_cmd->add_option("--vary", sw.vary, "An axis tried one value at a time, AXIS=V1,... (repeat; 'none' for no variants)");
+  sweep_cmd->add_option("--merge", sw.merge, "Join these shard folders (run with the same flags) instead of playing");
+  cdp::sim::add_method_options(*sweep_cmd, sw.method_options);
+  cdp::sim::add_study_options(*sweep_cmd, sw.study);
+  sweep_cmd->footer("Axes: angle, range, catch, evasion, noise, likelihood, lambda (L1:L2), theta, cone-penalty, horizon, "
+                    "explore-ties, hider-switch, hider-random. The base is the rest of the flags (default: the paper's "
+                    "rule set).");
+
   std::string merge_out;
   std::vector<std::string> merge_dirs;
   auto* merge_cmd = app.add_subcommand("merge", "Merge the outputs of experiment shards into one study");
@@ -196,6 +224,7 @@ int main(int argc, char** argv) {
     if (*play_cmd) return cdp::sim::play(cdp::resolve_map(play.map, maps_dir), play);
     if (*exp_cmd) return cdp::sim::experiment(maps_dir, exp);
     if (*merge_cmd) return cdp::sim::merge(merge_out, merge_dirs);
+    if (*sweep_cmd) return cdp::sim::sweep(maps_dir, sw);
     if (*ros_cmd) return cdp::sim::import_ros(ros);
   } catch (const std::exception& e) {
     std::cerr << "cdp-sim: " << e.what() << "\n";

@@ -1,5 +1,7 @@
 #include "cdp/study/experiment.hpp"
 
+#include "cdp/study/paired.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -146,37 +148,24 @@ void sort_rows(std::vector<EpisodeRow>& rows) {
   });
 }
 
-std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps, const std::vector<WorkItem>& items,
-                                 const RunOptions& options, const ProgressCallback& progress) {
-  // Every item writes only its own slot, so the workers share nothing but the two counters,
-  // the environments (read-only) and, under a lock, the progress callback and the first error.
-  std::vector<EpisodeRow> rows(items.size());
+void run_parallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& play,
+                  const ProgressCallback& progress) {
+  // Every call writes only its own slot, so the workers share nothing but the two counters and,
+  // under a lock, the progress callback and the first error.
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::size_t done = 0;
   std::mutex mutex;
   std::exception_ptr error;
-
   const auto worker = [&] {
     while (!failed.load()) {
       const std::size_t k = next.fetch_add(1);
-      if (k >= items.size()) return;
-      const WorkItem& it = items[k];
+      if (k >= count) return;
       try {
-        const Environment& env = *maps.at(it.map).env;
-        EpisodeRow& row = rows[k];
-        row.map = maps[it.map].name;
-        row.method = it.method;
-        row.strategy = it.strategy;
-        row.strategy_name = env.bank->strategy(it.strategy).name();
-        row.episode = it.episode;
-        row.seed = it.seed;
-        row.result = run_episode(env, it.method, it.strategy, it.seed, options.config, options.design);
-        // Microseconds are all a wall-clock time here can tell, and the CSV stays readable.
-        row.result.planning_ms = std::round(row.result.planning_ms * 1000.0) / 1000.0;
+        play(k);
         const std::lock_guard lock(mutex);
         ++done;
-        if (progress) progress(done, items.size());
+        if (progress) progress(done, count);
       } catch (...) {
         const std::lock_guard lock(mutex);
         if (!error) error = std::current_exception();
@@ -184,15 +173,38 @@ std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps, const std::v
       }
     }
   };
-
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(items.size(), 1))));
-  if (jobs == 1) {
+  const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(count, 1))));
+  if (threads == 1) {
     worker();  // no thread for the common small case, and clean stacks in a debugger
   } else {
-    std::vector<std::jthread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    std::vector<std::jthread> pool;
+    for (int j = 0; j < threads; ++j) pool.emplace_back(worker);
   }  // the jthreads join here
   if (error) std::rethrow_exception(error);
+}
+
+EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& it, const SeekerConfig& config,
+                     const EpisodeDesign& design) {
+  const Environment& env = *maps.at(it.map).env;
+  EpisodeRow row;
+  row.map = maps[it.map].name;
+  row.method = it.method;
+  row.strategy = it.strategy;
+  row.strategy_name = env.bank->strategy(it.strategy).name();
+  row.episode = it.episode;
+  row.seed = it.seed;
+  row.result = run_episode(env, it.method, it.strategy, it.seed, config, design);
+  // Microseconds are all a wall-clock time here can tell, and the CSV stays readable.
+  row.result.planning_ms = std::round(row.result.planning_ms * 1000.0) / 1000.0;
+  return row;
+}
+
+std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps, const std::vector<WorkItem>& items,
+                                 const RunOptions& options, const ProgressCallback& progress) {
+  std::vector<EpisodeRow> rows(items.size());
+  run_parallel(
+      items.size(), options.jobs,
+      [&](std::size_t k) { rows[k] = play_item(maps, items[k], options.config, options.design); }, progress);
   sort_rows(rows);
   return rows;
 }
@@ -639,6 +651,33 @@ std::string write_figure(const std::filesystem::path& dir, const std::vector<Sum
 
 }  // namespace
 
+namespace {
+
+// paired.md and paired.json: the CDP seeker against each baseline, start by start (paired.hpp),
+// when the rows hold it and another method; returns the pooled table, or "" when not written.
+std::string write_paired(const std::filesystem::path& dir, const std::vector<EpisodeRow>& rows) {
+  const std::vector<PairedDifference> d = paired_differences(rows, "cdp");
+  std::filesystem::remove(dir / "paired.md");
+  std::filesystem::remove(dir / "paired.json");
+  if (d.empty()) return "";
+  const std::string pooled = paired_markdown_table(d);
+  std::ofstream md = open_out(dir / "paired.md");
+  md << "# The CDP seeker against each baseline, start by start\n\n"
+     << "Each start (map, strategy, episode) is played by every method; the difference is the CDP "
+        "seeker's steps to catch minus the baseline's (an escape counts as the step limit), so a "
+        "negative difference means the CDP seeker caught the hider sooner. Intervals: percentile "
+        "bootstrap, 10000 resamples of the starts within each strategy, seed 1.\n\n"
+     << pooled << "\n## Per strategy\n\n"
+     << paired_strategy_markdown_table(d);
+  close_out(md, dir / "paired.md");
+  std::ofstream js = open_out(dir / "paired.json");
+  js << paired_json(d) << "\n";
+  close_out(js, dir / "paired.json");
+  return pooled;
+}
+
+}  // namespace
+
 OutputReport write_outputs(const std::filesystem::path& dir, std::vector<EpisodeRow> rows, std::optional<int> step_limit,
                            const FigureOptions& figure) {
   std::filesystem::create_directories(dir);
@@ -655,6 +694,7 @@ OutputReport write_outputs(const std::filesystem::path& dir, std::vector<Episode
   write_summary_md(dir / "summary.md", report.summary, rows, step_limit);
   report.figure_warning = write_figure(dir, report.summary, step_limit, figure);
   report.figure_drawn = report.figure_warning.empty();
+  report.paired_table = write_paired(dir, rows);
   return report;
 }
 

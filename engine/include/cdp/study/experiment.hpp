@@ -18,6 +18,8 @@
 //   summary.md     the same as a Markdown table, plus mean steps per strategy for each map
 //   fig5.dat/.gp   the figure's data and a gnuplot script, for a researcher to restyle
 //   fig5.png       the figure, when gnuplot is installed
+//   paired.md/json the CDP seeker minus each baseline, start by start, with bootstrap
+//                  intervals (paired.hpp); when the rows hold cdp and another method
 
 #include <cstddef>
 #include <cstdint>
@@ -125,6 +127,16 @@ using ProgressCallback = std::function<void(std::size_t done, std::size_t total)
 std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps, const std::vector<WorkItem>& items,
                                  const RunOptions& options, const ProgressCallback& progress = {});
 
+// Calls play(k) for every k in [0, count) over `jobs` threads (a shared atomic index is the work
+// queue), and progress after each. The first exception stops the other threads after their
+// current call and is rethrown here. run_work and the sweep run on it.
+void run_parallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& play,
+                  const ProgressCallback& progress = {});
+
+// One item played: its row, planning time rounded to the microsecond.
+EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& item, const SeekerConfig& config,
+                     const EpisodeDesign& design);
+
 // Sorts by (map, method, strategy, episode), names compared as strings: the order of every
 // file written here, and one that merge can reproduce from the rows alone.
 void sort_rows(std::vector<EpisodeRow>& rows);
@@ -199,6 +211,7 @@ struct OutputReport {
   std::vector<SummaryRow> summary;
   bool figure_drawn = false;
   std::string figure_warning;  // why fig5.png is missing, when it is
+  std::string paired_table;    // paired.md's pooled table, "" when there was nothing to pair
 };
 
 // Sorts the rows and writes every output listed at the top of this file into `dir` (created

@@ -1,0 +1,451 @@
+#include "cdp/study/sweep.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "cdp/io/advantage_figure.hpp"
+#include "cdp/io/render.hpp"
+
+namespace cdp {
+
+namespace {
+
+std::invalid_argument bad_value(const std::string& axis, const std::string& value,
+                                const std::string& expected) {
+  return std::invalid_argument("sweep axis " + axis + ": bad value '" + value + "' (expected " +
+                               expected + ")");
+}
+
+double number(const std::string& axis, const std::string& value, double lo, double hi) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+  if (ec != std::errc() || end != value.data() + value.size() || value.empty() ||
+      !(v >= lo && v <= hi)) {
+    std::ostringstream range;
+    range << "a number in [" << lo << ", " << hi << "]";
+    throw bad_value(axis, value, range.str());
+  }
+  return v;
+}
+
+int integer(const std::string& axis, const std::string& value, int lo, int hi) {
+  const double v = number(axis, value, lo, hi);
+  if (v != std::floor(v)) throw bad_value(axis, value, "an integer");
+  return static_cast<int>(v);
+}
+
+void apply_lambda(SweepSettings& s, const std::string& value) {
+  const std::size_t colon = value.find(':');
+  if (colon == std::string::npos) throw bad_value("lambda", value, "lambda1:lambda2, e.g. 1:0.5");
+  s.seeker.rhp.lambda_cdp = number("lambda", value.substr(0, colon), 0, 1e6);
+  s.seeker.rhp.lambda_task = number("lambda", value.substr(colon + 1), 0, 1e6);
+}
+
+// One setter per axis: the whole meaning of an axis's value is here.
+using Setter = void (*)(SweepSettings&, const std::string&);
+const std::vector<std::pair<std::string, Setter>>& setters() {
+  static const std::vector<std::pair<std::string, Setter>> table{
+      {"angle",
+       [](SweepSettings& s, const std::string& v) {
+         s.rules.view_angle_degrees = number("angle", v, 1, 360);
+       }},
+      {"range",
+       [](SweepSettings& s, const std::string& v) {
+         s.rules.view_range_cells =
+             v == "unlimited" ? kUnlimitedRange : number("range", v, 1, kUnlimitedRange);
+       }},
+      {"catch",
+       [](SweepSettings& s, const std::string& v) { s.rules.catch_rule = parse_catch_rule(v); }},
+      {"evasion",
+       [](SweepSettings& s, const std::string& v) { s.rules.evasion = parse_evasion_rule(v); }},
+      {"noise", [](SweepSettings& s,
+                   const std::string& v) { s.rules.observation_noise = number("noise", v, 0, 1); }},
+      {"likelihood",
+       [](SweepSettings& s, const std::string& v) {
+         if (v != "state" && v != "action") throw bad_value("likelihood", v, "state or action");
+         s.seeker.belief.likelihood =
+             v == "action" ? Likelihood::Action : Likelihood::StateVisitation;
+       }},
+      {"lambda", apply_lambda},
+      {"theta", [](SweepSettings& s,
+                   const std::string& v) { s.theta = integer("theta", v, 1, kActionCount); }},
+      {"cone-penalty",
+       [](SweepSettings& s, const std::string& v) {
+         s.seeker.rhp.cone_penalty = integer("cone-penalty", v, 0, 1000000);
+       }},
+      {"horizon",
+       [](SweepSettings& s, const std::string& v) {
+         s.seeker.rhp.horizon = integer("horizon", v, 1, 12);
+       }},
+      {"explore-ties", [](SweepSettings& s,
+                          const std::string& v) { s.seeker.explore_ties = parse_explore_ties(v); }},
+      {"hider-switch",
+       [](SweepSettings& s, const std::string& v) {
+         s.design.hider.switch_probability = number("hider-switch", v, 0, 1);
+       }},
+      {"hider-random",
+       [](SweepSettings& s, const std::string& v) {
+         s.design.hider.random_moves = number("hider-random", v, 0, 1);
+       }},
+  };
+  return table;
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
+  return out;
+}
+
+std::string settings_json(const SweepSettings& s) {
+  const nlohmann::json j = {{"rules", nlohmann::json::parse(rules_json(s.rules))},
+                            {"seeker", nlohmann::json::parse(seeker_config_json(s.seeker))},
+                            {"theta", s.theta},
+                            {"design", nlohmann::json::parse(episode_design_json(s.design))}};
+  return j.dump();
+}
+
+}  // namespace
+
+const std::vector<std::string>& sweep_axis_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, set] : setters()) out.push_back(name);
+    return out;
+  }();
+  return names;
+}
+
+void apply_axis(SweepSettings& s, const std::string& name, const std::string& value) {
+  for (const auto& [axis, set] : setters()) {
+    if (axis != name) continue;
+    try {
+      set(s, value);
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      if (what.rfind("sweep axis", 0) == 0) throw;
+      throw bad_value(name, value, what);
+    }
+    return;
+  }
+  throw std::invalid_argument("no sweep axis '" + name +
+                              "' (the axes are: " + join(sweep_axis_names(), ", ") + ")");
+}
+
+SweepAxis parse_sweep_axis(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
+    throw std::invalid_argument("sweep axis '" + text +
+                                "': expected name=value,value,... as in angle=90,120");
+  }
+  SweepAxis axis{text.substr(0, eq), {}};
+  std::stringstream values(text.substr(eq + 1));
+  for (std::string v; std::getline(values, v, ',');) {
+    if (v.empty()) throw std::invalid_argument("sweep axis '" + text + "': an empty value");
+    if (std::find(axis.values.begin(), axis.values.end(), v) != axis.values.end()) {
+      throw std::invalid_argument("sweep axis '" + text + "': value '" + v + "' given twice");
+    }
+    SweepSettings check;
+    apply_axis(check, axis.name, v);
+    axis.values.push_back(v);
+  }
+  return axis;
+}
+
+SweepSpec default_sweep_spec() {
+  SweepSpec spec;
+  spec.grid = {{"angle", {"90", "120", "180"}}, {"range", {"8", "12", "unlimited"}}};
+  spec.vary = {
+      {"catch", {"same-cell-or-swap"}}, {"evasion", {"anywhere"}},    {"noise", {"0.1"}},
+      {"likelihood", {"action"}},       {"lambda", {"0.5:1", "2:1"}}, {"theta", {"5"}},
+      {"cone-penalty", {"0"}},          {"hider-switch", {"0.05"}},   {"hider-random", {"0.1"}}};
+  return spec;
+}
+
+std::string SweepCell::column_label() const { return join(grid_values, "/"); }
+
+std::vector<SweepCell> make_sweep_cells(const SweepSpec& spec, const SweepSettings& base) {
+  // The grid's combinations, the first axis slowest.
+  std::vector<std::vector<std::string>> combos{{}};
+  for (const SweepAxis& axis : spec.grid) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& c : combos) {
+      for (const auto& v : axis.values) {
+        next.push_back(c);
+        next.back().push_back(v);
+      }
+    }
+    combos = std::move(next);
+  }
+  // The variants: base, then each vary value that changes the base.
+  std::vector<std::pair<std::string, std::string>> variants{{"", ""}};
+  for (const SweepAxis& axis : spec.vary) {
+    for (const auto& v : axis.values) {
+      SweepSettings s = base;
+      apply_axis(s, axis.name, v);
+      if (settings_json(s) != settings_json(base)) variants.emplace_back(axis.name, v);
+    }
+  }
+  std::vector<SweepCell> cells;
+  for (const auto& [axis, value] : variants) {
+    for (const auto& combo : combos) {
+      SweepCell c;
+      c.id = static_cast<int>(cells.size());
+      c.grid_values = combo;
+      c.variant = axis.empty() ? "base" : axis + "=" + value;
+      c.settings = base;
+      for (std::size_t k = 0; k < combo.size(); ++k)
+        apply_axis(c.settings, spec.grid[k].name, combo[k]);
+      if (!axis.empty()) apply_axis(c.settings, axis, value);
+      cells.push_back(std::move(c));
+    }
+  }
+  return cells;
+}
+
+std::vector<SweepResult> summarize_sweep(const std::vector<SweepCell>& cells,
+                                         const std::vector<std::vector<EpisodeRow>>& rows_by_cell,
+                                         const BootstrapOptions& bootstrap) {
+  std::vector<SweepResult> out;
+  for (const SweepCell& cell : cells) {
+    const auto& rows = rows_by_cell.at(static_cast<std::size_t>(cell.id));
+    std::map<std::string, std::vector<const EpisodeRow*>> by_map;
+    for (const auto& r : rows) by_map[r.map].push_back(&r);
+    const std::vector<PairedDifference> paired = paired_differences(rows, "cdp", bootstrap);
+    for (const auto& [map, group] : by_map) {
+      SweepResult res;
+      res.cell = cell.id;
+      res.map = map;
+      for (const auto& d : paired) {
+        if (d.map == map && d.baseline == "distance" && d.strategy < 0) res.paired = d;
+      }
+      int cdp = 0, distance = 0, cdp_caught = 0, distance_caught = 0, sightings = 0;
+      for (const EpisodeRow* r : group) {
+        const bool is_cdp = r->method == "cdp";
+        (is_cdp ? cdp : distance) += 1;
+        (is_cdp ? cdp_caught : distance_caught) += r->result.caught;
+        if (is_cdp) sightings += r->result.sightings;
+      }
+      res.cdp_sightings = cdp ? static_cast<double>(sightings) / cdp : 0;
+      res.cdp_catch_rate = cdp ? static_cast<double>(cdp_caught) / cdp : 0;
+      res.distance_catch_rate = distance ? static_cast<double>(distance_caught) / distance : 0;
+      out.push_back(std::move(res));
+    }
+  }
+  return out;
+}
+
+std::string sweep_cells_json(const SweepSpec& spec, const std::vector<SweepCell>& cells) {
+  nlohmann::json axes = nlohmann::json::object();
+  const auto axes_json = [](const std::vector<SweepAxis>& list) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& x : list) a.push_back({{"name", x.name}, {"values", x.values}});
+    return a;
+  };
+  nlohmann::json j = {{"grid", axes_json(spec.grid)},
+                      {"vary", axes_json(spec.vary)},
+                      {"cells", nlohmann::json::array()}};
+  for (const SweepCell& c : cells) {
+    j["cells"].push_back({{"id", c.id},
+                          {"column", c.column_label()},
+                          {"variant", c.variant},
+                          {"settings", nlohmann::json::parse(settings_json(c.settings))}});
+  }
+  return j.dump(2);
+}
+
+}  // namespace cdp
+
+// ---- Files ---------------------------------------------------------------------------------
+
+namespace cdp {
+
+namespace {
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+// The columns (grid combinations) and rows (variants) of the table and the figure, in the
+// cells' order.
+struct Layout {
+  std::vector<std::string> columns, rows;
+  std::map<std::pair<std::string, std::string>, int> cell;  // (variant, column) -> id
+};
+Layout layout_of(const std::vector<SweepCell>& cells) {
+  Layout l;
+  for (const SweepCell& c : cells) {
+    const std::string col = c.column_label().empty() ? "all" : c.column_label();
+    if (std::find(l.columns.begin(), l.columns.end(), col) == l.columns.end())
+      l.columns.push_back(col);
+    if (std::find(l.rows.begin(), l.rows.end(), c.variant) == l.rows.end())
+      l.rows.push_back(c.variant);
+    l.cell[{c.variant, col}] = c.id;
+  }
+  return l;
+}
+
+std::string sweep_csv(const std::vector<SweepCell>& cells,
+                      const std::vector<SweepResult>& results) {
+  std::ostringstream csv;
+  csv << "cell,column,variant,map,pairs,mean_cdp,mean_distance,mean_difference,ci_low,ci_high,"
+         "faster,same,slower,"
+         "cdp_sightings,cdp_catch_rate,distance_catch_rate\n";
+  for (const SweepResult& r : results) {
+    const SweepCell& c = cells[static_cast<std::size_t>(r.cell)];
+    const PairedDifference& d = r.paired;
+    csv << c.id << ',' << c.column_label() << ',' << c.variant << ',' << r.map << ',' << d.pairs
+        << ',' << fixed(d.mean_method, 3) << ',' << fixed(d.mean_baseline, 3) << ','
+        << fixed(d.mean_difference, 3) << ',' << fixed(d.ci.low, 3) << ',' << fixed(d.ci.high, 3)
+        << ',' << d.faster << ',' << d.same << ',' << d.slower << ',' << fixed(r.cdp_sightings, 3)
+        << ',' << fixed(r.cdp_catch_rate, 3) << ',' << fixed(r.distance_catch_rate, 3) << "\n";
+  }
+  return csv.str();
+}
+
+std::vector<std::string> maps_of(const std::vector<SweepResult>& results) {
+  std::vector<std::string> maps;
+  for (const auto& r : results) {
+    if (std::find(maps.begin(), maps.end(), r.map) == maps.end()) maps.push_back(r.map);
+  }
+  return maps;
+}
+
+const SweepResult* find_result(const std::vector<SweepResult>& results, int cell,
+                               const std::string& map) {
+  for (const auto& r : results) {
+    if (r.cell == cell && r.map == map) return &r;
+  }
+  return nullptr;
+}
+
+std::string sweep_md(const SweepSpec& spec, const std::vector<SweepCell>& cells,
+                     const std::vector<SweepResult>& results) {
+  const Layout l = layout_of(cells);
+  std::vector<std::string> grid_names;
+  for (const auto& a : spec.grid) grid_names.push_back(a.name);
+  std::ostringstream md;
+  md << "# Sensitivity sweep: the CDP seeker minus Baseline 2\n\n"
+     << "Mean paired difference in steps to catch (negative: the CDP seeker catches sooner) with "
+        "its 95% "
+        "bootstrap interval; **bold** where the interval excludes 0. Columns: "
+     << (grid_names.empty() ? std::string("the base") : join(grid_names, " / "))
+     << "; rows: the base settings, then one choice changed at a time.\n";
+  for (const std::string& map : maps_of(results)) {
+    md << "\n## " << map << "\n\n| variant |";
+    for (const auto& c : l.columns) md << ' ' << c << " |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < l.columns.size(); ++k) md << "--:|";
+    md << "\n";
+    for (const auto& row : l.rows) {
+      md << "| " << row << " |";
+      for (const auto& col : l.columns) {
+        const auto it = l.cell.find({row, col});
+        const SweepResult* r = it == l.cell.end() ? nullptr : find_result(results, it->second, map);
+        if (!r || r->paired.pairs == 0) {
+          md << " - |";
+          continue;
+        }
+        const PairedDifference& d = r->paired;
+        const bool sig = d.ci.low > 0 || d.ci.high < 0;
+        const std::string v = fixed(d.mean_difference, 1) + " [" + fixed(d.ci.low, 1) + ", " +
+                              fixed(d.ci.high, 1) + "]";
+        md << ' ' << (sig ? "**" + v + "**" : v) << " |";
+      }
+      md << "\n";
+    }
+  }
+  return md.str();
+}
+
+cv::Mat sweep_figure(const std::vector<SweepCell>& cells, const std::vector<SweepResult>& results) {
+  const Layout l = layout_of(cells);
+  std::vector<AdvantagePanel> panels;
+  for (const std::string& map : maps_of(results)) {
+    AdvantagePanel p{map, l.rows, l.columns, {}};
+    for (const auto& row : l.rows) {
+      std::vector<AdvantageCell> line;
+      for (const auto& col : l.columns) {
+        const auto it = l.cell.find({row, col});
+        const SweepResult* r = it == l.cell.end() ? nullptr : find_result(results, it->second, map);
+        if (!r || r->paired.pairs == 0) {
+          line.push_back({});
+        } else {
+          line.push_back({r->paired.mean_difference, r->paired.ci.low, r->paired.ci.high});
+        }
+      }
+      p.cells.push_back(std::move(line));
+    }
+    panels.push_back(std::move(p));
+  }
+  AdvantageFigureOptions o;
+  o.caption =
+      "CDP seeker minus Baseline 2, mean paired steps to catch; outlined: 95% interval excludes 0";
+  return render_advantage_figure(panels, o);
+}
+
+}  // namespace
+
+std::vector<SweepResult> write_sweep_outputs(const std::filesystem::path& dir,
+                                             const SweepSpec& spec,
+                                             const std::vector<SweepCell>& cells,
+                                             std::vector<std::vector<EpisodeRow>> rows_by_cell,
+                                             const BootstrapOptions& bootstrap) {
+  std::filesystem::create_directories(dir / "cells");
+  write_text(dir / "cells.json", sweep_cells_json(spec, cells) + "\n");
+  for (const SweepCell& c : cells) {
+    auto& rows = rows_by_cell.at(static_cast<std::size_t>(c.id));
+    sort_rows(rows);
+    const auto folder = dir / "cells" / std::to_string(c.id);
+    std::filesystem::create_directories(folder);
+    write_episodes_csv(folder / "episodes.csv", rows);
+  }
+  const std::vector<SweepResult> results = summarize_sweep(cells, rows_by_cell, bootstrap);
+  write_text(dir / "sweep.csv", sweep_csv(cells, results));
+  write_text(dir / "sweep.md", sweep_md(spec, cells, results));
+  if (!results.empty()) write_png(sweep_figure(cells, results), dir / "sweep.png");
+  return results;
+}
+
+std::vector<std::vector<EpisodeRow>> merge_sweep_shards(
+    const std::vector<std::filesystem::path>& dirs, const std::string& cells_json,
+    std::size_t cell_count) {
+  for (const auto& d : dirs) {
+    std::ifstream in(d / "cells.json", std::ios::binary);
+    if (!in)
+      throw std::runtime_error((d / "cells.json").string() +
+                               ": cannot read (not a sweep's folder?)");
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str() != cells_json + "\n") {
+      throw std::runtime_error(
+          (d / "cells.json").string() +
+          ": another sweep's cells (a shard run with other flags, or of another sweep)");
+    }
+  }
+  std::vector<std::vector<EpisodeRow>> rows(cell_count);
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    std::vector<std::filesystem::path> folders;
+    for (const auto& d : dirs) folders.push_back(d / "cells" / std::to_string(c));
+    rows[c] = merge_shards(folders);
+  }
+  return rows;
+}
+
+}  // namespace cdp
