@@ -154,7 +154,7 @@ void print_report(const std::vector<SweepCell>& cells, const std::vector<SweepRe
 int sweep(const std::filesystem::path& maps_dir, const SweepOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   // Everything the command line can get wrong is checked before the slow part.
-  const SweepSpec spec = spec_from(o);
+  SweepSpec spec = spec_from(o);
   SweepSettings base;
   base.rules = study_rules(o.study);
   base.seeker = seeker_config(o.method_options);
@@ -167,6 +167,13 @@ int sweep(const std::filesystem::path& maps_dir, const SweepOptions& o) {
   const int jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
+  spec.seed = o.seed;
+  spec.episodes = o.episodes;
+  std::vector<Map> maps;
+  for (const auto& file : chosen_map_files(o.maps, maps_dir)) {
+    maps.push_back(load_map_file(file));
+    spec.maps.push_back(maps.back().name);
+  }
   std::vector<std::vector<EpisodeRow>> rows;
   if (!o.merge.empty()) {
     std::vector<std::filesystem::path> dirs(o.merge.begin(), o.merge.end());
@@ -174,8 +181,6 @@ int sweep(const std::filesystem::path& maps_dir, const SweepOptions& o) {
     std::cerr << "sweep: merged " << dirs.size() << " folder" << (dirs.size() == 1 ? "" : "s")
               << "\n";
   } else {
-    std::vector<Map> maps;
-    for (const auto& file : chosen_map_files(o.maps, maps_dir)) maps.push_back(load_map_file(file));
     rows = run_cells(maps, cells, o, jobs);
   }
   const auto results = write_sweep_outputs(o.out, spec, cells, std::move(rows), bootstrap);

@@ -11,6 +11,13 @@ set(cdp_cli_cases
   play_bad_map
   import_ros
   import_ros_errors
+  sweep_shards_join
+  sweep_merge_wrong_flags
+  sweep_merge_other_seed
+  sweep_bad_axis
+  experiment_rules
+  play_paper_rules
+  switching_help
 )
 foreach(case IN LISTS cdp_cli_cases)
   add_test(NAME cdp_sim_cli.${case}

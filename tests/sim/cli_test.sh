@@ -46,6 +46,24 @@ expect_in() {
   fi
 }
 
+# expect_match FILE REGEX: a line of FILE matches the extended regular expression REGEX.
+expect_match() {
+  if ! grep -E -q -e "$2" "$1"; then
+    fail "$(basename "$1") has no line matching '$2'; it reads: $(head -c 2000 "$1")"
+  fi
+}
+
+# expect_png FILE: FILE exists, is not empty and starts with the PNG signature.
+expect_png() {
+  local sig
+  if [ ! -s "$1" ]; then
+    fail "no picture $1"
+    return
+  fi
+  sig=$(od -An -tx1 -N8 "$1" | tr -d ' \n')
+  [ "$sig" = "89504e470d0a1a0a" ] || fail "$1 does not start with the PNG signature: $sig"
+}
+
 # A map with an unknown symbol: line 9 is `  #.Q.#`, the Q at column 5.
 write_bad_map() {
   cat >"$1" <<'EOF'
@@ -293,8 +311,181 @@ case_import_ros_errors() {
   expect_in "$tmp/err" "gone.yaml:1:8: image"
 }
 
+# A small sweep: two grid columns, one variant, so four cells on one map.
+sweep_flags=(--maps small-dense-room --grid "angle=90,180" --vary cone-penalty=0 --episodes 3 --jobs 2)
+
+case_sweep_shards_join() {
+  local c lines_a lines_s
+  run sweep "${sweep_flags[@]}" --out "$tmp/A"
+  expect_rc 0
+  expect_in "$tmp/out" "cells where the 95% interval of CDP minus Baseline 2"
+  expect_in "$tmp/out" "small-dense-room: "
+  expect_in "$tmp/out" "(4 cells)"
+  run sweep "${sweep_flags[@]}" --shard 1/2 --out "$tmp/S1"
+  expect_rc 0
+  run sweep "${sweep_flags[@]}" --shard 2/2 --out "$tmp/S2"
+  expect_rc 0
+  run sweep "${sweep_flags[@]}" --merge "$tmp/S1" "$tmp/S2" --out "$tmp/M"
+  expect_rc 0
+  expect_in "$tmp/out" "cells where the 95% interval of CDP minus Baseline 2"
+  expect_in "$tmp/err" "merged 2 folders"
+  if ! cmp -s "$tmp/A/sweep.csv" "$tmp/M/sweep.csv"; then
+    fail "the joined shards' sweep.csv differs from the whole run's: $(diff "$tmp/A/sweep.csv" "$tmp/M/sweep.csv" | head -20)"
+  fi
+  # The header and one line per cell on the one map.
+  lines_a=$(wc -l <"$tmp/A/sweep.csv")
+  [ "$lines_a" -eq 5 ] || fail "sweep.csv has $lines_a lines, 5 expected"
+  cmp -s "$tmp/A/cells.json" "$tmp/M/cells.json" || fail "the joined cells.json differs from the whole run's"
+  for c in 0 1 2 3; do
+    if [ ! -s "$tmp/A/cells/$c/episodes.csv" ] || [ ! -s "$tmp/M/cells/$c/episodes.csv" ]; then
+      fail "no cells/$c/episodes.csv"
+      continue
+    fi
+    # Every column but planning_ms, the last, which is wall-clock.
+    cut -d, -f1-11 "$tmp/A/cells/$c/episodes.csv" >"$tmp/a.csv"
+    cut -d, -f1-11 "$tmp/M/cells/$c/episodes.csv" >"$tmp/m.csv"
+    cmp -s "$tmp/a.csv" "$tmp/m.csv" || fail "cells/$c/episodes.csv of the joined shards differs from the whole run's"
+    # A shard holds only part of a cell: 2 methods x 6 strategies x 3 episodes in all.
+    lines_a=$(wc -l <"$tmp/A/cells/$c/episodes.csv")
+    lines_s=$(wc -l <"$tmp/S1/cells/$c/episodes.csv")
+    [ "$lines_a" -eq 37 ] || fail "cells/$c/episodes.csv has $lines_a lines, 37 expected"
+    [ "$lines_s" -lt "$lines_a" ] || fail "shard 1/2 holds all of cell $c ($lines_s lines)"
+  done
+  expect_png "$tmp/M/sweep.png"
+  expect_png "$tmp/A/sweep.png"
+  expect_in "$tmp/M/sweep.md" "## small-dense-room"
+  expect_in "$tmp/M/sweep.md" "| variant | 90 | 180 |"
+  expect_in "$tmp/M/sweep.md" "| cone-penalty=0 |"
+}
+
+case_sweep_merge_wrong_flags() {
+  run sweep "${sweep_flags[@]}" --shard 1/2 --out "$tmp/S1"
+  expect_rc 0
+  run sweep "${sweep_flags[@]}" --shard 2/2 --out "$tmp/S2"
+  expect_rc 0
+  # Another grid makes other cells: the shards are not this sweep's.
+  run sweep --maps small-dense-room --grid angle=90 --vary cone-penalty=0 --episodes 3 --jobs 2 \
+    --merge "$tmp/S1" "$tmp/S2" --out "$tmp/M"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/S1/cells.json"
+  expect_in "$tmp/err" "another sweep's cells"
+  [ ! -e "$tmp/M/sweep.csv" ] || fail "a refused merge wrote $tmp/M/sweep.csv"
+  # Another base (the project's rules) too.
+  run sweep "${sweep_flags[@]}" --rules project --merge "$tmp/S1" "$tmp/S2" --out "$tmp/M"
+  expect_rc 1
+  expect_in "$tmp/err" "cells.json"
+  # A folder that is no sweep's.
+  mkdir -p "$tmp/empty"
+  run sweep "${sweep_flags[@]}" --merge "$tmp/S1" "$tmp/empty" --out "$tmp/M"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/empty/cells.json"
+}
+
+# The seed is a flag like the others: shards of two seeds are two sweeps, not one.
+case_sweep_merge_other_seed() {
+  run sweep "${sweep_flags[@]}" --shard 1/2 --out "$tmp/S1"
+  expect_rc 0
+  run sweep "${sweep_flags[@]}" --shard 2/2 --seed 5 --out "$tmp/S2"
+  expect_rc 0
+  run sweep "${sweep_flags[@]}" --merge "$tmp/S1" "$tmp/S2" --out "$tmp/M"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/S2"
+}
+
+case_sweep_bad_axis() {
+  run sweep --maps small-dense-room --grid colour=red --vary none --episodes 1 --out "$tmp/bad"
+  expect_rc 1
+  expect_in "$tmp/err" "'colour'"
+  expect_in "$tmp/err" "angle, range, catch, evasion, noise, likelihood, lambda, theta, cone-penalty, horizon, explore-ties, hider-switch, hider-random"
+  run sweep --maps small-dense-room --grid angle=90 --vary angle=0 --episodes 1 --out "$tmp/bad"
+  if [ "$rc" -eq 0 ]; then fail "--vary angle=0 was accepted"; fi
+  expect_in "$tmp/err" "angle"
+  expect_in "$tmp/err" "'0'"
+  run sweep --maps small-dense-room --grid angle=90,,120 --vary none --episodes 1 --out "$tmp/bad"
+  expect_rc 1
+  expect_in "$tmp/err" "'angle=90,,120'"
+  run sweep --maps small-dense-room --grid angle=90,90 --vary none --episodes 1 --out "$tmp/bad"
+  expect_rc 1
+  expect_in "$tmp/err" "given twice"
+  # Checked before anything is played or written.
+  [ ! -e "$tmp/bad" ] || fail "a refused sweep wrote $tmp/bad"
+}
+
+case_experiment_rules() {
+  local rules
+  for rules in paper project; do
+    run experiment --maps small-dense-room --episodes 3 --jobs 2 --rules "$rules" --out "$tmp/$rules"
+    expect_rc 0
+    if [ ! -s "$tmp/$rules/settings.json" ]; then
+      fail "--rules $rules wrote no settings.json"
+      continue
+    fi
+    expect_in "$tmp/$rules/settings.json" '"starts": "map"'
+    expect_match "$tmp/$rules/settings.json" '"min_start_distance": 10,?$'
+    [ -s "$tmp/$rules/paired.md" ] || fail "--rules $rules wrote no paired.md"
+    expect_in "$tmp/$rules/paired.md" "cdp - distance"
+  done
+  expect_match "$tmp/paper/settings.json" '"catch": "same-cell",?$'
+  expect_match "$tmp/paper/settings.json" '"evasion": "on-the-way",?$'
+  expect_match "$tmp/paper/settings.json" '"view_range": "unlimited",?$'
+  expect_match "$tmp/project/settings.json" '"catch": "same-cell-or-swap",?$'
+  expect_match "$tmp/project/settings.json" '"evasion": "anywhere",?$'
+  expect_match "$tmp/project/settings.json" '"view_range": "map",?$'
+  # An unknown rule set, a view range that is no number, starts that no map allows.
+  run experiment --maps small-dense-room --episodes 3 --rules strict --out "$tmp/strict"
+  if [ "$rc" -eq 0 ]; then fail "--rules strict was accepted"; fi
+  expect_in "$tmp/err" "strict"
+  expect_in "$tmp/err" "project"
+  expect_in "$tmp/err" "paper"
+  run experiment --maps small-dense-room --episodes 3 --view-range far --out "$tmp/far"
+  expect_rc 1
+  expect_in "$tmp/err" "--view-range 'far'"
+  run experiment --maps small-dense-room --episodes 3 --jobs 2 --min-start-distance 500 --out "$tmp/apart"
+  expect_rc 1
+  expect_in "$tmp/err" "no two start cells"
+  expect_in "$tmp/err" "500 steps apart"
+}
+
+case_play_paper_rules() {
+  local outcome='^(caught at step [0-9]+|escaped: not caught in [0-9]+ steps)(;|$)'
+  run play --map small-dense-room --strategy 0 --seed 3 --method cdp --quiet
+  expect_rc 0
+  cp "$tmp/out" "$tmp/first"
+  run play --map small-dense-room --strategy 0 --seed 3 --method cdp --quiet
+  expect_rc 0
+  cmp -s "$tmp/first" "$tmp/out" || fail "two runs with seed 3 print different games"
+  tail -n 1 "$tmp/first" | grep -E -q "$outcome" || fail "the last line is not an outcome: $(tail -n 1 "$tmp/first")"
+  # The paper's rule set is play's default.
+  run play --map small-dense-room --strategy 0 --seed 3 --method cdp --quiet --rules paper
+  expect_rc 0
+  cmp -s "$tmp/first" "$tmp/out" || fail "--rules paper plays another game than the default"
+  run play --map small-dense-room --strategy 0 --seed 3 --method cdp --quiet --rules project
+  expect_rc 0
+  tail -n 1 "$tmp/out" | grep -E -q "$outcome" || fail "--rules project: the last line is not an outcome: $(tail -n 1 "$tmp/out")"
+  run play --map small-dense-room --strategy 0 --seed 3 --method cdp --quiet --hider-switch 0.2
+  expect_rc 0
+  tail -n 1 "$tmp/out" | grep -E -q "$outcome" || fail "--hider-switch 0.2: the last line is not an outcome: $(tail -n 1 "$tmp/out")"
+  run play --map small-dense-room --strategy 0 --seed 3 --method cdp --quiet --hider-switch 2
+  if [ "$rc" -eq 0 ]; then fail "--hider-switch 2 was accepted"; fi
+  expect_in "$tmp/err" "--hider-switch"
+}
+
+case_switching_help() {
+  run experiment --help
+  expect_rc 0
+  # The option's line and its description, which CLI11 may put on the next line.
+  grep -A1 -e '^ *--switching' "$tmp/out" >"$tmp/switching"
+  [ -s "$tmp/switching" ] || fail "experiment --help does not list --switching"
+  expect_in "$tmp/switching" "The belief's transition"
+  expect_in "$tmp/switching" "--hider-switch"
+  expect_match "$tmp/out" '^ *--hider-switch'
+}
+
 cases="validate_shipped validate_bad maps render play_deterministic play_seed_matters"
 cases="$cases play_bad_strategy play_bad_map import_ros import_ros_errors"
+cases="$cases sweep_shards_join sweep_merge_wrong_flags sweep_merge_other_seed sweep_bad_axis"
+cases="$cases experiment_rules"
+cases="$cases play_paper_rules switching_help"
 if [ "$case_name" = all ]; then
   selected=$cases
 else

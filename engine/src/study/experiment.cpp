@@ -600,6 +600,44 @@ std::string figure_script(const std::vector<std::string>& methods, std::optional
   return gp.str();
 }
 
+// The PNG terminal gnuplot has: pngcairo draws anti-aliased text and bars; the libgd png
+// terminal is the fallback some builds have instead. `set terminal` lists them (on stderr).
+// Empty when gnuplot does not run (status != 0) or has neither.
+std::pair<int, std::string> png_terminal(const FigureOptions& options) {
+  const auto [status, terminals] = run_capture(shell_quote(options.gnuplot) + " -e 'set terminal'");
+  std::string terminal;
+  if (status == 0) {
+    if (terminals.find("pngcairo") != std::string::npos) {
+      terminal = "pngcairo";
+    } else if (terminals.find(" png ") != std::string::npos) {
+      terminal = "png";
+    }
+  }
+  return {status, terminal};
+}
+
+// Runs `script` (already written in `dir`) to draw `png`. Returns an empty string on success,
+// else why there is no picture.
+std::string draw_figure(const std::filesystem::path& dir, const std::string& script, const std::string& png,
+                        int status, const std::string& terminal, const FigureOptions& options) {
+  std::filesystem::remove(dir / png);  // never leave the picture of an earlier run
+  if (status != 0) {
+    return "gnuplot ('" + options.gnuplot + "') not found or not working; " + png +
+           " not drawn (install gnuplot-nox, then run: cd " + dir.string() + " && gnuplot " + script + ")";
+  }
+  if (terminal.empty()) return "gnuplot has neither the pngcairo nor the png terminal; " + png + " not drawn";
+  const auto [draw_status, draw_output] =
+      run_capture("cd " + shell_quote(dir.string()) + " && " + shell_quote(options.gnuplot) + " " + script);
+  if (draw_status != 0 || !std::filesystem::exists(dir / png)) return "gnuplot failed on " + script + ": " + draw_output;
+  return {};
+}
+
+void write_file(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out = open_out(file);
+  out << text;
+  close_out(out, file);
+}
+
 // Writes fig5.dat and fig5.gp, then draws fig5.png if gnuplot is there. Returns an empty
 // string on success, else why there is no picture.
 std::string write_figure(const std::filesystem::path& dir, const std::vector<SummaryRow>& summary,
@@ -610,43 +648,61 @@ std::string write_figure(const std::filesystem::path& dir, const std::vector<Sum
     if (std::find(methods.begin(), methods.end(), s.method) == methods.end()) methods.push_back(s.method);
   }
   std::sort(methods.begin(), methods.end());
+  const auto [status, terminal] = png_terminal(options);
+  write_file(dir / "fig5.dat", figure_data(summary, maps, methods));
+  write_file(dir / "fig5.gp", figure_script(methods, step_limit, terminal.empty() ? "pngcairo" : terminal,
+                                            static_cast<int>(maps.size())));
+  if (summary.empty()) {
+    std::filesystem::remove(dir / "fig5.png");
+    return "no episodes; fig5.png not drawn";
+  }
+  return draw_figure(dir, "fig5.gp", "fig5.png", status, terminal, options);
+}
 
-  // Which terminal: pngcairo draws anti-aliased text and bars; the libgd png terminal is the
-  // fallback some builds have instead. `set terminal` lists them (on stderr).
-  const auto [status, terminals] = run_capture(shell_quote(options.gnuplot) + " -e 'set terminal'");
-  std::string terminal;
-  if (status == 0) {
-    if (terminals.find("pngcairo") != std::string::npos) {
-      terminal = "pngcairo";
-    } else if (terminals.find(" png ") != std::string::npos) {
-      terminal = "png";
+// paired.dat: one block per baseline (gnuplot's `index`), a line per map: its number, name,
+// mean difference and interval.
+std::string paired_data(const std::vector<PairedDifference>& d, const std::vector<std::string>& baselines) {
+  std::ostringstream dat;
+  for (std::size_t b = 0; b < baselines.size(); ++b) {
+    dat << (b ? "\n\n" : "") << "# cdp - " << baselines[b] << ": x map mean low high\n";
+    int x = 0;
+    for (const auto& r : d) {
+      if (r.strategy >= 0 || r.baseline != baselines[b]) continue;
+      dat << x++ << ' ' << gp_quote(r.map) << ' ' << exact(r.mean_difference) << ' ' << exact(r.ci.low) << ' '
+          << exact(r.ci.high) << "\n";
     }
   }
-  {
-    const auto file = dir / "fig5.dat";
-    std::ofstream out = open_out(file);
-    out << figure_data(summary, maps, methods);
-    close_out(out, file);
+  return dat.str();
+}
+
+// paired.gp: a panel per baseline, each map's mean paired difference with its interval, and
+// the zero line: a point whose bar stays clear of the line is a difference the study can see.
+std::string paired_script(const std::vector<std::string>& baselines, const std::string& terminal, int map_count) {
+  std::ostringstream gp;
+  const int width = std::max(700, 200 + 110 * map_count) * static_cast<int>(baselines.size());
+  gp << "# The CDP seeker minus each baseline, start by start, from paired.dat (written by cdp-sim).\n"
+     << "# Restyle freely and redraw with:  gnuplot paired.gp   (in this folder)\n"
+     << "set encoding utf8\n"
+     << "set terminal " << terminal << " size " << width << ",520" << (terminal == "pngcairo" ? " font \",11\"" : "")
+     << "\n"
+     << "set output 'paired.png'\n"
+     << "set termoption noenhanced\n"
+     << "set multiplot layout 1," << baselines.size()
+     << " title \"Mean paired difference in steps to catch, 95% bootstrap interval (below 0: the CDP seeker "
+        "catches sooner)\"\n"
+     << "set grid ytics\n"
+     << "set xtics rotate by -30 nomirror\n"
+     << "set xrange [-0.6:" << map_count - 0.4 << "]\n"
+     << "unset key\n";
+  for (std::size_t b = 0; b < baselines.size(); ++b) {
+    gp << "set title " << gp_quote("cdp - " + baselines[b]) << "\n"
+       << "set ylabel 'steps'\n"
+       << "plot 'paired.dat' index " << b
+       << " using 1:3:4:5:xtic(2) with yerrorbars pt 7 ps 1.3 lw 2 lc rgb '#2166ac', \\\n"
+       << "     0 with lines lt -1 lw 1.5  # the zero line, inside the axis's range whatever the data\n";
   }
-  {
-    const auto file = dir / "fig5.gp";
-    std::ofstream out = open_out(file);
-    out << figure_script(methods, step_limit, terminal.empty() ? "pngcairo" : terminal, static_cast<int>(maps.size()));
-    close_out(out, file);
-  }
-  std::filesystem::remove(dir / "fig5.png");  // never leave the picture of an earlier run
-  if (status != 0) {
-    return "gnuplot ('" + options.gnuplot + "') not found or not working; fig5.png not drawn (install gnuplot-nox, "
-           "then run: cd " + dir.string() + " && gnuplot fig5.gp)";
-  }
-  if (terminal.empty()) return "gnuplot has neither the pngcairo nor the png terminal; fig5.png not drawn";
-  if (summary.empty()) return "no episodes; fig5.png not drawn";
-  const auto [draw_status, draw_output] =
-      run_capture("cd " + shell_quote(dir.string()) + " && " + shell_quote(options.gnuplot) + " fig5.gp");
-  if (draw_status != 0 || !std::filesystem::exists(dir / "fig5.png")) {
-    return "gnuplot failed on fig5.gp: " + draw_output;
-  }
-  return {};
+  gp << "unset multiplot\n";
+  return gp.str();
 }
 
 }  // namespace
@@ -655,10 +711,12 @@ namespace {
 
 // paired.md and paired.json: the CDP seeker against each baseline, start by start (paired.hpp),
 // when the rows hold it and another method; returns the pooled table, or "" when not written.
-std::string write_paired(const std::filesystem::path& dir, const std::vector<EpisodeRow>& rows) {
+std::string write_paired(const std::filesystem::path& dir, const std::vector<EpisodeRow>& rows,
+                         const FigureOptions& figure, std::string& figure_warning) {
   const std::vector<PairedDifference> d = paired_differences(rows, "cdp");
-  std::filesystem::remove(dir / "paired.md");
-  std::filesystem::remove(dir / "paired.json");
+  for (const char* f : {"paired.md", "paired.json", "paired.dat", "paired.gp", "paired.png"}) {
+    std::filesystem::remove(dir / f);
+  }
   if (d.empty()) return "";
   const std::string pooled = paired_markdown_table(d);
   std::ofstream md = open_out(dir / "paired.md");
@@ -673,6 +731,16 @@ std::string write_paired(const std::filesystem::path& dir, const std::vector<Epi
   std::ofstream js = open_out(dir / "paired.json");
   js << paired_json(d) << "\n";
   close_out(js, dir / "paired.json");
+  std::vector<std::string> baselines, maps;
+  for (const auto& r : d) {
+    if (std::find(baselines.begin(), baselines.end(), r.baseline) == baselines.end()) baselines.push_back(r.baseline);
+    if (std::find(maps.begin(), maps.end(), r.map) == maps.end()) maps.push_back(r.map);
+  }
+  const auto [status, terminal] = png_terminal(figure);
+  write_file(dir / "paired.dat", paired_data(d, baselines));
+  write_file(dir / "paired.gp", paired_script(baselines, terminal.empty() ? "pngcairo" : terminal,
+                                              static_cast<int>(maps.size())));
+  figure_warning = draw_figure(dir, "paired.gp", "paired.png", status, terminal, figure);
   return pooled;
 }
 
@@ -694,7 +762,9 @@ OutputReport write_outputs(const std::filesystem::path& dir, std::vector<Episode
   write_summary_md(dir / "summary.md", report.summary, rows, step_limit);
   report.figure_warning = write_figure(dir, report.summary, step_limit, figure);
   report.figure_drawn = report.figure_warning.empty();
-  report.paired_table = write_paired(dir, rows);
+  std::string paired_warning;
+  report.paired_table = write_paired(dir, rows, figure, paired_warning);
+  if (report.figure_warning.empty() && !paired_warning.empty()) report.figure_warning = paired_warning;
   return report;
 }
 

@@ -43,9 +43,13 @@ int integer(const std::string& axis, const std::string& value, int lo, int hi) {
 
 void apply_lambda(SweepSettings& s, const std::string& value) {
   const std::size_t colon = value.find(':');
-  if (colon == std::string::npos) throw bad_value("lambda", value, "lambda1:lambda2, e.g. 1:0.5");
-  s.seeker.rhp.lambda_cdp = number("lambda", value.substr(0, colon), 0, 1e6);
-  s.seeker.rhp.lambda_task = number("lambda", value.substr(colon + 1), 0, 1e6);
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("no colon");
+    s.seeker.rhp.lambda_cdp = number("lambda", value.substr(0, colon), 0, 1e6);
+    s.seeker.rhp.lambda_task = number("lambda", value.substr(colon + 1), 0, 1e6);
+  } catch (const std::invalid_argument&) {
+    throw bad_value("lambda", value, "lambda1:lambda2, two numbers in [0, 1e6], e.g. 1:0.5");
+  }
 }
 
 // One setter per axis: the whole meaning of an axis's value is here.
@@ -145,6 +149,8 @@ SweepAxis parse_sweep_axis(const std::string& text) {
     throw std::invalid_argument("sweep axis '" + text +
                                 "': expected name=value,value,... as in angle=90,120");
   }
+  if (text.back() == ',')
+    throw std::invalid_argument("sweep axis '" + text + "': an empty value (a trailing comma)");
   SweepAxis axis{text.substr(0, eq), {}};
   std::stringstream values(text.substr(eq + 1));
   for (std::string v; std::getline(values, v, ',');) {
@@ -228,10 +234,14 @@ std::vector<SweepResult> summarize_sweep(const std::vector<SweepCell>& cells,
       }
       int cdp = 0, distance = 0, cdp_caught = 0, distance_caught = 0, sightings = 0;
       for (const EpisodeRow* r : group) {
-        const bool is_cdp = r->method == "cdp";
-        (is_cdp ? cdp : distance) += 1;
-        (is_cdp ? cdp_caught : distance_caught) += r->result.caught;
-        if (is_cdp) sightings += r->result.sightings;
+        if (r->method == "cdp") {
+          ++cdp;
+          cdp_caught += r->result.caught;
+          sightings += r->result.sightings;
+        } else if (r->method == "distance") {
+          ++distance;
+          distance_caught += r->result.caught;
+        }
       }
       res.cdp_sightings = cdp ? static_cast<double>(sightings) / cdp : 0;
       res.cdp_catch_rate = cdp ? static_cast<double>(cdp_caught) / cdp : 0;
@@ -251,6 +261,9 @@ std::string sweep_cells_json(const SweepSpec& spec, const std::vector<SweepCell>
   };
   nlohmann::json j = {{"grid", axes_json(spec.grid)},
                       {"vary", axes_json(spec.vary)},
+                      {"seed", spec.seed},
+                      {"episodes", spec.episodes},
+                      {"maps", spec.maps},
                       {"cells", nlohmann::json::array()}};
   for (const SweepCell& c : cells) {
     j["cells"].push_back({{"id", c.id},

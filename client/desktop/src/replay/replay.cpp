@@ -114,6 +114,16 @@ SeekerConfig parse_seeker_config(const std::string& config_json) {
   } else {
     throw ReplayError("config_json: \"search\" must be merged or tree, not \"" + search + "\"");
   }
+  // Logs written before the exploration had a tie-break setting were played with the map's
+  // order, so that is what their replay must use.
+  c.explore_ties = ExploreTies::Order;
+  if (j.contains("explore_ties")) {
+    try {
+      c.explore_ties = parse_explore_ties(config_string(j, "config", "explore_ties"));
+    } catch (const std::invalid_argument& e) {
+      throw ReplayError(std::string("config_json: \"explore_ties\": ") + e.what());
+    }
+  }
   return c;
 }
 

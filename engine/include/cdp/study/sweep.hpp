@@ -67,12 +67,19 @@ const std::vector<std::string>& sweep_axis_names();
 void apply_axis(SweepSettings& s, const std::string& name, const std::string& value);
 
 // Parses "name=v1,v2,...". Throws std::invalid_argument naming the text when it is not of that
-// form, the axis is unknown, a value repeats, or a value does not apply (checked on `base`).
+// form (an empty value, a trailing comma included), the axis is unknown, a value repeats, or a
+// value does not apply (checked on the default settings).
 SweepAxis parse_sweep_axis(const std::string& text);
 
 struct SweepSpec {
   std::vector<SweepAxis> grid;
   std::vector<SweepAxis> vary;
+  // What else makes the sweep's numbers, recorded in cells.json so that shards of different
+  // runs are never merged: the base seed, the episodes per cell, map, method and strategy,
+  // and the maps' names.
+  std::uint64_t seed = 1;
+  int episodes = 0;
+  std::vector<std::string> maps;
 };
 
 // The sweep of docs/results.md around the paper's rule set: the view angle {90, 120, 180} x
