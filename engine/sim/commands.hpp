@@ -41,9 +41,9 @@ struct StudyOptions {
   std::string evasion;       // empty: the rule set's
   std::string view_angle;    // degrees; empty: the rule set's
   std::string view_range;    // cells, "unlimited" or "map"; empty: the rule set's
-  double noise = -1;         // < 0: the rule set's
+  double noise = 0;          // the design's observation noise
   std::string starts = "map";  // "map" (the whole playable area) or "spawn" (the map's spawn areas)
-  int min_start_distance = kStudyMinStartDistance;
+  int min_start_distance = -1;  // < 0: kStudyMinStartDistance with map starts, 0 with spawn
   HiderModel hider;
 };
 void add_study_options(CLI::App& command, StudyOptions& options);

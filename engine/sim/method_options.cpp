@@ -54,12 +54,13 @@ void add_study_options(CLI::App& c, StudyOptions& o) {
       ->check(CLI::IsMember({"anywhere", "on-the-way"}));
   c.add_option("--view-angle", o.view_angle, "Override the field of view's angle, degrees in (0, 360], or 'map'");
   c.add_option("--view-range", o.view_range, "Override the field of view's range: cells, 'unlimited' or 'map'");
-  c.add_option("--noise", o.noise, "Override the observation noise: the probability an observed pose is one cell off")
-      ->check(CLI::Range(0.0, 1.0));
+  c.add_option("--noise", o.noise, "Observation noise: the probability that an observed pose is one cell off (0: exact)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   c.add_option("--starts", o.starts, "Where starts are drawn: map (the whole playable area) or spawn (the map's areas)")
       ->check(CLI::IsMember({"map", "spawn"}))->capture_default_str();
-  c.add_option("--min-start-distance", o.min_start_distance, "The least path distance between the two starts, steps")
-      ->check(CLI::Range(0, 100000))->capture_default_str();
+  c.add_option("--min-start-distance", o.min_start_distance,
+               "The least path distance between the two starts, steps (default: 10 with --starts map, 0 with spawn)")
+      ->check(CLI::Range(0, 100000));
   c.add_option("--hider-switch", o.hider.switch_probability,
                "Probability per step that the simulated hider changes to another strategy (0: the paper's)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
@@ -101,8 +102,10 @@ Rules study_rules(const StudyOptions& o) {
     r.view_range_cells = kUnlimitedRange;
   } else if (!o.view_range.empty()) {
     r.view_range_cells = number_flag("--view-range", o.view_range);
+    if (*r.view_range_cells < 1) {
+      throw std::invalid_argument("--view-range '" + o.view_range + "': at least 1 cell (or 'unlimited')");
+    }
   }
-  if (o.noise >= 0) r.observation_noise = o.noise;
   return r;
 }
 
@@ -110,8 +113,13 @@ EpisodeDesign episode_design(const StudyOptions& o, int step_limit) {
   EpisodeDesign d;
   d.step_limit = step_limit;
   d.start.whole_map = o.starts == "map";
-  d.start.min_distance = o.min_start_distance;
+  // Unless given, the study's distance for starts over the map; none for the spawn areas,
+  // which are too small to keep one.
+  d.start.min_distance = o.min_start_distance >= 0 ? o.min_start_distance
+                         : d.start.whole_map        ? kStudyMinStartDistance
+                                                    : 0;
   d.hider = o.hider;
+  d.observation_noise = o.noise;
   return d;
 }
 

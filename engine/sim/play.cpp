@@ -37,7 +37,8 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
   const int k = find_strategy(world, o.strategy);
   std::cout << "map " << world.map().name << ", hider strategy " << k << " (" << env->bank->strategy(k).name()
             << "), seeker " << o.method << ", seed " << o.seed << "\n";
-  std::cout << "legend: H hider, S seeker, : what the seeker sees, 0-9 hiding spots, # wall; * the true strategy\n\n";
+  std::cout << "legend: H hider, S seeker, : what the seeker sees, 0-9 hiding spots, # wall; * the strategy the hider "
+               "follows\n\n";
 
   const EpisodeObserver frame = [&](const Match& m, const SimulatedHider& hider, const SeekerController& seeker) {
     if (o.quiet) return;
@@ -50,7 +51,7 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
               << (s.hider.cell == hider.strategy().spot().cell ? "hidden" : hider.evading() ? "evading" : "on its way")
               << "   seeker: " << seeker.last_mode() << "\n";
     std::cout << ascii_frame(world, s);
-    if (seeker.belief()) print_belief(*env->bank, *seeker.belief(), k);
+    if (seeker.belief()) print_belief(*env->bank, *seeker.belief(), hider.strategy_index());
     std::cout << std::endl;
   };
   const EpisodeResult r =

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <thread>
+#include <tuple>
 
 #include "cdp/io/map_file.hpp"
 #include "commands.hpp"
@@ -39,36 +40,49 @@ struct Environments {
 
 Environments build_environments(const std::vector<Map>& maps, const std::vector<SweepCell>& cells,
                                 int jobs) {
-  Environments e;
-  std::map<std::pair<std::size_t, std::string>, std::size_t> index;
-  struct Job {
+  // The slow part, the world and the policy bank, depends on the map and the rules alone; the
+  // CDP map also on theta. So banks are built once per (map, rules), and each (map, rules,
+  // theta) gets an environment sharing its bank.
+  struct Bank {
     std::size_t map;
     Rules rules;
+    std::shared_ptr<const Environment> env;  // built with the first theta that asked for it
     int theta;
   };
-  std::vector<Job> jobs_list;
+  std::vector<Bank> banks;
+  std::map<std::pair<std::size_t, std::string>, std::size_t> bank_of;
+  std::map<std::tuple<std::size_t, std::string, int>, std::size_t> env_index;
+  std::vector<std::pair<std::size_t, int>> env_jobs;  // (bank, theta) per environment
+  Environments e;
   for (const SweepCell& c : cells) {
     std::vector<std::size_t> per_map;
     for (std::size_t m = 0; m < maps.size(); ++m) {
-      const std::string key = rules_json(c.settings.rules) + "/" + std::to_string(c.settings.theta);
-      auto [it, added] = index.emplace(std::make_pair(m, key), jobs_list.size());
-      if (added) jobs_list.push_back({m, c.settings.rules, c.settings.theta});
+      const std::string rules = rules_json(c.settings.rules);
+      auto [b, new_bank] = bank_of.emplace(std::make_pair(m, rules), banks.size());
+      if (new_bank) banks.push_back({m, c.settings.rules, nullptr, c.settings.theta});
+      auto [it, added] =
+          env_index.emplace(std::make_tuple(m, rules, c.settings.theta), env_jobs.size());
+      if (added) env_jobs.emplace_back(b->second, c.settings.theta);
       per_map.push_back(it->second);
     }
     e.env_of.push_back(std::move(per_map));
   }
-  e.envs.resize(jobs_list.size());
-  std::cerr << "sweep: building " << jobs_list.size() << " environments (" << maps.size()
-            << " maps)\n";
+  std::cerr << "sweep: building " << banks.size() << " policy banks for " << env_jobs.size()
+            << " environments (" << maps.size() << " maps)\n";
   run_parallel(
-      jobs_list.size(), jobs,
+      banks.size(), jobs,
       [&](std::size_t k) {
-        PolicyBankConfig bank;
-        bank.rules = jobs_list[k].rules;
-        e.envs[k] = StudyMap{maps[jobs_list[k].map].name,
-                             Environment::build(maps[jobs_list[k].map], bank, jobs_list[k].theta)};
+        PolicyBankConfig config;
+        config.rules = banks[k].rules;
+        banks[k].env = Environment::build(maps[banks[k].map], config, banks[k].theta);
       },
-      progress_printer("sweep", "environments"));
+      progress_printer("sweep", "policy banks"));
+  for (const auto& [b, theta] : env_jobs) {
+    const Bank& bank = banks[b];
+    auto env = std::make_shared<Environment>(*bank.env);
+    if (theta != bank.theta) env->cdp = std::make_shared<const CdpMap>(*env->bank, theta);
+    e.envs.push_back(StudyMap{maps[bank.map].name, std::move(env)});
+  }
   return e;
 }
 
@@ -131,13 +145,29 @@ std::vector<std::vector<EpisodeRow>> run_cells(const std::vector<Map>& maps,
   return by_cell;
 }
 
+// A merge must hold every episode of every cell: two methods x every strategy of every map x
+// the episodes. A shard left out would silently thin every cell.
+void check_complete(const std::vector<std::vector<EpisodeRow>>& rows, const std::vector<Map>& maps,
+                    int episodes) {
+  std::size_t strategies = 0;
+  for (const Map& m : maps) strategies += m.hiding_spots.size();
+  const std::size_t expected = 2 * strategies * static_cast<std::size_t>(episodes);
+  for (std::size_t c = 0; c < rows.size(); ++c) {
+    if (rows[c].size() != expected) {
+      throw std::runtime_error("sweep --merge: cell " + std::to_string(c) + " has " +
+                               std::to_string(rows[c].size()) + " of its " +
+                               std::to_string(expected) + " episodes; is a shard missing?");
+    }
+  }
+}
+
 void print_report(const std::vector<SweepCell>& cells, const std::vector<SweepResult>& results,
                   const std::filesystem::path& out) {
   std::map<std::string, std::array<int, 3>> counts;  // per map: CDP faster, no difference, slower
   for (const SweepResult& r : results) {
     auto& c = counts[r.map];
     const Interval& ci = r.paired.ci;
-    ++c[ci.high < 0 ? 0 : ci.low > 0 ? 2 : 1];
+    ++c[ci.high < 0 ? 0 : ci.low > 0 ? 2 : 1];  // an unknown interval (NaN) counts as covering 0
   }
   std::cout << "cells where the 95% interval of CDP minus Baseline 2 lies below 0 / covers 0 / "
                "lies above 0:\n";
@@ -178,6 +208,7 @@ int sweep(const std::filesystem::path& maps_dir, const SweepOptions& o) {
   if (!o.merge.empty()) {
     std::vector<std::filesystem::path> dirs(o.merge.begin(), o.merge.end());
     rows = merge_sweep_shards(dirs, sweep_cells_json(spec, cells), cells.size());
+    check_complete(rows, maps, o.episodes);
     std::cerr << "sweep: merged " << dirs.size() << " folder" << (dirs.size() == 1 ? "" : "s")
               << "\n";
   } else {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <string>
@@ -104,8 +105,10 @@ TEST(PairedDifferences, HandMadeSampleGivesTheNumbersWorkedOutByHand) {
     EXPECT_EQ(d[i].faster, f);
     EXPECT_EQ(d[i].same, s);
     EXPECT_EQ(d[i].slower, sl);
-    EXPECT_LE(d[i].ci.low, d[i].mean_difference);
-    EXPECT_GE(d[i].ci.high, d[i].mean_difference);
+    if (pairs > 1) {
+      EXPECT_LE(d[i].ci.low, d[i].mean_difference);
+      EXPECT_GE(d[i].ci.high, d[i].mean_difference);
+    }
   };
   expect(0, "room", "distance", -1, 6, 20, 25, -5, 3, 2, 1);
   expect(1, "room", "distance", 0, 3, 20, 20, 0, 1, 1, 1);
@@ -114,9 +117,13 @@ TEST(PairedDifferences, HandMadeSampleGivesTheNumbersWorkedOutByHand) {
   expect(4, "room", "random", 1, 3, 20, 40, -20, 2, 1, 0);
   expect(5, "zoo", "distance", -1, 1, 9, 7, 2, 0, 0, 1);
   expect(6, "zoo", "distance", 0, 1, 9, 7, 2, 0, 0, 1);
-  // One pair: no spread to resample.
-  EXPECT_DOUBLE_EQ(d[5].ci.low, 2);
-  EXPECT_DOUBLE_EQ(d[5].ci.high, 2);
+  // One pair: it resamples only to itself, so there is no interval to give (NaN), not a point
+  // that would read as certain.
+  EXPECT_TRUE(std::isnan(d[5].ci.low));
+  EXPECT_TRUE(std::isnan(d[5].ci.high));
+  EXPECT_TRUE(std::isnan(d[6].ci.low));
+  EXPECT_NE(paired_markdown_table(d).find("| 1 | 2.00 | n/a |"), std::string::npos)
+      << paired_markdown_table(d);
 }
 
 TEST(PairedDifferences, PooledIntervalIsStratifiedByStrategy) {
@@ -141,8 +148,11 @@ TEST(PairedDifferences, UnpairedRowsAreIgnored) {
   for (std::size_t i = 0; i < with.size(); ++i) {
     EXPECT_EQ(with[i].pairs, without[i].pairs);
     EXPECT_DOUBLE_EQ(with[i].mean_difference, without[i].mean_difference);
-    EXPECT_DOUBLE_EQ(with[i].ci.low, without[i].ci.low);
-    EXPECT_DOUBLE_EQ(with[i].ci.high, without[i].ci.high);
+    EXPECT_EQ(std::isnan(with[i].ci.low), std::isnan(without[i].ci.low));
+    if (!std::isnan(with[i].ci.low)) {
+      EXPECT_DOUBLE_EQ(with[i].ci.low, without[i].ci.low);
+      EXPECT_DOUBLE_EQ(with[i].ci.high, without[i].ci.high);
+    }
   }
   // A baseline that shares no start with the method gives no rows.
   const std::vector<EpisodeRow> apart{row("m", "cdp", 0, 0, 3), row("m", "random", 0, 1, 4)};
@@ -302,8 +312,7 @@ TEST(PairedReports, MarkdownTablesHoldTheNumbers) {
             std::string::npos)
       << pooled;
   EXPECT_NE(pooled.find("| room | cdp - random | 3 | -20.00 |"), std::string::npos) << pooled;
-  EXPECT_NE(pooled.find("| zoo | cdp - distance | 1 | 2.00 | [2.00, 2.00] | 0 | 0 | 1 |"),
-            std::string::npos)
+  EXPECT_NE(pooled.find("| zoo | cdp - distance | 1 | 2.00 | n/a | 0 | 0 | 1 |"), std::string::npos)
       << pooled;
   EXPECT_EQ(std::count(pooled.begin(), pooled.end(), '\n'), 2 + 3);  // header, rule, pooled rows
 

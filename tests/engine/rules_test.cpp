@@ -42,7 +42,6 @@ TEST(Rules, TheNamedSets) {
   ASSERT_TRUE(paper.view_range_cells.has_value());
   EXPECT_GE(*paper.view_range_cells, kUnlimitedRange);
   EXPECT_FALSE(paper.view_angle_degrees.has_value());  // the map's angle
-  EXPECT_EQ(paper.observation_noise, 0);
   try {
     rules_named("strict");
     FAIL() << "no throw";
@@ -86,9 +85,9 @@ TEST(Rules, NoCatchOnASwapUnderThePapersCatchRule) {
   Match project(w, {{0, 0}, Heading::E}, {{0, 1}, Heading::W}, 100, project_rules());
   project.step(Action::E, Action::W);
   EXPECT_EQ(project.state().outcome, Outcome::Caught);
-  EXPECT_TRUE(is_catch(CatchRule::SameCell, {0, 1}, {0, 2}, {0, 3}, {0, 2}));
-  EXPECT_FALSE(is_catch(CatchRule::SameCell, {0, 1}, {0, 2}, {0, 2}, {0, 1}));
-  EXPECT_TRUE(is_catch(CatchRule::SameCellOrSwap, {0, 1}, {0, 2}, {0, 2}, {0, 1}));
+  EXPECT_TRUE(is_catch<Cell>(CatchRule::SameCell, {0, 1}, {0, 2}, {0, 3}, {0, 2}));
+  EXPECT_FALSE(is_catch<Cell>(CatchRule::SameCell, {0, 1}, {0, 2}, {0, 2}, {0, 1}));
+  EXPECT_TRUE(is_catch<Cell>(CatchRule::SameCellOrSwap, {0, 1}, {0, 2}, {0, 2}, {0, 1}));
 }
 
 // A hider on its spot that sees the seeker: under the paper's rule it stays hidden, under the
@@ -247,11 +246,11 @@ TEST(SimulatedHider, ANoisyHiderTakesRandomLegalMoves) {
 
 TEST(Rules, ObservationNoiseMovesAPoseOneCellNeverOntoTheObserver) {
   const auto w = tiny_world({".....", ".....", "....."});
-  Rules r;
+  double r = 0;
   const Pose truth{{1, 1}, Heading::N};
   Rng rng(5);
   EXPECT_EQ(observed_pose(*w, r, truth, {1, 2}, rng), truth);  // no noise: the truth
-  r.observation_noise = 1;
+  r = 1;
   std::set<std::pair<int, int>> seen;
   for (int k = 0; k < 400; ++k) {
     const Pose p = observed_pose(*w, r, truth, {1, 2}, rng);
@@ -261,7 +260,7 @@ TEST(Rules, ObservationNoiseMovesAPoseOneCellNeverOntoTheObserver) {
     seen.insert({p.cell.row, p.cell.col});
   }
   EXPECT_EQ(seen.size(), 7u);  // the eight neighbours but the observer's cell
-  r.observation_noise = 0.25;
+  r = 0.25;
   int off = 0;
   for (int k = 0; k < 2000; ++k) off += observed_pose(*w, r, truth, {1, 2}, rng) != truth;
   EXPECT_NEAR(off, 500, 80);

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -251,7 +252,7 @@ TEST(SweepAxes, EveryAxisChangesWhatItNames) {
        [](const SweepSettings& s) { return s.rules.catch_rule == CatchRule::SameCellOrSwap; }},
       {"evasion", "anywhere",
        [](const SweepSettings& s) { return s.rules.evasion == EvasionRule::Anywhere; }},
-      {"noise", "0.1", [](const SweepSettings& s) { return s.rules.observation_noise == 0.1; }},
+      {"noise", "0.1", [](const SweepSettings& s) { return s.design.observation_noise == 0.1; }},
       {"likelihood", "action",
        [](const SweepSettings& s) { return s.seeker.belief.likelihood == Likelihood::Action; }},
       {"lambda", "0.5:2",
@@ -371,6 +372,22 @@ TEST(SweepAxes, ParseAnAxis) {
 
 // "angle=90," is not name=value,value,...: its last value is empty, as "angle=90,,120"'s
 // middle one is.
+TEST(SweepCells, AnAxisGivenTwiceIsRefused) {
+  SweepSettings base;
+  SweepSpec both;
+  both.grid = {{"range", {"8", "12"}}};
+  both.vary = {{"range", {"12"}}};
+  try {
+    make_sweep_cells(both, base);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("range given twice"), std::string::npos) << e.what();
+  }
+  SweepSpec twice;
+  twice.grid = {{"angle", {"90"}}, {"angle", {"180"}}};
+  EXPECT_THROW(make_sweep_cells(twice, base), std::invalid_argument);
+}
+
 TEST(SweepAxes, ATrailingCommaIsAnEmptyValue) {
   EXPECT_THROW(parse_sweep_axis("angle=90,"), std::invalid_argument);
   EXPECT_THROW(parse_sweep_axis("angle=90,120,"), std::invalid_argument);
@@ -491,8 +508,11 @@ TEST(SweepSummary, HandMadeRows) {
     const auto direct = paired_differences(h.rows[c], "cdp", quick_bootstrap());
     ASSERT_FALSE(direct.empty());
     EXPECT_EQ(direct[0].strategy, -1);
-    EXPECT_EQ(results[c].paired.ci.low, direct[0].ci.low);
-    EXPECT_EQ(results[c].paired.ci.high, direct[0].ci.high);
+    EXPECT_EQ(std::isnan(results[c].paired.ci.low), std::isnan(direct[0].ci.low));
+    if (!std::isnan(direct[0].ci.low)) {
+      EXPECT_EQ(results[c].paired.ci.low, direct[0].ci.low);
+      EXPECT_EQ(results[c].paired.ci.high, direct[0].ci.high);
+    }
   }
 }
 
@@ -564,8 +584,8 @@ TEST(SweepFiles, OutputsOfTwoCells) {
   const std::string md = read_text(dir.path() / "sweep.md");
   EXPECT_NE(md.find("## room"), std::string::npos) << md;
   EXPECT_NE(md.find("| base | "), std::string::npos) << md;
-  // One pair per strategy: the stratified interval is the point 3, which excludes 0 (bold).
-  EXPECT_NE(md.find("| cone-penalty=0 | **3.0 [3.0, 3.0]** |"), std::string::npos) << md;
+  // One pair per strategy: no interval (n/a), and so not bold.
+  EXPECT_NE(md.find("| cone-penalty=0 | 3.0 n/a |"), std::string::npos) << md;
   EXPECT_NE(md.find("| variant | all |"), std::string::npos) << md;
   EXPECT_NE(md.find("-18.5 ["), std::string::npos) << md;
 

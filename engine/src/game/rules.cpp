@@ -58,9 +58,8 @@ FieldOfView view_under(const Rules& rules, const FieldOfView& map_view) {
   return v;
 }
 
-Pose observed_pose(const World& world, const Rules& rules, const Pose& truth, Cell observer,
-                   Rng& rng) {
-  if (!(rules.observation_noise > 0) || rng.uniform01() >= rules.observation_noise) return truth;
+Pose observed_pose(const World& world, double noise, const Pose& truth, Cell observer, Rng& rng) {
+  if (!(noise > 0) || rng.uniform01() >= noise) return truth;
   const int node = world.node_of(truth.cell);
   const int* next = world.neighbors(node);
   int moves[kActionCount];
@@ -75,8 +74,7 @@ Pose observed_pose(const World& world, const Rules& rules, const Pose& truth, Ce
 
 std::string rules_json(const Rules& r) {
   nlohmann::json j = {{"catch", std::string(catch_rule_name(r.catch_rule))},
-                      {"evasion", std::string(evasion_rule_name(r.evasion))},
-                      {"observation_noise", r.observation_noise}};
+                      {"evasion", std::string(evasion_rule_name(r.evasion))}};
   j["view_angle"] =
       r.view_angle_degrees ? nlohmann::json(*r.view_angle_degrees) : nlohmann::json("map");
   if (!r.view_range_cells) {

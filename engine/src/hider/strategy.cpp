@@ -49,10 +49,16 @@ HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot, Evasi
   const Cell goal = spots[static_cast<std::size_t>(spot)].cell;
   const std::string& name = spots[static_cast<std::size_t>(spot)].name;
 
+  // The paper's rule: a hider evades "if [it] were to spot the seeker while navigating to a
+  // pre-defined location", so not at its spot (evades(), rules.hpp); the project's: anywhere.
+  const EvasionRule rule = evasion_;
   std::vector<BehaviorPtr> evade;
   evade.push_back(std::make_unique<Condition>(
-      "seeker in view, or still in the cone where it was last seen",
-      [](const HiderContext& ctx) { return ctx.memory.seeker_estimate.has_value(); }));
+      rule == EvasionRule::OnTheWay ? "seeker in view, or still in the cone where it was last seen, away from " + name
+                                    : std::string("seeker in view, or still in the cone where it was last seen"),
+      [rule, goal](const HiderContext& ctx) {
+        return ctx.memory.seeker_estimate.has_value() && evades(rule, ctx.observation.self.cell == goal);
+      }));
   evade.push_back(std::make_unique<ActionNode>("evasive manoeuvre", [](HiderContext& ctx) {
     return std::optional<ActionNode::Result>(
         {evasive_action(ctx.world, ctx.observation.self.cell, *ctx.memory.seeker_estimate), Status::Running});
@@ -65,16 +71,9 @@ HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot, Evasi
     return std::optional<ActionNode::Result>({Action::Stay, Status::Success});
   }));
 
-  // The paper's rule: "if the hider were to spot the seeker while navigating to a pre-defined
-  // location", so at the spot staying hidden comes first. The project's: evading does.
   std::vector<BehaviorPtr> root;
-  if (evasion_ == EvasionRule::OnTheWay) {
-    root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
-    root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
-  } else {
-    root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
-    root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
-  }
+  root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
+  root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
   root.push_back(std::make_unique<ActionNode>("go to " + name + " by the shortest path", [goal](HiderContext& ctx) {
     return std::optional<ActionNode::Result>(
         {ctx.world.step_towards(ctx.observation.self.cell, goal), Status::Running});

@@ -33,24 +33,26 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
   // on a large map the steps are computed when asked. Only the cells within the range itself
   // (the disk inside the square: the hider sees no farther, nor is seen from farther) are
   // filled; the others hold kNoEvasion, and are computed if ever asked. A range wider than
-  // the grid (the paper's rules: unlimited) is cut to the grid: the square then holds it all.
+  // the grid (the paper's rules: unlimited) is cut to the grid's rows and columns: the
+  // rectangle then holds the whole grid from every cell.
   constexpr std::size_t kMaxEvasionBytes = std::size_t{64} << 20;
   const double range = world_->map().field_of_view.range_cells;
-  const int grid_reach = std::max(world_->grid().rows(), world_->grid().cols()) - 1;
   if (range >= 0) {
-    const int reach = static_cast<int>(std::min<double>(std::floor(range), grid_reach));
-    const auto side = static_cast<std::size_t>(2 * reach + 1);
-    const std::size_t entries = static_cast<std::size_t>(nodes) * side * side * kHeadingCount;
+    const int reach_r = static_cast<int>(std::min<double>(std::floor(range), world_->grid().rows() - 1));
+    const int reach_c = static_cast<int>(std::min<double>(std::floor(range), world_->grid().cols() - 1));
+    const std::size_t entries = static_cast<std::size_t>(nodes) * static_cast<std::size_t>(2 * reach_r + 1) *
+                                static_cast<std::size_t>(2 * reach_c + 1) * kHeadingCount;
     if (entries <= kMaxEvasionBytes) {
-      evasion_reach_ = reach;
+      evasion_reach_rows_ = reach_r;
+      evasion_reach_cols_ = reach_c;
       evasion_.assign(entries, kNoEvasion);
       for (int v = 0; v < nodes; ++v) {
         const Cell h = world_->cell_of(v);
-        for (int r = 0; r <= 2 * reach; ++r) {
-          for (int c = 0; c <= 2 * reach; ++c) {
-            const double dr = r - reach, dc = c - reach;
+        for (int r = 0; r <= 2 * reach_r; ++r) {
+          for (int c = 0; c <= 2 * reach_c; ++c) {
+            const double dr = r - reach_r, dc = c - reach_c;
             if (dr * dr + dc * dc > range * range) continue;
-            const int seeker = world_->node_of(Cell{h.row + r - reach, h.col + c - reach});
+            const int seeker = world_->node_of(Cell{h.row + r - reach_r, h.col + c - reach_c});
             if (seeker < 0) continue;
             for (int hd = 0; hd < kHeadingCount; ++hd) {
               evasion_[evasion_index(v, r, c, static_cast<Heading>(hd))] = evasive_action(*world_, v, seeker, static_cast<Heading>(hd));

@@ -165,11 +165,10 @@ PredictedHider RhpPlanner::respond(int strategy, const PredictedHider& hider, co
     next.estimate.reset();
   }
   // The strategy's unseen action is Stay at its spot alone (a shortest path's first move
-  // elsewhere), so "at its spot" reads as that; under the paper's evasion rule the hider there
-  // stays hidden whatever it sees.
+  // elsewhere), so "at its spot" reads as that.
   const Action unseen = bank_.unseen_action(strategy, w.node_of(hider.pose.cell));
-  const bool stays = bank_.rules().evasion == EvasionRule::OnTheWay && unseen == Action::Stay;
-  const Action a = next.estimate && !stays ? evasive_action(w, hider.pose.cell, *next.estimate) : unseen;
+  const bool evade = next.estimate && evades(bank_.rules().evasion, unseen == Action::Stay);
+  const Action a = evade ? evasive_action(w, hider.pose.cell, *next.estimate) : unseen;
   next.pose = Grid::apply(hider.pose, a);
   return next;
 }
@@ -275,8 +274,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   const int n = bank_.size();
   const bool cdp_term = config_.influence && !ctx.critical.empty();
   const bool near_term = config_.influence && !ctx.critical.empty();
-  const bool swap_catches = bank_.rules().catch_rule == CatchRule::SameCellOrSwap;
-  const bool stay_at_spot = bank_.rules().evasion == EvasionRule::OnTheWay;
+  const CatchRule catch_rule = bank_.rules().catch_rule;
+  const EvasionRule evasion = bank_.rules().evasion;
   Plan plan;
 
   // Everything on node numbers: the same rules as predict() and the literal tree, without
@@ -330,9 +329,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     // is Stay) stays whatever it sees. The rule reads the strategy only through its unseen
     // action at this node, noted as asked, so sharing a search between strategies stays exact.
     Action a;
-    if (next.estimate >= 0 && stay_at_spot) {
+    if (next.estimate >= 0 && evasion == EvasionRule::OnTheWay) {
       const Action unseen = unseen_action(i, h.node);
-      a = unseen == Action::Stay ? unseen : evasive(h.node, next.estimate);
+      a = evades(evasion, unseen == Action::Stay) ? evasive(h.node, next.estimate) : unseen;
     } else {
       a = next.estimate >= 0 ? evasive(h.node, next.estimate) : unseen_action(i, h.node);
     }
@@ -611,7 +610,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           leaf_cdp = end.cdp;
           leaf_near = end.near;
         }
-        const bool swap = swap_catches & (h1.node == s_node);  // the hider steps onto the seeker's cell, a catch if the rules say so
+
         // The nine leaves as integer keys, task * 16 + action, or the action alone for a catch,
         // the least key being the best leaf: with lambda2 > 0 a leaf's value, lambda1 * cdp +
         // lambda2 * task, never decreases with its task (cdp is the same for all nine), and a
@@ -641,7 +640,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           for (Action a : kAllActions) {
             const bool legal_move = nbn[static_cast<std::size_t>(a)] >= 0;
             const int s1 = legal_move ? nbn[static_cast<std::size_t>(a)] : s_node;  // an illegal move reads a real node, and is dropped
-            const bool caught = (s1 == h1.node) | (swap & (s1 == h.node));
+            const bool caught = is_catch(catch_rule, s_node, s1, h.node, h1.node);
             const bool cone = leaf_near & vis.sees(h1.node, h1.heading, s1);  // the cone penalty
             const int task = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
             const int key = (caught ? 0 : task * 16) + static_cast<int>(a);
@@ -663,7 +662,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           for (Action a : kAllActions) {
             const int s1 = nbn[static_cast<std::size_t>(a)];
             if (s1 < 0) continue;
-            if (s1 == h1.node || (swap && s1 == h.node)) {
+            if (is_catch(catch_rule, s_node, s1, h.node, h1.node)) {
               consider(true, a, 0.0, pack(0, 0, 0, D, true), kEnd);
               continue;
             }
@@ -691,7 +690,7 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           const auto a = static_cast<Action>(std::countr_zero(moves));
           const int local1 = node.local + local_step[static_cast<std::size_t>(a)];
           const int s1 = nbn[static_cast<std::size_t>(a)];
-          if (s1 == h1.node || (swap_catches && s1 == h.node && h1.node == s_node)) {
+          if (is_catch(catch_rule, s_node, s1, h.node, h1.node)) {
             consider(true, a, 0.0, pack(0, 0, 0, d + 1, true), kEnd);
             continue;
           }

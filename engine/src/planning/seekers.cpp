@@ -62,6 +62,15 @@ Action PlanningSeeker::act(const SeekerObservation& obs, Rng& rng) {
 
 int PlanningSeeker::next_spot(const Cell& at, Rng& rng) {
   const Eigen::VectorXd bel = belief_.probabilities();
+  if (config_.explore_ties == ExploreTies::Order) {
+    // The rule the seeker had before ties were broken otherwise, exactly, so that the logs of
+    // games played with it replay: the first untried spot of the highest belief, every step.
+    int best = -1;
+    for (int i = 0; i < bank_.size(); ++i) {
+      if (!tried_[static_cast<std::size_t>(i)] && (best < 0 || bel(i) > bel(best))) best = i;
+    }
+    return best;
+  }
   double top = -1;
   for (int i = 0; i < bank_.size(); ++i) {
     if (!tried_[static_cast<std::size_t>(i)]) top = std::max(top, bel(i));
@@ -78,11 +87,8 @@ int PlanningSeeker::next_spot(const Cell& at, Rng& rng) {
 }
 
 int PlanningSeeker::choose_among(const std::vector<int>& tied, const Cell& at, Rng& rng) const {
-  switch (config_.explore_ties) {
-    case ExploreTies::Order: return tied.front();
-    case ExploreTies::Random:
-      return tied[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(tied.size()) - 1))];
-    case ExploreTies::Nearest: break;
+  if (config_.explore_ties == ExploreTies::Random) {
+    return tied[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(tied.size()) - 1))];
   }
   const World& w = bank_.world();
   int best = tied.front();

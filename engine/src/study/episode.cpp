@@ -19,7 +19,8 @@ std::string episode_design_json(const EpisodeDesign& d) {
                             {"starts", d.start.whole_map ? "map" : "spawn"},
                             {"min_start_distance", d.start.min_distance},
                             {"hider_switch", d.hider.switch_probability},
-                            {"hider_random", d.hider.random_moves}};
+                            {"hider_random", d.hider.random_moves},
+                            {"observation_noise", d.observation_noise}};
   return j.dump();
 }
 
@@ -53,8 +54,11 @@ EpisodeResult run_episode(const Environment& env, const std::string& method, int
   while (!match.over()) {
     SeekerObservation seen = match.seeker_observation();
     HiderObservation hider_seen = match.hider_observation();
-    if (seen.hider) seen.hider = observed_pose(world, rules, *seen.hider, seen.self.cell, noise);
-    if (hider_seen.seeker) hider_seen.seeker = observed_pose(world, rules, *hider_seen.seeker, hider_seen.self.cell, noise);
+    const double p = design.observation_noise;
+    if (seen.hider) seen.hider = observed_pose(world, p, *seen.hider, seen.self.cell, noise);
+    if (hider_seen.seeker) {
+      hider_seen.seeker = observed_pose(world, p, *hider_seen.seeker, hider_seen.self.cell, noise);
+    }
     const Action ha = hider.act(hider_seen);
     const auto t0 = std::chrono::steady_clock::now();
     const Action sa = seeker->act(seen, rng);

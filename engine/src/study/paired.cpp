@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -143,7 +144,13 @@ void describe(const std::vector<const std::vector<Pair>*>& strata, const Bootstr
   d.mean_baseline = sum_baseline / d.pairs;
   // From the integer sums, so the mean difference is the difference of the means exactly.
   d.mean_difference = (sum_method - sum_baseline) / d.pairs;
-  d.ci = stratified_bootstrap_mean_ci(differences, o);
+  // Resampling a stratum of one start can only give that start back: a stratum too small to
+  // vary makes the interval's width meaningless, so it is reported as unknown (NaN).
+  bool resamplable = true;
+  for (const auto& diff : differences) resamplable = resamplable && diff.size() >= 2;
+  d.ci = resamplable ? stratified_bootstrap_mean_ci(differences, o)
+                     : Interval{std::numeric_limits<double>::quiet_NaN(),
+                                std::numeric_limits<double>::quiet_NaN()};
   d.level = o.level;
 }
 
@@ -207,9 +214,10 @@ std::string ci_header(const std::vector<PairedDifference>& d) {
 // The columns both tables share, from "method - baseline" on.
 std::string comparison_cells(const PairedDifference& r) {
   std::ostringstream md;
+  const std::string ci =
+      std::isnan(r.ci.low) ? "n/a" : "[" + fixed2(r.ci.low) + ", " + fixed2(r.ci.high) + "]";
   md << r.method << " - " << r.baseline << " | " << r.pairs << " | " << fixed2(r.mean_difference)
-     << " | [" << fixed2(r.ci.low) << ", " << fixed2(r.ci.high) << "] | " << r.faster << " | "
-     << r.same << " | " << r.slower << " |\n";
+     << " | " << ci << " | " << r.faster << " | " << r.same << " | " << r.slower << " |\n";
   return md.str();
 }
 

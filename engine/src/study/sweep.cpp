@@ -69,8 +69,10 @@ const std::vector<std::pair<std::string, Setter>>& setters() {
        [](SweepSettings& s, const std::string& v) { s.rules.catch_rule = parse_catch_rule(v); }},
       {"evasion",
        [](SweepSettings& s, const std::string& v) { s.rules.evasion = parse_evasion_rule(v); }},
-      {"noise", [](SweepSettings& s,
-                   const std::string& v) { s.rules.observation_noise = number("noise", v, 0, 1); }},
+      {"noise",
+       [](SweepSettings& s, const std::string& v) {
+         s.design.observation_noise = number("noise", v, 0, 1);
+       }},
       {"likelihood",
        [](SweepSettings& s, const std::string& v) {
          if (v != "state" && v != "action") throw bad_value("likelihood", v, "state or action");
@@ -178,6 +180,17 @@ SweepSpec default_sweep_spec() {
 std::string SweepCell::column_label() const { return join(grid_values, "/"); }
 
 std::vector<SweepCell> make_sweep_cells(const SweepSpec& spec, const SweepSettings& base) {
+  // An axis given twice, or both crossed and varied, would set one choice twice and label the
+  // cell with a value it does not run.
+  std::set<std::string> named;
+  for (const auto* list : {&spec.grid, &spec.vary}) {
+    for (const SweepAxis& axis : *list) {
+      if (!named.insert(axis.name).second) {
+        throw std::invalid_argument("sweep axis " + axis.name +
+                                    " given twice (in --grid and --vary together)");
+      }
+    }
+  }
   // The grid's combinations, the first axis slowest.
   std::vector<std::vector<std::string>> combos{{}};
   for (const SweepAxis& axis : spec.grid) {
@@ -377,8 +390,10 @@ std::string sweep_md(const SweepSpec& spec, const std::vector<SweepCell>& cells,
         }
         const PairedDifference& d = r->paired;
         const bool sig = d.ci.low > 0 || d.ci.high < 0;
-        const std::string v = fixed(d.mean_difference, 1) + " [" + fixed(d.ci.low, 1) + ", " +
-                              fixed(d.ci.high, 1) + "]";
+        const std::string ci = std::isnan(d.ci.low)
+                                   ? "n/a"
+                                   : "[" + fixed(d.ci.low, 1) + ", " + fixed(d.ci.high, 1) + "]";
+        const std::string v = fixed(d.mean_difference, 1) + " " + ci;
         md << ' ' << (sig ? "**" + v + "**" : v) << " |";
       }
       md << "\n";

@@ -16,12 +16,12 @@
 //   - evasion: "if the hider were to spot the seeker while navigating to a pre-defined
 //     location, the behavior tree would enable the hider to perform a fixed evasive
 //     maneuver" (IV.A): only on the way; a hider at its spot stays hidden.
-//   - observations: exact, like the project's; noise is an option of either set.
 //
-// Observation noise stands in for the paper's estimated poses ("the estimated position of the
-// seeker by the hider", IV.B; the seeker's pinhole-camera estimate of the hider). Our model,
-// since the paper gives none: with probability `observation_noise`, an observed pose's cell is
-// replaced by one of its legal neighbours, drawn uniformly, and the heading is kept.
+// Observations are exact under both sets. Noise, standing in for the paper's estimated poses
+// ("the estimated position of the seeker by the hider", IV.B; the seeker's pinhole-camera
+// estimate of the hider), is a property of the simulated sensors, so it belongs to a study's
+// design (EpisodeDesign::observation_noise) and applies under either set; observed_pose below
+// is its model.
 
 #include <optional>
 #include <string>
@@ -56,7 +56,8 @@ struct Rules {
   // that is not set keeps the map's.
   std::optional<double> view_angle_degrees;
   std::optional<double> view_range_cells;
-  double observation_noise = 0;  // per observed pose, in [0, 1]
+  // The view acts through Environment::build (the world's visibility); a Match or PolicyBank
+  // built by hand reads only the catch and evasion rules.
   friend bool operator==(const Rules&, const Rules&) = default;
 };
 
@@ -77,17 +78,25 @@ EvasionRule parse_evasion_rule(std::string_view name);
 // The field of view under the rules: the map's, with the parts the rules set replaced.
 FieldOfView view_under(const Rules& rules, const FieldOfView& map_view);
 
-// Is it a catch when the seeker moves s0 -> s1 and the hider h0 -> h1 in the same step?
-inline bool is_catch(CatchRule rule, Cell s0, Cell s1, Cell h0, Cell h1) {
-  return s1 == h1 || (rule == CatchRule::SameCellOrSwap && s1 == h0 && h1 == s0);
+// Is it a catch when the seeker moves s0 -> s1 and the hider h0 -> h1 in the same step? On
+// cells (the match) or on node numbers (the planner's inner loops): the one catch rule for both.
+template <typename Place>
+constexpr bool is_catch(CatchRule rule, Place s0, Place s1, Place h0, Place h1) {
+  return (s1 == h1) | ((rule == CatchRule::SameCellOrSwap) & (s1 == h0) & (h1 == s0));
 }
 
-// An observed pose as a sensor with the rules' noise reports it: the true pose, or with
-// probability `observation_noise` its cell moved to a legal neighbour drawn uniformly (the
-// heading kept), never to `observer`, the observer's own cell (a sensor does not report the
-// other on top of itself). Draws from `rng` only when the noise is above 0.
-Pose observed_pose(const World& world, const Rules& rules, const Pose& truth, Cell observer,
-                   Rng& rng);
+// Does a hider that sees the seeker (or still stands in the cone where it last saw it) evade,
+// given whether it is at its spot? The behaviour trees and the planner's model of them both ask
+// this, so the rule is written here once.
+constexpr bool evades(EvasionRule rule, bool at_spot) {
+  return rule == EvasionRule::Anywhere || !at_spot;
+}
+
+// An observed pose as a sensor with noise `noise` reports it (our model; the paper gives none):
+// the true pose, or with probability `noise` its cell moved to a legal neighbour drawn
+// uniformly (the heading kept), never to `observer`, the observer's own cell (a sensor does not
+// report the other on top of itself). Draws from `rng` only when the noise is above 0.
+Pose observed_pose(const World& world, double noise, const Pose& truth, Cell observer, Rng& rng);
 
 // The rules as a JSON object (text), for the settings files of a study.
 std::string rules_json(const Rules& rules);

@@ -21,8 +21,8 @@
 // The hider keeps evading until its cell is out of that estimated field of view, then resumes.
 //
 // Under the paper's evasion rule (EvasionRule::OnTheWay, rules.hpp) the hider evades only
-// "while navigating to a pre-defined location": the "stay hidden" sequence comes before
-// "evade", so a hider at its spot stays there whatever it sees.
+// "while navigating to a pre-defined location": the evade condition also asks that it is away
+// from its spot (evades()), so a hider at its spot stays hidden whatever it sees.
 
 #include <memory>
 #include <string>

@@ -75,15 +75,14 @@ class PolicyBank {
   // `seeker` facing `heading`: the same for every strategy. A hider evades only from a seeker it
   // sees, or remembers while that pose still sees it, so from within the view range; the bank
   // keeps the step for every seeker cell whose row and column are within the range of the
-  // hider's and within the range (the disk in a square of (2R + 1)^2 cells per hider node, R the
-  // range rounded down), so that the planner reads it instead of computing it; any other it
-  // computes.
+  // hider's and within the range (the disk in a rectangle of (2R + 1)^2 cells per hider node,
+  // R the range rounded down, each side cut to what the grid can hold), so that the planner
+  // reads it instead of computing it; any other it computes.
   Action evasive_step(int hider, int seeker, Heading heading) const {
-    if (evasion_reach_ >= 0) {
+    if (evasion_reach_rows_ >= 0) {
       const Cell h = world_->cell_of(hider), s = world_->cell_of(seeker);
-      const int side = 2 * evasion_reach_ + 1;
-      const int dr = s.row - h.row + evasion_reach_, dc = s.col - h.col + evasion_reach_;
-      if (dr >= 0 && dr < side && dc >= 0 && dc < side) {
+      const int dr = s.row - h.row + evasion_reach_rows_, dc = s.col - h.col + evasion_reach_cols_;
+      if (dr >= 0 && dr <= 2 * evasion_reach_rows_ && dc >= 0 && dc <= 2 * evasion_reach_cols_) {
         const Action a = evasion_[evasion_index(hider, dr, dc, heading)];
         if (a != kNoEvasion) return a;
       }
@@ -102,15 +101,19 @@ class PolicyBank {
   Table log_action_;
   std::vector<Action> unseen_;
   static constexpr Action kNoEvasion = static_cast<Action>(kActionCount);  // not in the table
-  // The place in evasion_ of a hider node, a seeker cell (row and column in its square) and a heading.
+  // The place in evasion_ of a hider node, a seeker cell (row and column in its rectangle) and a heading.
   std::size_t evasion_index(int hider, int row, int col, Heading heading) const {
-    const auto side = static_cast<std::size_t>(2 * evasion_reach_ + 1);
-    return ((static_cast<std::size_t>(hider) * side + static_cast<std::size_t>(row)) * side + static_cast<std::size_t>(col)) *
+    const auto rows = static_cast<std::size_t>(2 * evasion_reach_rows_ + 1);
+    const auto cols = static_cast<std::size_t>(2 * evasion_reach_cols_ + 1);
+    return ((static_cast<std::size_t>(hider) * rows + static_cast<std::size_t>(row)) * cols + static_cast<std::size_t>(col)) *
                kHeadingCount +
            static_cast<std::size_t>(heading);
   }
-  int evasion_reach_ = -1;       // R of evasive_step's table, -1 without one
-  std::vector<Action> evasion_;  // per hider node, seeker cell of its square and heading
+  // The table's reach in rows and in columns: R, or less where the grid is smaller; -1 without
+  // a table.
+  int evasion_reach_rows_ = -1;
+  int evasion_reach_cols_ = -1;
+  std::vector<Action> evasion_;  // per hider node, seeker cell of its rectangle and heading
 };
 
 }  // namespace cdp

@@ -39,7 +39,7 @@ enum class SearchKind { Merged, Tree };
 enum class ExploreTies {
   Nearest,  // the nearest by path from the seeker, then the first in the map's order
   Random,   // drawn uniformly, from the seeker's generator
-  Order,    // the first in the map's order
+  Order,    // the first in the map's order, chosen anew every step (the rule before these)
 };
 std::string_view explore_ties_name(ExploreTies t);  // "nearest", "random", "order"
 // Throws std::invalid_argument naming the value and the choices.
@@ -66,7 +66,8 @@ class PlanningSeeker final : public SeekerController {
   Action explore(const Cell& at, Rng& rng);
   // The spot to explore towards: the current target while it is untried and still among the
   // most likely, else the most likely untried spot, ties broken as config_.explore_ties says
-  // (so a drawn target is kept until reached); -1 when every spot was tried.
+  // (so a drawn target is kept until reached); with Order, the first most likely untried spot
+  // every step. -1 when every spot was tried.
   int next_spot(const Cell& at, Rng& rng);
   int choose_among(const std::vector<int>& tied, const Cell& at, Rng& rng) const;
   const PolicyBank& bank_;

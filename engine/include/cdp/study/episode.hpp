@@ -1,9 +1,9 @@
 #pragma once
 // One episode of the paper's simulation study (IV.C): a simulated hider following one strategy
 // of the bank against one seeker method, from seeded random starts, until the catch or the step
-// limit. The rules (catch, evasion, view, observation noise) are the environment's
-// (env.rules()); how starts are drawn and how the simulated hider departs from the bank are the
-// study's design (EpisodeDesign).
+// limit. The rules (catch, evasion, view) are the environment's (env.rules()); how starts are
+// drawn, how the simulated hider departs from the bank and how noisy the simulated sensors are
+// is the study's design (EpisodeDesign).
 
 #include <cstdint>
 #include <functional>
@@ -23,6 +23,9 @@ struct EpisodeDesign {
   int step_limit = kPaperStepLimit;
   StartRule start;   // the game's own rule by default; a study draws over the whole map
   HiderModel hider;  // the paper's hider by default: one strategy of the bank, exactly
+  // The simulated sensors: the probability that an observed pose is one cell off, for both
+  // sides (observed_pose, rules.hpp). 0: exact, as in the paper's simulation.
+  double observation_noise = 0;
   friend bool operator==(const EpisodeDesign&, const EpisodeDesign&) = default;
 };
 

@@ -56,8 +56,10 @@ struct PairedDifference {
   double mean_method = 0, mean_baseline = 0;  // mean steps over the pairs
   // Mean of (method steps - baseline steps) over the pairs; negative: the method catches sooner.
   double mean_difference = 0;
-  Interval ci;          // bootstrap interval of mean_difference; pooled: stratified by strategy
-  double level = 0.95;  // the interval's level, BootstrapOptions::level
+  // Bootstrap interval of mean_difference; pooled: stratified by strategy. NaN at both ends
+  // when a strategy has fewer than 2 pairs (one start resamples only to itself).
+  Interval ci;
+  double level = 0.95;                   // the interval's level, BootstrapOptions::level
   int faster = 0, same = 0, slower = 0;  // pairs where the method caught sooner / same step / later
 };
 

@@ -99,6 +99,8 @@ struct SweepCell {
 // Every grid combination (the first axis slowest) with "base", then with each value of each
 // vary axis in order. Values of a vary axis equal to the base's own are skipped (they would
 // repeat "base"). Ids count from 0 in this order.
+// Throws std::invalid_argument naming the axis when one is given twice, in grid and vary
+// together.
 std::vector<SweepCell> make_sweep_cells(const SweepSpec& spec, const SweepSettings& base);
 
 // One cell on one map: the paired comparison and what explains it.
