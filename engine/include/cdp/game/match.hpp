@@ -43,9 +43,9 @@ struct SeekerObservation {
 
 // Where the two sides start. The game's own rule (the default, what the server plays): each
 // on a cell of its spawn area. A study may draw from the whole playable area instead and keep
-// the two a path distance apart (the paper varies "starting locations on the map for both the
-// hider and the seeker"). Either way the two cells are distinct and the two poses out of each
-// other's view, so that no game is decided by its first frame.
+// the two a path distance apart, so that its episodes are not replicates of one scenario (the
+// paper does not say how its study's episodes start). Either way the two cells are distinct
+// and the two poses out of each other's view, so that no game is decided by its first frame.
 struct StartRule {
   bool whole_map = false;  // every playable cell, not the spawn areas
   int min_distance = 0;    // the least shortest-path distance between the two cells, in steps
