@@ -285,8 +285,16 @@ TEST_P(TreeAndMerged, SamePlanUnderThePapersRules) {
     for (int k = 0; k < 500 / kScale; ++k) {
       Situation s = random_situation(w, n, rng);
       if (k % 3 == 0) {
+        // The hider on a spot, the seeker somewhere it sees (when it sees any other cell).
         const int i = static_cast<int>(rng.uniform_int(0, n - 1));
         s.hider.cell = env.bank->strategy(i).spot().cell;
+        std::vector<int> seen;
+        for (int v = 0; v < w.node_count(); ++v) {
+          if (w.cell_of(v) != s.hider.cell && w.sees(s.hider, w.cell_of(v))) seen.push_back(v);
+        }
+        if (!seen.empty()) {
+          s.seeker.cell = w.cell_of(seen[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(seen.size()) - 1))]);
+        }
         if (s.seeker.cell == s.hider.cell) continue;
         at_spot += w.sees(s.hider, s.seeker.cell);
       }
@@ -301,8 +309,9 @@ TEST_P(TreeAndMerged, SamePlanUnderThePapersRules) {
       }
     }
   }
-  EXPECT_GT(at_spot, 20);  // the rule was exercised
-  EXPECT_GT(swaps, 20);
+  // The rules were exercised (a tenth of the situations under the sanitizers).
+  EXPECT_GT(at_spot, 20 / kScale);
+  EXPECT_GT(swaps, 20 / kScale);
   EXPECT_GT(compared, 1000 / kScale);
 }
 
