@@ -23,25 +23,29 @@ const json& config_field(const json& obj, const std::string& path, const char* k
 
 int config_int(const json& obj, const std::string& path, const char* key) {
   const json& v = config_field(obj, path, key);
-  if (!v.is_number_integer()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be an integer");
+  if (!v.is_number_integer())
+    throw ReplayError("config_json: \"" + path + "." + key + "\" must be an integer");
   return v.get<int>();
 }
 
 double config_number(const json& obj, const std::string& path, const char* key) {
   const json& v = config_field(obj, path, key);
-  if (!v.is_number()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be a number");
+  if (!v.is_number())
+    throw ReplayError("config_json: \"" + path + "." + key + "\" must be a number");
   return v.get<double>();
 }
 
 bool config_bool(const json& obj, const std::string& path, const char* key) {
   const json& v = config_field(obj, path, key);
-  if (!v.is_boolean()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be true or false");
+  if (!v.is_boolean())
+    throw ReplayError("config_json: \"" + path + "." + key + "\" must be true or false");
   return v.get<bool>();
 }
 
 std::string config_string(const json& obj, const std::string& path, const char* key) {
   const json& v = config_field(obj, path, key);
-  if (!v.is_string()) throw ReplayError("config_json: \"" + path + "." + key + "\" must be a string");
+  if (!v.is_string())
+    throw ReplayError("config_json: \"" + path + "." + key + "\" must be a string");
   return v.get<std::string>();
 }
 
@@ -63,8 +67,8 @@ std::optional<Action> logged_action(const std::string& name, const std::string& 
 
 // What the server sent the hider after a step (Room::state_message, with the layout shown): the
 // playable cells of its cone and the seeker's pose only when the engine says the hider sees it.
-StateMessage hider_state(const World& world, const Pose& hider, const Pose& seeker, int step, int step_limit,
-                         const std::string& status) {
+StateMessage hider_state(const World& world, const Pose& hider, const Pose& seeker, int step,
+                         int step_limit, const std::string& status) {
   StateMessage m;
   m.step = step;
   m.step_limit = step_limit;
@@ -102,7 +106,8 @@ SeekerConfig parse_seeker_config(const std::string& config_json) {
   } else if (likelihood == likelihood_name(Likelihood::Action)) {
     c.belief.likelihood = Likelihood::Action;
   } else {
-    throw ReplayError("config_json: \"belief.likelihood\" must be state or action, not \"" + likelihood + "\"");
+    throw ReplayError("config_json: \"belief.likelihood\" must be state or action, not \"" +
+                      likelihood + "\"");
   }
   c.belief.floor = config_number(belief, "belief", "floor");
   c.belief.switching = config_number(belief, "belief", "switching");
@@ -132,7 +137,8 @@ int Replay::clamp_frame(int frame, int frame_count) {
   return frame < 0 ? 0 : (frame >= frame_count ? frame_count - 1 : frame);
 }
 
-Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std::filesystem::path& maps_dir)
+Replay::Replay(const std::filesystem::path& db, std::int64_t session,
+               const std::filesystem::path& maps_dir)
     : session_(session) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(db, ec))
@@ -150,14 +156,16 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
   if (!found) {
     std::string ids;
     for (const auto& s : sessions) ids += (ids.empty() ? "" : ", ") + std::to_string(s.id);
-    throw ReplayError("the session log " + db.string() + " has no session " + std::to_string(session) +
+    throw ReplayError("the session log " + db.string() + " has no session " +
+                      std::to_string(session) +
                       (ids.empty() ? " (it has none)" : " (it has " + ids + ")"));
   }
   const std::vector<server::StepRecord> records = log->steps(session);
   const server::SessionInfo& info = found->info;
   outcome_ = found->outcome.value_or("not ended");
   title_ = "session " + std::to_string(session) + ": " + info.map + ", " + info.method + ", " +
-           info.hider_kind + " hider" + (info.strategy_asked.empty() ? "" : " (" + info.strategy_asked + ")") +
+           info.hider_kind + " hider" +
+           (info.strategy_asked.empty() ? "" : " (" + info.strategy_asked + ")") +
            (info.participant.empty() ? "" : ", participant " + info.participant) + ", seed " +
            std::to_string(info.seed) + ", " + outcome_;
 
@@ -165,14 +173,18 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
   try {
     env = Environment::build(load_map_file(resolve_map(info.map, maps_dir)));
   } catch (const std::exception& e) {
-    throw ReplayError("session " + std::to_string(session) + " was played on the map \"" + info.map +
-                      "\", which cannot be loaded: " + e.what());
+    throw ReplayError("session " + std::to_string(session) + " was played on the map \"" +
+                      info.map + "\", which cannot be loaded: " + e.what());
   }
   bool known_method = false;
   for (const auto& m : seeker_methods()) known_method = known_method || m == info.method;
-  if (!known_method) throw ReplayError("session " + std::to_string(session) + " has the unknown method \"" + info.method + "\"");
+  if (!known_method)
+    throw ReplayError("session " + std::to_string(session) + " has the unknown method \"" +
+                      info.method + "\"");
   const SeekerConfig config = parse_seeker_config(info.config_json);
-  if (info.step_limit < 1) throw ReplayError("session " + std::to_string(session) + " has the step limit " + std::to_string(info.step_limit));
+  if (info.step_limit < 1)
+    throw ReplayError("session " + std::to_string(session) + " has the step limit " +
+                      std::to_string(info.step_limit));
 
   // The base snapshot: what the inspector's welcome and cdp_map carried.
   base_.role = Role::Inspector;
@@ -200,7 +212,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
     std::vector<std::pair<std::string, double>> b;
     if (const Belief* bel = seeker->belief()) {
       const Eigen::VectorXd p = bel->probabilities();
-      for (std::size_t i = 0; i < n; ++i) b.emplace_back(base_.strategies[i], p(static_cast<Eigen::Index>(i)));
+      for (std::size_t i = 0; i < n; ++i)
+        b.emplace_back(base_.strategies[i], p(static_cast<Eigen::Index>(i)));
     }
     return b;
   };
@@ -222,8 +235,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
   start.inspect.mode = "start";
   start.inspect.status = records.empty() ? "waiting" : "running";
   start.inspect.plan = nullptr;
-  start.state = hider_state(*env->world, start.inspect.hider, start.inspect.seeker, 0, info.step_limit,
-                            start.inspect.status);
+  start.state = hider_state(*env->world, start.inspect.hider, start.inspect.seeker, 0,
+                            info.step_limit, start.inspect.status);
   steps_.push_back(std::move(start));
 
   int expected = 1;
@@ -233,17 +246,20 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
                         " follows step " + std::to_string(expected - 1));
     ++expected;
     const Pose hider = logged_pose(r.hider_row, r.hider_col, r.hider_heading, "hider", r.step);
-    const Pose seeker_pose = logged_pose(r.seeker_row, r.seeker_col, r.seeker_heading, "seeker", r.step);
+    const Pose seeker_pose =
+        logged_pose(r.seeker_row, r.seeker_col, r.seeker_heading, "seeker", r.step);
     for (const Pose& p : {hider, seeker_pose}) {
       if (!env->world->playable(p.cell))
-        throw ReplayError("step " + std::to_string(r.step) + ": the cell [" + std::to_string(p.cell.row) + "," +
-                          std::to_string(p.cell.col) + "] is not playable on " + info.map);
+        throw ReplayError("step " + std::to_string(r.step) + ": the cell [" +
+                          std::to_string(p.cell.row) + "," + std::to_string(p.cell.col) +
+                          "] is not playable on " + info.map);
     }
     const auto hider_action = logged_action(r.hider_action, "hider action", r.step);
     const auto seeker_action = logged_action(r.seeker_action, "seeker action", r.step);
     if (r.belief.size() != n)
-      throw ReplayError("step " + std::to_string(r.step) + ": the belief has " + std::to_string(r.belief.size()) +
-                        " entries, the map's bank " + std::to_string(n));
+      throw ReplayError("step " + std::to_string(r.step) + ": the belief has " +
+                        std::to_string(r.belief.size()) + " entries, the map's bank " +
+                        std::to_string(n));
 
     ReplayStep s;
     s.inspect.step = r.step;
@@ -255,25 +271,30 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
     s.inspect.hider_action = hider_action;
     s.inspect.seeker_action = seeker_action;
     if (!r.hider_input.empty()) s.inspect.hider_input = r.hider_input;
-    for (std::size_t i = 0; i < n; ++i) s.inspect.belief.emplace_back(base_.strategies[i], r.belief[i]);
+    for (std::size_t i = 0; i < n; ++i)
+      s.inspect.belief.emplace_back(base_.strategies[i], r.belief[i]);
     s.inspect.mode = r.seeker_mode;
     s.inspect.planning_ms = r.planning_ms;
     s.inspect.overrun = info.step_period_ms > 0 && r.planning_ms > info.step_period_ms;
     s.inspect.plan = nullptr;
     s.inspect.status = (found->outcome && r.step == found->steps) ? "ended" : "running";
-    s.state = hider_state(*env->world, hider, seeker_pose, r.step, info.step_limit, s.inspect.status);
+    s.state =
+        hider_state(*env->world, hider, seeker_pose, r.step, info.step_limit, s.inspect.status);
     if (s.state.seeker.has_value() != r.hider_sees_seeker)
-      diverge(r.step, "the log says the hider " + std::string(r.hider_sees_seeker ? "saw" : "did not see") +
+      diverge(r.step, "the log says the hider " +
+                          std::string(r.hider_sees_seeker ? "saw" : "did not see") +
                           " the seeker, the map says otherwise");
 
     if (!diverged_at_ && !match.over()) {
       const Action a = seeker->act(match.seeker_observation(), rng);
       const std::string mode(seeker->last_mode());
       if (seeker_action && a != *seeker_action) {
-        diverge(r.step, "the replayed seeker chose " + std::string(action_name(a)) + ", the log " + r.seeker_action);
+        diverge(r.step, "the replayed seeker chose " + std::string(action_name(a)) + ", the log " +
+                            r.seeker_action);
       } else if (mode != r.seeker_mode) {
         diverge(r.step, "the replayed seeker decided by " + mode + ", the log by " + r.seeker_mode);
-      } else if (!hider_action || !env->world->grid().is_legal(match.state().hider.cell, *hider_action)) {
+      } else if (!hider_action ||
+                 !env->world->grid().is_legal(match.state().hider.cell, *hider_action)) {
         diverge(r.step, "the logged hider action \"" + r.hider_action + "\" is not legal there");
       } else {
         match.step(*hider_action, a);
@@ -284,7 +305,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session, const std:
         if (match.state().hider != hider || match.state().seeker != seeker_pose) {
           diverge(r.step, "the replayed poses differ from the logged ones");
         } else if (worst > 1e-9) {
-          diverge(r.step, "the replayed belief differs from the logged one by " + std::to_string(worst));
+          diverge(r.step,
+                  "the replayed belief differs from the logged one by " + std::to_string(worst));
         } else if (const Plan* plan = seeker->last_plan(); plan && mode == "plan") {
           const auto view = server::parse_plan(server::plan_json(*plan, *env->bank));
           if (view) {

@@ -1,9 +1,10 @@
 #pragma once
 // The game's rules, and the one authoritative step. Both sides move at once; the seeker catches
 // the hider when both end a step on one cell or, under the project's rules, when they swap
-// cells (they would have passed through each other). The game ends with a catch or at the step limit (100 in the paper).
-// After each step each side observes the other's pose only when it is in its own field of view.
-// Where the paper leaves a rule open, Rules (rules.hpp) decides; the catch is one of those.
+// cells (they would have passed through each other). The game ends with a catch or at the step
+// limit (100 in the paper). After each step each side observes the other's pose only when it is in
+// its own field of view. Where the paper leaves a rule open, Rules (rules.hpp) decides; the catch
+// is one of those.
 
 #include <memory>
 #include <optional>
@@ -59,12 +60,13 @@ std::pair<Pose, Pose> draw_start(const World& world, Rng& rng, const StartRule& 
 class Match {
  public:
   // Precondition: both poses on playable cells, distinct cells, step_limit > 0.
-  Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit = kPaperStepLimit,
-        const Rules& rules = {});
+  Match(std::shared_ptr<const World> world, Pose hider, Pose seeker,
+        int step_limit = kPaperStepLimit, const Rules& rules = {});
 
   // A match from draw_start's poses.
-  static Match random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit = kPaperStepLimit,
-                            const Rules& rules = {}, const StartRule& start = {});
+  static Match random_start(std::shared_ptr<const World> world, Rng& rng,
+                            int step_limit = kPaperStepLimit, const Rules& rules = {},
+                            const StartRule& start = {});
 
   // Plays one step. Throws std::invalid_argument when the game is over or an action is illegal
   // from its mover's cell; a caller with outside input checks is_legal first.

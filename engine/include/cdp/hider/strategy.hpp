@@ -46,12 +46,15 @@ void update_memory(const World& world, const HiderObservation& obs, HiderMemory&
 class HiderStrategy {
  public:
   // Precondition: spot is an index into world->map().hiding_spots.
-  HiderStrategy(std::shared_ptr<const World> world, int spot, EvasionRule evasion = EvasionRule::Anywhere);
+  HiderStrategy(std::shared_ptr<const World> world, int spot,
+                EvasionRule evasion = EvasionRule::Anywhere);
 
   int spot_index() const { return spot_; }
   EvasionRule evasion() const { return evasion_; }
   const World& world() const { return *world_; }
-  const HidingSpot& spot() const { return world_->map().hiding_spots[static_cast<std::size_t>(spot_)]; }
+  const HidingSpot& spot() const {
+    return world_->map().hiding_spots[static_cast<std::size_t>(spot_)];
+  }
   const std::string& name() const { return spot().name; }
   const BehaviorNode& tree() const { return *tree_; }
 
@@ -96,7 +99,8 @@ class SimulatedHider {
   explicit SimulatedHider(HiderStrategy strategy) : strategies_{std::move(strategy)}, rng_(0) {}
   // A hider that starts with strategies[start] and departs from it as `model` says, drawing
   // from its own generator (seeded here), so that its choices do not depend on the seeker's.
-  SimulatedHider(std::vector<HiderStrategy> strategies, int start, const HiderModel& model, std::uint64_t seed);
+  SimulatedHider(std::vector<HiderStrategy> strategies, int start, const HiderModel& model,
+                 std::uint64_t seed);
 
   Action act(const HiderObservation& obs);
   const HiderStrategy& strategy() const { return strategies_[static_cast<std::size_t>(current_)]; }

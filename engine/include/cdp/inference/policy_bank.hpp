@@ -18,7 +18,6 @@
 // visitation tables for the belief.
 
 #include <Eigen/Core>
-
 #include <memory>
 #include <vector>
 
@@ -52,7 +51,9 @@ class PolicyBank {
   const Rules& rules() const { return config_.rules; }
 
   // The row index of a hider pose in the tables: node * 8 + heading.
-  int state_index(const Pose& p) const { return world_->node_of(p.cell) * kHeadingCount + static_cast<int>(p.heading); }
+  int state_index(const Pose& p) const {
+    return world_->node_of(p.cell) * kHeadingCount + static_cast<int>(p.heading);
+  }
 
   // log P(s | pi_i) for every strategy i: one row of the visitation table.
   Eigen::VectorXd log_state_likelihood(const Pose& hider) const {
@@ -67,7 +68,8 @@ class PolicyBank {
   // What strategy i does on a node when it neither sees the seeker nor remembers one (Eq. 1's
   // input), precomputed from the trees.
   Action unseen_action(int strategy, int node) const {
-    return unseen_[static_cast<std::size_t>(strategy) * static_cast<std::size_t>(world_->node_count()) +
+    return unseen_[static_cast<std::size_t>(strategy) *
+                       static_cast<std::size_t>(world_->node_count()) +
                    static_cast<std::size_t>(node)];
   }
 
@@ -101,11 +103,13 @@ class PolicyBank {
   Table log_action_;
   std::vector<Action> unseen_;
   static constexpr Action kNoEvasion = static_cast<Action>(kActionCount);  // not in the table
-  // The place in evasion_ of a hider node, a seeker cell (row and column in its rectangle) and a heading.
+  // The place in evasion_ of a hider node, a seeker cell (row and column in its rectangle) and a
+  // heading.
   std::size_t evasion_index(int hider, int row, int col, Heading heading) const {
     const auto rows = static_cast<std::size_t>(2 * evasion_reach_rows_ + 1);
     const auto cols = static_cast<std::size_t>(2 * evasion_reach_cols_ + 1);
-    return ((static_cast<std::size_t>(hider) * rows + static_cast<std::size_t>(row)) * cols + static_cast<std::size_t>(col)) *
+    return ((static_cast<std::size_t>(hider) * rows + static_cast<std::size_t>(row)) * cols +
+            static_cast<std::size_t>(col)) *
                kHeadingCount +
            static_cast<std::size_t>(heading);
   }

@@ -74,11 +74,11 @@ class PlanningSeeker final : public SeekerController {
   RhpPlanner planner_;
   SeekerConfig config_;
   Belief belief_;
-  std::optional<Pose> previous_;   // the hider's pose at the last step, if it was seen then
+  std::optional<Pose> previous_;  // the hider's pose at the last step, if it was seen then
   int last_seen_step_ = -1000;
   std::vector<Action> queue_;
-  std::vector<bool> tried_;        // spots reached without finding the hider
-  int target_ = -1;                // the spot the exploration is heading for
+  std::vector<bool> tried_;  // spots reached without finding the hider
+  int target_ = -1;          // the spot the exploration is heading for
   Plan plan_;
   bool planned_ = false;
   std::string_view mode_ = "explore";
@@ -109,7 +109,7 @@ inline const std::vector<std::string>& seeker_methods() {
 }
 
 // Makes a seeker by method name; throws std::invalid_argument naming the value and the choices.
-std::unique_ptr<SeekerController> make_seeker(const std::string& method, const PolicyBank& bank, const CdpMap& cdp,
-                                              const SeekerConfig& config = {});
+std::unique_ptr<SeekerController> make_seeker(const std::string& method, const PolicyBank& bank,
+                                              const CdpMap& cdp, const SeekerConfig& config = {});
 
 }  // namespace cdp
