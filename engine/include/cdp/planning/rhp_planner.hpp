@@ -59,6 +59,11 @@ struct RhpConfig {
   double cost_offset = 1.0;     // added before dividing by the belief
   bool influence = true;        // false: Baseline 2, distance only
   int alternatives = 3;         // other first actions the returned tree keeps, best first
+  // The `cdp-watch` extension (ours, not the paper's; docs/method.md, "cdp-watch"). Off for
+  // `cdp` and `distance`, which stay Eq. 2 and Baseline 2 exactly.
+  bool watch = false;
+  double lambda_watch = 1.0;      // lambda3, per nat of the belief's entropy left after each step
+  double intercept_belief = 0.9;  // a strategy at least this likely is planned against by interception
 };
 
 // The integer parts of one branch's cost, and its value lambda1 * cdp + lambda2 * task.
@@ -69,6 +74,10 @@ struct CostParts {
   int end_depth = 0;      // D, or the depth of the predicted catch
   bool caught = false;
   double value = 0;       // 0 for a catch
+  // cdp-watch only (0 and false otherwise):
+  int watch_steps = 0;     // predicted steps on which the seeker sees the hider while the hider does not see it
+  int entropy = 0;         // the belief's entropy after each step's predicted observation, summed, in milli-nats
+  bool intercept = false;  // the end distance is the time to intercept the strategy's predicted path
 };
 
 // The hider as the planner predicts it: its pose and the seeker pose it remembers.
@@ -97,6 +106,9 @@ struct PlanNode {
   CostParts parts;                 // the chosen strategy's best branch below this node
   double cost = 0;                 // its C_pi
   bool chosen = false;             // on the chosen path
+  // cdp-watch: the predicted observation of this step under the chosen strategy.
+  bool watched = false;            // the seeker sees the hider here while the hider does not see it
+  double entropy_after = 0;        // the belief's entropy (nats) after that observation alone
 };
 
 struct Plan {
