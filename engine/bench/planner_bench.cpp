@@ -4,7 +4,8 @@
 //   build/bin/cdp-bench --benchmark_filter=Plan/crossroad/D5
 //
 // Plan/<map>/D<horizon>/<search>: one planning decision (RhpPlanner::search_merged or the literal
-// tree of Alg. 1, search_tree) in situations where the seeker sees the hider, the only ones in
+// tree of Alg. 1, search_tree; `watch` is cdp-watch's search, search_merged with the watch terms)
+// in situations where the seeker sees the hider, the only ones in
 // which the seeker plans. 64 situations per map, drawn once from a fixed seed, with random
 // beliefs; the benchmark cycles through them. The literal tree at D = 8 is left out: 9^8 = 43
 // million leaves per strategy take seconds per decision (see docs/performance.md).
@@ -57,15 +58,18 @@ void register_map(const std::filesystem::path& file) {
   // Shared by this map's planning benchmarks, built on first use.
   auto env = std::make_shared<std::shared_ptr<const Environment>>();
   for (int horizon : {3, 5, 8}) {
-    for (const char* search : {"merged", "tree"}) {
+    for (const char* search : {"merged", "tree", "watch"}) {
       const bool tree = std::string(search) == "tree";
-      if (tree && horizon > 5) continue;
+      const bool watch = std::string(search) == "watch";
+      if ((tree || watch) && horizon > 5) continue;
       const std::string bench = "Plan/" + name + "/D" + std::to_string(horizon) + "/" + search;
-      benchmark::RegisterBenchmark(bench.c_str(), [file, env, horizon, tree](benchmark::State& state) {
+      benchmark::RegisterBenchmark(bench.c_str(), [file, env, horizon, tree,
+                                                   watch](benchmark::State& state) {
         if (!*env) *env = Environment::build(load_map_file(file));
         const Environment& e = **env;
         RhpConfig config;
         config.horizon = horizon;
+        config.watch = watch;
         const RhpPlanner planner(*e.bank, *e.cdp, config);
         const auto situations = planning_situations(e, 64, 7);
         std::size_t k = 0;
@@ -77,7 +81,8 @@ void register_map(const std::filesystem::path& file) {
           expanded += plan.expanded;
           benchmark::DoNotOptimize(plan.action);
         }
-        state.counters["nodes"] = benchmark::Counter(static_cast<double>(expanded) / static_cast<double>(state.iterations()));
+        state.counters["nodes"] = benchmark::Counter(static_cast<double>(expanded) /
+                                                     static_cast<double>(state.iterations()));
       })->Unit(benchmark::kMillisecond);
     }
   }

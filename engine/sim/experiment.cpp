@@ -1,18 +1,18 @@
 // cdp-sim experiment and cdp-sim merge: the simulation study on the command line. The work is
 // in cdp/study/experiment.hpp; here are the choice of maps, the progress line and the report.
 
+#include "cdp/study/experiment.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <iostream>
-#include <set>
 #include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "cdp/io/map_file.hpp"
-#include "cdp/study/experiment.hpp"
 #include "commands.hpp"
 
 namespace cdp::sim {
@@ -21,7 +21,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
@@ -36,10 +38,12 @@ std::string clock_text(double seconds) {
 
 // The map files of --maps: every file of the folder for "all", else each name or path of the
 // comma list, in the order given.
-std::vector<std::filesystem::path> chosen_maps(const std::string& maps, const std::filesystem::path& maps_dir) {
+std::vector<std::filesystem::path> chosen_maps(const std::string& maps,
+                                               const std::filesystem::path& maps_dir) {
   if (maps == "all") {
     auto files = list_map_files(maps_dir);
-    if (files.empty()) throw std::invalid_argument("--maps all: no map files in " + maps_dir.string());
+    if (files.empty())
+      throw std::invalid_argument("--maps all: no map files in " + maps_dir.string());
     return files;
   }
   std::vector<std::filesystem::path> files;
@@ -47,7 +51,8 @@ std::vector<std::filesystem::path> chosen_maps(const std::string& maps, const st
   while (start <= maps.size()) {
     const std::size_t comma = std::min(maps.find(',', start), maps.size());
     const std::string name = maps.substr(start, comma - start);
-    if (name.empty()) throw std::invalid_argument("--maps '" + maps + "': an empty name in the list");
+    if (name.empty())
+      throw std::invalid_argument("--maps '" + maps + "': an empty name in the list");
     files.push_back(resolve_map(name, maps_dir));
     start = comma + 1;
   }
@@ -57,8 +62,10 @@ std::vector<std::filesystem::path> chosen_maps(const std::string& maps, const st
 void print_report(const OutputReport& report, const std::filesystem::path& out) {
   std::cout << summary_markdown_table(report.summary);
   if (!report.paired_table.empty()) std::cout << "\n" << report.paired_table;
-  std::cout << "\nwrote " << (out / "episodes.csv").string() << ", summary.json, summary.md, fig5.dat, fig5.gp";
-  if (!report.paired_table.empty()) std::cout << ", paired.md, paired.json";
+  std::cout << "\nwrote " << (out / "episodes.csv").string()
+            << ", summary.json, summary.md, fig5.dat, fig5.gp";
+  if (!report.paired_table.empty())
+    std::cout << ", paired.md, paired.json (cdp-watch's: paired-watch.*)";
   std::cout << (report.figure_drawn ? ", fig5.png\n" : "\n");
   if (!report.figure_drawn) std::cerr << "cdp-sim: warning: " << report.figure_warning << "\n";
 }
@@ -97,12 +104,14 @@ ProgressCallback progress_printer(const std::string& label, const std::string& u
     *last = now;
     const double elapsed = seconds_since(start);
     const double eta = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
-    std::cerr << label << ": " << done << "/" << total << " " << unit << " (" << (100 * done / total) << "%), "
-              << clock_text(elapsed) << " elapsed, ETA " << clock_text(eta) << "\n";
+    std::cerr << label << ": " << done << "/" << total << " " << unit << " ("
+              << (100 * done / total) << "%), " << clock_text(elapsed) << " elapsed, ETA "
+              << clock_text(eta) << "\n";
   };
 }
 
-std::vector<std::filesystem::path> chosen_map_files(const std::string& maps, const std::filesystem::path& maps_dir) {
+std::vector<std::filesystem::path> chosen_map_files(const std::string& maps,
+                                                    const std::filesystem::path& maps_dir) {
   return chosen_maps(maps, maps_dir);
 }
 
@@ -123,22 +132,26 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
   std::set<std::string> names;
   for (const auto& file : files) {
     Map map = load_map_file(file);
-    if (!names.insert(map.name).second) throw std::invalid_argument("map '" + map.name + "' given twice in --maps");
+    if (!names.insert(map.name).second)
+      throw std::invalid_argument("map '" + map.name + "' given twice in --maps");
     const auto tb = Clock::now();
     std::string name = map.name;
-    maps.push_back(StudyMap{name, Environment::build(std::move(map), bank, o.method_options.theta)});
-    std::cerr << "experiment: built " << name << " (" << maps.back().env->bank->size() << " strategies) in "
-              << clock_text(seconds_since(tb)) << "\n";
+    maps.push_back(
+        StudyMap{name, Environment::build(std::move(map), bank, o.method_options.theta)});
+    std::cerr << "experiment: built " << name << " (" << maps.back().env->bank->size()
+              << " strategies) in " << clock_text(seconds_since(tb)) << "\n";
   }
 
   const auto all = make_work_list(maps, methods, o.episodes, o.seed);
   const auto items = select_shard(all, shard);
   RunOptions run;
-  run.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run.design = episode_design(o.study, o.step_limit);
   run.config = seeker_config(o.method_options);
   std::cerr << "experiment: " << items.size() << " episodes";
-  if (shard.count > 1) std::cerr << " (shard " << shard.index << "/" << shard.count << " of " << all.size() << ")";
+  if (shard.count > 1)
+    std::cerr << " (shard " << shard.index << "/" << shard.count << " of " << all.size() << ")";
   std::cerr << " on " << run.jobs << " thread" << (run.jobs == 1 ? "" : "s") << "\n";
 
   const ProgressCallback progress = progress_printer("experiment");

@@ -1,7 +1,6 @@
 // The method's settings on the command line, shared by play and experiment.
 
 #include <CLI/CLI.hpp>
-
 #include <stdexcept>
 #include <string>
 
@@ -12,30 +11,59 @@ namespace cdp::sim {
 void add_method_options(CLI::App& c, MethodOptions& o) {
   RhpConfig& r = o.seeker.rhp;
   BeliefConfig& b = o.seeker.belief;
-  c.add_option("--horizon", r.horizon, "RHP horizon D (the paper: 5)")->check(CLI::Range(1, 12))->capture_default_str();
-  c.add_option("--lambda-cdp", r.lambda_cdp, "Eq. 2's lambda1, the weight of the hider's distance to a CDP")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  c.add_option("--horizon", r.horizon, "RHP horizon D (the paper: 5)")
+      ->check(CLI::Range(1, 12))
+      ->capture_default_str();
+  c.add_option("--lambda-cdp", r.lambda_cdp,
+               "Eq. 2's lambda1, the weight of the hider's distance to a CDP")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   c.add_option("--lambda-task", r.lambda_task, "Eq. 2's lambda2, the weight of C_task")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   c.add_option("--cdp-radius", r.cdp_radius, "CDPs count within this many steps of the hider")
-      ->check(CLI::Range(0, 1000))->capture_default_str();
-  c.add_option("--approach", r.approach_distance, "The hider approaches a CDP within this many steps of it")
-      ->check(CLI::Range(0, 1000))->capture_default_str();
-  c.add_option("--cone-penalty", r.cone_penalty, "C_task's penalty per predicted step in the hider's cone near a CDP")
-      ->check(CLI::Range(0, 1000000))->capture_default_str();
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  c.add_option("--approach", r.approach_distance,
+               "The hider approaches a CDP within this many steps of it")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  c.add_option("--cone-penalty", r.cone_penalty,
+               "C_task's penalty per predicted step in the hider's cone near a CDP")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  c.add_option("--lambda-watch", r.lambda_watch,
+               "cdp-watch's lambda3, the weight per nat of the belief's entropy left after each "
+               "predicted step")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--intercept-belief", r.intercept_belief,
+               "cdp-watch plans against a strategy at least this likely by intercepting its way to "
+               "its spot")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   c.add_option("--theta", o.theta, "Eq. 1's divergence threshold (the paper: 4)")
-      ->check(CLI::Range(1, kActionCount))->capture_default_str();
-  c.add_option("--likelihood", o.likelihood, "The belief's likelihood: state (P(s|pi), the paper) or action (P(a|s,pi))")
-      ->check(CLI::IsMember({"state", "action"}))->capture_default_str();
+      ->check(CLI::Range(1, kActionCount))
+      ->capture_default_str();
+  c.add_option("--likelihood", o.likelihood,
+               "The belief's likelihood: state (P(s|pi), the paper) or action (P(a|s,pi))")
+      ->check(CLI::IsMember({"state", "action"}))
+      ->capture_default_str();
   c.add_option("--switching", b.switching,
-               "The belief's transition: the probability per step the seeker assumes the hider changes strategy "
-               "(0: the paper's identity transition; the simulated hider switches only with --hider-switch)")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+               "The belief's transition: the probability per step the seeker assumes the hider "
+               "changes strategy "
+               "(0: the paper's identity transition; the simulated hider switches only with "
+               "--hider-switch)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   c.add_option("--belief-floor", b.floor, "The least probability a strategy keeps after an update")
-      ->check(CLI::Range(0.0, 0.1))->capture_default_str();
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str();
   c.add_option("--explore-ties", o.explore_ties,
-               "Exploration among equally likely spots: nearest (by path), random (seeded), order (the map file's)")
-      ->check(CLI::IsMember({"nearest", "random", "order"}))->capture_default_str();
+               "Exploration among equally likely spots: nearest (by path), random (seeded), order "
+               "(the map file's)")
+      ->check(CLI::IsMember({"nearest", "random", "order"}))
+      ->capture_default_str();
 }
 
 SeekerConfig seeker_config(const MethodOptions& o) {
@@ -46,27 +74,44 @@ SeekerConfig seeker_config(const MethodOptions& o) {
 }
 
 void add_study_options(CLI::App& c, StudyOptions& o) {
-  c.add_option("--rules", o.rules, "The rule set: paper (the paper's words, docs/game.md) or project (the game server's)")
-      ->check(CLI::IsMember(rule_set_names()))->capture_default_str();
-  c.add_option("--catch", o.catch_rule, "Override the rule set's catch: same-cell or same-cell-or-swap")
+  c.add_option(
+       "--rules", o.rules,
+       "The rule set: paper (the paper's words, docs/game.md) or project (the game server's)")
+      ->check(CLI::IsMember(rule_set_names()))
+      ->capture_default_str();
+  c.add_option("--catch", o.catch_rule,
+               "Override the rule set's catch: same-cell or same-cell-or-swap")
       ->check(CLI::IsMember({"same-cell", "same-cell-or-swap"}));
-  c.add_option("--evasion", o.evasion, "Override the rule set's evasion: anywhere or on-the-way (not at the spot)")
+  c.add_option("--evasion", o.evasion,
+               "Override the rule set's evasion: anywhere or on-the-way (not at the spot)")
       ->check(CLI::IsMember({"anywhere", "on-the-way"}));
-  c.add_option("--view-angle", o.view_angle, "Override the field of view's angle, degrees in (0, 360], or 'map'");
-  c.add_option("--view-range", o.view_range, "Override the field of view's range: cells, 'unlimited' or 'map'");
-  c.add_option("--noise", o.noise, "Observation noise: the probability that an observed pose is one cell off (0: exact)")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  c.add_option("--starts", o.starts, "Where starts are drawn: map (the whole playable area) or spawn (the map's areas)")
-      ->check(CLI::IsMember({"map", "spawn"}))->capture_default_str();
+  c.add_option("--view-angle", o.view_angle,
+               "Override the field of view's angle, degrees in (0, 360], or 'map'");
+  c.add_option("--view-range", o.view_range,
+               "Override the field of view's range: cells, 'unlimited' or 'map'");
+  c.add_option(
+       "--noise", o.noise,
+       "Observation noise: the probability that an observed pose is one cell off (0: exact)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  c.add_option("--starts", o.starts,
+               "Where starts are drawn: map (the whole playable area) or spawn (the map's areas)")
+      ->check(CLI::IsMember({"map", "spawn"}))
+      ->capture_default_str();
   c.add_option("--min-start-distance", o.min_start_distance,
-               "The least path distance between the two starts, steps (default: 10 with --starts map, 0 with spawn)")
+               "The least path distance between the two starts, steps (default: 10 with --starts "
+               "map, 0 with spawn)")
       ->check(CLI::Range(0, 100000));
-  c.add_option("--hider-switch", o.hider.switch_probability,
-               "Probability per step that the simulated hider changes to another strategy (0: the paper's)")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  c.add_option(
+       "--hider-switch", o.hider.switch_probability,
+       "Probability per step that the simulated hider changes to another strategy (0: the paper's)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   c.add_option("--hider-random", o.hider.random_moves,
-               "Share of the simulated hider's steps taken at random instead of by its strategy (0: the paper's)")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+               "Share of the simulated hider's steps taken at random instead of by its strategy "
+               "(0: the paper's)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
 }
 
 namespace {
@@ -79,7 +124,8 @@ double number_flag(const std::string& flag, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || !(v > 0)) throw std::invalid_argument(flag + " '" + text + "': expected a positive number");
+  if (used != text.size() || !(v > 0))
+    throw std::invalid_argument(flag + " '" + text + "': expected a positive number");
   return v;
 }
 
@@ -93,7 +139,8 @@ Rules study_rules(const StudyOptions& o) {
     r.view_angle_degrees.reset();
   } else if (!o.view_angle.empty()) {
     const double a = number_flag("--view-angle", o.view_angle);
-    if (a > 360) throw std::invalid_argument("--view-angle '" + o.view_angle + "': at most 360 degrees");
+    if (a > 360)
+      throw std::invalid_argument("--view-angle '" + o.view_angle + "': at most 360 degrees");
     r.view_angle_degrees = a;
   }
   if (o.view_range == "map") {
@@ -103,7 +150,8 @@ Rules study_rules(const StudyOptions& o) {
   } else if (!o.view_range.empty()) {
     r.view_range_cells = number_flag("--view-range", o.view_range);
     if (*r.view_range_cells < 1) {
-      throw std::invalid_argument("--view-range '" + o.view_range + "': at least 1 cell (or 'unlimited')");
+      throw std::invalid_argument("--view-range '" + o.view_range +
+                                  "': at least 1 cell (or 'unlimited')");
     }
   }
   return r;
@@ -116,8 +164,8 @@ EpisodeDesign episode_design(const StudyOptions& o, int step_limit) {
   // Unless given, the study's distance for starts over the map; none for the spawn areas,
   // which are too small to keep one.
   d.start.min_distance = o.min_start_distance >= 0 ? o.min_start_distance
-                         : d.start.whole_map        ? kStudyMinStartDistance
-                                                    : 0;
+                         : d.start.whole_map       ? kStudyMinStartDistance
+                                                   : 0;
   d.hider = o.hider;
   d.observation_noise = o.noise;
   return d;

@@ -154,7 +154,8 @@ void apply_seeker_settings(const SeekerSettings& s, SeekerConfig& c) {
   if (s.approach) c.rhp.approach_distance = *s.approach;
   if (s.cone_penalty) c.rhp.cone_penalty = *s.cone_penalty;
   if (s.likelihood)
-    c.belief.likelihood = *s.likelihood == "action" ? Likelihood::Action : Likelihood::StateVisitation;
+    c.belief.likelihood =
+        *s.likelihood == "action" ? Likelihood::Action : Likelihood::StateVisitation;
   if (s.switching) c.belief.switching = *s.switching;
   if (s.belief_floor) c.belief.floor = *s.belief_floor;
 }
@@ -209,7 +210,7 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
                                   std::random_device{}();
   setup.seeker = config_.seeker;
   apply_seeker_settings(request.seeker, setup.seeker);
-  setup.seeker.rhp.influence = request.method == "cdp";
+  apply_method(request.method, setup.seeker);  // the protocol accepted only known methods
   setup.resume_window = config_.limits.resume_window;
   std::shared_ptr<Room> room;
   {

@@ -1,7 +1,7 @@
 // One test that every hider strategy and every seeker controller must pass, on every shipped
 // map: legal moves only, one seed one game, and the game ends within the step limit. The seekers
-// are the study's three methods (cdp, distance, random), made by name as the command line makes
-// them.
+// are the study's methods (cdp, distance, random, cdp-watch), made by name as the command line
+// makes them.
 
 #include <gtest/gtest.h>
 
@@ -42,7 +42,8 @@ Trace play(const Environment& env, int strategy, const std::string& method, std:
     const Action ha = hider.act(m.hider_observation());
     const Action sa = seeker->act(seen, rng);
     EXPECT_TRUE(w->grid().is_legal(m.state().hider.cell, ha)) << "hider, step " << m.state().step;
-    EXPECT_TRUE(w->grid().is_legal(m.state().seeker.cell, sa)) << method << ", step " << m.state().step;
+    EXPECT_TRUE(w->grid().is_legal(m.state().seeker.cell, sa))
+        << method << ", step " << m.state().step;
     // Every seeker keeps a belief over the bank, and it stays a distribution.
     const Belief* b = seeker->belief();
     EXPECT_NE(b, nullptr) << method;
@@ -52,7 +53,8 @@ Trace play(const Environment& env, int strategy, const std::string& method, std:
     }
     // A planning seeker plans exactly on the steps it sees the hider.
     if (method != "random") {
-      EXPECT_EQ(seeker->last_plan() != nullptr, seen.hider.has_value()) << method << ", step " << m.state().step;
+      EXPECT_EQ(seeker->last_plan() != nullptr, seen.hider.has_value())
+          << method << ", step " << m.state().step;
       if (seeker->last_plan()) {
         EXPECT_EQ(seeker->last_plan()->action, sa);
       }
@@ -75,7 +77,8 @@ TEST_P(Conformance, EveryStrategyAndSeekerPlaysLegalDeterministicBoundedGames) {
     const auto& w = env.world;
     for (int k = 0; k < static_cast<int>(w->map().hiding_spots.size()); ++k) {
       for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
-        SCOPED_TRACE(file.stem().string() + " strategy " + std::to_string(k) + " seed " + std::to_string(seed));
+        SCOPED_TRACE(file.stem().string() + " strategy " + std::to_string(k) + " seed " +
+                     std::to_string(seed));
         const Trace a = play(env, k, GetParam(), seed);
         const Trace b = play(env, k, GetParam(), seed);
         EXPECT_EQ(a.hider, b.hider);
@@ -106,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(Seekers, Conformance, ::testing::ValuesIn(seeker_method
 
 // The list the suite runs over is the study's three methods.
 TEST(ConformanceMethods, AreTheThreeOfTheStudy) {
-  EXPECT_EQ(seeker_methods(), (std::vector<std::string>{"cdp", "distance", "random"}));
+  EXPECT_EQ(seeker_methods(), (std::vector<std::string>{"cdp", "distance", "random", "cdp-watch"}));
 }
 
 }  // namespace

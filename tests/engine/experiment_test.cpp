@@ -4,6 +4,7 @@
 #include "cdp/study/experiment.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -12,15 +13,14 @@
 #include <set>
 #include <sstream>
 #include <tuple>
-#include <unistd.h>
 
 #include "tiny_map.hpp"
 
 namespace cdp {
 namespace {
 
-using testing::TinySpot;
 using testing::tiny_map_yaml;
+using testing::TinySpot;
 
 // A small room with two tables, three hiding spots; `name` replaces the helper's "tiny".
 std::shared_ptr<const Environment> tiny_env(const std::string& name) {
@@ -43,7 +43,8 @@ std::shared_ptr<const Environment> tiny_env(const std::string& name) {
 class Experiment : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    maps_ = new std::vector<StudyMap>{{"room-a", tiny_env("room-a")}, {"room-b", tiny_env("room-b")}};
+    maps_ =
+        new std::vector<StudyMap>{{"room-a", tiny_env("room-a")}, {"room-b", tiny_env("room-b")}};
   }
   static void TearDownTestSuite() { delete maps_; }
   static const std::vector<StudyMap>& maps() { return *maps_; }
@@ -96,8 +97,8 @@ std::string read_text(const std::filesystem::path& file) {
   return s.str();
 }
 
-EpisodeRow row(std::string map, std::string method, int strategy, int episode, int steps, bool caught,
-               int identified = -1, int plans = 0, double ms = 0) {
+EpisodeRow row(std::string map, std::string method, int strategy, int episode, int steps,
+               bool caught, int identified = -1, int plans = 0, double ms = 0) {
   EpisodeRow r;
   r.map = std::move(map);
   r.method = std::move(method);
@@ -173,7 +174,8 @@ TEST(ExperimentParse, Shards) {
       parse_shard(bad);
       ADD_FAILURE() << "accepted";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("'" + std::string(bad) + "'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("'" + std::string(bad) + "'"), std::string::npos)
+          << e.what();
     }
   }
 }
@@ -187,7 +189,7 @@ TEST(ExperimentParse, Methods) {
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("'greedy'"), std::string::npos) << m;
-    EXPECT_NE(m.find("cdp, distance, random"), std::string::npos) << m;
+    EXPECT_NE(m.find("cdp, distance, random, cdp-watch"), std::string::npos) << m;
   }
   EXPECT_THROW(parse_methods("cdp,cdp"), std::invalid_argument);
   EXPECT_THROW(parse_methods(""), std::invalid_argument);
@@ -262,12 +264,9 @@ TEST(ExperimentSummary, MeanAndStandardError) {
 
 TEST(ExperimentSummary, HandMadeRows) {
   const std::vector<EpisodeRow> rows{
-      row("m1", "cdp", 0, 0, 10, true, 4, 5, 10.0),
-      row("m1", "cdp", 0, 1, 20, true, -1, 3, 2.0),
-      row("m1", "cdp", 1, 0, 100, false, 8, 2, 4.0),
-      row("m1", "random", 0, 0, 40, true),
-      row("m1", "random", 1, 0, 100, false),
-      row("m0", "cdp", 0, 0, 7, true),
+      row("m1", "cdp", 0, 0, 10, true, 4, 5, 10.0),  row("m1", "cdp", 0, 1, 20, true, -1, 3, 2.0),
+      row("m1", "cdp", 1, 0, 100, false, 8, 2, 4.0), row("m1", "random", 0, 0, 40, true),
+      row("m1", "random", 1, 0, 100, false),         row("m0", "cdp", 0, 0, 7, true),
   };
   const auto s = summarize(rows);
   ASSERT_EQ(s.size(), 3u);
@@ -314,13 +313,14 @@ TEST(ExperimentFiles, CsvRoundTrip) {
   std::vector<EpisodeRow> rows{row("m1", "cdp", 0, 0, 10, true, 4, 5, 12.345),
                                row("m1", "random", 1, 3, 100, false, -1, 0, 0)};
   rows[1].strategy_name = "behind the \"big\", red sofa";  // quoting
-  rows[1].seed = 0xffffffffffffffffULL;                     // the full 64 bits
+  rows[1].seed = 0xffffffffffffffffULL;                    // the full 64 bits
   rows[0].result.sightings = 9;
-  rows[0].result.planning_ms = 1.0 / 3;                     // not short in decimal
+  rows[0].result.planning_ms = 1.0 / 3;  // not short in decimal
   write_episodes_csv(dir / "episodes.csv", rows);
   const std::string text = read_text(dir / "episodes.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')), kEpisodesCsvHeader);
-  EXPECT_NE(text.find(",100,0,,0,0,0\n"), std::string::npos) << text;  // an unset identified_step is empty
+  EXPECT_NE(text.find(",100,0,,0,0,0\n"), std::string::npos)
+      << text;  // an unset identified_step is empty
 
   const auto back = read_episodes_csv(dir / "episodes.csv");
   expect_same_rows(rows, back);
@@ -333,9 +333,7 @@ TEST(ExperimentFiles, CsvRoundTrip) {
 TEST(ExperimentFiles, CsvErrorsNameFileAndLine) {
   const auto dir = fresh_dir("csv-bad");
   const auto expect_error = [&](const std::string& text, const std::string& part) {
-    {
-      std::ofstream(dir / "episodes.csv") << text;
-    }
+    { std::ofstream(dir / "episodes.csv") << text; }
     try {
       read_episodes_csv(dir / "episodes.csv");
       ADD_FAILURE() << "accepted: " << text;
@@ -355,9 +353,11 @@ TEST(ExperimentFiles, CsvErrorsNameFileAndLine) {
 
 TEST(ExperimentFiles, MergeJoinsShardsAndRejectsDuplicates) {
   const auto a = fresh_dir("merge-a"), b = fresh_dir("merge-b"), c = fresh_dir("merge-c");
-  write_episodes_csv(a / "episodes.csv", {row("m", "random", 1, 0, 50, true), row("m", "cdp", 0, 0, 10, true)});
+  write_episodes_csv(a / "episodes.csv",
+                     {row("m", "random", 1, 0, 50, true), row("m", "cdp", 0, 0, 10, true)});
   write_episodes_csv(b / "episodes.csv", {row("m", "cdp", 0, 1, 20, true)});
-  write_episodes_csv(c / "episodes.csv", {row("m", "cdp", 0, 1, 30, true)});  // the same episode as in b
+  write_episodes_csv(c / "episodes.csv",
+                     {row("m", "cdp", 0, 1, 30, true)});  // the same episode as in b
 
   const auto merged = merge_shards({a, b});
   ASSERT_EQ(merged.size(), 3u);
@@ -381,7 +381,8 @@ TEST(ExperimentFiles, MergeJoinsShardsAndRejectsDuplicates) {
 
 TEST(ExperimentFiles, OutputsWithoutGnuplot) {
   const auto dir = fresh_dir("outputs");
-  const std::vector<EpisodeRow> rows{row("m1", "random", 0, 0, 100, false), row("m1", "cdp", 0, 0, 10, true, 3, 2, 1.5),
+  const std::vector<EpisodeRow> rows{row("m1", "random", 0, 0, 100, false),
+                                     row("m1", "cdp", 0, 0, 10, true, 3, 2, 1.5),
                                      row("m0", "cdp", 0, 0, 7, true)};
   FigureOptions missing;
   missing.gnuplot = "/nonexistent/gnuplot";
@@ -400,8 +401,9 @@ TEST(ExperimentFiles, OutputsWithoutGnuplot) {
   EXPECT_EQ(back[2].method, "random");
 
   const std::string json = read_text(dir / "summary.json");
-  for (const char* key : {"\"map\"", "\"method\"", "\"episodes\"", "\"mean_steps\"", "\"se_steps\"", "\"catch_rate\"",
-                          "\"mean_identified_step\"", "\"identified_rate\"", "\"mean_planning_ms_per_plan\""}) {
+  for (const char* key :
+       {"\"map\"", "\"method\"", "\"episodes\"", "\"mean_steps\"", "\"se_steps\"", "\"catch_rate\"",
+        "\"mean_identified_step\"", "\"identified_rate\"", "\"mean_planning_ms_per_plan\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
   EXPECT_NE(json.find("null"), std::string::npos);  // random: no plans, never identified
@@ -411,15 +413,20 @@ TEST(ExperimentFiles, OutputsWithoutGnuplot) {
   // The escape's steps name the step limit in the figure's label.
   EXPECT_NE(read_text(dir / "fig5.gp").find("step limit, 100"), std::string::npos);
   const std::string dat = read_text(dir / "fig5.dat");
-  EXPECT_NE(dat.find("\"m0\"  7.0000 0.0000  NaN NaN"), std::string::npos) << dat;  // m0 has no random rows
+  EXPECT_NE(dat.find("\"m0\"  7.0000 0.0000  NaN NaN"), std::string::npos)
+      << dat;  // m0 has no random rows
   std::filesystem::remove_all(dir);
 }
 
 TEST(ExperimentFiles, FigureWithGnuplot) {
-  if (std::system("gnuplot --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot is not installed";
   const auto dir = fresh_dir("figure");
   const OutputReport rep =
-      write_outputs(dir, {row("m", "cdp", 0, 0, 10, true), row("m", "cdp", 0, 1, 14, true), row("m", "random", 0, 0, 60, true)}, 100);
+      write_outputs(dir,
+                    {row("m", "cdp", 0, 0, 10, true), row("m", "cdp", 0, 1, 14, true),
+                     row("m", "random", 0, 0, 60, true)},
+                    100);
   EXPECT_TRUE(rep.figure_drawn) << rep.figure_warning;
   EXPECT_TRUE(std::filesystem::exists(dir / "fig5.png"));
   EXPECT_GT(std::filesystem::file_size(dir / "fig5.png"), 1000u);

@@ -67,7 +67,9 @@ std::shared_ptr<const Environment> tiny_env(const std::vector<std::string>& rows
   return env;
 }
 
-Heading random_heading(Rng& rng) { return static_cast<Heading>(rng.uniform_int(0, kHeadingCount - 1)); }
+Heading random_heading(Rng& rng) {
+  return static_cast<Heading>(rng.uniform_int(0, kHeadingCount - 1));
+}
 
 Pose random_pose(const World& w, Rng& rng) {
   return {w.cell_of(static_cast<int>(rng.uniform_int(0, w.node_count() - 1))), random_heading(rng)};
@@ -80,7 +82,8 @@ struct Situation {
 };
 
 std::string text(const Pose& p) {
-  return "(" + std::to_string(p.cell.row) + "," + std::to_string(p.cell.col) + " " + std::string(heading_name(p.heading)) + ")";
+  return "(" + std::to_string(p.cell.row) + "," + std::to_string(p.cell.col) + " " +
+         std::string(heading_name(p.heading)) + ")";
 }
 
 // A random normalised belief: uniform, random, one strategy near 1, or some strategies at 0.
@@ -133,13 +136,18 @@ Situation random_situation(const World& w, int strategies, Rng& rng) {
       if (w.cell_of(v) != s.hider.cell) candidates.push_back(v);
     }
   }
-  s.seeker = {w.cell_of(candidates[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(candidates.size()) - 1))]),
+  s.seeker = {w.cell_of(candidates[static_cast<std::size_t>(
+                  rng.uniform_int(0, static_cast<int>(candidates.size()) - 1))]),
               random_heading(rng)};
-  s.kind = kind == 0 ? "anywhere" : kind == 1 ? "seeker-in-hider-view" : kind == 2 ? "hider-in-seeker-view" : "close";
+  s.kind = kind == 0   ? "anywhere"
+           : kind == 1 ? "seeker-in-hider-view"
+           : kind == 2 ? "hider-in-seeker-view"
+                       : "close";
   if (kind == 2) {
     // Turn the seeker towards the hider when some heading sees it.
     for (int h = 0; h < kHeadingCount; ++h) {
-      const Pose p{s.seeker.cell, static_cast<Heading>((static_cast<int>(s.seeker.heading) + h) % kHeadingCount)};
+      const Pose p{s.seeker.cell,
+                   static_cast<Heading>((static_cast<int>(s.seeker.heading) + h) % kHeadingCount)};
       if (w.sees(p, s.hider.cell)) {
         s.seeker = p;
         break;
@@ -162,7 +170,8 @@ RhpConfig random_config(int horizon, bool influence, Rng& rng) {
     c.cdp_radius = static_cast<int>(rng.uniform_int(0, 20));
     c.approach_distance = static_cast<int>(rng.uniform_int(0, 4));
     c.cone_penalty = static_cast<int>(rng.uniform_int(0, 10));
-    c.cost_offset = rng.uniform_int(0, 3) == 0 ? 0.0 : 0.25 * static_cast<double>(rng.uniform_int(1, 8));
+    c.cost_offset =
+        rng.uniform_int(0, 3) == 0 ? 0.0 : 0.25 * static_cast<double>(rng.uniform_int(1, 8));
     c.alternatives = static_cast<int>(rng.uniform_int(0, 8));
   }
   return c;
@@ -175,12 +184,16 @@ void expect_same_parts(const CostParts& a, const CostParts& b, const std::string
   EXPECT_EQ(a.end_depth, b.end_depth) << what;
   EXPECT_EQ(a.caught, b.caught) << what;
   EXPECT_DOUBLE_EQ(a.value, b.value) << what;
+  EXPECT_EQ(a.watch_steps, b.watch_steps) << what;
+  EXPECT_EQ(a.entropy, b.entropy) << what;
+  EXPECT_EQ(a.intercept, b.intercept) << what;
 }
 
 // The tree and the merged search agree on everything the plan says. Returns false (after
 // reporting) on the first difference, so that one bad situation does not flood the log.
 bool same_plan(const Plan& t, const Plan& m) {
-  const int failures = ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
+  const int failures =
+      ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
   EXPECT_EQ(t.action, m.action);
   EXPECT_EQ(t.strategy, m.strategy);
   EXPECT_DOUBLE_EQ(t.cost, m.cost);
@@ -207,10 +220,13 @@ bool same_plan(const Plan& t, const Plan& m) {
     EXPECT_EQ(t.tree[k].chosen, m.tree[k].chosen) << what;
     EXPECT_DOUBLE_EQ(t.tree[k].cost, m.tree[k].cost) << what;
     expect_same_parts(t.tree[k].parts, m.tree[k].parts, what);
+    EXPECT_EQ(t.tree[k].watched, m.tree[k].watched) << what;
+    EXPECT_DOUBLE_EQ(t.tree[k].entropy_after, m.tree[k].entropy_after) << what;
   }
   EXPECT_GT(t.expanded, 0);
   EXPECT_GT(m.expanded, 0);
-  return ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count() == failures;
+  return ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count() ==
+         failures;
 }
 
 struct MapFile {
@@ -232,7 +248,8 @@ TEST_P(TreeAndMerged, SamePlanOnRandomSituations) {
   const World& w = *env.world;
   const int n = env.bank->size();
   std::uint64_t seed = 1469598103934665603ULL;  // FNV-1a of the map's name: one stream per map
-  for (char ch : GetParam().path.stem().string()) seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  for (char ch : GetParam().path.stem().string())
+    seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
   Rng rng(seed);
   const int situations = 2000 / kScale;
   int compared = 0, caught = 0, evaded = 0, with_cdps = 0;
@@ -244,8 +261,9 @@ TEST_P(TreeAndMerged, SamePlanOnRandomSituations) {
         const RhpPlanner planner(*env.bank, *env.cdp, config);
         const Plan t = planner.search_tree(s.seeker, s.hider, s.belief);
         const Plan m = planner.search_merged(s.seeker, s.hider, s.belief);
-        ASSERT_TRUE(same_plan(t, m)) << "D " << D << " influence " << influence << " situation " << k << " ("
-                                     << s.kind << "): seeker " << text(s.seeker) << " hider " << text(s.hider);
+        ASSERT_TRUE(same_plan(t, m))
+            << "D " << D << " influence " << influence << " situation " << k << " (" << s.kind
+            << "): seeker " << text(s.seeker) << " hider " << text(s.hider);
         ++compared;
         caught += t.strategies[static_cast<std::size_t>(t.strategy)].parts.caught;
         evaded += w.sees(s.hider, s.seeker.cell);
@@ -278,7 +296,8 @@ TEST_P(TreeAndMerged, SamePlanUnderThePapersRules) {
   const World& w = *env.world;
   const int n = env.bank->size();
   std::uint64_t seed = 0x9a9e5ULL;
-  for (char ch : GetParam().path.stem().string()) seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  for (char ch : GetParam().path.stem().string())
+    seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
   Rng rng(seed);
   int compared = 0, at_spot = 0, swaps = 0;
   for (int D = 1; D <= 4; ++D) {
@@ -293,7 +312,8 @@ TEST_P(TreeAndMerged, SamePlanUnderThePapersRules) {
           if (w.cell_of(v) != s.hider.cell && w.sees(s.hider, w.cell_of(v))) seen.push_back(v);
         }
         if (!seen.empty()) {
-          s.seeker.cell = w.cell_of(seen[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(seen.size()) - 1))]);
+          s.seeker.cell = w.cell_of(seen[static_cast<std::size_t>(
+              rng.uniform_int(0, static_cast<int>(seen.size()) - 1))]);
         }
         if (s.seeker.cell == s.hider.cell) continue;
         at_spot += w.sees(s.hider, s.seeker.cell);
@@ -303,8 +323,8 @@ TEST_P(TreeAndMerged, SamePlanUnderThePapersRules) {
         const RhpPlanner planner(*env.bank, *env.cdp, random_config(D, influence, rng));
         ASSERT_TRUE(same_plan(planner.search_tree(s.seeker, s.hider, s.belief),
                               planner.search_merged(s.seeker, s.hider, s.belief)))
-            << "D " << D << " influence " << influence << " situation " << k << " (" << s.kind << "): seeker "
-            << text(s.seeker) << " hider " << text(s.hider);
+            << "D " << D << " influence " << influence << " situation " << k << " (" << s.kind
+            << "): seeker " << text(s.seeker) << " hider " << text(s.hider);
         ++compared;
       }
     }
@@ -324,7 +344,8 @@ TEST_P(TreeAndMerged, SamePlanAtHorizonsFiveAndSix) {
   const World& w = *env.world;
   const int n = env.bank->size();
   std::uint64_t seed = 0x5eed5eedULL;
-  for (char ch : GetParam().path.stem().string()) seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  for (char ch : GetParam().path.stem().string())
+    seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
   Rng rng(seed);
   for (int D : {5, 6}) {
     const int situations = D == 5 ? 40 / kScale : 4 / kScale + 1;
@@ -335,11 +356,50 @@ TEST_P(TreeAndMerged, SamePlanAtHorizonsFiveAndSix) {
         const RhpPlanner planner(*env.bank, *env.cdp, config);
         ASSERT_TRUE(same_plan(planner.search_tree(s.seeker, s.hider, s.belief),
                               planner.search_merged(s.seeker, s.hider, s.belief)))
-            << "D " << D << " influence " << influence << " situation " << k << " (" << s.kind << "): seeker "
-            << text(s.seeker) << " hider " << text(s.hider);
+            << "D " << D << " influence " << influence << " situation " << k << " (" << s.kind
+            << "): seeker " << text(s.seeker) << " hider " << text(s.hider);
       }
     }
   }
+}
+
+// (a) cdp-watch: its own search (an exact-state dynamic programme) against the literal tree with
+// the same terms, on every shipped map under both rule sets, at D = 1..5, with random weights
+// of the watch term, and beliefs that now and then pass the interception threshold.
+TEST_P(TreeAndMerged, SamePlanWithTheWatchTerms) {
+  std::uint64_t seed = 0x3a7c4ULL;
+  for (char ch : GetParam().path.stem().string())
+    seed = (seed ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  Rng rng(seed);
+  int compared = 0, watched = 0, intercepted = 0;
+  for (const Environment* env : {&shipped(GetParam().path), &shipped_paper(GetParam().path)}) {
+    const World& w = *env->world;
+    for (int D = 1; D <= 5; ++D) {
+      for (int k = 0; k < (D == 5 ? 20 : 150) / kScale + 1; ++k) {
+        const Situation s = random_situation(w, env->bank->size(), rng);
+        RhpConfig config = random_config(D, true, rng);
+        config.watch = true;
+        const double weights[] = {0.0, 0.5, 1.0, 3.0};
+        config.lambda_watch = weights[rng.uniform_int(0, 3)];
+        config.intercept_belief = rng.uniform_int(0, 1) == 0 ? 0.9 : 0.5;
+        const RhpPlanner planner(*env->bank, *env->cdp, config);
+        const Plan t = planner.search_tree(s.seeker, s.hider, s.belief);
+        const Plan m = planner.search_merged(s.seeker, s.hider, s.belief);
+        ASSERT_TRUE(same_plan(t, m))
+            << "D " << D << " situation " << k << " (" << s.kind << "): seeker " << text(s.seeker)
+            << " hider " << text(s.hider);
+        ++compared;
+        for (const StrategyPlan& sp : t.strategies) {
+          watched += sp.parts.watch_steps > 0;
+          intercepted += sp.parts.intercept;
+        }
+      }
+    }
+  }
+  // The terms were exercised: branches with watched steps, and intercepting ones.
+  EXPECT_GT(compared, 0);
+  EXPECT_GT(watched, compared / 10);
+  EXPECT_GT(intercepted, compared / 20);
 }
 
 // (a) The paper's horizon, D = 5, on a few hundred situations of one map.
@@ -363,7 +423,8 @@ TEST(TreeAndMergedAtThePapersHorizon, SamePlanOnTheSmallRoom) {
 
 // What every plan must satisfy, checked against the documented cost (Eq. 2 and the choices in
 // rhp_planner.hpp) by walking the plan's own branches with the behaviour trees.
-void check_plan_semantics(const Environment& env, const RhpConfig& config, const Situation& s, const Plan& plan) {
+void check_plan_semantics(const Environment& env, const RhpConfig& config, const Situation& s,
+                          const Plan& plan) {
   const World& w = *env.world;
   const int n = env.bank->size();
   ASSERT_EQ(static_cast<int>(plan.strategies.size()), n);
@@ -371,13 +432,15 @@ void check_plan_semantics(const Environment& env, const RhpConfig& config, const
   std::vector<int> in_radius;
   if (config.influence) {
     for (int c : env.cdp->critical_nodes()) {
-      if (w.distances().between(w.node_of(s.hider.cell), c) <= config.cdp_radius) in_radius.push_back(c);
+      if (w.distances().between(w.node_of(s.hider.cell), c) <= config.cdp_radius)
+        in_radius.push_back(c);
     }
   }
   ASSERT_EQ(plan.critical_in_radius, in_radius);
   const auto to_crit = [&](Cell c) {
     int best = std::numeric_limits<int>::max();
-    for (int v : in_radius) best = std::min(best, static_cast<int>(w.distances().between(w.node_of(c), v)));
+    for (int v : in_radius)
+      best = std::min(best, static_cast<int>(w.distances().between(w.node_of(c), v)));
     return best;
   };
   double best_cost = std::numeric_limits<double>::infinity();
@@ -403,12 +466,13 @@ void check_plan_semantics(const Environment& env, const RhpConfig& config, const
       const Action a = sp.actions[static_cast<std::size_t>(d)];
       ASSERT_TRUE(w.grid().is_legal(seeker.cell, a));
       const Action ha = env.bank->strategy(i).act(
-          {hider, w.sees(hider, seeker.cell) ? std::optional<Pose>(seeker) : std::nullopt, d}, memory);
+          {hider, w.sees(hider, seeker.cell) ? std::optional<Pose>(seeker) : std::nullopt, d},
+          memory);
       const Pose s1 = Grid::apply(seeker, a), h1 = Grid::apply(hider, ha);
       ASSERT_FALSE(caught) << "the branch goes on after a catch";
       caught = s1.cell == h1.cell || (s1.cell == hider.cell && h1.cell == seeker.cell);
-      if (!caught && config.influence && !in_radius.empty() && to_crit(h1.cell) <= config.approach_distance &&
-          w.sees(h1, s1.cell)) {
+      if (!caught && config.influence && !in_radius.empty() &&
+          to_crit(h1.cell) <= config.approach_distance && w.sees(h1, s1.cell)) {
         ++cone_steps;
       }
       seeker = s1;
@@ -436,7 +500,8 @@ void check_plan_semantics(const Environment& env, const RhpConfig& config, const
     best_cost = std::min(best_cost, sp.cost);
   }
   // Alg. 1, line 25: the strategy of least cost, the first of equals.
-  for (int i = 0; i < plan.strategy; ++i) EXPECT_GT(plan.strategies[static_cast<std::size_t>(i)].cost, best_cost);
+  for (int i = 0; i < plan.strategy; ++i)
+    EXPECT_GT(plan.strategies[static_cast<std::size_t>(i)].cost, best_cost);
   const StrategyPlan& chosen = plan.strategies[static_cast<std::size_t>(plan.strategy)];
   EXPECT_EQ(chosen.cost, best_cost);
   EXPECT_EQ(plan.cost, chosen.cost);
@@ -451,7 +516,8 @@ TEST(RhpPlanner, PlansHaveTheDocumentedCost) {
     Rng rng(8);
     for (int k = 0; k < 300 / kScale; ++k) {
       const Situation s = random_situation(*env.world, env.bank->size(), rng);
-      const RhpConfig config = random_config(static_cast<int>(rng.uniform_int(1, 4)), rng.uniform_int(0, 1) == 1, rng);
+      const RhpConfig config =
+          random_config(static_cast<int>(rng.uniform_int(1, 4)), rng.uniform_int(0, 1) == 1, rng);
       const RhpPlanner planner(*env.bank, *env.cdp, config);
       SCOPED_TRACE("situation " + std::to_string(k) + " (" + s.kind + ")");
       check_plan_semantics(env, config, s, planner.search_merged(s.seeker, s.hider, s.belief));
@@ -519,7 +585,8 @@ TEST(RhpPlanner, AStillHiderTwoCellsAwayIsCaughtAtTheSecondStep) {
   // after one step is 1: value 1).
   RhpConfig c1;
   c1.horizon = 1;
-  const Plan one = RhpPlanner(*env->bank, *env->cdp, c1).search_merged(seeker, hider, Eigen::VectorXd::Ones(1));
+  const Plan one =
+      RhpPlanner(*env->bank, *env->cdp, c1).search_merged(seeker, hider, Eigen::VectorXd::Ones(1));
   EXPECT_FALSE(one.strategies[0].parts.caught);
   EXPECT_EQ(env->world->distance(Grid::apply(seeker, one.action).cell, hider.cell), 1);
   EXPECT_DOUBLE_EQ(one.strategies[0].parts.value, 1.0);
@@ -554,13 +621,16 @@ TEST(RhpPlanner, TheDistanceBaselineClosesInOnThePredictedHider) {
     RhpConfig c;
     c.horizon = D;
     c.influence = false;
-    const Plan plan = RhpPlanner(*env->bank, *env->cdp, c).search_merged(seeker, hider, Eigen::VectorXd::Ones(1));
+    const Plan plan =
+        RhpPlanner(*env->bank, *env->cdp, c).search_merged(seeker, hider, Eigen::VectorXd::Ones(1));
     const StrategyPlan& sp = plan.strategies[0];
     // The hider's predicted way: straight east, one cell a step.
-    for (int d = 0; d <= D; ++d) EXPECT_EQ(sp.hider[static_cast<std::size_t>(d)], (Pose{{3, 5 + d}, Heading::E}));
+    for (int d = 0; d <= D; ++d)
+      EXPECT_EQ(sp.hider[static_cast<std::size_t>(d)], (Pose{{3, 5 + d}, Heading::E}));
     const Cell end = sp.hider.back().cell;
     // The first action reduces the distance to the predicted hider, and every step after it.
-    EXPECT_EQ(env->world->distance(Grid::apply(seeker, plan.action).cell, end), env->world->distance(seeker.cell, end) - 1);
+    EXPECT_EQ(env->world->distance(Grid::apply(seeker, plan.action).cell, end),
+              env->world->distance(seeker.cell, end) - 1);
     for (int d = 0; d < D; ++d) {
       EXPECT_EQ(env->world->distance(sp.seeker[static_cast<std::size_t>(d) + 1].cell, end),
                 env->world->distance(sp.seeker[static_cast<std::size_t>(d)].cell, end) - 1);
@@ -582,11 +652,13 @@ TEST(RhpPlanner, TheDistanceBaselineHeadsForTheHidersPredictedEnd) {
   RhpConfig c;
   c.horizon = 4;
   c.influence = false;
-  const Plan plan = RhpPlanner(*env->bank, *env->cdp, c).search_merged(seeker, hider, Eigen::VectorXd::Ones(1));
+  const Plan plan =
+      RhpPlanner(*env->bank, *env->cdp, c).search_merged(seeker, hider, Eigen::VectorXd::Ones(1));
   const StrategyPlan& sp = plan.strategies[0];
   EXPECT_EQ(sp.hider.back(), (Pose{{4, 7}, Heading::S}));
   const Cell end = sp.hider.back().cell;
-  EXPECT_EQ(env->world->distance(Grid::apply(seeker, plan.action).cell, end), env->world->distance(seeker.cell, end) - 1);
+  EXPECT_EQ(env->world->distance(Grid::apply(seeker, plan.action).cell, end),
+            env->world->distance(seeker.cell, end) - 1);
   EXPECT_EQ(sp.parts.task, 3);
   EXPECT_EQ(env->world->distance(sp.seeker.back().cell, end), 3);
   // E and SE both close in; E comes first in action order.
@@ -645,11 +717,12 @@ TEST(RhpPlanner, PredictIsTheBehaviourTree) {
       const int i = static_cast<int>(rng.uniform_int(0, env.bank->size() - 1));
       HiderMemory memory{estimate};
       const bool sees = w.sees(s.hider, s.seeker.cell);
-      const Action a = env.bank->strategy(i).act({s.hider, sees ? std::optional<Pose>(s.seeker) : std::nullopt, 0}, memory);
+      const Action a = env.bank->strategy(i).act(
+          {s.hider, sees ? std::optional<Pose>(s.seeker) : std::nullopt, 0}, memory);
       const PredictedHider expected{Grid::apply(s.hider, a), memory.seeker_estimate};
       const PredictedHider got = planner.predict(i, {s.hider, estimate}, s.seeker);
-      ASSERT_EQ(got, expected) << "strategy " << i << " hider " << text(s.hider) << " seeker " << text(s.seeker)
-                               << (estimate ? " with an estimate" : "");
+      ASSERT_EQ(got, expected) << "strategy " << i << " hider " << text(s.hider) << " seeker "
+                               << text(s.seeker) << (estimate ? " with an estimate" : "");
       seen += sees;
       remembered += estimate.has_value();
       kept += estimate && !sees && memory.seeker_estimate.has_value();
@@ -673,13 +746,14 @@ TEST(RhpPlanner, TheReturnedTreeIsBoundedAndHoldsTheChosenPath) {
     Rng rng(13);
     for (int k = 0; k < 200 / kScale; ++k) {
       const Situation s = random_situation(w, n, rng);
-      RhpConfig c = random_config(static_cast<int>(rng.uniform_int(1, 5)), rng.uniform_int(0, 1) == 1, rng);
+      RhpConfig c =
+          random_config(static_cast<int>(rng.uniform_int(1, 5)), rng.uniform_int(0, 1) == 1, rng);
       c.alternatives = static_cast<int>(rng.uniform_int(0, 9));
       const RhpPlanner planner(*env.bank, *env.cdp, c);
       for (const Plan& plan : {planner.search_merged(s.seeker, s.hider, s.belief),
                                planner.search_tree(s.seeker, s.hider, s.belief)}) {
-        SCOPED_TRACE("situation " + std::to_string(k) + " D " + std::to_string(c.horizon) + " alternatives " +
-                     std::to_string(c.alternatives));
+        SCOPED_TRACE("situation " + std::to_string(k) + " D " + std::to_string(c.horizon) +
+                     " alternatives " + std::to_string(c.alternatives));
         const auto& tree = plan.tree;
         ASSERT_FALSE(tree.empty());
         ASSERT_LE(tree.size(), static_cast<std::size_t>((c.alternatives + 1) * c.horizon + 1));
@@ -708,7 +782,8 @@ TEST(RhpPlanner, TheReturnedTreeIsBoundedAndHoldsTheChosenPath) {
           predicted[j].resize(static_cast<std::size_t>(n));
           for (int i = 0; i < n; ++i) {
             const auto u = static_cast<std::size_t>(i);
-            predicted[j][u] = planner.predict(i, predicted[static_cast<std::size_t>(node.parent)][u], parent.seeker);
+            predicted[j][u] = planner.predict(
+                i, predicted[static_cast<std::size_t>(node.parent)][u], parent.seeker);
             EXPECT_EQ(node.hider[u], predicted[j][u].pose) << "node " << j << " strategy " << i;
           }
           if (node.chosen) {
@@ -739,7 +814,8 @@ TEST(RhpPlanner, TheReturnedTreeIsBoundedAndHoldsTheChosenPath) {
         for (const PlanNode& node : tree) {
           if (!node.chosen) continue;
           EXPECT_EQ(node.seeker, sp.seeker[static_cast<std::size_t>(d)]);
-          EXPECT_EQ(node.hider[static_cast<std::size_t>(plan.strategy)], sp.hider[static_cast<std::size_t>(d)]);
+          EXPECT_EQ(node.hider[static_cast<std::size_t>(plan.strategy)],
+                    sp.hider[static_cast<std::size_t>(d)]);
           ++d;
         }
         EXPECT_EQ(d, static_cast<int>(sp.actions.size()) + 1);
@@ -756,7 +832,8 @@ TEST(RhpPlanner, TheTreeKeepsAllFirstActionsWhenAskedAndNoneButTheChosenWithZero
     RhpConfig c;
     c.horizon = 3;
     c.alternatives = alternatives;
-    const Plan plan = RhpPlanner(*env->bank, *env->cdp, c).search_merged(seeker, hider, Eigen::Vector2d(0.5, 0.5));
+    const Plan plan = RhpPlanner(*env->bank, *env->cdp, c)
+                          .search_merged(seeker, hider, Eigen::Vector2d(0.5, 0.5));
     EXPECT_EQ(plan.tree.size(), static_cast<std::size_t>((std::min(alternatives, 8) + 1) * 3 + 1));
   }
 }
@@ -772,7 +849,8 @@ TEST(RhpPlanner, TheCostIsDividedByTheBelief) {
       Situation s = random_situation(*env.world, n, rng);
       for (int i = 0; i < n; ++i) s.belief(i) = 0.05 + rng.uniform01();
       s.belief /= s.belief.sum();
-      RhpConfig c = random_config(static_cast<int>(rng.uniform_int(1, 4)), rng.uniform_int(0, 1) == 1, rng);
+      RhpConfig c =
+          random_config(static_cast<int>(rng.uniform_int(1, 4)), rng.uniform_int(0, 1) == 1, rng);
       const RhpPlanner planner(*env.bank, *env.cdp, c);
       const Plan before = planner.search_merged(s.seeker, s.hider, s.belief);
       const int j = static_cast<int>(rng.uniform_int(0, n - 1));
@@ -780,7 +858,8 @@ TEST(RhpPlanner, TheCostIsDividedByTheBelief) {
       doubled(j) *= 2;  // not normalised again: the planner takes the belief as given
       const Plan after = planner.search_merged(s.seeker, s.hider, doubled);
       for (int i = 0; i < n; ++i) {
-        const StrategyPlan &b = before.strategies[static_cast<std::size_t>(i)], &a = after.strategies[static_cast<std::size_t>(i)];
+        const StrategyPlan &b = before.strategies[static_cast<std::size_t>(i)],
+                           &a = after.strategies[static_cast<std::size_t>(i)];
         // The search does not depend on the belief; only the division does.
         EXPECT_EQ(a.actions, b.actions);
         expect_same_parts(a.parts, b.parts, "strategy " + std::to_string(i));
@@ -809,7 +888,11 @@ TEST(RhpPlanner, RejectsBadConfigsAndInputs) {
   EXPECT_THROW(make(with([](auto& c) { c.cost_offset = -1; })), std::invalid_argument);
   EXPECT_THROW(make(with([](auto& c) { c.lambda_cdp = std::numeric_limits<double>::quiet_NaN(); })),
                std::invalid_argument);
-  EXPECT_NO_THROW(make(with([](auto& c) { c.horizon = 1; c.cost_offset = 0; c.alternatives = 0; })));
+  EXPECT_NO_THROW(make(with([](auto& c) {
+    c.horizon = 1;
+    c.cost_offset = 0;
+    c.alternatives = 0;
+  })));
   // A CDP map of another world.
   const auto other = tiny_env({"....", "...."}, {{"a", 0, 0}});
   EXPECT_THROW(RhpPlanner(*env->bank, *other->cdp), std::invalid_argument);

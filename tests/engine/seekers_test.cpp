@@ -50,7 +50,7 @@ const Pose kEastHider{{3, 7}, Heading::E};
 
 TEST(Seekers, MadeByName) {
   const Environment& env = shared_room();
-  EXPECT_EQ(seeker_methods(), (std::vector<std::string>{"cdp", "distance", "random"}));
+  EXPECT_EQ(seeker_methods(), (std::vector<std::string>{"cdp", "distance", "random", "cdp-watch"}));
   for (const std::string& m : seeker_methods()) {
     const auto s = make_seeker(m, *env.bank, *env.cdp);
     ASSERT_NE(s, nullptr);
@@ -76,7 +76,7 @@ TEST(Seekers, AnUnknownMethodIsRejectedWithTheChoices) {
     } catch (const std::invalid_argument& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find("'" + bad + "'"), std::string::npos) << what;
-      EXPECT_NE(what.find("cdp, distance, random"), std::string::npos) << what;
+      EXPECT_NE(what.find("cdp, distance, random, cdp-watch"), std::string::npos) << what;
     }
   }
 }
@@ -214,9 +214,13 @@ TEST(Seekers, TheBeliefUpdatesOnlyOnStepsWithASighting) {
       Belief expected(env.bank->size(), cfg.belief);
       Drive drive{w, *seeker, {{6, 1}, Heading::N}};
       // Seen, seen, seen (walking west along row 0), unseen twice, seen again.
-      const std::vector<std::optional<Pose>> sightings{
-          Pose{{0, 9}, Heading::W}, Pose{{0, 8}, Heading::W}, Pose{{0, 7}, Heading::W}, std::nullopt,
-          std::nullopt,             Pose{{0, 5}, Heading::W}, Pose{{0, 4}, Heading::W}};
+      const std::vector<std::optional<Pose>> sightings{Pose{{0, 9}, Heading::W},
+                                                       Pose{{0, 8}, Heading::W},
+                                                       Pose{{0, 7}, Heading::W},
+                                                       std::nullopt,
+                                                       std::nullopt,
+                                                       Pose{{0, 5}, Heading::W},
+                                                       Pose{{0, 4}, Heading::W}};
       std::optional<Pose> previous;
       for (const auto& seen : sightings) {
         const Eigen::VectorXd before = seeker->belief()->probabilities();
@@ -228,7 +232,8 @@ TEST(Seekers, TheBeliefUpdatesOnlyOnStepsWithASighting) {
         } else {
           EXPECT_NE(seeker->belief()->probabilities(), before) << "step " << drive.step;
         }
-        EXPECT_EQ(seeker->belief()->probabilities(), expected.probabilities()) << "step " << drive.step;
+        EXPECT_EQ(seeker->belief()->probabilities(), expected.probabilities())
+            << "step " << drive.step;
       }
       // Walking west all the way: the west strategy is the most likely.
       EXPECT_EQ(seeker->belief()->most_likely(), 0);
@@ -249,7 +254,8 @@ TEST(Seekers, ThePlanUsesTheBeliefAfterThisStepsUpdate) {
   b.step(*env.bank, hider, std::nullopt);
   RhpConfig rc = cfg.rhp;
   rc.influence = true;
-  const Plan expected = RhpPlanner(*env.bank, *env.cdp, rc).search_merged({{6, 1}, Heading::N}, hider, b.probabilities());
+  const Plan expected = RhpPlanner(*env.bank, *env.cdp, rc)
+                            .search_merged({{6, 1}, Heading::N}, hider, b.probabilities());
   ASSERT_NE(seeker->last_plan(), nullptr);
   EXPECT_EQ(seeker->last_plan()->action, expected.action);
   EXPECT_EQ(seeker->last_plan()->strategy, expected.strategy);
@@ -277,7 +283,8 @@ TEST(Seekers, TheTreeSearchSeekerPlaysTheSameGame) {
         }
         return actions;
       };
-      EXPECT_EQ(play(SearchKind::Tree), play(SearchKind::Merged)) << method << " strategy " << strategy;
+      EXPECT_EQ(play(SearchKind::Tree), play(SearchKind::Merged))
+          << method << " strategy " << strategy;
     }
   }
 }
@@ -310,7 +317,8 @@ TEST(Seekers, TheRandomSeekerKeepsABeliefButMovesLikeRandomExploration) {
     // The rngs were drawn alike, to the end.
     EXPECT_EQ(rng_a.split(), rng_b.split());
     if (sightings == 0) {
-      EXPECT_EQ(seeker->belief()->probabilities(), Eigen::VectorXd::Constant(env.bank->size(), 1.0 / env.bank->size()));
+      EXPECT_EQ(seeker->belief()->probabilities(),
+                Eigen::VectorXd::Constant(env.bank->size(), 1.0 / env.bank->size()));
     }
   }
 }

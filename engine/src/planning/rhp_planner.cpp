@@ -8,133 +8,29 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "planner_context.hpp"
+#include "watch_terms.hpp"
+
 namespace cdp {
 
-struct RhpPlanner::Context {
-  std::vector<int> critical;         // CDP nodes within the radius of the hider's current cell
-  mutable std::vector<int> to_crit;  // lazily: node -> distance to the nearest of them (-1 unknown)
-  const World* world = nullptr;
-
-  int distance_to_critical(int node) const {
-    int& d = to_crit[static_cast<std::size_t>(node)];
-    if (d < 0) {
-      int best = std::numeric_limits<int>::max();
-      for (int c : critical) best = std::min(best, static_cast<int>(world->distances().between(node, c)));
-      d = best;
-    }
-    return d;
-  }
-};
-
-namespace {
-
-bool better(const CostParts& a, const CostParts& b) {
-  return a.value < b.value || (a.value == b.value && a.end_depth < b.end_depth);
-}
-
-CostParts worst() {
-  CostParts p;
-  p.value = std::numeric_limits<double>::infinity();
-  p.end_depth = std::numeric_limits<int>::max();
-  return p;
-}
-
-
-// A hash map from 64-bit keys, open-addressed, whose clear() is O(1): a slot counts only when
-// it carries the current stamp. The merged search clears its tables once per layer or strategy,
-// and keeps them per thread, so it neither clears nor allocates in its inner loop.
-template <typename Value>
-class StampedMap {
- public:
-  void clear() {
-    if (keys_.empty()) resize(1024);
-    if (++current_ == 0) {  // the stamp wrapped around: clear once for real
-      std::fill(stamp_.begin(), stamp_.end(), 0);
-      current_ = 1;
-    }
-    size_ = 0;
-  }
-  // The value of `key`, made by make() and stored when the key is new (`inserted` tells).
-  // The value of `key`, or null.
-  const Value* find(std::uint64_t key) const {
-    if (keys_.empty()) return nullptr;
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t i = mix(key) & mask; stamp_[i] == current_; i = (i + 1) & mask) {
-      if (keys_[i] == key) return &vals_[i];
-    }
-    return nullptr;
-  }
-  // Stores a key known to be new.
-  void insert(std::uint64_t key, const Value& value) {
-    bool inserted = false;
-    find_or_emplace(key, [&] { return value; }, inserted);
-  }
-  template <typename Make>
-  const Value& find_or_emplace(std::uint64_t key, Make&& make, bool& inserted) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
-    const std::size_t mask = keys_.size() - 1;
-    std::size_t i = mix(key) & mask;
-    while (stamp_[i] == current_) {
-      if (keys_[i] == key) {
-        inserted = false;
-        return vals_[i];
-      }
-      i = (i + 1) & mask;
-    }
-    stamp_[i] = current_;
-    keys_[i] = key;
-    vals_[i] = make();
-    ++size_;
-    inserted = true;
-    return vals_[i];
-  }
-
- private:
-  static std::size_t mix(std::uint64_t k) {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdULL;
-    k ^= k >> 33;
-    return static_cast<std::size_t>(k);
-  }
-  void resize(std::size_t capacity) {
-    keys_.assign(capacity, 0);
-    vals_.assign(capacity, Value{});
-    stamp_.assign(capacity, 0);
-  }
-  void grow() {
-    const auto keys = std::move(keys_);
-    const auto vals = std::move(vals_);
-    const auto stamps = std::move(stamp_);
-    resize(keys.size() * 2);
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t j = 0; j < keys.size(); ++j) {
-      if (stamps[j] != current_) continue;
-      std::size_t i = mix(keys[j]) & mask;
-      while (stamp_[i] == current_) i = (i + 1) & mask;
-      stamp_[i] = current_;
-      keys_[i] = keys[j];
-      vals_[i] = vals[j];
-    }
-  }
-  std::vector<std::uint64_t> keys_;
-  std::vector<Value> vals_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t current_ = 0;
-  std::size_t size_ = 0;
-};
-
-}  // namespace
+using detail::better;
+using detail::StampedMap;
+using detail::worst;
 
 RhpPlanner::RhpPlanner(const PolicyBank& bank, const CdpMap& cdp, const RhpConfig& config)
     : bank_(bank), cdp_(cdp), config_(config) {
-  if (config_.horizon < 1) throw std::invalid_argument("RhpPlanner: the horizon must be at least 1");
-  if (config_.cdp_radius < 0 || config_.approach_distance < 0 || config_.cone_penalty < 0 || config_.alternatives < 0) {
-    throw std::invalid_argument("RhpPlanner: radius, approach distance, penalty and alternatives must be >= 0");
+  if (config_.horizon < 1)
+    throw std::invalid_argument("RhpPlanner: the horizon must be at least 1");
+  if (config_.cdp_radius < 0 || config_.approach_distance < 0 || config_.cone_penalty < 0 ||
+      config_.alternatives < 0) {
+    throw std::invalid_argument(
+        "RhpPlanner: radius, approach distance, penalty and alternatives must be >= 0");
   }
   if (!(config_.lambda_cdp >= 0 && config_.lambda_task >= 0 && config_.cost_offset >= 0)) {
     throw std::invalid_argument("RhpPlanner: the weights and the offset must be >= 0");
   }
-  if (cdp_.node_count() != bank_.world().node_count()) throw std::invalid_argument("RhpPlanner: CDP map of another world");
+  if (cdp_.node_count() != bank_.world().node_count())
+    throw std::invalid_argument("RhpPlanner: CDP map of another world");
 }
 
 RhpPlanner::Context RhpPlanner::context(const Pose& hider) const {
@@ -150,12 +46,15 @@ RhpPlanner::Context RhpPlanner::context(const Pose& hider) const {
   return ctx;
 }
 
-PredictedHider RhpPlanner::predict(int strategy, const PredictedHider& hider, const Pose& seeker) const {
-  return respond(strategy, hider,
-                 bank_.world().sees(hider.pose, seeker.cell) ? std::optional<Pose>(seeker) : std::nullopt);
+PredictedHider RhpPlanner::predict(int strategy, const PredictedHider& hider,
+                                   const Pose& seeker) const {
+  return respond(
+      strategy, hider,
+      bank_.world().sees(hider.pose, seeker.cell) ? std::optional<Pose>(seeker) : std::nullopt);
 }
 
-PredictedHider RhpPlanner::respond(int strategy, const PredictedHider& hider, const std::optional<Pose>& seen) const {
+PredictedHider RhpPlanner::respond(int strategy, const PredictedHider& hider,
+                                   const std::optional<Pose>& seen) const {
   const World& w = bank_.world();
   PredictedHider next = hider;
   // The behaviour tree's memory update and branches (hider/strategy.hpp), from tables.
@@ -168,7 +67,11 @@ PredictedHider RhpPlanner::respond(int strategy, const PredictedHider& hider, co
   // elsewhere), so "at its spot" reads as that.
   const Action unseen = bank_.unseen_action(strategy, w.node_of(hider.pose.cell));
   const bool evade = next.estimate && evades(bank_.rules().evasion, unseen == Action::Stay);
-  const Action a = evade ? evasive_action(w, hider.pose.cell, *next.estimate) : unseen;
+  // The bank's table of evasive steps, equal to evasive_action (tests/engine/policy_bank_test.cpp).
+  const Action a = evade
+                       ? bank_.evasive_step(w.node_of(hider.pose.cell),
+                                            w.node_of(next.estimate->cell), next.estimate->heading)
+                       : unseen;
   next.pose = Grid::apply(hider.pose, a);
   return next;
 }
@@ -176,16 +79,19 @@ PredictedHider RhpPlanner::respond(int strategy, const PredictedHider& hider, co
 bool RhpPlanner::draws_penalty(const Context& ctx, const Pose& hider, const Pose& seeker) const {
   const World& w = bank_.world();
   return config_.influence && !ctx.critical.empty() &&
-         ctx.distance_to_critical(w.node_of(hider.cell)) <= config_.approach_distance && w.sees(hider, seeker.cell);
+         ctx.distance_to_critical(w.node_of(hider.cell)) <= config_.approach_distance &&
+         w.sees(hider, seeker.cell);
 }
 
-Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const {
+Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider,
+                             const Eigen::VectorXd& belief) const {
   const World& w = bank_.world();
   const Context ctx = context(hider);
   const int D = config_.horizon;
   const int n = bank_.size();
   const bool cdp_term = config_.influence && !ctx.critical.empty();
   const CatchRule catch_rule = bank_.rules().catch_rule;
+  const detail::WatchTerms watch(bank_, config_, belief);
   Plan plan;
 
   std::vector<std::vector<CostParts>> first_parts(static_cast<std::size_t>(n),
@@ -200,14 +106,18 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen:
     std::vector<Action> best_path;
     // Alg. 1, lines 10-22, as a depth-first walk of the literal tree: at every node the hider's
     // action comes from its behaviour tree, and every seeker action is expanded.
-    const auto expand = [&](const auto& self, int d, const Pose& s, const Pose& h, const HiderMemory& memory,
-                            CostParts acc) -> void {
+    const auto expand = [&](const auto& self, int d, const Pose& s, const Pose& h,
+                            const HiderMemory& memory, CostParts acc) -> void {
       ++plan.expanded;
       if (d == D) {
-        acc.cdp_distance = cdp_term ? ctx.distance_to_critical(w.node_of(h.cell)) : 0;
-        acc.task += w.distance(s.cell, h.cell);
+        // cdp-watch: a learned strategy is intercepted, and has no CDP left to steer to.
+        const bool intercept = watch.intercepts(i);
+        acc.cdp_distance = cdp_term && !intercept ? ctx.distance_to_critical(w.node_of(h.cell)) : 0;
+        acc.task += intercept ? watch.intercept_time(i, w.node_of(s.cell), w.node_of(h.cell))
+                              : w.distance(s.cell, h.cell);
+        acc.intercept = intercept;
         acc.end_depth = D;
-        acc.value = config_.lambda_cdp * acc.cdp_distance + config_.lambda_task * acc.task;
+        acc.value = watch.value(acc);
         if (better(acc, best)) {
           best = acc;
           best_path = path;
@@ -242,6 +152,7 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen:
             next.task += config_.cone_penalty;
             ++next.cone_steps;
           }
+          watch.add_step(next, s1, h1);
           self(self, d + 1, s1, h1, mem, next);
         }
         if (d == 0) {
@@ -262,10 +173,15 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider, const Eigen:
       out.push_back(h.pose);
     }
   };
-  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths, walk_hider);
+  return finish(std::move(plan), ctx, watch, seeker, hider, belief, first_parts, first_paths,
+                walk_hider);
 }
 
-Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const {
+Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider,
+                               const Eigen::VectorXd& belief) const {
+  // cdp-watch scores the seeker's own view, so its heading always counts, and its branches
+  // add a term per step: it has its own exact search (rhp_watch.cpp).
+  if (config_.watch) return search_watch(seeker, hider, belief);
   const World& w = bank_.world();
   const VisibilityTable& vis = w.visibility();
   const DistanceTable& dist = w.distances();
@@ -315,14 +231,17 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   // The evasive step of a hider on `node` from a seeker believed at pose code `seen`: the same
   // for every strategy, from the bank's table.
   const auto evasive = [&](int node, int seen) -> Action {
-    return bank_.evasive_step(node, seen / kHeadingCount, static_cast<Heading>(seen % kHeadingCount));
+    return bank_.evasive_step(node, seen / kHeadingCount,
+                              static_cast<Heading>(seen % kHeadingCount));
   };
   // The hider's step given the seeker pose it sees now (or -1): predict() on nodes.
   const auto respond_node = [&](int i, const Hider& h, int seen) {
     Hider next = h;
     if (seen >= 0) {
       next.estimate = seen;
-    } else if (h.estimate >= 0 && !vis.sees(h.estimate / kHeadingCount, static_cast<Heading>(h.estimate % kHeadingCount), h.node)) {
+    } else if (h.estimate >= 0 &&
+               !vis.sees(h.estimate / kHeadingCount,
+                         static_cast<Heading>(h.estimate % kHeadingCount), h.node)) {
       next.estimate = -1;
     }
     // Under the paper's evasion rule a hider at its spot (the one node where its unseen action
@@ -360,16 +279,16 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   static constexpr std::size_t kNoSlots = std::numeric_limits<std::size_t>::max();
   struct Chain {
     Hider hider;
-    int next;            // the chain of depth t + 1 it continues in, -1 at depth D
-    std::size_t sees;    // offset of the union's words in chain_bits
+    int next;                      // the chain of depth t + 1 it continues in, -1 at depth D
+    std::size_t sees;              // offset of the union's words in chain_bits
     std::size_t slots = kNoSlots;  // offset of the index of the states with this chain, when any
     int cdp = 0;                   // the CDP term of its pose at t (0 without one)
     bool near = false;             // whether that pose is near a CDP (for the cone penalty)
   };
   const std::size_t words = (static_cast<std::size_t>(w.node_count()) + 63) / 64;
   thread_local std::vector<std::vector<Chain>> chains;
-  thread_local std::vector<StampedMap<int>> chain_of;      // per depth: hider code -> chain
-  thread_local std::vector<StampedMap<int>> chain_named;   // per depth: (pose, next chain) -> chain
+  thread_local std::vector<StampedMap<int>> chain_of;     // per depth: hider code -> chain
+  thread_local std::vector<StampedMap<int>> chain_named;  // per depth: (pose, next chain) -> chain
   thread_local std::vector<std::uint64_t> chain_bits;
   std::vector<std::uint64_t> view(words);
   if (chains.size() < static_cast<std::size_t>(D) + 1) {
@@ -384,7 +303,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       const std::uint64_t code = hider_code(state);
       if (const int* known = chain_of[u].find(code)) return *known;
       const int next = depth < D ? self(self, depth + 1, respond_node(i, state, -1)) : -1;
-      const std::uint64_t name = (pose_code(state.node, state.heading) << 32) | static_cast<std::uint64_t>(next + 1);
+      const std::uint64_t name =
+          (pose_code(state.node, state.heading) << 32) | static_cast<std::uint64_t>(next + 1);
       int id;
       if (const int* named = chain_named[u].find(name)) {
         id = *named;
@@ -424,7 +344,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   box_node.resize(L);
   for (int r = 0; r < side; ++r) {
     for (int c = 0; c < side; ++c) {
-      box_node[static_cast<std::size_t>(r * side + c)] = w.node_of(Cell{seeker.cell.row + r - (D - 1), seeker.cell.col + c - (D - 1)});
+      box_node[static_cast<std::size_t>(r * side + c)] =
+          w.node_of(Cell{seeker.cell.row + r - (D - 1), seeker.cell.col + c - (D - 1)});
     }
   }
   std::array<int, kActionCount> local_step{};  // the change of local number a move makes
@@ -449,19 +370,21 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
            (static_cast<std::uint64_t>(static_cast<std::uint8_t>(cone)) << 48) |
            (static_cast<std::uint64_t>(end) << 56) | (caught ? std::uint64_t{1} << 63 : 0);
   };
-  const auto task_of = [](std::uint64_t info) { return static_cast<int>(static_cast<std::uint32_t>(info)); };
+  const auto task_of = [](std::uint64_t info) {
+    return static_cast<int>(static_cast<std::uint32_t>(info));
+  };
   const auto cdp_of = [](std::uint64_t info) { return static_cast<int>((info >> 32) & 0xffff); };
   const auto cone_of = [](std::uint64_t info) { return static_cast<int>((info >> 48) & 0xff); };
   const auto end_of = [](std::uint64_t info) { return static_cast<int>((info >> 56) & 0x7f); };
   const auto caught_of = [](std::uint64_t info) { return (info >> 63) != 0; };
   struct Node {
-    int local;                 // the seeker's node, locally numbered
-    Heading heading;           // the seeker's heading
+    int local;        // the seeker's node, locally numbered
+    Heading heading;  // the seeker's heading
     Action best_action = Action::Stay;
-    bool penalty = false;      // arriving here draws the cone penalty
-    int chain = 0;             // the hider's chain at this depth
-    int best_child = -2;       // the state below the best action, -2 for a catch or a leaf
-    Best in;                   // the best branch below, with the penalty of arriving here
+    bool penalty = false;  // arriving here draws the cone penalty
+    int chain = 0;         // the hider's chain at this depth
+    int best_child = -2;   // the state below the best action, -2 for a catch or a leaf
+    Best in;               // the best branch below, with the penalty of arriving here
   };
   constexpr int kEnd = -2;
   // Dense index of the states: each chain that states of the next depth have gets a block of
@@ -494,7 +417,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
   const Hider root_hider{w.node_of(hider.cell), hider.heading, -1};
   const double lc = config_.lambda_cdp, lt = config_.lambda_task;
   const int cone_penalty = config_.cone_penalty;
-  const auto value_of = [&](bool caught, int cdp, int task) { return caught ? 0.0 : lc * cdp + lt * task; };
+  const auto value_of = [&](bool caught, int cdp, int task) {
+    return caught ? 0.0 : lc * cdp + lt * task;
+  };
   const bool fast_leaves = lt > 0 && std::isfinite(lt) && std::isfinite(lc);
 
   // Sharing a search between strategies. The search for strategy i is a deterministic
@@ -519,11 +444,14 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     for (const Searched& r : searched) {
       bool same = true;
       for (std::size_t q = r.begin; q < r.end && same; ++q) {
-        same = bank_.unseen_action(i, asked_log[q]) == bank_.unseen_action(r.strategy, asked_log[q]);
+        same =
+            bank_.unseen_action(i, asked_log[q]) == bank_.unseen_action(r.strategy, asked_log[q]);
       }
       if (same) {
-        first_parts[static_cast<std::size_t>(i)] = first_parts[static_cast<std::size_t>(r.strategy)];
-        first_paths[static_cast<std::size_t>(i)] = first_paths[static_cast<std::size_t>(r.strategy)];
+        first_parts[static_cast<std::size_t>(i)] =
+            first_parts[static_cast<std::size_t>(r.strategy)];
+        first_paths[static_cast<std::size_t>(i)] =
+            first_paths[static_cast<std::size_t>(r.strategy)];
         shared = true;
         break;
       }
@@ -571,7 +499,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       // processor mispredicts).
       const std::uint32_t legal_mask = w.legal_moves(s_node);
       Best best;
-      std::uint64_t best_move = static_cast<std::uint32_t>(kEnd);  // the child in bits 0-31, the action above
+      std::uint64_t best_move =
+          static_cast<std::uint32_t>(kEnd);  // the child in bits 0-31, the action above
       // Takes the candidate branch under action a when strictly better than the best so far:
       // a smaller value, or an equal value ending sooner, as better() in the tree, so that the
       // first in action order wins among equals.
@@ -589,10 +518,12 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         }
         // As selects rather than a branch: which candidate wins is hard to predict, and a
         // mispredicted branch costs more than the selects.
-        const bool take = legal & ((value < best.value) | ((value == best.value) & (end_of(info) < end_of(best.info))));
+        const bool take = legal & ((value < best.value) |
+                                   ((value == best.value) & (end_of(info) < end_of(best.info))));
         best.value = take ? value : best.value;
         best.info = take ? info : best.info;
-        best_move = take ? static_cast<std::uint32_t>(child) | (static_cast<std::uint64_t>(a) << 32) : best_move;
+        best_move = take ? static_cast<std::uint32_t>(child) | (static_cast<std::uint64_t>(a) << 32)
+                         : best_move;
       };
       if constexpr (decltype(leaf)::value) {
         // The leaves, scored inline. Every one shares the hider's next pose: its CDP distance,
@@ -605,7 +536,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           leaf_cdp = cdp_term ? ctx.distance_to_critical(h1.node) : 0;
           leaf_near = near_term && ctx.distance_to_critical(h1.node) <= config_.approach_distance;
         } else {
-          const Chain& end = chains[static_cast<std::size_t>(D)][static_cast<std::size_t>(chain.next)];
+          const Chain& end =
+              chains[static_cast<std::size_t>(D)][static_cast<std::size_t>(chain.next)];
           h1 = end.hider;
           leaf_cdp = end.cdp;
           leaf_near = end.near;
@@ -630,7 +562,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           for (std::uint32_t moves = legal_mask; moves != 0; moves &= moves - 1) {
             const int a = std::countr_zero(moves);
             const int s1 = nbn[a];
-            if (dist.between(s1, h1.node) == gap - 1 && !(avoid_cone && vis.sees(h1.node, h1.heading, s1))) {
+            if (dist.between(s1, h1.node) == gap - 1 &&
+                !(avoid_cone && vis.sees(h1.node, h1.heading, s1))) {
               least = (gap - 1) * 16 + a;
               break;
             }
@@ -639,7 +572,9 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
         if (least == std::numeric_limits<int>::max()) {  // else found above
           for (Action a : kAllActions) {
             const bool legal_move = nbn[static_cast<std::size_t>(a)] >= 0;
-            const int s1 = legal_move ? nbn[static_cast<std::size_t>(a)] : s_node;  // an illegal move reads a real node, and is dropped
+            const int s1 = legal_move
+                               ? nbn[static_cast<std::size_t>(a)]
+                               : s_node;  // an illegal move reads a real node, and is dropped
             const bool caught = is_catch(catch_rule, s_node, s1, h.node, h1.node);
             const bool cone = leaf_near & vis.sees(h1.node, h1.heading, s1);  // the cone penalty
             const int task = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
@@ -648,7 +583,8 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           }
         }
         const int task = least >> 4;
-        if (fast_leaves && d > 0 && (least < 16 || value_of(false, leaf_cdp, task + 1) > value_of(false, leaf_cdp, task))) {
+        if (fast_leaves && d > 0 &&
+            (least < 16 || value_of(false, leaf_cdp, task + 1) > value_of(false, leaf_cdp, task))) {
           const auto a = static_cast<Action>(least & 15);
           if (least < 16) {
             best = Best{0.0, pack(0, 0, 0, D, true)};
@@ -668,12 +604,16 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
             }
             const bool cone = leaf_near && vis.sees(h1.node, h1.heading, s1);  // the cone penalty
             const int t = dist.between(s1, h1.node) + (cone ? cone_penalty : 0);
-            consider(true, a, value_of(false, leaf_cdp, t), pack(t, leaf_cdp, cone, D, false), kEnd);
+            consider(true, a, value_of(false, leaf_cdp, t), pack(t, leaf_cdp, cone, D, false),
+                     kEnd);
           }
         }
       } else {
-        const int c1 = sighted ? chain_at(i, d + 1, respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading))))
-                               : chain.next;
+        const int c1 =
+            sighted
+                ? chain_at(i, d + 1,
+                           respond_node(i, h, static_cast<int>(pose_code(s_node, node.heading))))
+                : chain.next;
         Chain& chain1 = chains[ud + 1][static_cast<std::size_t>(c1)];
         const Hider h1 = chain1.hider;
         const std::size_t sees1 = chain1.sees;  // an offset: deeper states may grow chain_bits
@@ -718,15 +658,18 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
           if ((chain_bits[sees1 + (static_cast<std::size_t>(s1) >> 6)] >> (s1 & 63)) & 1u) {
             int m = d + 1, cm = c1;
             for (;;) {
-              const Hider& hm = chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)].hider;
+              const Hider& hm =
+                  chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)].hider;
               if (vis.sees(hm.node, hm.heading, s1)) break;
               cm = chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)].next;
               ++m;  // a pose at depth <= D - 1 sees the cell, so this stops by then
             }
             code = m + 1 == D
                        ? kHeadingCount + 1 +
-                             static_cast<std::size_t>(evasive(chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)].hider.node,
-                                                              static_cast<int>(pose_code(s1, heading1))))
+                             static_cast<std::size_t>(evasive(
+                                 chains[static_cast<std::size_t>(m)][static_cast<std::size_t>(cm)]
+                                     .hider.node,
+                                 static_cast<int>(pose_code(s1, heading1))))
                        : static_cast<std::size_t>(heading1);
           }
           Slot& slot = slots[chain_slots + static_cast<std::size_t>(local1) * kCodes + code];
@@ -753,12 +696,14 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
       out.best_child = static_cast<int>(static_cast<std::uint32_t>(best_move));
       if (node.penalty) {  // a caught branch keeps its penalties in its parts, as in the tree
         const std::uint64_t info = best.info;
-        best.info = pack(task_of(info) + cone_penalty, cdp_of(info), cone_of(info) + 1, end_of(info), caught_of(info));
+        best.info = pack(task_of(info) + cone_penalty, cdp_of(info), cone_of(info) + 1,
+                         end_of(info), caught_of(info));
         best.value = value_of(caught_of(info), cdp_of(info), task_of(info) + cone_penalty);
       }
       out.in = best;
     };
-    layers[0].push_back(Node{root_local, seeker.heading, Action::Stay, false, chain_at(i, 0, root_hider), kEnd, Best{}});
+    layers[0].push_back(Node{root_local, seeker.heading, Action::Stay, false,
+                             chain_at(i, 0, root_hider), kEnd, Best{}});
     if (D == 1) {
       solve(solve, std::true_type{}, std::true_type{}, 0, 0);
     } else {
@@ -789,20 +734,25 @@ Plan RhpPlanner::search_merged(const Pose& seeker, const Pose& hider, const Eige
     Hider h = root_hider;
     for (std::size_t d = 0; d + 1 < seekers.size(); ++d) {
       const int s = w.node_of(seekers[d].cell);
-      h = respond_node(i, h, vis.sees(h.node, h.heading, s) ? static_cast<int>(pose_code(s, seekers[d].heading)) : -1);
+      h = respond_node(
+          i, h,
+          vis.sees(h.node, h.heading, s) ? static_cast<int>(pose_code(s, seekers[d].heading)) : -1);
       out.push_back(Pose{w.cell_of(h.node), h.heading});
     }
   };
-  return finish(std::move(plan), ctx, seeker, hider, belief, first_parts, first_paths, walk_hider);
+  return finish(std::move(plan), ctx, detail::WatchTerms(bank_, config_, belief), seeker, hider,
+                belief, first_parts, first_paths, walk_hider);
 }
 
-Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider,
-                        const Eigen::VectorXd& belief, const std::vector<std::vector<CostParts>>& first_parts,
+Plan RhpPlanner::finish(Plan plan, const Context& ctx, const detail::WatchTerms& watch,
+                        const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief,
+                        const std::vector<std::vector<CostParts>>& first_parts,
                         const std::vector<std::vector<std::vector<Action>>>& first_paths,
                         const HiderWalk& walk_hider) const {
   const int n = bank_.size();
   const int D = config_.horizon;
-  if (belief.size() != n) throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
+  if (belief.size() != n)
+    throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
   plan.critical_in_radius = ctx.critical;
   const auto walk_seeker = [&](const std::vector<Action>& actions, std::vector<Pose>& seekers) {
     seekers.clear();
@@ -825,7 +775,8 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
     }
     sp.actions = first_paths[static_cast<std::size_t>(i)][static_cast<std::size_t>(first)];
     const double bel = belief(i);
-    sp.cost = bel > 0 ? (sp.parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
+    sp.cost = bel > 0 ? (sp.parts.value + config_.cost_offset) / bel
+                      : std::numeric_limits<double>::infinity();
     walk_seeker(sp.actions, sp.seeker);
     walk_hider(i, sp.seeker, sp.hider);
     if (sp.cost < best_cost) {  // Alg. 1, line 25: the strategy of least cost, first on ties
@@ -836,7 +787,8 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
   const StrategyPlan& chosen = plan.strategies[static_cast<std::size_t>(plan.strategy)];
   plan.cost = chosen.cost;
   plan.action = chosen.actions.empty() ? Action::Stay : chosen.actions.front();
-  plan.queue.assign(chosen.actions.size() > 1 ? chosen.actions.begin() + 1 : chosen.actions.end(), chosen.actions.end());
+  plan.queue.assign(chosen.actions.size() > 1 ? chosen.actions.begin() + 1 : chosen.actions.end(),
+                    chosen.actions.end());
 
   // The tree for the inspector: the chosen first action and the best alternatives, each with
   // its best branch under the chosen strategy.
@@ -846,9 +798,11 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
   for (Action a : kAllActions) {
     if (std::isfinite(cp[static_cast<std::size_t>(a)].value)) firsts_buf[firsts_count++] = a;
   }
-  std::stable_sort(firsts_buf.begin(), firsts_buf.begin() + static_cast<std::ptrdiff_t>(firsts_count), [&](Action x, Action y) {
-    return better(cp[static_cast<std::size_t>(x)], cp[static_cast<std::size_t>(y)]);
-  });
+  std::stable_sort(
+      firsts_buf.begin(), firsts_buf.begin() + static_cast<std::ptrdiff_t>(firsts_count),
+      [&](Action x, Action y) {
+        return better(cp[static_cast<std::size_t>(x)], cp[static_cast<std::size_t>(y)]);
+      });
   firsts_count = std::min(firsts_count, static_cast<std::size_t>(config_.alternatives) + 1);
   const double bel = belief(plan.strategy);
   plan.tree.reserve(firsts_count * static_cast<std::size_t>(D) + 1);
@@ -864,7 +818,8 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
   hiders.resize(static_cast<std::size_t>(n));
   for (std::size_t f = 0; f < firsts_count; ++f) {
     const Action a = firsts_buf[f];
-    const auto& actions = first_paths[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)];
+    const auto& actions =
+        first_paths[static_cast<std::size_t>(plan.strategy)][static_cast<std::size_t>(a)];
     const CostParts& parts = cp[static_cast<std::size_t>(a)];
     const bool on_chosen = a == plan.action;
     walk_seeker(actions, seekers);
@@ -879,8 +834,14 @@ Plan RhpPlanner::finish(Plan plan, const Context& ctx, const Pose& seeker, const
       node.hider.reserve(static_cast<std::size_t>(n));
       for (int i = 0; i < n; ++i) node.hider.push_back(hiders[static_cast<std::size_t>(i)][d + 1]);
       node.parts = parts;
-      node.cost = bel > 0 ? (parts.value + config_.cost_offset) / bel : std::numeric_limits<double>::infinity();
+      node.cost = bel > 0 ? (parts.value + config_.cost_offset) / bel
+                          : std::numeric_limits<double>::infinity();
       node.chosen = on_chosen;
+      if (watch.on()) {  // the step's predicted observation under the chosen strategy
+        const Pose& h = node.hider[static_cast<std::size_t>(plan.strategy)];
+        node.watched = watch.watched(node.seeker, h);
+        node.entropy_after = (node.watched ? watch.entropy_after(h) : watch.entropy_now()) / 1000.0;
+      }
       plan.tree.push_back(std::move(node));
       parent = static_cast<int>(plan.tree.size()) - 1;
     }

@@ -1,24 +1,32 @@
 #include "cdp/planning/seekers.hpp"
 
 #include <algorithm>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace cdp {
 
-PlanningSeeker::PlanningSeeker(const PolicyBank& bank, const CdpMap& cdp, const SeekerConfig& config)
+PlanningSeeker::PlanningSeeker(const PolicyBank& bank, const CdpMap& cdp,
+                               const SeekerConfig& config)
     : bank_(bank),
       planner_(bank, cdp, config.rhp),
       config_(config),
       belief_(bank.size(), config.belief),
       tried_(static_cast<std::size_t>(bank.size()), false) {}
 
+std::string_view PlanningSeeker::name() const {
+  if (config_.rhp.watch) return "cdp-watch";
+  return config_.rhp.influence ? "cdp" : "distance";
+}
+
 std::string_view explore_ties_name(ExploreTies t) {
   switch (t) {
-    case ExploreTies::Nearest: return "nearest";
-    case ExploreTies::Random: return "random";
-    case ExploreTies::Order: return "order";
+    case ExploreTies::Nearest:
+      return "nearest";
+    case ExploreTies::Random:
+      return "random";
+    case ExploreTies::Order:
+      return "order";
   }
   return "nearest";
 }
@@ -27,7 +35,8 @@ ExploreTies parse_explore_ties(std::string_view name) {
   if (name == "nearest") return ExploreTies::Nearest;
   if (name == "random") return ExploreTies::Random;
   if (name == "order") return ExploreTies::Order;
-  throw std::invalid_argument("no exploration tie-break '" + std::string(name) + "' (choices: nearest, random, order)");
+  throw std::invalid_argument("no exploration tie-break '" + std::string(name) +
+                              "' (choices: nearest, random, order)");
 }
 
 Action PlanningSeeker::act(const SeekerObservation& obs, Rng& rng) {
@@ -82,18 +91,22 @@ int PlanningSeeker::next_spot(const Cell& at, Rng& rng) {
   for (int i = 0; i < bank_.size(); ++i) {
     if (!tried_[static_cast<std::size_t>(i)] && bel(i) >= top * (1 - 1e-9)) tied.push_back(i);
   }
-  if (std::find(tied.begin(), tied.end(), target_) == tied.end()) target_ = choose_among(tied, at, rng);
+  if (std::find(tied.begin(), tied.end(), target_) == tied.end())
+    target_ = choose_among(tied, at, rng);
   return target_;
 }
 
 int PlanningSeeker::choose_among(const std::vector<int>& tied, const Cell& at, Rng& rng) const {
   if (config_.explore_ties == ExploreTies::Random) {
-    return tied[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(tied.size()) - 1))];
+    return tied[static_cast<std::size_t>(
+        rng.uniform_int(0, static_cast<std::int64_t>(tied.size()) - 1))];
   }
   const World& w = bank_.world();
   int best = tied.front();
   for (int i : tied) {
-    if (w.distance(at, bank_.strategy(i).spot().cell) < w.distance(at, bank_.strategy(best).spot().cell)) best = i;
+    if (w.distance(at, bank_.strategy(i).spot().cell) <
+        w.distance(at, bank_.strategy(best).spot().cell))
+      best = i;
   }
   return best;
 }
@@ -122,35 +135,46 @@ Action RandomSeeker::act(const SeekerObservation& obs, Rng& rng) {
   return motion_.act(obs, rng);
 }
 
-std::unique_ptr<SeekerController> make_seeker(const std::string& method, const PolicyBank& bank, const CdpMap& cdp,
-                                              const SeekerConfig& config) {
-  if (method == "cdp" || method == "distance") {
-    SeekerConfig c = config;
-    c.rhp.influence = method == "cdp";
-    return std::make_unique<PlanningSeeker>(bank, cdp, c);
-  }
+std::unique_ptr<SeekerController> make_seeker(const std::string& method, const PolicyBank& bank,
+                                              const CdpMap& cdp, const SeekerConfig& config) {
+  SeekerConfig c = config;
+  apply_method(method, c);
   if (method == "random") return std::make_unique<RandomSeeker>(bank, config.belief);
-  throw std::invalid_argument("no seeker method '" + method + "' (the methods are: cdp, distance, random)");
+  return std::make_unique<PlanningSeeker>(bank, cdp, c);
+}
+
+void apply_method(const std::string& method, SeekerConfig& config) {
+  const auto& methods = seeker_methods();
+  if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
+    std::string list;
+    for (const auto& m : methods) list += (list.empty() ? "" : ", ") + m;
+    throw std::invalid_argument("no seeker method '" + method + "' (the methods are: " + list +
+                                ")");
+  }
+  config.rhp.influence = method == "cdp" || method == "cdp-watch";
+  config.rhp.watch = method == "cdp-watch";
 }
 
 std::string seeker_config_json(const SeekerConfig& c) {
-  const nlohmann::json j = {
-      {"rhp",
-       {{"horizon", c.rhp.horizon},
-        {"lambda_cdp", c.rhp.lambda_cdp},
-        {"lambda_task", c.rhp.lambda_task},
-        {"cdp_radius", c.rhp.cdp_radius},
-        {"approach_distance", c.rhp.approach_distance},
-        {"cone_penalty", c.rhp.cone_penalty},
-        {"cost_offset", c.rhp.cost_offset},
-        {"influence", c.rhp.influence},
-        {"alternatives", c.rhp.alternatives}}},
-      {"belief",
-       {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
-        {"floor", c.belief.floor},
-        {"switching", c.belief.switching}}},
-      {"search", c.search == SearchKind::Merged ? "merged" : "tree"},
-      {"explore_ties", std::string(explore_ties_name(c.explore_ties))}};
+  const nlohmann::json j = {{"rhp",
+                             {{"horizon", c.rhp.horizon},
+                              {"lambda_cdp", c.rhp.lambda_cdp},
+                              {"lambda_task", c.rhp.lambda_task},
+                              {"cdp_radius", c.rhp.cdp_radius},
+                              {"approach_distance", c.rhp.approach_distance},
+                              {"cone_penalty", c.rhp.cone_penalty},
+                              {"cost_offset", c.rhp.cost_offset},
+                              {"influence", c.rhp.influence},
+                              {"alternatives", c.rhp.alternatives},
+                              {"watch", c.rhp.watch},
+                              {"lambda_watch", c.rhp.lambda_watch},
+                              {"intercept_belief", c.rhp.intercept_belief}}},
+                            {"belief",
+                             {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
+                              {"floor", c.belief.floor},
+                              {"switching", c.belief.switching}}},
+                            {"search", c.search == SearchKind::Merged ? "merged" : "tree"},
+                            {"explore_ties", std::string(explore_ties_name(c.explore_ties))}};
   return j.dump();
 }
 

@@ -1,9 +1,5 @@
 #include "cdp/study/experiment.hpp"
 
-#include "cdp/study/paired.hpp"
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <atomic>
 #include <charconv>
@@ -14,11 +10,14 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <tuple>
+
+#include "cdp/study/paired.hpp"
 
 namespace cdp {
 
@@ -40,7 +39,8 @@ std::uint64_t fnv1a64(std::string_view s) {
   return h;
 }
 
-std::uint64_t episode_seed(std::uint64_t base_seed, std::string_view map, int strategy, int episode) {
+std::uint64_t episode_seed(std::uint64_t base_seed, std::string_view map, int strategy,
+                           int episode) {
   // Each field goes through its own round, so that no two fields can cancel each other out
   // (as map ^ strategy could if they were XORed together first).
   std::uint64_t h = splitmix64(base_seed);
@@ -100,7 +100,8 @@ std::vector<std::string> parse_methods(std::string_view text) {
   std::vector<std::string> out;
   for (const auto& m : split_commas(text)) {
     if (m.empty()) {
-      throw std::invalid_argument("empty method name in '" + std::string(text) + "' (choices: " + choice_list + ")");
+      throw std::invalid_argument("empty method name in '" + std::string(text) +
+                                  "' (choices: " + choice_list + ")");
     }
     if (std::find(choices.begin(), choices.end(), m) == choices.end()) {
       throw std::invalid_argument("unknown method '" + m + "' (choices: " + choice_list + ")");
@@ -113,8 +114,9 @@ std::vector<std::string> parse_methods(std::string_view text) {
   return out;
 }
 
-std::vector<WorkItem> make_work_list(const std::vector<StudyMap>& maps, const std::vector<std::string>& methods,
-                                     int episodes, std::uint64_t base_seed) {
+std::vector<WorkItem> make_work_list(const std::vector<StudyMap>& maps,
+                                     const std::vector<std::string>& methods, int episodes,
+                                     std::uint64_t base_seed) {
   std::vector<WorkItem> items;
   for (std::size_t m = 0; m < maps.size(); ++m) {
     const int strategies = maps[m].env->bank->size();
@@ -134,7 +136,8 @@ std::vector<WorkItem> select_shard(const std::vector<WorkItem>& all, const Shard
     throw std::invalid_argument("select_shard: need 1 <= index <= count");
   }
   std::vector<WorkItem> out;
-  for (std::size_t k = static_cast<std::size_t>(shard.index - 1); k < all.size(); k += static_cast<std::size_t>(shard.count)) {
+  for (std::size_t k = static_cast<std::size_t>(shard.index - 1); k < all.size();
+       k += static_cast<std::size_t>(shard.count)) {
     out.push_back(all[k]);
   }
   return out;
@@ -144,7 +147,8 @@ std::vector<WorkItem> select_shard(const std::vector<WorkItem>& all, const Shard
 
 void sort_rows(std::vector<EpisodeRow>& rows) {
   std::sort(rows.begin(), rows.end(), [](const EpisodeRow& a, const EpisodeRow& b) {
-    return std::tie(a.map, a.method, a.strategy, a.episode) < std::tie(b.map, b.method, b.strategy, b.episode);
+    return std::tie(a.map, a.method, a.strategy, a.episode) <
+           std::tie(b.map, b.method, b.strategy, b.episode);
   });
 }
 
@@ -173,7 +177,8 @@ void run_parallel(std::size_t count, int jobs, const std::function<void(std::siz
       }
     }
   };
-  const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(count, 1))));
+  const int threads =
+      std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(count, 1))));
   if (threads == 1) {
     worker();  // no thread for the common small case, and clean stacks in a debugger
   } else {
@@ -183,8 +188,8 @@ void run_parallel(std::size_t count, int jobs, const std::function<void(std::siz
   if (error) std::rethrow_exception(error);
 }
 
-EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& it, const SeekerConfig& config,
-                     const EpisodeDesign& design) {
+EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& it,
+                     const SeekerConfig& config, const EpisodeDesign& design) {
   const Environment& env = *maps.at(it.map).env;
   EpisodeRow row;
   row.map = maps[it.map].name;
@@ -199,12 +204,14 @@ EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& it, cons
   return row;
 }
 
-std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps, const std::vector<WorkItem>& items,
-                                 const RunOptions& options, const ProgressCallback& progress) {
+std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps,
+                                 const std::vector<WorkItem>& items, const RunOptions& options,
+                                 const ProgressCallback& progress) {
   std::vector<EpisodeRow> rows(items.size());
   run_parallel(
       items.size(), options.jobs,
-      [&](std::size_t k) { rows[k] = play_item(maps, items[k], options.config, options.design); }, progress);
+      [&](std::size_t k) { rows[k] = play_item(maps, items[k], options.config, options.design); },
+      progress);
   sort_rows(rows);
   return rows;
 }
@@ -351,10 +358,11 @@ void write_episodes_csv(const std::filesystem::path& file, const std::vector<Epi
   out << kEpisodesCsvHeader << "\n";
   for (const auto& r : rows) {
     const EpisodeResult& x = r.result;
-    out << csv_field(r.map) << ',' << csv_field(r.method) << ',' << r.strategy << ',' << csv_field(r.strategy_name)
-        << ',' << r.episode << ',' << r.seed << ',' << x.steps << ',' << (x.caught ? 1 : 0) << ','
-        << (x.identified_step >= 0 ? std::to_string(x.identified_step) : std::string()) << ',' << x.sightings << ','
-        << x.plans << ',' << exact(x.planning_ms) << "\n";
+    out << csv_field(r.map) << ',' << csv_field(r.method) << ',' << r.strategy << ','
+        << csv_field(r.strategy_name) << ',' << r.episode << ',' << r.seed << ',' << x.steps << ','
+        << (x.caught ? 1 : 0) << ','
+        << (x.identified_step >= 0 ? std::to_string(x.identified_step) : std::string()) << ','
+        << x.sightings << ',' << x.plans << ',' << exact(x.planning_ms) << "\n";
   }
   close_out(out, file);
 }
@@ -371,10 +379,12 @@ std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file) {
   const auto chomp = [&] {
     if (!line.empty() && line.back() == '\r') line.pop_back();  // a file saved on Windows
   };
-  if (!std::getline(in, line)) fail(1, "empty file, expected the header " + std::string(kEpisodesCsvHeader));
+  if (!std::getline(in, line))
+    fail(1, "empty file, expected the header " + std::string(kEpisodesCsvHeader));
   ++number;
   chomp();
-  if (line != kEpisodesCsvHeader) fail(1, "unexpected header '" + line + "', expected " + std::string(kEpisodesCsvHeader));
+  if (line != kEpisodesCsvHeader)
+    fail(1, "unexpected header '" + line + "', expected " + std::string(kEpisodesCsvHeader));
   constexpr std::size_t kFields = 12;
   std::vector<EpisodeRow> rows;
   while (std::getline(in, line)) {
@@ -387,7 +397,8 @@ std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file) {
     }
     const auto integer = [&](std::size_t i, const char* name) {
       int v = 0;
-      if (!parse_int(f[i], v)) fail(number, std::string(name) + " '" + f[i] + "' is not an integer");
+      if (!parse_int(f[i], v))
+        fail(number, std::string(name) + " '" + f[i] + "' is not an integer");
       return v;
     };
     EpisodeRow r;
@@ -409,7 +420,8 @@ std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file) {
     r.result.sightings = integer(9, "sightings");
     r.result.plans = integer(10, "plans");
     {
-      const auto [end, ec] = std::from_chars(f[11].data(), f[11].data() + f[11].size(), r.result.planning_ms);
+      const auto [end, ec] =
+          std::from_chars(f[11].data(), f[11].data() + f[11].size(), r.result.planning_ms);
       if (ec != std::errc() || end != f[11].data() + f[11].size() || f[11].empty()) {
         fail(number, "planning_ms '" + f[11] + "' is not a number");
       }
@@ -421,14 +433,16 @@ std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file) {
 
 std::string summary_markdown_table(const std::vector<SummaryRow>& summary) {
   std::ostringstream md;
-  md << "| map | method | episodes | mean steps | se | catch rate | mean identified step | identified rate | "
+  md << "| map | method | episodes | mean steps | se | catch rate | mean identified step | "
+        "identified rate | "
         "ms per plan |\n";
   md << "|---|---|--:|--:|--:|--:|--:|--:|--:|\n";
   for (const auto& s : summary) {
-    md << "| " << s.map << " | " << s.method << " | " << s.episodes << " | " << fixed(s.mean_steps, 2) << " | "
-       << fixed(s.se_steps, 2) << " | " << fixed(s.catch_rate, 3) << " | "
-       << (s.mean_identified_step ? fixed(*s.mean_identified_step, 2) : "-") << " | " << fixed(s.identified_rate, 3)
-       << " | " << (s.mean_planning_ms_per_plan ? fixed(*s.mean_planning_ms_per_plan, 3) : "-") << " |\n";
+    md << "| " << s.map << " | " << s.method << " | " << s.episodes << " | "
+       << fixed(s.mean_steps, 2) << " | " << fixed(s.se_steps, 2) << " | " << fixed(s.catch_rate, 3)
+       << " | " << (s.mean_identified_step ? fixed(*s.mean_identified_step, 2) : "-") << " | "
+       << fixed(s.identified_rate, 3) << " | "
+       << (s.mean_planning_ms_per_plan ? fixed(*s.mean_planning_ms_per_plan, 3) : "-") << " |\n";
   }
   return md.str();
 }
@@ -437,7 +451,9 @@ namespace {
 
 void write_summary_json(const std::filesystem::path& file, const std::vector<SummaryRow>& summary) {
   nlohmann::json list = nlohmann::json::array();
-  const auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  const auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
   for (const auto& s : summary) {
     list.push_back({{"map", s.map},
                     {"method", s.method},
@@ -463,9 +479,12 @@ void write_summary_md(const std::filesystem::path& file, const std::vector<Summa
                       const std::vector<EpisodeRow>& rows, std::optional<int> step_limit) {
   std::ostringstream md;
   md << "# Simulation study: steps to catch the hider\n\n"
-     << "Mean over every ground-truth strategy and episode of a map; " << step_limit_text(step_limit)
-     << ". se: standard error of the mean. Identified: the belief's most likely strategy was the true one "
-        "from that step to the end. ms per plan: wall-clock planning time per planning decision.\n\n";
+     << "Mean over every ground-truth strategy and episode of a map; "
+     << step_limit_text(step_limit)
+     << ". se: standard error of the mean. Identified: the belief's most likely strategy was the "
+        "true one "
+        "from that step to the end. ms per plan: wall-clock planning time per planning "
+        "decision.\n\n";
   md << summary_markdown_table(summary);
 
   // Per map: a strategy x method grid, so that a method's mean can be traced to the strategies
@@ -496,7 +515,8 @@ void write_summary_md(const std::filesystem::path& file, const std::vector<Summa
         if (it == cells.end()) {
           md << " - |";
         } else {
-          md << " " << fixed(it->second->mean_steps, 1) << " ± " << fixed(it->second->se_steps, 1) << " |";
+          md << " " << fixed(it->second->mean_steps, 1) << " ± " << fixed(it->second->se_steps, 1)
+             << " |";
         }
       }
       md << "\n";
@@ -537,7 +557,8 @@ std::pair<int, std::string> run_capture(const std::string& command) {
 // fig5.dat: one line per map, then (mean, se) per method; gnuplot's "errorbars" histogram
 // reads exactly this layout. A (map, method) with no rows (a partial merge) is NaN, which
 // gnuplot leaves out.
-std::string figure_data(const std::vector<SummaryRow>& summary, const std::vector<std::string>& maps,
+std::string figure_data(const std::vector<SummaryRow>& summary,
+                        const std::vector<std::string>& maps,
                         const std::vector<std::string>& methods) {
   std::ostringstream dat;
   dat << "# Fig. 5: mean steps to catch and their standard error, per map (rows) and method\n# map";
@@ -546,8 +567,9 @@ std::string figure_data(const std::vector<SummaryRow>& summary, const std::vecto
   for (const auto& map : maps) {
     dat << gp_quote(map);
     for (const auto& m : methods) {
-      const auto it = std::find_if(summary.begin(), summary.end(),
-                                   [&](const SummaryRow& s) { return s.map == map && s.method == m; });
+      const auto it = std::find_if(summary.begin(), summary.end(), [&](const SummaryRow& s) {
+        return s.map == map && s.method == m;
+      });
       if (it == summary.end()) {
         dat << "  NaN NaN";
       } else {
@@ -563,16 +585,19 @@ std::string figure_script(const std::vector<std::string>& methods, std::optional
                           const std::string& terminal, int map_count) {
   std::ostringstream gp;
   const int width = std::max(800, 260 + 200 * map_count);
-  gp << "# Fig. 5 of \"Planning with Critical Decision Points\", from fig5.dat (written by cdp-sim).\n"
+  gp << "# Fig. 5 of \"Planning with Critical Decision Points\", from fig5.dat (written by "
+        "cdp-sim).\n"
      << "# Restyle freely and redraw with:  gnuplot fig5.gp   (in this folder)\n"
      << "set encoding utf8\n"
-     << "set terminal " << terminal << " size " << width << ",600" << (terminal == "pngcairo" ? " font \",11\"" : "")
-     << "\n"
+     << "set terminal " << terminal << " size " << width << ",600"
+     << (terminal == "pngcairo" ? " font \",11\"" : "") << "\n"
      << "set output 'fig5.png'\n"
      << "set termoption noenhanced  # map and method names are shown as written\n"
-     << "set title \"Mean steps to catch the hider (lower is better)\\nover all hider strategies and episodes of "
+     << "set title \"Mean steps to catch the hider (lower is better)\\nover all hider strategies "
+        "and episodes of "
         "each map\"\n"
-     << "set ylabel \"mean steps to catch ± standard error\\n(" << step_limit_text(step_limit) << ")\"\n"
+     << "set ylabel \"mean steps to catch ± standard error\\n(" << step_limit_text(step_limit)
+     << ")\"\n"
      << "set style data histograms\n"
      << "set style histogram errorbars gap 2 lw 1.5\n"
      << "set style fill solid 0.85 border -1\n"
@@ -593,8 +618,8 @@ std::string figure_script(const std::vector<std::string>& methods, std::optional
   gp << "plot ";
   for (std::size_t i = 0; i < methods.size(); ++i) {
     const std::size_t col = 2 + 2 * i;
-    gp << (i ? ", \\\n     '' " : "'fig5.dat' ") << "using " << col << ":" << col + 1 << (i ? "" : ":xtic(1)")
-       << " title " << gp_quote(methods[i]);
+    gp << (i ? ", \\\n     '' " : "'fig5.dat' ") << "using " << col << ":" << col + 1
+       << (i ? "" : ":xtic(1)") << " title " << gp_quote(methods[i]);
   }
   gp << "\n";
   return gp.str();
@@ -618,17 +643,21 @@ std::pair<int, std::string> png_terminal(const FigureOptions& options) {
 
 // Runs `script` (already written in `dir`) to draw `png`. Returns an empty string on success,
 // else why there is no picture.
-std::string draw_figure(const std::filesystem::path& dir, const std::string& script, const std::string& png,
-                        int status, const std::string& terminal, const FigureOptions& options) {
+std::string draw_figure(const std::filesystem::path& dir, const std::string& script,
+                        const std::string& png, int status, const std::string& terminal,
+                        const FigureOptions& options) {
   std::filesystem::remove(dir / png);  // never leave the picture of an earlier run
   if (status != 0) {
     return "gnuplot ('" + options.gnuplot + "') not found or not working; " + png +
-           " not drawn (install gnuplot-nox, then run: cd " + dir.string() + " && gnuplot " + script + ")";
+           " not drawn (install gnuplot-nox, then run: cd " + dir.string() + " && gnuplot " +
+           script + ")";
   }
-  if (terminal.empty()) return "gnuplot has neither the pngcairo nor the png terminal; " + png + " not drawn";
-  const auto [draw_status, draw_output] =
-      run_capture("cd " + shell_quote(dir.string()) + " && " + shell_quote(options.gnuplot) + " " + script);
-  if (draw_status != 0 || !std::filesystem::exists(dir / png)) return "gnuplot failed on " + script + ": " + draw_output;
+  if (terminal.empty())
+    return "gnuplot has neither the pngcairo nor the png terminal; " + png + " not drawn";
+  const auto [draw_status, draw_output] = run_capture("cd " + shell_quote(dir.string()) + " && " +
+                                                      shell_quote(options.gnuplot) + " " + script);
+  if (draw_status != 0 || !std::filesystem::exists(dir / png))
+    return "gnuplot failed on " + script + ": " + draw_output;
   return {};
 }
 
@@ -645,13 +674,15 @@ std::string write_figure(const std::filesystem::path& dir, const std::vector<Sum
   std::vector<std::string> maps, methods;
   for (const auto& s : summary) {
     if (std::find(maps.begin(), maps.end(), s.map) == maps.end()) maps.push_back(s.map);
-    if (std::find(methods.begin(), methods.end(), s.method) == methods.end()) methods.push_back(s.method);
+    if (std::find(methods.begin(), methods.end(), s.method) == methods.end())
+      methods.push_back(s.method);
   }
   std::sort(methods.begin(), methods.end());
   const auto [status, terminal] = png_terminal(options);
   write_file(dir / "fig5.dat", figure_data(summary, maps, methods));
-  write_file(dir / "fig5.gp", figure_script(methods, step_limit, terminal.empty() ? "pngcairo" : terminal,
-                                            static_cast<int>(maps.size())));
+  write_file(dir / "fig5.gp",
+             figure_script(methods, step_limit, terminal.empty() ? "pngcairo" : terminal,
+                           static_cast<int>(maps.size())));
   if (summary.empty()) {
     std::filesystem::remove(dir / "fig5.png");
     return "no episodes; fig5.png not drawn";
@@ -661,15 +692,16 @@ std::string write_figure(const std::filesystem::path& dir, const std::vector<Sum
 
 // paired.dat: one block per baseline (gnuplot's `index`), a line per map: its number, name,
 // mean difference and interval.
-std::string paired_data(const std::vector<PairedDifference>& d, const std::vector<std::string>& baselines) {
+std::string paired_data(const std::vector<PairedDifference>& d,
+                        const std::vector<std::string>& baselines) {
   std::ostringstream dat;
   for (std::size_t b = 0; b < baselines.size(); ++b) {
     dat << (b ? "\n\n" : "") << "# cdp - " << baselines[b] << ": x map mean low high\n";
     int x = 0;
     for (const auto& r : d) {
       if (r.strategy >= 0 || r.baseline != baselines[b]) continue;
-      dat << x++ << ' ' << gp_quote(r.map) << ' ' << exact(r.mean_difference) << ' ' << exact(r.ci.low) << ' '
-          << exact(r.ci.high) << "\n";
+      dat << x++ << ' ' << gp_quote(r.map) << ' ' << exact(r.mean_difference) << ' '
+          << exact(r.ci.low) << ' ' << exact(r.ci.high) << "\n";
     }
   }
   return dat.str();
@@ -677,29 +709,33 @@ std::string paired_data(const std::vector<PairedDifference>& d, const std::vecto
 
 // paired.gp: a panel per baseline, each map's mean paired difference with its interval, and
 // the zero line: a point whose bar stays clear of the line is a difference the study can see.
-std::string paired_script(const std::vector<std::string>& baselines, const std::string& terminal, int map_count) {
+std::string paired_script(const std::string& method, const std::string& stem,
+                          const std::vector<std::string>& baselines, const std::string& terminal,
+                          int map_count) {
   std::ostringstream gp;
   const int width = std::max(700, 200 + 110 * map_count) * static_cast<int>(baselines.size());
-  gp << "# The CDP seeker minus each baseline, start by start, from paired.dat (written by cdp-sim).\n"
-     << "# Restyle freely and redraw with:  gnuplot paired.gp   (in this folder)\n"
+  gp << "# The " << method << " seeker minus each baseline, start by start, from " << stem
+     << ".dat (written by cdp-sim).\n"
+     << "# Restyle freely and redraw with:  gnuplot " << stem << ".gp   (in this folder)\n"
      << "set encoding utf8\n"
-     << "set terminal " << terminal << " size " << width << ",520" << (terminal == "pngcairo" ? " font \",11\"" : "")
-     << "\n"
-     << "set output 'paired.png'\n"
+     << "set terminal " << terminal << " size " << width << ",520"
+     << (terminal == "pngcairo" ? " font \",11\"" : "") << "\n"
+     << "set output '" << stem << ".png'\n"
      << "set termoption noenhanced\n"
      << "set multiplot layout 1," << baselines.size()
-     << " title \"Mean paired difference in steps to catch, 95% bootstrap interval (below 0: the CDP seeker "
-        "catches sooner)\"\n"
+     << " title \"Mean paired difference in steps to catch, 95% bootstrap interval (below 0: the "
+     << method << " seeker catches sooner)\"\n"
      << "set grid ytics\n"
      << "set xtics rotate by -30 nomirror\n"
      << "set xrange [-0.6:" << map_count - 0.4 << "]\n"
      << "unset key\n";
   for (std::size_t b = 0; b < baselines.size(); ++b) {
-    gp << "set title " << gp_quote("cdp - " + baselines[b]) << "\n"
+    gp << "set title " << gp_quote(method + " - " + baselines[b]) << "\n"
        << "set ylabel 'steps'\n"
-       << "plot 'paired.dat' index " << b
+       << "plot '" << stem << ".dat' index " << b
        << " using 1:3:4:5:xtic(2) with yerrorbars pt 7 ps 1.3 lw 2 lc rgb '#2166ac', \\\n"
-       << "     0 with lines lt -1 lw 1.5  # the zero line, inside the axis's range whatever the data\n";
+       << "     0 with lines lt -1 lw 1.5  # the zero line, inside the axis's range whatever the "
+          "data\n";
   }
   gp << "unset multiplot\n";
   return gp.str();
@@ -709,45 +745,54 @@ std::string paired_script(const std::vector<std::string>& baselines, const std::
 
 namespace {
 
-// paired.md and paired.json: the CDP seeker against each baseline, start by start (paired.hpp),
-// when the rows hold it and another method; returns the pooled table, or "" when not written.
+// <stem>.md, .json, .dat, .gp and .png: `method` against each other method of the rows but
+// `left_out`, start by start (paired.hpp), when the rows hold it and another method; returns
+// the pooled table, or "" when not written. paired.* holds the CDP seeker (without cdp-watch,
+// whose own comparisons, cdp among them, go to paired-watch.*).
 std::string write_paired(const std::filesystem::path& dir, const std::vector<EpisodeRow>& rows,
-                         const FigureOptions& figure, std::string& figure_warning) {
-  const std::vector<PairedDifference> d = paired_differences(rows, "cdp");
-  for (const char* f : {"paired.md", "paired.json", "paired.dat", "paired.gp", "paired.png"}) {
-    std::filesystem::remove(dir / f);
-  }
+                         const std::string& method, const std::string& left_out,
+                         const std::string& stem, const FigureOptions& figure,
+                         std::string& figure_warning) {
+  std::vector<PairedDifference> d = paired_differences(rows, method);
+  std::erase_if(d, [&](const PairedDifference& x) { return x.baseline == left_out; });
+  for (const char* ext : {".md", ".json", ".dat", ".gp", ".png"})
+    std::filesystem::remove(dir / (stem + ext));
   if (d.empty()) return "";
   const std::string pooled = paired_markdown_table(d);
-  std::ofstream md = open_out(dir / "paired.md");
-  md << "# The CDP seeker against each baseline, start by start\n\n"
-     << "Each start (map, strategy, episode) is played by every method; the difference is the CDP "
-        "seeker's steps to catch minus the baseline's (an escape counts as the step limit), so a "
-        "negative difference means the CDP seeker caught the hider sooner. Intervals: percentile "
+  std::ofstream md = open_out(dir / (stem + ".md"));
+  md << "# The " << method << " seeker against each baseline, start by start\n\n"
+     << "Each start (map, strategy, episode) is played by every method; the difference is the "
+     << method
+     << " seeker's steps to catch minus the baseline's (an escape counts as the step limit), so a "
+        "negative difference means the "
+     << method
+     << " seeker caught the hider sooner. Intervals: percentile "
         "bootstrap, 10000 resamples of the starts within each strategy, seed 1.\n\n"
      << pooled << "\n## Per strategy\n\n"
      << paired_strategy_markdown_table(d);
-  close_out(md, dir / "paired.md");
-  std::ofstream js = open_out(dir / "paired.json");
+  close_out(md, dir / (stem + ".md"));
+  std::ofstream js = open_out(dir / (stem + ".json"));
   js << paired_json(d) << "\n";
-  close_out(js, dir / "paired.json");
+  close_out(js, dir / (stem + ".json"));
   std::vector<std::string> baselines, maps;
   for (const auto& r : d) {
-    if (std::find(baselines.begin(), baselines.end(), r.baseline) == baselines.end()) baselines.push_back(r.baseline);
+    if (std::find(baselines.begin(), baselines.end(), r.baseline) == baselines.end())
+      baselines.push_back(r.baseline);
     if (std::find(maps.begin(), maps.end(), r.map) == maps.end()) maps.push_back(r.map);
   }
   const auto [status, terminal] = png_terminal(figure);
-  write_file(dir / "paired.dat", paired_data(d, baselines));
-  write_file(dir / "paired.gp", paired_script(baselines, terminal.empty() ? "pngcairo" : terminal,
-                                              static_cast<int>(maps.size())));
-  figure_warning = draw_figure(dir, "paired.gp", "paired.png", status, terminal, figure);
+  write_file(dir / (stem + ".dat"), paired_data(d, baselines));
+  write_file(dir / (stem + ".gp"),
+             paired_script(method, stem, baselines, terminal.empty() ? "pngcairo" : terminal,
+                           static_cast<int>(maps.size())));
+  figure_warning = draw_figure(dir, stem + ".gp", stem + ".png", status, terminal, figure);
   return pooled;
 }
 
 }  // namespace
 
-OutputReport write_outputs(const std::filesystem::path& dir, std::vector<EpisodeRow> rows, std::optional<int> step_limit,
-                           const FigureOptions& figure) {
+OutputReport write_outputs(const std::filesystem::path& dir, std::vector<EpisodeRow> rows,
+                           std::optional<int> step_limit, const FigureOptions& figure) {
   std::filesystem::create_directories(dir);
   sort_rows(rows);
   if (!step_limit) {
@@ -762,9 +807,15 @@ OutputReport write_outputs(const std::filesystem::path& dir, std::vector<Episode
   write_summary_md(dir / "summary.md", report.summary, rows, step_limit);
   report.figure_warning = write_figure(dir, report.summary, step_limit, figure);
   report.figure_drawn = report.figure_warning.empty();
-  std::string paired_warning;
-  report.paired_table = write_paired(dir, rows, figure, paired_warning);
-  if (report.figure_warning.empty() && !paired_warning.empty()) report.figure_warning = paired_warning;
+  for (const auto& [method, left_out, stem] :
+       {std::tuple{"cdp", "cdp-watch", "paired"}, std::tuple{"cdp-watch", "", "paired-watch"}}) {
+    std::string paired_warning;
+    const std::string table =
+        write_paired(dir, rows, method, left_out, stem, figure, paired_warning);
+    if (!table.empty()) report.paired_table += (report.paired_table.empty() ? "" : "\n") + table;
+    if (report.figure_warning.empty() && !paired_warning.empty())
+      report.figure_warning = paired_warning;
+  }
   return report;
 }
 
@@ -777,8 +828,9 @@ std::vector<EpisodeRow> merge_shards(const std::vector<std::filesystem::path>& s
       const auto [it, fresh] = seen.try_emplace({r.map, r.method, r.strategy, r.episode}, file);
       if (!fresh) {
         throw std::runtime_error("episode (map " + r.map + ", method " + r.method + ", strategy " +
-                                 std::to_string(r.strategy) + ", episode " + std::to_string(r.episode) +
-                                 ") appears twice: in " + it->second.string() + " and in " + file.string());
+                                 std::to_string(r.strategy) + ", episode " +
+                                 std::to_string(r.episode) + ") appears twice: in " +
+                                 it->second.string() + " and in " + file.string());
       }
       all.push_back(std::move(r));
     }

@@ -38,7 +38,6 @@
 // agree wherever it looked (see rhp_planner.cpp). A test holds them to the same plan.
 
 #include <Eigen/Core>
-
 #include <functional>
 #include <memory>
 #include <optional>
@@ -49,35 +48,43 @@
 
 namespace cdp {
 
+namespace detail {
+class WatchTerms;
+}
+
 struct RhpConfig {
-  int horizon = 5;              // D; the paper's D is 5
-  double lambda_cdp = 1.0;      // lambda1
-  double lambda_task = 1.0;     // lambda2
-  int cdp_radius = 8;           // steps around the hider's current cell in which CDPs count
-  int approach_distance = 2;    // the hider "approaches" a CDP when this close to one
-  int cone_penalty = 4;         // added to C_task per predicted step seen while it approaches
-  double cost_offset = 1.0;     // added before dividing by the belief
-  bool influence = true;        // false: Baseline 2, distance only
-  int alternatives = 3;         // other first actions the returned tree keeps, best first
+  int horizon = 5;            // D; the paper's D is 5
+  double lambda_cdp = 1.0;    // lambda1
+  double lambda_task = 1.0;   // lambda2
+  int cdp_radius = 8;         // steps around the hider's current cell in which CDPs count
+  int approach_distance = 2;  // the hider "approaches" a CDP when this close to one
+  int cone_penalty = 4;       // added to C_task per predicted step seen while it approaches
+  double cost_offset = 1.0;   // added before dividing by the belief
+  bool influence = true;      // false: Baseline 2, distance only
+  int alternatives = 3;       // other first actions the returned tree keeps, best first
   // The `cdp-watch` extension (ours, not the paper's; docs/method.md, "cdp-watch"). Off for
   // `cdp` and `distance`, which stay Eq. 2 and Baseline 2 exactly.
   bool watch = false;
-  double lambda_watch = 1.0;      // lambda3, per nat of the belief's entropy left after each step
-  double intercept_belief = 0.9;  // a strategy at least this likely is planned against by interception
+  double lambda_watch = 1.0;  // lambda3, per nat of the belief's entropy left after each step
+  double intercept_belief =
+      0.9;  // a strategy at least this likely is planned against by interception
 };
 
 // The integer parts of one branch's cost, and its value lambda1 * cdp + lambda2 * task.
 struct CostParts {
-  int cdp_distance = 0;   // dist(hider at the end, s_crit)
-  int task = 0;           // dist(seeker, hider) at the end plus the cone penalties
-  int cone_steps = 0;     // how many predicted steps drew the penalty
-  int end_depth = 0;      // D, or the depth of the predicted catch
+  int cdp_distance = 0;  // dist(hider at the end, s_crit)
+  int task = 0;          // dist(seeker, hider) at the end plus the cone penalties
+  int cone_steps = 0;    // how many predicted steps drew the penalty
+  int end_depth = 0;     // D, or the depth of the predicted catch
   bool caught = false;
-  double value = 0;       // 0 for a catch
+  double value = 0;  // 0 for a catch
   // cdp-watch only (0 and false otherwise):
-  int watch_steps = 0;     // predicted steps on which the seeker sees the hider while the hider does not see it
-  int entropy = 0;         // the belief's entropy after each step's predicted observation, summed, in milli-nats
-  bool intercept = false;  // the end distance is the time to intercept the strategy's predicted path
+  int watch_steps =
+      0;  // predicted steps on which the seeker sees the hider while the hider does not see it
+  int entropy =
+      0;  // the belief's entropy after each step's predicted observation, summed, in milli-nats
+  bool intercept =
+      false;  // the end distance is the time to intercept the strategy's predicted path
 };
 
 // The hider as the planner predicts it: its pose and the seeker pose it remembers.
@@ -88,11 +95,11 @@ struct PredictedHider {
 };
 
 struct StrategyPlan {
-  double cost = 0;                 // C_pi_i: (parts.value + offset) / bel(pi_i)
-  CostParts parts;                 // of the best branch
-  std::vector<Action> actions;     // the best branch's seeker actions (to its end)
-  std::vector<Pose> seeker;        // poses along it, depth 0 .. end
-  std::vector<Pose> hider;         // the hider's predicted poses along it
+  double cost = 0;              // C_pi_i: (parts.value + offset) / bel(pi_i)
+  CostParts parts;              // of the best branch
+  std::vector<Action> actions;  // the best branch's seeker actions (to its end)
+  std::vector<Pose> seeker;     // poses along it, depth 0 .. end
+  std::vector<Pose> hider;      // the hider's predicted poses along it
 };
 
 // A node of the tree the planner returns: the chosen path and the best alternatives, each to
@@ -100,26 +107,26 @@ struct StrategyPlan {
 struct PlanNode {
   int parent = -1;
   int depth = 0;
-  Action action = Action::Stay;    // the seeker action into this node
+  Action action = Action::Stay;  // the seeker action into this node
   Pose seeker;
-  std::vector<Pose> hider;         // predicted under each strategy, given these seeker actions
-  CostParts parts;                 // the chosen strategy's best branch below this node
-  double cost = 0;                 // its C_pi
-  bool chosen = false;             // on the chosen path
+  std::vector<Pose> hider;  // predicted under each strategy, given these seeker actions
+  CostParts parts;          // the chosen strategy's best branch below this node
+  double cost = 0;          // its C_pi
+  bool chosen = false;      // on the chosen path
   // cdp-watch: the predicted observation of this step under the chosen strategy.
-  bool watched = false;            // the seeker sees the hider here while the hider does not see it
-  double entropy_after = 0;        // the belief's entropy (nats) after that observation alone
+  bool watched = false;      // the seeker sees the hider here while the hider does not see it
+  double entropy_after = 0;  // the belief's entropy (nats) after that observation alone
 };
 
 struct Plan {
-  Action action = Action::Stay;    // the first action of the chosen branch
-  int strategy = 0;                // argmin_i C_pi_i
+  Action action = Action::Stay;  // the first action of the chosen branch
+  int strategy = 0;              // argmin_i C_pi_i
   double cost = 0;
-  std::vector<Action> queue;       // the chosen branch's actions after the first
+  std::vector<Action> queue;  // the chosen branch's actions after the first
   std::vector<StrategyPlan> strategies;
   std::vector<PlanNode> tree;
   std::vector<int> critical_in_radius;  // the CDP nodes the cost used
-  long expanded = 0;               // search nodes (tree) or states (merged) expanded
+  long expanded = 0;                    // search nodes (tree) or states (merged) expanded
 };
 
 class RhpPlanner {
@@ -140,16 +147,22 @@ class RhpPlanner {
  private:
   struct Context;
   Context context(const Pose& hider) const;
+  // cdp-watch's search (search_merged calls it): a dynamic programme over the exact states
+  // (seeker pose, predicted hider) of each depth, in rhp_watch.cpp.
+  Plan search_watch(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const;
   // predict() given what the hider sees of the seeker (nothing, or its pose).
-  PredictedHider respond(int strategy, const PredictedHider& hider, const std::optional<Pose>& seen) const;
+  PredictedHider respond(int strategy, const PredictedHider& hider,
+                         const std::optional<Pose>& seen) const;
   // Does the seeker at `seeker` stand in the cone of a hider at `hider` that approaches a CDP?
   bool draws_penalty(const Context& ctx, const Pose& hider, const Pose& seeker) const;
   // The hider's predicted poses under a strategy along a branch's seeker poses (depth 0 .. end),
   // the tree walks with predict(), the merged search with the same rules on node numbers.
-  using HiderWalk = std::function<void(int strategy, const std::vector<Pose>& seekers, std::vector<Pose>& hider)>;
+  using HiderWalk =
+      std::function<void(int strategy, const std::vector<Pose>& seekers, std::vector<Pose>& hider)>;
   // The plan from each strategy's best branch under each first action: Alg. 1, line 25, the
   // queue, and the bounded tree for the inspector.
-  Plan finish(Plan plan, const Context& ctx, const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief,
+  Plan finish(Plan plan, const Context& ctx, const detail::WatchTerms& watch, const Pose& seeker,
+              const Pose& hider, const Eigen::VectorXd& belief,
               const std::vector<std::vector<CostParts>>& first_action_parts,
               const std::vector<std::vector<std::vector<Action>>>& first_action_paths,
               const HiderWalk& walk_hider) const;

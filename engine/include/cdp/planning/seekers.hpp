@@ -7,6 +7,9 @@
 //   Bayesian update.
 // - `random` (Baseline 1): random exploration, with the Bayesian update whenever the hider is
 //   visible (the belief does not steer it).
+// - `cdp-watch` (ours, beside the paper's): `cdp` with the terms of what IV.D says its seeker
+//   did, watching the hider decide at a CDP unseen and intercepting a learned strategy
+//   (RhpConfig::watch; docs/method.md, "cdp-watch").
 //
 // The two planning seekers share what they do while the hider is out of view (IV.B): if it was
 // seen within the last D-1 steps they play the stored action queue of the last plan; after that,
@@ -54,9 +57,9 @@ struct SeekerConfig {
 
 class PlanningSeeker final : public SeekerController {
  public:
-  // config.rhp.influence picks the method: true for `cdp`, false for `distance`.
+  // config.rhp picks the method (apply_method).
   PlanningSeeker(const PolicyBank& bank, const CdpMap& cdp, const SeekerConfig& config);
-  std::string_view name() const override { return config_.rhp.influence ? "cdp" : "distance"; }
+  std::string_view name() const override;
   Action act(const SeekerObservation& obs, Rng& rng) override;
   const Belief* belief() const override { return &belief_; }
   const Plan* last_plan() const override { return planned_ ? &plan_ : nullptr; }
@@ -104,9 +107,13 @@ std::string seeker_config_json(const SeekerConfig& config);
 
 // The method names, as the command line and the server take them.
 inline const std::vector<std::string>& seeker_methods() {
-  static const std::vector<std::string> methods{"cdp", "distance", "random"};
+  static const std::vector<std::string> methods{"cdp", "distance", "random", "cdp-watch"};
   return methods;
 }
+
+// Sets what a planning method's name decides in its settings: the CDP term (cdp, cdp-watch)
+// and the watch terms (cdp-watch). Throws std::invalid_argument for a name that is not a method.
+void apply_method(const std::string& method, SeekerConfig& config);
 
 // Makes a seeker by method name; throws std::invalid_argument naming the value and the choices.
 std::unique_ptr<SeekerController> make_seeker(const std::string& method, const PolicyBank& bank,
