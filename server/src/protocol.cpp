@@ -181,9 +181,8 @@ std::optional<ProtocolError> read_seeker_settings(const json& obj, SeekerSetting
   if (!obj.is_object())
     return bad_field("field \"seeker\" must be an object of the seeker's settings");
   if (auto e = check_known_fields(obj,
-                                  {"horizon", "lambda_cdp", "lambda_task", "cdp_radius",
-                                   "approach", "cone_penalty", "likelihood", "switching",
-                                   "belief_floor"},
+                                  {"horizon", "lambda_cdp", "lambda_task", "cdp_radius", "approach",
+                                   "cone_penalty", "likelihood", "switching", "belief_floor"},
                                   "the seeker's settings")) {
     return e;
   }
@@ -626,7 +625,8 @@ long long integer(const json& v, const std::string& name, long long lo, long lon
   long long x = 0;
   if (v.is_number_unsigned()) {
     const auto u = v.get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(hi)) throw FieldError{"field \"" + name + "\" is out of range"};
+    if (u > static_cast<std::uint64_t>(hi))
+      throw FieldError{"field \"" + name + "\" is out of range"};
     x = static_cast<long long>(u);
   } else if (v.is_number_integer()) {
     x = v.get<std::int64_t>();
@@ -655,7 +655,8 @@ double number_field(const json& obj, const std::string& path, std::string_view k
 
 bool bool_field(const json& obj, const std::string& path, std::string_view key) {
   const json& v = field(obj, path, key);
-  if (!v.is_boolean()) throw FieldError{"field \"" + at_path(path, key) + "\" must be true or false"};
+  if (!v.is_boolean())
+    throw FieldError{"field \"" + at_path(path, key) + "\" must be true or false"};
   return v.get<bool>();
 }
 
@@ -688,7 +689,8 @@ Action action_value(const json& v, const std::string& name) {
   const std::string s = string_value(v, name);
   const auto a = parse_action(s);
   if (!a) {
-    throw FieldError{"field \"" + name + "\" must be one of stay, E, NE, N, NW, W, SW, S, SE, not \"" +
+    throw FieldError{"field \"" + name +
+                     "\" must be one of stay, E, NE, N, NW, W, SW, S, SE, not \"" +
                      s.substr(0, 32) + "\""};
   }
   return *a;
@@ -729,7 +731,8 @@ Pose pose_value(const json& v, const std::string& name) {
   const std::string h = string_field(v, name, "heading");
   const auto heading = parse_heading(h);
   if (!heading) {
-    throw FieldError{"field \"" + name + ".heading\" must be one of E, NE, N, NW, W, SW, S, SE, not \"" +
+    throw FieldError{"field \"" + name +
+                     ".heading\" must be one of E, NE, N, NW, W, SW, S, SE, not \"" +
                      h.substr(0, 32) + "\""};
   }
   p.heading = *heading;
@@ -758,8 +761,9 @@ std::string status_field(const json& obj) {
   for (const char* known : {"waiting", "running", "paused", "hider_away", "ended"}) {
     if (s == known) return s;
   }
-  throw FieldError{"field \"status\" must be waiting, running, paused, hider_away or ended, not \"" +
-                   s.substr(0, 32) + "\""};
+  throw FieldError{
+      "field \"status\" must be waiting, running, paused, hider_away or ended, not \"" +
+      s.substr(0, 32) + "\""};
 }
 
 MapLayout read_map_layout(const json& m) {
@@ -818,7 +822,8 @@ MapLayout read_map_layout(const json& m) {
     if (symbol.size() != 1) throw FieldError{"field \"" + name + ".symbol\" must be one character"};
     o.symbol = symbol[0];
     o.cells = cells_field(objects[i], name, "cells");
-    for (std::size_t k = 0; k < o.cells.size(); ++k) on_map(o.cells[k], index_path(name + ".cells", k));
+    for (std::size_t k = 0; k < o.cells.size(); ++k)
+      on_map(o.cells[k], index_path(name + ".cells", k));
     l.objects.push_back(std::move(o));
   }
   const json& spots = array_field(m, path, "hiding_spots");
@@ -898,7 +903,9 @@ WelcomeMessage read_welcome(const json& obj) {
   WelcomeMessage w;
   const std::string role = string_field(obj, "", "role");
   const auto r = parse_role(role);
-  if (!r) throw FieldError{"field \"role\" must be hider, inspector or spectator, not \"" + role.substr(0, 32) + "\""};
+  if (!r)
+    throw FieldError{"field \"role\" must be hider, inspector or spectator, not \"" +
+                     role.substr(0, 32) + "\""};
   w.role = *r;
   w.room = string_field(obj, "", "room");
   w.resume_token = optional_string(obj, "", "resume_token");
@@ -950,8 +957,10 @@ InspectMessage read_inspect(const json& obj) {
   m.seeker = pose_field(obj, "", "seeker");
   m.hider_sees_seeker = bool_field(obj, "", "hider_sees_seeker");
   m.seeker_sees_hider = bool_field(obj, "", "seeker_sees_hider");
-  if (has(obj, "hider_action")) m.hider_action = action_value(obj.at("hider_action"), "hider_action");
-  if (has(obj, "seeker_action")) m.seeker_action = action_value(obj.at("seeker_action"), "seeker_action");
+  if (has(obj, "hider_action"))
+    m.hider_action = action_value(obj.at("hider_action"), "hider_action");
+  if (has(obj, "seeker_action"))
+    m.seeker_action = action_value(obj.at("seeker_action"), "seeker_action");
   m.hider_input = optional_string(obj, "", "hider_input");
   const json& belief = array_field(obj, "", "belief");
   for (std::size_t i = 0; i < belief.size(); ++i) {
@@ -996,7 +1005,9 @@ EndMessage read_end(const json& obj) {
 ErrorNotice read_error(const json& obj) {
   const std::string code = string_field(obj, "", "code");
   const auto c = parse_error_code(code);
-  if (!c) throw FieldError{"field \"code\" is not an error code of protocol 1: \"" + code.substr(0, 32) + "\""};
+  if (!c)
+    throw FieldError{"field \"code\" is not an error code of protocol 1: \"" + code.substr(0, 32) +
+                     "\""};
   return ErrorNotice{ProtocolError{*c, string_field(obj, "", "message")}};
 }
 
@@ -1023,7 +1034,8 @@ Parsed<ServerMessage> parse_server_message(std::string_view text) noexcept {
   } catch (const FieldError& e) {
     return ProtocolError{ErrorCode::BadField, e.message};
   } catch (const std::exception& e) {
-    return ProtocolError{ErrorCode::BadJson, std::string("the message could not be read: ") + e.what()};
+    return ProtocolError{ErrorCode::BadJson,
+                         std::string("the message could not be read: ") + e.what()};
   }
 }
 
@@ -1043,7 +1055,8 @@ Parsed<PlanView> parse_plan(const json& plan) noexcept {
   } catch (const FieldError& e) {
     return ProtocolError{ErrorCode::BadField, e.message};
   } catch (const std::exception& e) {
-    return ProtocolError{ErrorCode::BadJson, std::string("the plan could not be read: ") + e.what()};
+    return ProtocolError{ErrorCode::BadJson,
+                         std::string("the plan could not be read: ") + e.what()};
   }
 }
 

@@ -4,6 +4,7 @@
 // the game and its plans exactly, or says where it cannot).
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <set>
@@ -12,7 +13,6 @@
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
 #include "cdp/server/session_log.hpp"
-#include <sqlite3.h>
 #include "logic/first_person.hpp"
 #include "logic/heatmap.hpp"
 #include "logic/hider_input.hpp"
@@ -77,7 +77,8 @@ TEST(Snapshot, InspectorHistoryAndLatestPlan) {
   EXPECT_GT(s.version, v0);
 
   RhpPlanner planner(*env->bank, *env->cdp);
-  const Eigen::VectorXd belief = Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
+  const Eigen::VectorXd belief =
+      Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
   const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
   auto planned = inspect_at(*env, 1, 0.4);
   planned.mode = "plan";
@@ -155,7 +156,8 @@ TEST(Snapshot, EndAndErrorsAreKept) {
   EXPECT_EQ(s.end->outcome, "escaped");
   EXPECT_EQ(s.status, "ended");
   for (int i = 0; i < 20; ++i)
-    apply_message(s, parsed(server::error_message(server::ErrorCode::OutOfTurn, "late " + std::to_string(i))));
+    apply_message(s, parsed(server::error_message(server::ErrorCode::OutOfTurn,
+                                                  "late " + std::to_string(i))));
   EXPECT_EQ(s.errors.size(), kMaxErrorsKept);
   EXPECT_NE(s.errors.back().find("late 19"), std::string::npos);
   EXPECT_NE(s.errors.back().find("out_of_turn"), std::string::npos);
@@ -217,7 +219,8 @@ TEST(TreeLayout, ExpandAndCollapse) {
 TEST(TreeLayout, ThePlannersTreeHasItsChosenPathToFullDepth) {
   const auto env = environment("small-dense-room");
   RhpPlanner planner(*env->bank, *env->cdp);
-  const Eigen::VectorXd belief = Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
+  const Eigen::VectorXd belief =
+      Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
   const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
   const auto view = server::parse_plan(server::plan_json(plan, *env->bank));
   ASSERT_TRUE(view.ok());
@@ -244,7 +247,7 @@ TEST(Heatmap, ClearAtZeroAndCdpsApartFromTheRest) {
   for (int d = theta; d <= top; ++d) {
     const Rgba c = heat_colour(d, top, theta);
     EXPECT_GT(c.a, heat_colour(theta - 1, top, theta).a) << d;
-    EXPECT_GT(c.r, 200) << d;    // orange to red
+    EXPECT_GT(c.r, 200) << d;  // orange to red
     EXPECT_LT(c.b, 60) << d;
   }
   EXPECT_GT(heat_colour(theta - 1, top, theta).g, heat_colour(top, top, theta).g);  // yellow vs red
@@ -311,10 +314,10 @@ TEST(FirstPerson, SpriteOnlyInsideTheCone) {
   const auto left = place_sprite(hider, {3, 4}, fov);  // north-west of the hider: left of centre
   ASSERT_TRUE(left);
   EXPECT_LT(left->x, 0.5);
-  EXPECT_TRUE(place_sprite(hider, {3, 3}, fov));       // on the cone's edge (45 degrees)
-  EXPECT_FALSE(place_sprite(hider, {5, 3}, fov));      // due west: outside
-  EXPECT_FALSE(place_sprite(hider, {7, 5}, fov));      // behind
-  EXPECT_FALSE(place_sprite(hider, {-5, 5}, fov));     // too far
+  EXPECT_TRUE(place_sprite(hider, {3, 3}, fov));    // on the cone's edge (45 degrees)
+  EXPECT_FALSE(place_sprite(hider, {5, 3}, fov));   // due west: outside
+  EXPECT_FALSE(place_sprite(hider, {7, 5}, fov));   // behind
+  EXPECT_FALSE(place_sprite(hider, {-5, 5}, fov));  // too far
 }
 
 // ---- the hider's controls ---------------------------------------------------------------------
@@ -330,7 +333,7 @@ TEST(HiderInput, StickPadAndRelativeMoves) {
   EXPECT_EQ(action_from_pad(false, true, false, false), Action::S);
   EXPECT_FALSE(action_from_pad(true, true, false, false));
   EXPECT_EQ(relative_move(Heading::N, 0), Action::N);
-  EXPECT_EQ(relative_move(Heading::N, 2), Action::W);   // left of north
+  EXPECT_EQ(relative_move(Heading::N, 2), Action::W);  // left of north
   EXPECT_EQ(relative_move(Heading::N, -2), Action::E);
   EXPECT_EQ(relative_move(Heading::E, 4), Action::W);   // back
   EXPECT_EQ(relative_move(Heading::SE, 1), Action::E);  // forward-left of south-east
@@ -353,11 +356,13 @@ TEST(WsUrl, ReadsAndRefusesByName) {
   ASSERT_TRUE(std::holds_alternative<WsUrl>(v6));
   EXPECT_EQ(std::get<WsUrl>(v6).host, "::1");
   EXPECT_EQ(std::get<WsUrl>(v6).port, "9000");
-  for (const char* bad : {"http://127.0.0.1:8080/ws", "wss://host/ws", "ws://", "ws://host:0/ws", "ws://host:99999",
-                          "ws://host:80x/ws", "ws://us@host/ws", "ws://ho st/ws", "127.0.0.1:8080"}) {
+  for (const char* bad :
+       {"http://127.0.0.1:8080/ws", "wss://host/ws", "ws://", "ws://host:0/ws", "ws://host:99999",
+        "ws://host:80x/ws", "ws://us@host/ws", "ws://ho st/ws", "127.0.0.1:8080"}) {
     const auto r = parse_ws_url(bad);
     ASSERT_TRUE(std::holds_alternative<std::string>(r)) << bad;
-    EXPECT_NE(std::get<std::string>(r).find(std::string(bad).substr(0, 10)), std::string::npos) << std::get<std::string>(r);
+    EXPECT_NE(std::get<std::string>(r).find(std::string(bad).substr(0, 10)), std::string::npos)
+        << std::get<std::string>(r);
   }
 }
 
@@ -369,8 +374,11 @@ TEST(PickRoom, EachRoleItsRoom) {
     {"code":"DDDDD","hider":"person","status":"running"}])";
   EXPECT_EQ(pick_room(rooms, Role::Inspector).room, "DDDDD");
   EXPECT_EQ(pick_room(rooms, Role::Hider).room, "BBBBB");
-  EXPECT_EQ(pick_room(R"([{"code":"AAAAA","hider":"simulated","status":"ended"}])", Role::Inspector).room, "AAAAA");
-  const RoomPick none = pick_room(R"([{"code":"AAAAA","hider":"simulated","status":"ended"}])", Role::Hider);
+  EXPECT_EQ(
+      pick_room(R"([{"code":"AAAAA","hider":"simulated","status":"ended"}])", Role::Inspector).room,
+      "AAAAA");
+  const RoomPick none =
+      pick_room(R"([{"code":"AAAAA","hider":"simulated","status":"ended"}])", Role::Hider);
   EXPECT_FALSE(none.room);
   EXPECT_NE(none.why.find("--room"), std::string::npos);
   EXPECT_FALSE(pick_room("{}", Role::Inspector).room);
@@ -405,8 +413,8 @@ struct LoggedGame {
 
 // Plays one game as a room plays it (the same order of draws from one seeded generator: the
 // start, then the seeker's choices; a simulated hider) and logs it as the room does.
-LoggedGame play_and_log(server::SessionLog& log, const std::string& map, const std::string& method, int strategy,
-                        std::uint64_t seed, int step_limit) {
+LoggedGame play_and_log(server::SessionLog& log, const std::string& map, const std::string& method,
+                        int strategy, std::uint64_t seed, int step_limit) {
   const auto env = environment(map);
   SeekerConfig config;
   config.rhp.influence = method == "cdp";
@@ -553,7 +561,8 @@ TEST(Replay, SaysWhereALogDiffersFromItsReplay) {
     // The log says the game was played with another seed: the replayed start differs.
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(db.string().c_str(), &raw), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(raw, "UPDATE sessions SET seed = '6'", nullptr, nullptr, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, "UPDATE sessions SET seed = '6'", nullptr, nullptr, nullptr),
+              SQLITE_OK);
     sqlite3_close(raw);
   }
   const Replay r(db, game.session, CDP_MAPS_DIR);

@@ -362,7 +362,8 @@ TEST(ProtocolServerMessages, CdpMapEndErrorPongRoundTrip) {
   EXPECT_TRUE(parse_server_message(pong_message().dump()).ok());
   EXPECT_TRUE(std::holds_alternative<Pong>(parse_server_message(pong_message().dump()).value()));
   for (int i = 0; i <= static_cast<int>(ErrorCode::BadRequest); ++i)
-    EXPECT_EQ(parse_error_code(error_code_name(static_cast<ErrorCode>(i))), static_cast<ErrorCode>(i));
+    EXPECT_EQ(parse_error_code(error_code_name(static_cast<ErrorCode>(i))),
+              static_cast<ErrorCode>(i));
 }
 
 TEST(Protocol, ClientMessagesRoundTrip) {

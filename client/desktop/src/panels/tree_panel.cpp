@@ -11,7 +11,8 @@ namespace cdp::client {
 namespace {
 
 std::string pose_text(const Pose& p) {
-  return std::to_string(p.cell.row) + "," + std::to_string(p.cell.col) + " " + std::string(heading_name(p.heading));
+  return std::to_string(p.cell.row) + "," + std::to_string(p.cell.col) + " " +
+         std::string(heading_name(p.heading));
 }
 
 std::string actions_text(const std::vector<Action>& actions) {
@@ -30,9 +31,10 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
     return;
   }
   if (!s.plan) {
-    ImGui::TextWrapped("No plan yet: the seeker plans (RHP) only while it sees the hider; meanwhile it plays "
-                       "its stored queue or explores. Mode now: %s.",
-                       s.inspect ? s.inspect->mode.c_str() : "-");
+    ImGui::TextWrapped(
+        "No plan yet: the seeker plans (RHP) only while it sees the hider; meanwhile it plays "
+        "its stored queue or explores. Mode now: %s.",
+        s.inspect ? s.inspect->mode.c_str() : "-");
     ImGui::End();
     return;
   }
@@ -45,8 +47,8 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
   }
   const bool stale = s.inspect && s.plan_step != s.inspect->step;
   ImGui::Text("plan of step %d%s: %s for strategy %s, cost %.3f, %lld expanded", s.plan_step,
-              stale ? " (the latest; this step did not plan)" : "", std::string(action_name(p.action)).c_str(),
-              p.strategy.c_str(), p.cost, p.expanded);
+              stale ? " (the latest; this step did not plan)" : "",
+              std::string(action_name(p.action)).c_str(), p.strategy.c_str(), p.cost, p.expanded);
   ImGui::Text("queue: %s", actions_text(p.queue).c_str());
   if (ImGui::SmallButton("chosen path only")) expanded = layout.default_expanded();
   ImGui::SameLine();
@@ -58,15 +60,19 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
   if (ImGui::SmallButton("collapse all")) expanded.clear();
 
   if (ImGui::CollapsingHeader("C_pi per strategy", ImGuiTreeNodeFlags_DefaultOpen) &&
-      ImGui::BeginTable("strategies", 7, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
-    for (const char* h : {"strategy", "C_pi", "value", "cdp dist", "task", "end depth", "best branch"})
+      ImGui::BeginTable(
+          "strategies", 7,
+          ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
+    for (const char* h :
+         {"strategy", "C_pi", "value", "cdp dist", "task", "end depth", "best branch"})
       ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < p.strategies.size(); ++i) {
       const auto& st = p.strategies[i];
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(strategy_colour(static_cast<int>(i))));
+      ImGui::PushStyleColor(ImGuiCol_Text,
+                            ImGui::ColorConvertU32ToFloat4(strategy_colour(static_cast<int>(i))));
       ImGui::Text("%s%s", st.strategy.c_str(), st.strategy == p.strategy ? " *" : "");
       ImGui::PopStyleColor();
       ImGui::TableNextColumn();
@@ -87,12 +93,15 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
 
   const int n = static_cast<int>(s.strategies.size());
   const int columns = 7 + n;
-  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
+                                ImGuiTableFlags_SizingFixedFit;
   if (ImGui::BeginTable("tree", columns, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) {
     ImGui::TableSetupScrollFreeze(1, 1);
-    for (const char* h : {"node", "seeker", "cost", "value", "cdp", "task", "cone"}) ImGui::TableSetupColumn(h);
-    for (int i = 0; i < n; ++i) ImGui::TableSetupColumn(("hider | " + s.strategies[static_cast<std::size_t>(i)]).c_str());
+    for (const char* h : {"node", "seeker", "cost", "value", "cdp", "task", "cone"})
+      ImGui::TableSetupColumn(h);
+    for (int i = 0; i < n; ++i)
+      ImGui::TableSetupColumn(("hider | " + s.strategies[static_cast<std::size_t>(i)]).c_str());
     ImGui::TableHeadersRow();
     for (const TreeRow& row : layout.rows(expanded)) {
       const PlanNodeView& node = p.tree[static_cast<std::size_t>(row.node)];
@@ -103,15 +112,19 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
       ImGui::Indent(static_cast<float>(row.depth) * 14.0f);
       if (row.has_children) {
         if (ImGui::ArrowButton("toggle", row.expanded ? ImGuiDir_Down : ImGuiDir_Right)) {
-          if (row.expanded) expanded.erase(row.node);
-          else expanded.insert(row.node);
+          if (row.expanded)
+            expanded.erase(row.node);
+          else
+            expanded.insert(row.node);
         }
         ImGui::SameLine();
       } else {
         ImGui::Dummy(ImVec2(ImGui::GetFrameHeight(), 0));
         ImGui::SameLine();
       }
-      const std::string label = row.node == 0 ? std::string("root") : "d" + std::to_string(node.depth) + " " + std::string(action_name(node.action));
+      const std::string label = row.node == 0 ? std::string("root")
+                                              : "d" + std::to_string(node.depth) + " " +
+                                                    std::string(action_name(node.action));
       if (ImGui::Selectable(label.c_str(), selected == row.node)) selected = row.node;
       ImGui::Unindent(static_cast<float>(row.depth) * 14.0f);
       ImGui::PopID();
@@ -134,7 +147,8 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
           const Pose& now = node.hider[static_cast<std::size_t>(i)];
           std::string text = pose_text(now);
           if (node.parent >= 0) {
-            const Pose& before = p.tree[static_cast<std::size_t>(node.parent)].hider[static_cast<std::size_t>(i)];
+            const Pose& before =
+                p.tree[static_cast<std::size_t>(node.parent)].hider[static_cast<std::size_t>(i)];
             const int dr = now.cell.row - before.cell.row, dc = now.cell.col - before.cell.col;
             std::string move = "stay";
             for (Action a : kAllActions) {

@@ -140,15 +140,15 @@ std::string_view hider_kind_name(HiderKind k);
 // those of cdp-sim's options. Eq. 1's theta is not among them: a map's CDP map is built once and
 // shared by all its rooms.
 struct SeekerSettings {
-  std::optional<int> horizon;              // RHP's D, 1..12
-  std::optional<double> lambda_cdp;        // Eq. 2's lambda1, >= 0
-  std::optional<double> lambda_task;       // Eq. 2's lambda2, >= 0
-  std::optional<int> cdp_radius;           // 0..1000 steps
-  std::optional<int> approach;             // 0..1000 steps
-  std::optional<int> cone_penalty;         // 0..1000000
-  std::optional<std::string> likelihood;   // "state" (the paper) or "action"
-  std::optional<double> switching;         // 0..1
-  std::optional<double> belief_floor;      // 0..0.1
+  std::optional<int> horizon;             // RHP's D, 1..12
+  std::optional<double> lambda_cdp;       // Eq. 2's lambda1, >= 0
+  std::optional<double> lambda_task;      // Eq. 2's lambda2, >= 0
+  std::optional<int> cdp_radius;          // 0..1000 steps
+  std::optional<int> approach;            // 0..1000 steps
+  std::optional<int> cone_penalty;        // 0..1000000
+  std::optional<std::string> likelihood;  // "state" (the paper) or "action"
+  std::optional<double> switching;        // 0..1
+  std::optional<double> belief_floor;     // 0..0.1
 };
 nlohmann::json to_json(const SeekerSettings& s);  // only the fields given
 
@@ -288,9 +288,8 @@ struct ErrorNotice {
 // {"type":"pong"}
 struct Pong {};
 
-using ServerMessage =
-    std::variant<WelcomeMessage, StateMessage, InspectMessage, CdpMapMessage, EndMessage,
-                 ErrorNotice, Pong>;
+using ServerMessage = std::variant<WelcomeMessage, StateMessage, InspectMessage, CdpMapMessage,
+                                   EndMessage, ErrorNotice, Pong>;
 
 // One server message. A welcome's map is checked with parse_map_layout and an inspect's plan
 // with parse_plan; both are kept as JSON in the structs (the server's shape), and a client reads
