@@ -492,8 +492,9 @@ json plan_json(const Plan& plan, const PolicyBank& bank) {
   };
   auto parts_json = [](const CostParts& p) {
     return json{
-        {"cdp_distance", p.cdp_distance}, {"task", p.task},     {"cone_steps", p.cone_steps},
-        {"end_depth", p.end_depth},       {"caught", p.caught}, {"value", p.value}};
+        {"cdp_distance", p.cdp_distance}, {"task", p.task},       {"cone_steps", p.cone_steps},
+        {"end_depth", p.end_depth},       {"caught", p.caught},   {"value", p.value},
+        {"watch_steps", p.watch_steps},   {"entropy", p.entropy}, {"intercept", p.intercept}};
   };
   json strategies = json::array();
   for (std::size_t i = 0; i < plan.strategies.size(); ++i) {
@@ -514,7 +515,9 @@ json plan_json(const Plan& plan, const PolicyBank& bank) {
                     {"hider", std::move(hider)},
                     {"parts", parts_json(n.parts)},
                     {"cost", n.cost},
-                    {"chosen", n.chosen}});
+                    {"chosen", n.chosen},
+                    {"watched", n.watched},
+                    {"entropy_after", n.entropy_after}});
   }
   json critical = json::array();
   for (int node : plan.critical_in_radius) critical.push_back(cell_json(world.cell_of(node)));
@@ -660,6 +663,21 @@ bool bool_field(const json& obj, const std::string& path, std::string_view key) 
   return v.get<bool>();
 }
 
+// Fields added with the cdp-watch seeker. Session logs written before it lack them, and must
+// still read back, as the defaults; a field that is there is checked like any other.
+int int_field_or(const json& obj, const std::string& path, std::string_view key, int fallback) {
+  return has(obj, key) ? int_field(obj, path, key) : fallback;
+}
+
+double number_field_or(const json& obj, const std::string& path, std::string_view key,
+                       double fallback) {
+  return has(obj, key) ? number_field(obj, path, key) : fallback;
+}
+
+bool bool_field_or(const json& obj, const std::string& path, std::string_view key, bool fallback) {
+  return has(obj, key) ? bool_field(obj, path, key) : fallback;
+}
+
 std::string string_value(const json& v, const std::string& name) {
   if (!v.is_string()) throw FieldError{"field \"" + name + "\" must be a string"};
   return v.get<std::string>();
@@ -753,6 +771,9 @@ CostParts parts_field(const json& obj, const std::string& path) {
   c.end_depth = int_field(p, name, "end_depth");
   c.caught = bool_field(p, name, "caught");
   c.value = number_field(p, name, "value");
+  c.watch_steps = int_field_or(p, name, "watch_steps", 0);
+  c.entropy = int_field_or(p, name, "entropy", 0);
+  c.intercept = bool_field_or(p, name, "intercept", false);
   return c;
 }
 
@@ -886,6 +907,8 @@ PlanView read_plan(const json& p) {
     n.parts = parts_field(tree[i], name);
     n.cost = number_field(tree[i], name, "cost");
     n.chosen = bool_field(tree[i], name, "chosen");
+    n.watched = bool_field_or(tree[i], name, "watched", false);
+    n.entropy_after = number_field_or(tree[i], name, "entropy_after", 0);
     v.tree.push_back(std::move(n));
   }
   return v;

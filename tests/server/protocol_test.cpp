@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "cdp/planning/rhp_planner.hpp"
 #include "test_server.hpp"
 
@@ -314,6 +316,9 @@ TEST(ProtocolServerMessages, InspectRoundTripsWithItsPlan) {
     EXPECT_DOUBLE_EQ(p.tree[i].cost, plan.tree[i].cost);
     EXPECT_EQ(p.tree[i].parts.task, plan.tree[i].parts.task);
     EXPECT_EQ(p.tree[i].parts.caught, plan.tree[i].parts.caught);
+    EXPECT_EQ(p.tree[i].parts.watch_steps, plan.tree[i].parts.watch_steps);
+    EXPECT_EQ(p.tree[i].watched, plan.tree[i].watched);
+    EXPECT_DOUBLE_EQ(p.tree[i].entropy_after, plan.tree[i].entropy_after);
   }
   ASSERT_EQ(p.strategies.size(), plan.strategies.size());
   for (std::size_t i = 0; i < plan.strategies.size(); ++i) {
@@ -337,6 +342,103 @@ TEST(ProtocolServerMessages, InspectRoundTripsWithItsPlan) {
   inspect["plan"]["tree"][0]["seeker"]["heading"] = "up";
   EXPECT_NE(server_error_of(inspect).message.find("plan.tree[0].seeker.heading"),
             std::string::npos);
+}
+
+// A small-dense-room plan with cdp-watch's parts set by hand on one strategy and one node: the
+// cdp planner leaves them at their defaults, which would not show that they are carried.
+struct WatchedPlan {
+  std::shared_ptr<const Environment> env;
+  Plan plan;
+};
+
+WatchedPlan watched_plan() {
+  WatchedPlan w{test::environment("small-dense-room"), {}};
+  RhpPlanner planner(*w.env->bank, *w.env->cdp);
+  const Eigen::VectorXd belief =
+      Eigen::VectorXd::Constant(w.env->bank->size(), 1.0 / w.env->bank->size());
+  w.plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
+  CostParts& s = w.plan.strategies.at(0).parts;
+  s.watch_steps = 2;
+  s.entropy = 1386;
+  s.intercept = true;
+  PlanNode& n = w.plan.tree.at(1);
+  n.parts.watch_steps = 3;
+  n.parts.entropy = 2079;
+  n.parts.intercept = true;
+  n.watched = true;
+  n.entropy_after = 0.6931;
+  return w;
+}
+
+TEST(ProtocolServerMessages, PlanCarriesTheWatchParts) {
+  const WatchedPlan w = watched_plan();
+  const auto v = parse_plan(plan_json(w.plan, *w.env->bank));
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  const PlanView& p = v.value();
+  EXPECT_EQ(p.strategies.at(0).parts.watch_steps, 2);
+  EXPECT_EQ(p.strategies.at(0).parts.entropy, 1386);
+  EXPECT_TRUE(p.strategies.at(0).parts.intercept);
+  const PlanNodeView& n = p.tree.at(1);
+  EXPECT_EQ(n.parts.watch_steps, 3);
+  EXPECT_EQ(n.parts.entropy, 2079);
+  EXPECT_TRUE(n.parts.intercept);
+  EXPECT_TRUE(n.watched);
+  EXPECT_DOUBLE_EQ(n.entropy_after, 0.6931);
+  EXPECT_FALSE(p.tree.at(0).watched);
+  EXPECT_EQ(p.tree.at(0).parts.watch_steps, 0);
+}
+
+TEST(ProtocolServerMessages, PlanWithoutTheWatchPartsReadsAsTheDefaults) {
+  // As logged before the cdp-watch seeker: none of its fields.
+  const WatchedPlan w = watched_plan();
+  json j = plan_json(w.plan, *w.env->bank);
+  auto strip_parts = [](json& parts) {
+    for (const char* key : {"watch_steps", "entropy", "intercept"}) parts.erase(key);
+  };
+  for (json& s : j["strategies"]) strip_parts(s["parts"]);
+  for (json& n : j["tree"]) {
+    strip_parts(n["parts"]);
+    n.erase("watched");
+    n.erase("entropy_after");
+  }
+  const auto v = parse_plan(j);
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  for (const PlanStrategyView& s : v.value().strategies) {
+    EXPECT_EQ(s.parts.watch_steps, 0);
+    EXPECT_EQ(s.parts.entropy, 0);
+    EXPECT_FALSE(s.parts.intercept);
+  }
+  for (const PlanNodeView& n : v.value().tree) {
+    EXPECT_EQ(n.parts.watch_steps, 0);
+    EXPECT_EQ(n.parts.entropy, 0);
+    EXPECT_FALSE(n.parts.intercept);
+    EXPECT_FALSE(n.watched);
+    EXPECT_EQ(n.entropy_after, 0);
+  }
+}
+
+TEST(ProtocolServerMessages, WatchPartsOfTheWrongKindAreRefusedByName) {
+  const WatchedPlan w = watched_plan();
+  const json good = plan_json(w.plan, *w.env->bank);
+  auto error_of = [&](const std::function<void(json&)>& spoil) {
+    json bad = good;
+    spoil(bad);
+    const auto v = parse_plan(bad);
+    EXPECT_FALSE(v.ok()) << bad.dump();
+    return v.ok() ? std::string() : v.error().message;
+  };
+  EXPECT_EQ(error_of([](json& j) { j["strategies"][0]["parts"]["watch_steps"] = "2"; }),
+            "field \"plan.strategies[0].parts.watch_steps\" must be an integer");
+  EXPECT_EQ(error_of([](json& j) { j["tree"][1]["parts"]["entropy"] = 1.5; }),
+            "field \"plan.tree[1].parts.entropy\" must be an integer");
+  EXPECT_EQ(error_of([](json& j) { j["tree"][1]["parts"]["entropy"] = -1; }),
+            "field \"plan.tree[1].parts.entropy\" must be between 0 and 2147483647, not -1");
+  EXPECT_EQ(error_of([](json& j) { j["tree"][1]["parts"]["intercept"] = 1; }),
+            "field \"plan.tree[1].parts.intercept\" must be true or false");
+  EXPECT_EQ(error_of([](json& j) { j["tree"][1]["watched"] = "yes"; }),
+            "field \"plan.tree[1].watched\" must be true or false");
+  EXPECT_EQ(error_of([](json& j) { j["tree"][1]["entropy_after"] = nullptr; }),
+            "field \"plan.tree[1].entropy_after\" must be a number");
 }
 
 TEST(ProtocolServerMessages, CdpMapEndErrorPongRoundTrip) {

@@ -344,6 +344,9 @@ struct PlanNodeView {
   CostParts parts;
   double cost = 0;
   bool chosen = false;
+  // cdp-watch's predicted observation here (PlanNode); false and 0 in logs from before it.
+  bool watched = false;      // the seeker sees the hider while the hider does not see it
+  double entropy_after = 0;  // the belief's entropy in nats after that observation
 };
 struct PlanView {
   Action action = Action::Stay;
