@@ -8,8 +8,9 @@ import { Connection, param } from "./connection";
 import { GridModel } from "./grid";
 import { drawMap, heatColour } from "./map_view";
 import type { Agent } from "./map_view";
+import { nodeLabel, nodeText, showsWatch } from "./plan_text";
 import { chosenPath, layoutTree } from "./tree_layout";
-import type { CdpMapMessage, End, Inspect, Plan, Pose, ServerMessage, TreeNode, Welcome } from "./protocol";
+import type { CdpMapMessage, End, Inspect, Plan, ServerMessage, Welcome } from "./protocol";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const SVG = "http://www.w3.org/2000/svg";
@@ -260,27 +261,13 @@ function drawTiming(): void {
   ctx.fillText(`max ${max.toFixed(2)} ms`, 6, 10);
 }
 
-function poseText(p: Pose): string {
-  return `(${p.row},${p.col}) ${p.heading}`;
-}
-
-function nodeText(n: TreeNode): string {
-  const names = welcome?.strategies ?? [];
-  const lines = [
-    `depth ${n.depth}  action ${n.action}${n.chosen ? "  (chosen)" : ""}`,
-    `seeker ${poseText(n.seeker)}`,
-    `cost ${n.cost.toFixed(3)}`,
-  ];
-  if (n.parts) {
-    const p = n.parts;
-    lines.push(
-      `  cdp distance ${p.cdp_distance}  task ${p.task}  cone steps ${p.cone_steps}`,
-      `  end depth ${p.end_depth}  caught ${p.caught}  value ${p.value.toFixed(3)}`,
-    );
-  }
-  lines.push("predicted hider:");
-  n.hider.forEach((h, i) => lines.push(`  ${(names[i] ?? String(i)).padEnd(18)} ${poseText(h)}`));
-  return lines.join("\n");
+// Around a node where the seeker sees the hider while unseen (cdp-watch's predicted observation).
+// A square, not a ring: the node's one circle is what the pointer and the browser tests find.
+function watchMark(): SVGRectElement {
+  const mark = document.createElementNS(SVG, "rect");
+  for (const [k, v] of [["x", "-10"], ["y", "-10"], ["width", "20"], ["height", "20"], ["rx", "4"]]) mark.setAttribute(k, v);
+  mark.setAttribute("class", "watch-mark");
+  return mark;
 }
 
 function drawTree(): void {
@@ -293,9 +280,11 @@ function drawTree(): void {
   const plan = lastPlan.plan;
   const age = latest && latest.step !== lastPlan.step ? ` · planned at step ${lastPlan.step}, now ${latest.mode}` : "";
   const layout = layoutTree(plan.tree);
+  const watch = showsWatch(plan, welcome?.method);
   caption.textContent =
     `${plan.tree.length} nodes shown of ${plan.expanded} expanded · chosen: ${plan.action} ` +
-    `for "${plan.strategy}" (cost ${plan.cost.toFixed(2)})${age} · hover a node for its costs`;
+    `for "${plan.strategy}" (cost ${plan.cost.toFixed(2)})${age} · hover a node for its costs` +
+    (watch ? " · boxed: the seeker sees the hider unseen; H: the belief's entropy after (nats)" : "");
   svg.setAttribute("width", String(Math.max(600, layout.width)));
   svg.setAttribute("height", String(Math.max(120, layout.height)));
   svg.dataset.nodes = String(layout.nodes.length);
@@ -314,7 +303,10 @@ function drawTree(): void {
   let reshow: (() => void) | null = null;
   for (const n of layout.nodes) {
     const g = document.createElementNS(SVG, "g");
-    g.setAttribute("class", n.node.chosen ? "node chosen" : "node");
+    const classes = ["node"];
+    if (n.node.chosen) classes.push("chosen");
+    if (watch && n.node.watched) classes.push("watched");
+    g.setAttribute("class", classes.join(" "));
     g.setAttribute("transform", `translate(${n.x},${n.y})`);
     const circle = document.createElementNS(SVG, "circle");
     circle.setAttribute("r", n.node.parent < 0 ? "7" : "6");
@@ -324,11 +316,12 @@ function drawTree(): void {
     const label = document.createElementNS(SVG, "text");
     label.setAttribute("x", "10");
     label.setAttribute("y", "4");
-    label.textContent = n.node.parent < 0 ? "now" : `${n.node.action}  ${n.node.cost.toFixed(2)}`;
+    label.textContent = nodeLabel(n.node, watch);
     g.append(circle, label);
+    if (watch && n.node.watched) g.prepend(watchMark());
     const show = () => {
       tip.hidden = false;
-      tip.textContent = nodeText(n.node);
+      tip.textContent = nodeText(n.node, welcome?.strategies ?? [], watch);
       // Fixed to the window, next to the node, on the side with room: the tree scrolls sideways.
       const box = circle.getBoundingClientRect();
       const right = box.right + 12 + tip.offsetWidth < window.innerWidth;

@@ -106,6 +106,10 @@ export interface CostParts {
   end_depth: number;
   caught: boolean;
   value: number;
+  // cdp-watch's parts; absent from plans logged before it, and 0/false for the other methods.
+  watch_steps?: number; // predicted steps on which the seeker sees the hider unseen
+  entropy?: number; // the belief's entropy after each step's predicted observation, summed, milli-nats
+  intercept?: boolean; // the end distance is the time to intercept the strategy's predicted path
 }
 
 export interface TreeNode {
@@ -117,6 +121,9 @@ export interface TreeNode {
   cost: number;
   chosen: boolean;
   parts?: CostParts;
+  // cdp-watch: this step's predicted observation under the chosen strategy.
+  watched?: boolean; // the seeker sees the hider here while the hider does not see it
+  entropy_after?: number; // the belief's entropy (nats) after that observation alone
 }
 
 export interface StrategyPlan {
