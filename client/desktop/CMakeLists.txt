@@ -20,6 +20,7 @@ add_library(cdp_client_core
   src/net/connection.cpp
   src/replay/replay.cpp
   src/logic/tree_layout.cpp
+  src/logic/watch_view.cpp
   src/logic/heatmap.cpp
   src/logic/first_person.cpp
   src/logic/hider_input.cpp

@@ -17,6 +17,7 @@
 #include "logic/heatmap.hpp"
 #include "logic/hider_input.hpp"
 #include "logic/tree_layout.hpp"
+#include "logic/watch_view.hpp"
 #include "model/snapshot.hpp"
 #include "net/connection.hpp"
 #include "net/ws_url.hpp"
@@ -232,6 +233,30 @@ TEST(TreeLayout, ThePlannersTreeHasItsChosenPathToFullDepth) {
   std::set<int> all;
   for (int i = 0; i < t.size(); ++i) all.insert(i);
   EXPECT_EQ(t.rows(all).size(), plan.tree.size());
+}
+
+TEST(WatchView, ShownForCdpWatchOrAPlanWithWatchData) {
+  // The cdp planner's plan, read back: no watch data, so a cdp or distance page shows none.
+  const auto env = environment("small-dense-room");
+  RhpPlanner planner(*env->bank, *env->cdp);
+  const Eigen::VectorXd belief =
+      Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
+  Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
+  auto view = [&] { return server::parse_plan(server::plan_json(plan, *env->bank)).value(); };
+  EXPECT_FALSE(shows_watch(view(), std::string("cdp")));
+  EXPECT_FALSE(shows_watch(view(), std::nullopt));
+  EXPECT_TRUE(shows_watch(view(), std::string(kWatchMethod)));
+  plan.tree.at(1).watched = true;
+  EXPECT_TRUE(shows_watch(view(), std::string("cdp")));
+  plan.tree.at(1).watched = false;
+  plan.strategies.at(0).parts.intercept = true;
+  EXPECT_TRUE(shows_watch(view(), std::nullopt));
+}
+
+TEST(WatchView, EntropyInNatsWithTwoDecimals) {
+  EXPECT_EQ(milli_nats_text(1386), "1.39");
+  EXPECT_EQ(milli_nats_text(0), "0.00");
+  EXPECT_EQ(nats_text(0.6931), "0.69");
 }
 
 // ---- heatmap colours --------------------------------------------------------------------------

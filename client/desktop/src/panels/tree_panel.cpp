@@ -5,6 +5,7 @@
 #include <string>
 
 #include "logic/tree_layout.hpp"
+#include "logic/watch_view.hpp"
 
 namespace cdp::client {
 
@@ -19,6 +20,40 @@ std::string actions_text(const std::vector<Action>& actions) {
   std::string t;
   for (Action a : actions) t += (t.empty() ? "" : " ") + std::string(action_name(a));
   return t.empty() ? "-" : t;
+}
+
+// cdp-watch's columns, after the Eq. 2 parts, only for a plan with watch data.
+constexpr int kWatchPartColumns = 3;
+constexpr int kObservationColumns = 2;
+constexpr ImU32 kWatchedColour = IM_COL32(95, 224, 200, 255);
+
+void setup_watch_part_columns() {
+  for (const char* h : {"watch", "entropy", "intercept"}) ImGui::TableSetupColumn(h);
+}
+
+void watch_part_cells(const CostParts& p) {
+  ImGui::TableNextColumn();
+  ImGui::Text("%d", p.watch_steps);
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(milli_nats_text(p.entropy).c_str());
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(p.intercept ? "intercept" : "");
+}
+
+void setup_observation_columns() {
+  for (const char* h : {"observed", "H after"}) ImGui::TableSetupColumn(h);
+}
+
+// The node's predicted observation under the chosen strategy: seen by the seeker, unseen.
+void observation_cells(const PlanNodeView& n) {
+  ImGui::TableNextColumn();
+  if (n.watched) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(kWatchedColour));
+    ImGui::TextUnformatted("watched");
+    ImGui::PopStyleColor();
+  }
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(nats_text(n.entropy_after).c_str());
 }
 
 }  // namespace
@@ -58,14 +93,16 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
   }
   ImGui::SameLine();
   if (ImGui::SmallButton("collapse all")) expanded.clear();
+  const bool watch = shows_watch(p, s.method);
 
   if (ImGui::CollapsingHeader("C_pi per strategy", ImGuiTreeNodeFlags_DefaultOpen) &&
       ImGui::BeginTable(
-          "strategies", 7,
+          "strategies", 7 + (watch ? kWatchPartColumns : 0),
           ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
-    for (const char* h :
-         {"strategy", "C_pi", "value", "cdp dist", "task", "end depth", "best branch"})
+    for (const char* h : {"strategy", "C_pi", "value", "cdp dist", "task", "end depth"})
       ImGui::TableSetupColumn(h);
+    if (watch) setup_watch_part_columns();
+    ImGui::TableSetupColumn("best branch");
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < p.strategies.size(); ++i) {
       const auto& st = p.strategies[i];
@@ -85,6 +122,7 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
       ImGui::Text("%d", st.parts.task);
       ImGui::TableNextColumn();
       ImGui::Text("%d%s", st.parts.end_depth, st.parts.caught ? " caught" : "");
+      if (watch) watch_part_cells(st.parts);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(actions_text(st.actions).c_str());
     }
@@ -92,7 +130,7 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
   }
 
   const int n = static_cast<int>(s.strategies.size());
-  const int columns = 7 + n;
+  const int columns = 7 + (watch ? kWatchPartColumns + kObservationColumns : 0) + n;
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
                                 ImGuiTableFlags_SizingFixedFit;
@@ -100,6 +138,10 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
     ImGui::TableSetupScrollFreeze(1, 1);
     for (const char* h : {"node", "seeker", "cost", "value", "cdp", "task", "cone"})
       ImGui::TableSetupColumn(h);
+    if (watch) {
+      setup_watch_part_columns();
+      setup_observation_columns();
+    }
     for (int i = 0; i < n; ++i)
       ImGui::TableSetupColumn(("hider | " + s.strategies[static_cast<std::size_t>(i)]).c_str());
     ImGui::TableHeadersRow();
@@ -140,6 +182,10 @@ void TreePanel::draw(Frame& frame, const PanelPlace& place) {
       ImGui::Text("%d%s", node.parts.task, node.parts.caught ? " caught" : "");
       ImGui::TableNextColumn();
       ImGui::Text("%d", node.parts.cone_steps);
+      if (watch) {
+        watch_part_cells(node.parts);
+        observation_cells(node);
+      }
       for (int i = 0; i < n; ++i) {
         ImGui::TableNextColumn();
         if (static_cast<std::size_t>(i) < node.hider.size()) {

@@ -2,8 +2,9 @@
 // The RHP tree explorer: the planner's bounded tree (Alg. 1's tree, as Plan::tree keeps it: the
 // chosen path and the best alternative first actions, each to full depth), one row per node,
 // expanded and collapsed by the user, the chosen path highlighted, with each node's cost and
-// its parts (Eq. 2) and the hider's predicted pose under every strategy. Above it, the plan's
-// summary and each strategy's C_pi.
+// its parts (Eq. 2) and the hider's predicted pose under every strategy; for a cdp-watch plan
+// also its watch parts, each node's predicted observation and the belief's entropy after it.
+// Above it, the plan's summary and each strategy's C_pi.
 
 #include <set>
 
