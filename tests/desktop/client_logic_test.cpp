@@ -635,5 +635,41 @@ TEST(Replay, BadInputNamesWhatIsWrong) {
   EXPECT_EQ(seeker_config_json(back), seeker_config_json(c));
 }
 
+// The cdp-watch settings: a log from before them replays with watch off, one with them keeps
+// them, and one of the wrong kind is refused by name.
+TEST(Replay, ReadsTheWatchSettingsWhenLogged) {
+  const json logged = json::parse(seeker_config_json(SeekerConfig{}));
+  json old = logged;
+  for (const char* key : {"watch", "lambda_watch", "intercept_belief"}) old["rhp"].erase(key);
+  const SeekerConfig defaults = parse_seeker_config(old.dump());
+  EXPECT_FALSE(defaults.rhp.watch);
+  EXPECT_DOUBLE_EQ(defaults.rhp.lambda_watch, 1.0);
+  EXPECT_DOUBLE_EQ(defaults.rhp.intercept_belief, 0.9);
+
+  json watch = logged;
+  watch["rhp"]["watch"] = true;
+  watch["rhp"]["lambda_watch"] = 2.5;
+  watch["rhp"]["intercept_belief"] = 0.75;
+  const SeekerConfig c = parse_seeker_config(watch.dump());
+  EXPECT_TRUE(c.rhp.watch);
+  EXPECT_DOUBLE_EQ(c.rhp.lambda_watch, 2.5);
+  EXPECT_DOUBLE_EQ(c.rhp.intercept_belief, 0.75);
+
+  auto error_of = [&](const char* key, const json& value) {
+    json bad = logged;
+    bad["rhp"][key] = value;
+    try {
+      parse_seeker_config(bad.dump());
+    } catch (const ReplayError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of("watch", 1), "config_json: \"rhp.watch\" must be true or false");
+  EXPECT_EQ(error_of("lambda_watch", "1"), "config_json: \"rhp.lambda_watch\" must be a number");
+  EXPECT_EQ(error_of("intercept_belief", nullptr),
+            "config_json: \"rhp.intercept_belief\" must be a number");
+}
+
 }  // namespace
 }  // namespace cdp::client

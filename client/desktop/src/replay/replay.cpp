@@ -49,6 +49,15 @@ std::string config_string(const json& obj, const std::string& path, const char* 
   return v.get<std::string>();
 }
 
+// The cdp-watch settings came after the first session logs. A log without them was played by a
+// seeker that had none, which RhpConfig's defaults (watch off) replay.
+void read_watch_settings(const json& rhp, RhpConfig& c) {
+  if (rhp.contains("watch")) c.watch = config_bool(rhp, "rhp", "watch");
+  if (rhp.contains("lambda_watch")) c.lambda_watch = config_number(rhp, "rhp", "lambda_watch");
+  if (rhp.contains("intercept_belief"))
+    c.intercept_belief = config_number(rhp, "rhp", "intercept_belief");
+}
+
 Pose logged_pose(int row, int col, int heading, const std::string& what, int step) {
   if (heading < 0 || heading >= kHeadingCount)
     throw ReplayError("step " + std::to_string(step) + ": the " + what + "'s heading " +
@@ -97,6 +106,7 @@ SeekerConfig parse_seeker_config(const std::string& config_json) {
   c.rhp.cost_offset = config_number(rhp, "rhp", "cost_offset");
   c.rhp.influence = config_bool(rhp, "rhp", "influence");
   c.rhp.alternatives = config_int(rhp, "rhp", "alternatives");
+  read_watch_settings(rhp, c.rhp);
   if (c.rhp.horizon < 1 || c.rhp.horizon > 64)
     throw ReplayError("config_json: \"rhp.horizon\" must be between 1 and 64");
   const json& belief = config_field(j, "config", "belief");
