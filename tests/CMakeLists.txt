@@ -30,6 +30,7 @@ cdp_test(policy_bank_test)
 cdp_test(belief_test)
 cdp_test(cdp_map_test)
 cdp_test(rhp_planner_test)
+cdp_test(watch_seeker_test)
 cdp_test(seekers_test)
 cdp_test(ros_map_test)
 
