@@ -643,8 +643,8 @@ TEST(Replay, ReadsTheWatchSettingsWhenLogged) {
   for (const char* key : {"watch", "lambda_watch", "intercept_belief"}) old["rhp"].erase(key);
   const SeekerConfig defaults = parse_seeker_config(old.dump());
   EXPECT_FALSE(defaults.rhp.watch);
-  EXPECT_DOUBLE_EQ(defaults.rhp.lambda_watch, 1.0);
-  EXPECT_DOUBLE_EQ(defaults.rhp.intercept_belief, 0.9);
+  EXPECT_DOUBLE_EQ(defaults.rhp.lambda_watch, RhpConfig{}.lambda_watch);
+  EXPECT_DOUBLE_EQ(defaults.rhp.intercept_belief, RhpConfig{}.intercept_belief);
 
   json watch = logged;
   watch["rhp"]["watch"] = true;

@@ -38,6 +38,9 @@ Plan plan(const Environment& env, const std::string& method, const Pose& seeker,
   RhpConfig c;
   c.influence = method != "distance";
   c.watch = method == "cdp-watch";
+  // One nat weighs as one step, so that the situations show each term at work; the study's
+  // lambda3 (16) lets the entropy outweigh both (docs/method.md).
+  c.lambda_watch = 1;
   Eigen::VectorXd belief(2);
   belief << west, 1 - west;
   return RhpPlanner(*env.bank, *env.cdp, c).search_merged(seeker, hider, belief);
@@ -74,17 +77,18 @@ TEST(WatchSeeker, StepsOutOfTheStemSoTheHiderWalksUpToTheCdp) {
   }
 }
 
-// The belief is sure (0.95 west). The seeker is at the top of the stem, the hider three cells
-// below, walking up and seeing it. Baseline 2 walks down at the hider, which evades back south;
-// cdp-watch intercepts: it stays on the one cell the hider's way to the west spot must pass.
+// The belief is sure (0.97 west, above the threshold). The seeker is at the top of the stem, the
+// hider three cells below, walking up and seeing it. Baseline 2 walks down at the hider, which
+// evades back south; cdp-watch intercepts: it stays on the one cell the hider's way to the west
+// spot must pass.
 TEST(WatchSeeker, WaitsOnTheWayOnceTheBeliefIsSure) {
   const auto env = tee();
   const World& w = *env->world;
   const Pose seeker{{0, 5}, Heading::S}, hider{{3, 5}, Heading::N};
   ASSERT_TRUE(w.sees(hider, seeker.cell));
-  const Plan b2 = plan(*env, "distance", seeker, hider, 0.95);
+  const Plan b2 = plan(*env, "distance", seeker, hider, 0.97);
   EXPECT_EQ(b2.action, Action::S);
-  const Plan watch = plan(*env, "cdp-watch", seeker, hider, 0.95);
+  const Plan watch = plan(*env, "cdp-watch", seeker, hider, 0.97);
   EXPECT_EQ(watch.strategy, 0);
   EXPECT_EQ(watch.action, Action::Stay);
   EXPECT_TRUE(watch.strategies[0].parts.intercept);

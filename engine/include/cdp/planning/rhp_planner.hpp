@@ -65,9 +65,11 @@ struct RhpConfig {
   // The `cdp-watch` extension (ours, not the paper's; docs/method.md, "cdp-watch"). Off for
   // `cdp` and `distance`, which stay Eq. 2 and Baseline 2 exactly.
   bool watch = false;
-  double lambda_watch = 1.0;  // lambda3, per nat of the belief's entropy left after each step
+  // Chosen on the paper's four maps and tb3-world, seed 2 (docs/results.md, "cdp-watch"):
+  // lambda3 from {0.5, 1, 2, 4, 8, 16}, the threshold from {0.8, 0.9, 0.95}.
+  double lambda_watch = 16.0;  // lambda3, per nat of the belief's entropy left after each step
   double intercept_belief =
-      0.9;  // a strategy at least this likely is planned against by interception
+      0.95;  // a strategy at least this likely is planned against by interception
 };
 
 // The integer parts of one branch's cost, and its value lambda1 * cdp + lambda2 * task.
