@@ -19,6 +19,7 @@ add_library(cdp_engine
   src/planning/seekers.cpp
   src/study/episode.cpp
   src/study/experiment.cpp
+  src/study/mechanism.cpp
   src/study/paired.cpp
   src/study/sweep.cpp
   src/io/map_file.cpp

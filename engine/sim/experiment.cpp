@@ -67,6 +67,8 @@ void print_report(const OutputReport& report, const std::filesystem::path& out) 
   if (!report.paired_table.empty())
     std::cout << ", paired.md, paired.json (cdp-watch's: paired-watch.*)";
   std::cout << (report.figure_drawn ? ", fig5.png\n" : "\n");
+  std::cout << "the mechanism (plans changed by the CDP term, entropy drops, identification): "
+            << (out / "mechanism.md").string() << ", mechanism.json\n";
   if (!report.figure_drawn) std::cerr << "cdp-sim: warning: " << report.figure_warning << "\n";
 }
 

@@ -79,6 +79,12 @@ void expect_same_rows(const std::vector<EpisodeRow>& a, const std::vector<Episod
     EXPECT_EQ(a[i].result.identified_step, b[i].result.identified_step);
     EXPECT_EQ(a[i].result.sightings, b[i].result.sightings);
     EXPECT_EQ(a[i].result.plans, b[i].result.plans);
+    EXPECT_EQ(a[i].result.changed_plans, b[i].result.changed_plans);
+    EXPECT_EQ(a[i].result.unseen_sightings, b[i].result.unseen_sightings);
+    EXPECT_EQ(a[i].result.cdp_sightings, b[i].result.cdp_sightings);
+    EXPECT_EQ(a[i].result.cdp_entropy_drop, b[i].result.cdp_entropy_drop);  // deterministic
+    EXPECT_EQ(a[i].result.other_sightings, b[i].result.other_sightings);
+    EXPECT_EQ(a[i].result.other_entropy_drop, b[i].result.other_entropy_drop);
   }
 }
 
@@ -316,16 +322,25 @@ TEST(ExperimentFiles, CsvRoundTrip) {
   rows[1].seed = 0xffffffffffffffffULL;                    // the full 64 bits
   rows[0].result.sightings = 9;
   rows[0].result.planning_ms = 1.0 / 3;  // not short in decimal
+  rows[0].result.changed_plans = 2;
+  rows[0].result.unseen_sightings = 7;
+  rows[0].result.cdp_sightings = 4;
+  rows[0].result.cdp_entropy_drop = 0.1 + 0.2;  // not short in decimal either
+  rows[0].result.other_sightings = 5;
+  rows[0].result.other_entropy_drop = -1.0 / 7;  // a switching belief's entropy may rise
   write_episodes_csv(dir / "episodes.csv", rows);
   const std::string text = read_text(dir / "episodes.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')), kEpisodesCsvHeader);
-  EXPECT_NE(text.find(",100,0,,0,0,0\n"), std::string::npos)
+  EXPECT_NE(text.find(",100,0,,0,0,0,0,0,0,0,0,0\n"), std::string::npos)
       << text;  // an unset identified_step is empty
 
   const auto back = read_episodes_csv(dir / "episodes.csv");
   expect_same_rows(rows, back);
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].result.planning_ms, 1.0 / 3);  // exactly
+  EXPECT_EQ(back[0].result.changed_plans, 2);
+  EXPECT_EQ(back[0].result.cdp_entropy_drop, 0.1 + 0.2);
+  EXPECT_EQ(back[0].result.other_entropy_drop, -1.0 / 7);
   EXPECT_EQ(back[1].result.identified_step, -1);
   std::filesystem::remove_all(dir);
 }
@@ -344,9 +359,20 @@ TEST(ExperimentFiles, CsvErrorsNameFileAndLine) {
   };
   const std::string h = std::string(kEpisodesCsvHeader) + "\n";
   expect_error("map,method\n", ":1: unexpected header");
-  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0,0\nm,cdp,0,s,1,1,10\n", ":3: 7 fields");
-  expect_error(h + "m,cdp,x,s,0,1,10,1,,0,0,0\n", ":2: strategy 'x'");
-  expect_error(h + "m,cdp,0,s,0,1,10,yes,,0,0,0\n", ":2: caught 'yes'");
+  // A file written before the mechanism's columns: the header names what was expected.
+  expect_error(
+      "map,method,strategy,strategy_name,episode,seed,steps,caught,identified_step,sightings,"
+      "plans,planning_ms\n",
+      ":1: unexpected header 'map,method,strategy,strategy_name,episode,seed,steps,caught,"
+      "identified_step,sightings,plans,planning_ms', expected " +
+          std::string(kEpisodesCsvHeader));
+  const std::string tail = ",0,0,0,0,0,0,0\n";  // changed_plans .. planning_ms
+  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0" + tail + "m,cdp,0,s,1,1,10\n", ":3: 7 fields");
+  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0,0,0,0,0,0\n", ":2: 16 fields, expected 18");
+  expect_error(h + "m,cdp,x,s,0,1,10,1,,0,0" + tail, ":2: strategy 'x'");
+  expect_error(h + "m,cdp,0,s,0,1,10,yes,,0,0" + tail, ":2: caught 'yes'");
+  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0,0,0,0,x,0,0,0\n", ":2: cdp_entropy_drop 'x'");
+  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0,0,0.5,0,0,0,0,0\n", ":2: unseen_sightings '0.5'");
   EXPECT_THROW(read_episodes_csv(dir / "missing.csv"), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
@@ -390,7 +416,8 @@ TEST(ExperimentFiles, OutputsWithoutGnuplot) {
   EXPECT_FALSE(rep.figure_drawn);
   EXPECT_NE(rep.figure_warning.find("gnuplot"), std::string::npos);
   ASSERT_EQ(rep.summary.size(), 3u);
-  for (const char* f : {"episodes.csv", "summary.json", "summary.md", "fig5.dat", "fig5.gp"}) {
+  for (const char* f : {"episodes.csv", "summary.json", "summary.md", "fig5.dat", "fig5.gp",
+                        "mechanism.md", "mechanism.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "fig5.png"));
@@ -410,6 +437,11 @@ TEST(ExperimentFiles, OutputsWithoutGnuplot) {
   const std::string md = read_text(dir / "summary.md");
   EXPECT_NE(md.find("| m1 | cdp | 1 | 10.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("## m1: mean steps per strategy"), std::string::npos) << md;
+  // One mechanism row per (map, method), sorted; the random seeker's changed share is n/a.
+  const std::string mech = read_text(dir / "mechanism.md");
+  EXPECT_LT(mech.find("| m0 | cdp | 1 |"), mech.find("| m1 | cdp | 1 | 2 |")) << mech;
+  EXPECT_NE(mech.find("| m1 | random | 1 | 0 | n/a |"), std::string::npos) << mech;
+  EXPECT_NE(read_text(dir / "mechanism.json").find("\"changed_share\""), std::string::npos);
   // The escape's steps name the step limit in the figure's label.
   EXPECT_NE(read_text(dir / "fig5.gp").find("step limit, 100"), std::string::npos);
   const std::string dat = read_text(dir / "fig5.dat");

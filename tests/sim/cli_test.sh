@@ -342,8 +342,8 @@ case_sweep_shards_join() {
       continue
     fi
     # Every column but planning_ms, the last, which is wall-clock.
-    cut -d, -f1-11 "$tmp/A/cells/$c/episodes.csv" >"$tmp/a.csv"
-    cut -d, -f1-11 "$tmp/M/cells/$c/episodes.csv" >"$tmp/m.csv"
+    cut -d, -f1-17 "$tmp/A/cells/$c/episodes.csv" >"$tmp/a.csv"
+    cut -d, -f1-17 "$tmp/M/cells/$c/episodes.csv" >"$tmp/m.csv"
     cmp -s "$tmp/a.csv" "$tmp/m.csv" || fail "cells/$c/episodes.csv of the joined shards differs from the whole run's"
     # A shard holds only part of a cell: 2 methods x 6 strategies x 3 episodes in all.
     lines_a=$(wc -l <"$tmp/A/cells/$c/episodes.csv")

@@ -1,8 +1,9 @@
 #include "cdp/study/episode.hpp"
 
 #include <chrono>
-
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace cdp {
 
@@ -37,10 +38,60 @@ bool leads(const Belief* bel, int truth) {
   return true;
 }
 
+// The planner Baseline 2 would use in the seeker's place, for the methods whose plans are
+// compared with it; null for the others.
+std::unique_ptr<RhpPlanner> baseline_planner(const Environment& env, const std::string& method,
+                                             const SeekerConfig& config) {
+  if (!plans_with_cdp_term(method)) return nullptr;
+  SeekerConfig c = config;
+  apply_method("distance", c);
+  return std::make_unique<RhpPlanner>(*env.bank, *env.cdp, c.rhp);
+}
+
+// Counts one sighting: whether the hider saw the seeker at the same moment (the true state,
+// as the observation was made before the step), and the belief's entropy drop by where the
+// hider was seen.
+void count_sighting(const Environment& env, const Match& match, const Cell& observed,
+                    double entropy_drop, EpisodeResult& r) {
+  ++r.sightings;
+  if (!match.hider_sees_seeker()) ++r.unseen_sightings;
+  const int node = env.world->node_of(observed);
+  if (node >= 0 && env.cdp->critical(node)) {
+    ++r.cdp_sightings;
+    r.cdp_entropy_drop += entropy_drop;
+  } else {
+    ++r.other_sightings;
+    r.other_entropy_drop += entropy_drop;
+  }
+}
+
+// Would Baseline 2 have acted otherwise on the state the seeker just planned on? A seeker
+// plans only on a sighting, so seen.hider is set, and its belief is already updated for it.
+bool changed_against(const RhpPlanner& baseline, const SeekerObservation& seen,
+                     const SeekerController& seeker, const Plan& plan) {
+  const Eigen::VectorXd belief = seeker.belief()->probabilities();
+  return baseline.search_merged(seen.self, *seen.hider, belief).action != plan.action;
+}
+
+double entropy_of(const SeekerController& seeker) {
+  return seeker.belief() ? seeker.belief()->entropy() : 0.0;
+}
+
 }  // namespace
 
-EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy, std::uint64_t seed,
-                          const SeekerConfig& config, const EpisodeDesign& design, const EpisodeObserver& observer) {
+bool plans_with_cdp_term(const std::string& method) {
+  SeekerConfig c;
+  try {
+    apply_method(method, c);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  return c.rhp.influence;
+}
+
+EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy,
+                          std::uint64_t seed, const SeekerConfig& config,
+                          const EpisodeDesign& design, const EpisodeObserver& observer) {
   Rng rng(seed);
   const Rules& rules = env.rules();
   Match match = Match::random_start(env.world, rng, design.step_limit, rules, design.start);
@@ -48,6 +99,7 @@ EpisodeResult run_episode(const Environment& env, const std::string& method, int
   SimulatedHider hider(env.bank->strategies(), strategy, design.hider, streams.split());
   Rng noise(streams.split());
   auto seeker = make_seeker(method, *env.bank, *env.cdp, config);
+  const auto baseline = baseline_planner(env, method, config);
   const World& world = *env.world;
   EpisodeResult r;
   if (observer) observer(match, hider, *seeker);
@@ -60,13 +112,16 @@ EpisodeResult run_episode(const Environment& env, const std::string& method, int
       hider_seen.seeker = observed_pose(world, p, *hider_seen.seeker, hider_seen.self.cell, noise);
     }
     const Action ha = hider.act(hider_seen);
+    const double entropy_before = seen.hider ? entropy_of(*seeker) : 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     const Action sa = seeker->act(seen, rng);
     const auto t1 = std::chrono::steady_clock::now();
-    if (seen.hider) ++r.sightings;
-    if (seeker->last_plan()) {
+    if (seen.hider)
+      count_sighting(env, match, seen.hider->cell, entropy_before - entropy_of(*seeker), r);
+    if (const Plan* plan = seeker->last_plan()) {
       ++r.plans;
       r.planning_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+      if (baseline && changed_against(*baseline, seen, *seeker, *plan)) ++r.changed_plans;
     }
     // The belief after this step's update, against the strategy the hider follows now.
     if (leads(seeker->belief(), hider.strategy_index())) {
@@ -82,8 +137,9 @@ EpisodeResult run_episode(const Environment& env, const std::string& method, int
   return r;
 }
 
-EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy, std::uint64_t seed,
-                          const SeekerConfig& config, int step_limit, const EpisodeObserver& observer) {
+EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy,
+                          std::uint64_t seed, const SeekerConfig& config, int step_limit,
+                          const EpisodeObserver& observer) {
   EpisodeDesign design;
   design.step_limit = step_limit;
   return run_episode(env, method, strategy, seed, config, design, observer);

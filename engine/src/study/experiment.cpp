@@ -17,6 +17,7 @@
 #include <thread>
 #include <tuple>
 
+#include "cdp/study/mechanism.hpp"
 #include "cdp/study/paired.hpp"
 
 namespace cdp {
@@ -362,7 +363,9 @@ void write_episodes_csv(const std::filesystem::path& file, const std::vector<Epi
         << csv_field(r.strategy_name) << ',' << r.episode << ',' << r.seed << ',' << x.steps << ','
         << (x.caught ? 1 : 0) << ','
         << (x.identified_step >= 0 ? std::to_string(x.identified_step) : std::string()) << ','
-        << x.sightings << ',' << x.plans << ',' << exact(x.planning_ms) << "\n";
+        << x.sightings << ',' << x.plans << ',' << x.changed_plans << ',' << x.unseen_sightings
+        << ',' << x.cdp_sightings << ',' << exact(x.cdp_entropy_drop) << ',' << x.other_sightings
+        << ',' << exact(x.other_entropy_drop) << ',' << exact(x.planning_ms) << "\n";
   }
   close_out(out, file);
 }
@@ -385,7 +388,7 @@ std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file) {
   chomp();
   if (line != kEpisodesCsvHeader)
     fail(1, "unexpected header '" + line + "', expected " + std::string(kEpisodesCsvHeader));
-  constexpr std::size_t kFields = 12;
+  constexpr std::size_t kFields = 18;
   std::vector<EpisodeRow> rows;
   while (std::getline(in, line)) {
     ++number;
@@ -399,6 +402,13 @@ std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file) {
       int v = 0;
       if (!parse_int(f[i], v))
         fail(number, std::string(name) + " '" + f[i] + "' is not an integer");
+      return v;
+    };
+    const auto real = [&](std::size_t i, const char* name) {
+      double v = 0;
+      const auto [end, ec] = std::from_chars(f[i].data(), f[i].data() + f[i].size(), v);
+      if (ec != std::errc() || end != f[i].data() + f[i].size() || f[i].empty())
+        fail(number, std::string(name) + " '" + f[i] + "' is not a number");
       return v;
     };
     EpisodeRow r;
@@ -419,13 +429,13 @@ std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file) {
     r.result.identified_step = f[8].empty() ? -1 : integer(8, "identified_step");
     r.result.sightings = integer(9, "sightings");
     r.result.plans = integer(10, "plans");
-    {
-      const auto [end, ec] =
-          std::from_chars(f[11].data(), f[11].data() + f[11].size(), r.result.planning_ms);
-      if (ec != std::errc() || end != f[11].data() + f[11].size() || f[11].empty()) {
-        fail(number, "planning_ms '" + f[11] + "' is not a number");
-      }
-    }
+    r.result.changed_plans = integer(11, "changed_plans");
+    r.result.unseen_sightings = integer(12, "unseen_sightings");
+    r.result.cdp_sightings = integer(13, "cdp_sightings");
+    r.result.cdp_entropy_drop = real(14, "cdp_entropy_drop");
+    r.result.other_sightings = integer(15, "other_sightings");
+    r.result.other_entropy_drop = real(16, "other_entropy_drop");
+    r.result.planning_ms = real(17, "planning_ms");
     rows.push_back(std::move(r));
   }
   return rows;
@@ -805,6 +815,9 @@ OutputReport write_outputs(const std::filesystem::path& dir, std::vector<Episode
   write_episodes_csv(dir / "episodes.csv", rows);
   write_summary_json(dir / "summary.json", report.summary);
   write_summary_md(dir / "summary.md", report.summary, rows, step_limit);
+  const std::vector<MechanismRow> mechanism = mechanism_rows(rows);
+  write_file(dir / "mechanism.md", mechanism_markdown(mechanism));
+  write_file(dir / "mechanism.json", mechanism_json(mechanism) + "\n");
   report.figure_warning = write_figure(dir, report.summary, step_limit, figure);
   report.figure_drawn = report.figure_warning.empty();
   for (const auto& [method, left_out, stem] :

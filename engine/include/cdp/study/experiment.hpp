@@ -20,6 +20,7 @@
 //   fig5.png       the figure, when gnuplot is installed
 //   paired.md/json the CDP seeker minus each baseline, start by start, with bootstrap
 //                  intervals (paired.hpp); when the rows hold cdp and another method
+//   mechanism.md/json  how the methods differ on the way to the catch (mechanism.hpp)
 
 #include <cstddef>
 #include <cstdint>
@@ -51,7 +52,8 @@ std::uint64_t fnv1a64(std::string_view s);
 //   h = splitmix64(base); h = splitmix64(h ^ fnv1a64(map)); h = splitmix64(h ^ strategy);
 //   h = splitmix64(h ^ episode)
 // so that nearby inputs (episode 3 and 4) give unrelated seeds.
-std::uint64_t episode_seed(std::uint64_t base_seed, std::string_view map, int strategy, int episode);
+std::uint64_t episode_seed(std::uint64_t base_seed, std::string_view map, int strategy,
+                           int episode);
 
 // ---- The work list ---------------------------------------------------------------------------
 
@@ -66,8 +68,8 @@ struct StudyMap {
 struct WorkItem {
   std::size_t map = 0;  // index into the study's maps
   std::string method;
-  int strategy = 0;     // the hider's ground-truth strategy, an index into the map's bank
-  int episode = 0;      // 0 .. episodes-1
+  int strategy = 0;  // the hider's ground-truth strategy, an index into the map's bank
+  int episode = 0;   // 0 .. episodes-1
   std::uint64_t seed = 0;
 };
 
@@ -89,8 +91,9 @@ std::vector<std::string> parse_methods(std::string_view text);
 // The full work list, in this order: map (as given), method (as given), strategy, episode.
 // Each map contributes one item per method, strategy of its bank and episode in [0, episodes).
 // Every item's seed is episode_seed(base_seed, map name, strategy, episode).
-std::vector<WorkItem> make_work_list(const std::vector<StudyMap>& maps, const std::vector<std::string>& methods,
-                                     int episodes, std::uint64_t base_seed);
+std::vector<WorkItem> make_work_list(const std::vector<StudyMap>& maps,
+                                     const std::vector<std::string>& methods, int episodes,
+                                     std::uint64_t base_seed);
 
 // The items of one shard: those whose position k in `all` has k % count == index - 1. The
 // shards 1/N .. N/N together hold every item exactly once, and interleaving spreads every map
@@ -107,11 +110,11 @@ struct EpisodeRow {
   std::string strategy_name;  // the strategy's hiding spot, for readers of the CSV
   int episode = 0;
   std::uint64_t seed = 0;
-  EpisodeResult result;       // planning_ms is rounded to the microsecond
+  EpisodeResult result;  // planning_ms is rounded to the microsecond
 };
 
 struct RunOptions {
-  int jobs = 1;  // threads; values below 1 count as 1
+  int jobs = 1;                           // threads; values below 1 count as 1
   EpisodeDesign design = study_design();  // starts over the whole map, the paper's hider
   SeekerConfig config;
 };
@@ -124,8 +127,9 @@ using ProgressCallback = std::function<void(std::size_t done, std::size_t total)
 // queue) and returns the rows sorted as sort_rows does. Promised: the rows do not depend on the
 // thread count or on the items' order, except for planning_ms. The first exception from an
 // episode stops the other threads after their current episode and is rethrown here.
-std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps, const std::vector<WorkItem>& items,
-                                 const RunOptions& options, const ProgressCallback& progress = {});
+std::vector<EpisodeRow> run_work(const std::vector<StudyMap>& maps,
+                                 const std::vector<WorkItem>& items, const RunOptions& options,
+                                 const ProgressCallback& progress = {});
 
 // Calls play(k) for every k in [0, count) over `jobs` threads (a shared atomic index is the work
 // queue), and progress after each. The first exception stops the other threads after their
@@ -134,8 +138,8 @@ void run_parallel(std::size_t count, int jobs, const std::function<void(std::siz
                   const ProgressCallback& progress = {});
 
 // One item played: its row, planning time rounded to the microsecond.
-EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& item, const SeekerConfig& config,
-                     const EpisodeDesign& design);
+EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& item,
+                     const SeekerConfig& config, const EpisodeDesign& design);
 
 // Sorts by (map, method, strategy, episode), names compared as strings: the order of every
 // file written here, and one that merge can reproduce from the rows alone.
@@ -150,8 +154,8 @@ struct SummaryRow {
   std::string method;
   int episodes = 0;
   double mean_steps = 0;
-  double se_steps = 0;    // sample standard deviation / sqrt(n); 0 when n < 2
-  double catch_rate = 0;  // caught / episodes
+  double se_steps = 0;                         // sample standard deviation / sqrt(n); 0 when n < 2
+  double catch_rate = 0;                       // caught / episodes
   std::optional<double> mean_identified_step;  // over the episodes where it is set; none if none
   double identified_rate = 0;                  // share of the episodes where it is set
   // Total planning time / total planning decisions: the cost of one plan. None when the
@@ -186,17 +190,21 @@ std::vector<StrategySummaryRow> summarize_by_strategy(const std::vector<EpisodeR
 // ---- Files -----------------------------------------------------------------------------------
 
 inline constexpr std::string_view kEpisodesCsvHeader =
-    "map,method,strategy,strategy_name,episode,seed,steps,caught,identified_step,sightings,plans,planning_ms";
+    "map,method,strategy,strategy_name,episode,seed,steps,caught,identified_step,sightings,plans,"
+    "changed_plans,unseen_sightings,cdp_sightings,cdp_entropy_drop,other_sightings,"
+    "other_entropy_drop,planning_ms";
 
 // Writes the header and one line per row, in the given order. identified_step is empty when
-// it is -1; caught is 0 or 1; planning_ms in the shortest form that reads back exactly. Fields
+// it is -1; caught is 0 or 1; the entropy drops and planning_ms in the shortest form that reads
+// back exactly; planning_ms, the one wall-clock column, last. Fields
 // with a comma or quote are quoted as RFC 4180 says; a name with a line break is refused
 // (std::invalid_argument), since the reader takes one record per line.
 void write_episodes_csv(const std::filesystem::path& file, const std::vector<EpisodeRow>& rows);
 
 // Reads what write_episodes_csv wrote: write then read gives the same rows. Throws
 // std::runtime_error "FILE:LINE: message" on a missing file, a header other than
-// kEpisodesCsvHeader, a wrong field count or a field that does not parse.
+// kEpisodesCsvHeader (such as a file written before the mechanism's columns), a wrong field
+// count or a field that does not parse.
 std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file);
 
 // The main table of summary.md: one line per (map, method). Also what cdp-sim prints.
@@ -220,7 +228,8 @@ struct OutputReport {
 // A missing or failing gnuplot is not an error: fig5.dat and fig5.gp are still written and the
 // report says why there is no picture. Throws std::runtime_error when a file cannot be written.
 OutputReport write_outputs(const std::filesystem::path& dir, std::vector<EpisodeRow> rows,
-                           std::optional<int> step_limit = std::nullopt, const FigureOptions& figure = {});
+                           std::optional<int> step_limit = std::nullopt,
+                           const FigureOptions& figure = {});
 
 // Reads episodes.csv from every folder and returns all rows, sorted. Throws
 // std::runtime_error naming the (map, method, strategy, episode) and both files when a key
