@@ -37,11 +37,11 @@ SeekerConfig seeker_config(const MethodOptions& options);
 // docs/results.md.
 struct StudyOptions {
   std::string rules = "paper";
-  std::string catch_rule;    // empty: the rule set's
-  std::string evasion;       // empty: the rule set's
-  std::string view_angle;    // degrees; empty: the rule set's
-  std::string view_range;    // cells, "unlimited" or "map"; empty: the rule set's
-  double noise = 0;          // the design's observation noise
+  std::string catch_rule;      // empty: the rule set's
+  std::string evasion;         // empty: the rule set's
+  std::string view_angle;      // degrees; empty: the rule set's
+  std::string view_range;      // cells, "unlimited" or "map"; empty: the rule set's
+  double noise = 0;            // the design's observation noise
   std::string starts = "map";  // "map" (the whole playable area) or "spawn" (the map's spawn areas)
   int min_start_distance = -1;  // < 0: kStudyMinStartDistance with map starts, 0 with spawn
   HiderModel hider;
@@ -59,6 +59,7 @@ struct PlayOptions {
   int step_limit = 100;
   int delay_ms = 0;
   bool quiet = false;  // print only the outcome
+  bool tree = false;  // print the plan behind each planning decision, and Baseline 2's action there
   MethodOptions method_options;
   StudyOptions study;
 };
@@ -67,13 +68,13 @@ int play(const std::filesystem::path& map_file, const PlayOptions& options);
 
 // cdp-sim experiment: the simulation study of the paper (IV.C), or one shard of it.
 struct ExperimentOptions {
-  std::string maps = "all";                   // "all" (every map in the maps folder) or a comma list
+  std::string maps = "all";  // "all" (every map in the maps folder) or a comma list
   std::string methods = "cdp,distance,random";
-  int episodes = 20;                          // per map, method and strategy (the paper: 20)
-  std::uint64_t seed = 1;                     // the base of every episode's seed
-  std::string out;                            // the folder for episodes.csv, summary.*, fig5.*
-  std::string shard = "1/1";                  // i/N: run every N-th episode, from the i-th
-  int jobs = 0;                               // threads; 0: one per hardware thread
+  int episodes = 20;          // per map, method and strategy (the paper: 20)
+  std::uint64_t seed = 1;     // the base of every episode's seed
+  std::string out;            // the folder for episodes.csv, summary.*, fig5.*
+  std::string shard = "1/1";  // i/N: run every N-th episode, from the i-th
+  int jobs = 0;               // threads; 0: one per hardware thread
   int step_limit = 100;
   MethodOptions method_options;
   StudyOptions study;
@@ -85,24 +86,25 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
 // folders) its shards joined.
 struct SweepOptions {
   std::string maps = "small-dense-room,medium-dense-room,large-sparse-room,crossroad";
-  int episodes = 30;                 // per cell, map, method and strategy
+  int episodes = 30;  // per cell, map, method and strategy
   std::uint64_t seed = 1;
   std::string out;
   std::string shard = "1/1";
   int jobs = 0;
   int step_limit = 100;
-  int resamples = 2000;              // bootstrap resamples per interval
-  std::vector<std::string> grid;     // "axis=v1,v2"; empty: the default sweep's
-  std::vector<std::string> vary;     // the same; empty: the default's; "none": no variants
-  std::vector<std::string> merge;    // shard folders to join instead of running
-  MethodOptions method_options;      // the base's seeker
-  StudyOptions study;                // the base's rules and design
+  int resamples = 2000;            // bootstrap resamples per interval
+  std::vector<std::string> grid;   // "axis=v1,v2"; empty: the default sweep's
+  std::vector<std::string> vary;   // the same; empty: the default's; "none": no variants
+  std::vector<std::string> merge;  // shard folders to join instead of running
+  MethodOptions method_options;    // the base's seeker
+  StudyOptions study;              // the base's rules and design
 };
 
 int sweep(const std::filesystem::path& maps_dir, const SweepOptions& options);
 
 // What experiment and sweep share: the map files of --maps, a progress printer, and a clock.
-std::vector<std::filesystem::path> chosen_map_files(const std::string& maps, const std::filesystem::path& maps_dir);
+std::vector<std::filesystem::path> chosen_map_files(const std::string& maps,
+                                                    const std::filesystem::path& maps_dir);
 ProgressCallback progress_printer(const std::string& label, const std::string& unit = "episodes");
 double elapsed_seconds(std::chrono::steady_clock::time_point since);
 

@@ -7,6 +7,7 @@ set(cdp_cli_cases
   render
   play_deterministic
   play_seed_matters
+  play_tree
   play_bad_strategy
   play_bad_map
   import_ros

@@ -481,7 +481,26 @@ case_switching_help() {
   expect_match "$tmp/out" '^ *--hider-switch'
 }
 
-cases="validate_shipped validate_bad maps render play_deterministic play_seed_matters"
+# --tree: the plan behind each planning decision, with Baseline 2's action on the same state; for
+# cdp-watch each step's predicted observation too, and for the seeker that never plans, nothing.
+case_play_tree() {
+  run play --map crossroad --strategy 4 --seed 1 --method cdp-watch --tree
+  expect_rc 0
+  expect_in "$tmp/out" "plan from seeker"
+  expect_in "$tmp/out" "Baseline 2 on this state: E (differs)"
+  expect_match "$tmp/out" '^   \* NE +value 67\.680: cdp 11 task 3 cone 0 watched 4 entropy 3\.355$'
+  expect_match "$tmp/out" 'watched H 0\.788$'
+  run play --map crossroad --strategy 4 --seed 1 --method distance --tree
+  expect_rc 0
+  expect_in "$tmp/out" "Baseline 2 on this state: "
+  if grep -q "(differs)" "$tmp/out"; then fail "Baseline 2 differs from itself"; fi
+  if grep -q "watched" "$tmp/out"; then fail "a distance plan shows cdp-watch's observations"; fi
+  run play --map crossroad --strategy 4 --seed 1 --method random --tree
+  expect_rc 0
+  if grep -q "plan from seeker" "$tmp/out"; then fail "the random seeker printed a plan"; fi
+}
+
+cases="validate_shipped validate_bad maps render play_deterministic play_seed_matters play_tree"
 cases="$cases play_bad_strategy play_bad_map import_ros import_ros_errors"
 cases="$cases sweep_shards_join sweep_merge_wrong_flags sweep_merge_other_seed sweep_bad_axis"
 cases="$cases experiment_rules"
