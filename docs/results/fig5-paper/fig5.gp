@@ -17,5 +17,6 @@ set ytics nomirror
 set yrange [0:108]
 set arrow from graph 0, first 100 to graph 1, first 100 nohead dt 2 lc rgb 'gray40'
 plot 'fig5.dat' using 2:3:xtic(1) title "cdp", \
-     '' using 4:5 title "distance", \
-     '' using 6:7 title "random"
+     '' using 4:5 title "cdp-watch", \
+     '' using 6:7 title "distance", \
+     '' using 8:9 title "random"
