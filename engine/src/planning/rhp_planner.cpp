@@ -46,6 +46,16 @@ RhpPlanner::Context RhpPlanner::context(const Pose& hider) const {
   return ctx;
 }
 
+void RhpPlanner::walk_predicted(int strategy, const Pose& hider, const std::vector<Pose>& seekers,
+                                std::vector<Pose>& out) const {
+  out.assign(1, hider);
+  PredictedHider h{hider, std::nullopt};
+  for (std::size_t d = 0; d + 1 < seekers.size(); ++d) {
+    h = predict(strategy, h, seekers[d]);
+    out.push_back(h.pose);
+  }
+}
+
 PredictedHider RhpPlanner::predict(int strategy, const PredictedHider& hider,
                                    const Pose& seeker) const {
   return respond(
@@ -166,12 +176,7 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider,
   }
   // The hider along a branch's seeker poses, as the tree predicts it: predict() step by step.
   const auto walk_hider = [&](int i, const std::vector<Pose>& seekers, std::vector<Pose>& out) {
-    out.assign(1, hider);
-    PredictedHider h{hider, std::nullopt};
-    for (std::size_t d = 0; d + 1 < seekers.size(); ++d) {
-      h = predict(i, h, seekers[d]);
-      out.push_back(h.pose);
-    }
+    walk_predicted(i, hider, seekers, out);
   };
   return finish(std::move(plan), ctx, watch, seeker, hider, belief, first_parts, first_paths,
                 walk_hider);

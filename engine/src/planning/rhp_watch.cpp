@@ -212,12 +212,7 @@ Plan RhpPlanner::search_watch(const Pose& seeker, const Pose& hider,
     searched.push_back(Searched{i, asked});
   }
   const auto walk_hider = [&](int i, const std::vector<Pose>& seekers, std::vector<Pose>& out) {
-    out.assign(1, hider);
-    PredictedHider h{hider, std::nullopt};
-    for (std::size_t d = 0; d + 1 < seekers.size(); ++d) {
-      h = predict(i, h, seekers[d]);
-      out.push_back(h.pose);
-    }
+    walk_predicted(i, hider, seekers, out);
   };
   return finish(std::move(plan), ctx, watch, seeker, hider, belief, first_parts, first_paths,
                 walk_hider);

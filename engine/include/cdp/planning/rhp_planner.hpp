@@ -152,6 +152,10 @@ class RhpPlanner {
   // cdp-watch's search (search_merged calls it): a dynamic programme over the exact states
   // (seeker pose, predicted hider) of each depth, in rhp_watch.cpp.
   Plan search_watch(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const;
+  // The hider's predicted poses under a strategy along a branch's seeker poses (depth 0 .. end),
+  // predict() step by step from `hider`, which remembers no seeker at the root.
+  void walk_predicted(int strategy, const Pose& hider, const std::vector<Pose>& seekers,
+                      std::vector<Pose>& out) const;
   // predict() given what the hider sees of the seeker (nothing, or its pose).
   PredictedHider respond(int strategy, const PredictedHider& hider,
                          const std::optional<Pose>& seen) const;
