@@ -91,3 +91,35 @@ test("the inspector is refused without the right token", async () => {
   await page.waitForSelector("#belief .belief-row");
   await page.close();
 });
+
+test("a cdp-watch room's tree marks the watched steps and tells the entropy", async () => {
+  // The first test's game, with cdp-watch: the seeker sees the hider from step 17 on.
+  const room = await createRoom(server.url, {
+    map: "large-sparse-room", method: "cdp-watch", hider: "simulated", strategy: "1", step_period_ms: 300, seed: 2,
+    step_limit: 100,
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1200 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(`${server.url}inspect/?room=${room.code}&token=${TOKEN}`);
+  await page.waitForSelector("#belief .belief-row");
+  // Until a drawn tree holds a watched node; then pause to read it.
+  let watched = 0;
+  for (let i = 0; i < 1000 && watched === 0; i++) {
+    if (await page.evaluate(() => Boolean(document.body.dataset.outcome))) break;
+    watched = await page.locator("#tree .node.watched").count();
+    if (watched === 0) await page.waitForTimeout(20);
+  }
+  assert.ok(watched > 0, "a tree with a watched step was drawn before the game ended");
+  await page.click("#btn-pause");
+  await page.waitForFunction(() => /paused/.test(document.getElementById("step-label").textContent));
+  watched = await page.locator("#tree .node.watched").count();
+  assert.ok(watched > 0, "the tree marks the steps on which the seeker watches the hider");
+  await page.hover("#tree .node.watched >> nth=0 >> circle");
+  const tip = await page.textContent("#tooltip");
+  assert.match(tip, /watch steps \d+ {2}entropy [\d.]+ nats/);
+  assert.match(tip, /watched: the seeker sees the hider, unseen · entropy after [\d.]+ nats/);
+  await page.screenshot({ path: join(screenshots, "web-inspect-watch.png"), fullPage: true });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
