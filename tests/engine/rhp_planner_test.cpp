@@ -379,8 +379,8 @@ TEST_P(TreeAndMerged, SamePlanWithTheWatchTerms) {
         const Situation s = random_situation(w, env->bank->size(), rng);
         RhpConfig config = random_config(D, true, rng);
         config.watch = true;
-        const double weights[] = {0.0, 0.5, 1.0, 3.0};
-        config.lambda_watch = weights[rng.uniform_int(0, 3)];
+        const double weights[] = {0.0, 0.5, 1.0, 3.0, 16.0};
+        config.lambda_watch = weights[rng.uniform_int(0, 4)];
         config.intercept_belief = rng.uniform_int(0, 1) == 0 ? 0.9 : 0.5;
         const RhpPlanner planner(*env->bank, *env->cdp, config);
         const Plan t = planner.search_tree(s.seeker, s.hider, s.belief);
@@ -901,6 +901,25 @@ TEST(RhpPlanner, RejectsBadConfigsAndInputs) {
   const Pose h{{3, 6}, Heading::E}, s{{1, 2}, Heading::S};
   EXPECT_THROW(planner.search_merged(s, h, Eigen::VectorXd::Ones(3)), std::invalid_argument);
   EXPECT_THROW(planner.search_tree(s, h, Eigen::VectorXd::Ones(1)), std::invalid_argument);
+  // cdp-watch's settings, checked only when it is on; and the belief's size in its search.
+  const auto watch = [&](auto change) {
+    return with([&](auto& c) {
+      c.watch = true;
+      change(c);
+    });
+  };
+  EXPECT_THROW(make(watch([](auto& c) { c.lambda_watch = -1; })), std::invalid_argument);
+  EXPECT_THROW(
+      make(watch([](auto& c) { c.lambda_watch = std::numeric_limits<double>::infinity(); })),
+      std::invalid_argument);
+  EXPECT_THROW(make(watch([](auto& c) { c.intercept_belief = 0; })), std::invalid_argument);
+  EXPECT_THROW(make(watch([](auto& c) { c.intercept_belief = 1.5; })), std::invalid_argument);
+  EXPECT_THROW(make(watch([](auto& c) { c.horizon = 92; })), std::invalid_argument);
+  EXPECT_NO_THROW(make(with([](auto& c) { c.lambda_watch = -1; })));  // off: not read
+  EXPECT_NO_THROW(make(watch([](auto& c) { c.intercept_belief = 1; })));
+  const RhpPlanner watching(*env->bank, *env->cdp, watch([](auto&) {}));
+  EXPECT_THROW(watching.search_merged(s, h, Eigen::VectorXd::Ones(3)), std::invalid_argument);
+  EXPECT_THROW(watching.search_tree(s, h, Eigen::VectorXd::Ones(1)), std::invalid_argument);
 }
 
 }  // namespace

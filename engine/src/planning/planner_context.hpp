@@ -49,7 +49,6 @@ class StampedMap {
     }
     size_ = 0;
   }
-  // The value of `key`, made by make() and stored when the key is new (`inserted` tells).
   // The value of `key`, or null.
   const Value* find(std::uint64_t key) const {
     if (keys_.empty()) return nullptr;
@@ -65,6 +64,7 @@ class StampedMap {
     find_or_emplace(
         key, [&] { return value; }, inserted);
   }
+  // The value of `key`, made by make() and stored when the key is new (`inserted` tells).
   template <typename Make>
   const Value& find_or_emplace(std::uint64_t key, Make&& make, bool& inserted) {
     if (2 * (size_ + 1) > keys_.size()) grow();

@@ -4,7 +4,8 @@
 
 namespace cdp {
 
-RandomExploration::RandomExploration(std::shared_ptr<const World> world) : world_(std::move(world)) {
+RandomExploration::RandomExploration(std::shared_ptr<const World> world)
+    : world_(std::move(world)) {
   if (!world_) throw std::invalid_argument("RandomExploration: no world");
 }
 

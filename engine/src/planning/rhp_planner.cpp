@@ -31,6 +31,25 @@ RhpPlanner::RhpPlanner(const PolicyBank& bank, const CdpMap& cdp, const RhpConfi
   }
   if (cdp_.node_count() != bank_.world().node_count())
     throw std::invalid_argument("RhpPlanner: CDP map of another world");
+  if (config_.watch) check_watch_config();
+}
+
+void RhpPlanner::check_watch_config() const {
+  // A negative lambda3 would make every uncaught branch cheaper than a catch (value 0).
+  if (!(config_.lambda_watch >= 0 && std::isfinite(config_.lambda_watch))) {
+    throw std::invalid_argument("RhpPlanner: lambda_watch must be a number >= 0");
+  }
+  if (!(config_.intercept_belief > 0 && config_.intercept_belief <= 1)) {
+    throw std::invalid_argument("RhpPlanner: intercept_belief must be in (0, 1]");
+  }
+  // The exact-state search packs a state in 64 bits (rhp_watch.cpp): the seeker's cell in the
+  // square of side 2D - 1 and its heading in 18 bits, each hider pose code in 23.
+  const long long side = 2LL * config_.horizon - 1;
+  const long long poses = static_cast<long long>(bank_.world().node_count()) * kHeadingCount;
+  if (poses + 1 >= (1LL << 23) || side * side * kHeadingCount >= (1LL << 18)) {
+    throw std::invalid_argument(
+        "RhpPlanner: cdp-watch's search holds maps of up to 1 million cells and horizons up to 91");
+  }
 }
 
 RhpPlanner::Context RhpPlanner::context(const Pose& hider) const {

@@ -61,11 +61,7 @@ Plan RhpPlanner::search_watch(const Pose& seeker, const Pose& hider,
   // A state's key: the seeker's pose (its cell within D - 1 steps of the root, in the square
   // around it), the hider's pose, and the remembered seeker pose or none.
   const long long side = 2LL * D - 1;
-  const long long poses = static_cast<long long>(w.node_count()) * kHeadingCount;
-  if (poses + 1 >= (1LL << 23) || side * side * kHeadingCount >= (1LL << 18)) {
-    throw std::invalid_argument(
-        "RhpPlanner: cdp-watch's search holds maps of up to 1 million cells and horizons up to 64");
-  }
+  // (The constructor checked that this packing holds: check_watch_config.)
   const auto pose_code = [&](const Pose& p) {
     return static_cast<long long>(w.node_of(p.cell)) * kHeadingCount + static_cast<int>(p.heading);
   };

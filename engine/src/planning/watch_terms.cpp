@@ -1,6 +1,7 @@
 #include "watch_terms.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace cdp::detail {
 
@@ -22,6 +23,9 @@ WatchTerms::WatchTerms(const PolicyBank& bank, const RhpConfig& config,
                        const Eigen::VectorXd& belief)
     : bank_(bank), config_(config), on_(config.watch), belief_(belief) {
   if (!on_) return;
+  if (belief_.size() != bank_.size()) {
+    throw std::invalid_argument("RhpPlanner: the belief has the wrong number of strategies");
+  }
   entropy_after_.clear();  // sizes the table
   entropy_now_ = milli(entropy(belief_ / belief_.sum()));
   intercept_.assign(static_cast<std::size_t>(belief_.size()), false);
@@ -88,7 +92,11 @@ int WatchTerms::intercept_time(int strategy, int seeker, int hider) const {
 double WatchTerms::value(const CostParts& p) const {
   if (p.caught) return 0;
   const double base = config_.lambda_cdp * p.cdp_distance + config_.lambda_task * p.task;
-  return on_ ? base + config_.lambda_watch * (p.entropy / 1000.0) : base;
+  if (!on_) return base;
+  // Scaled to milli-nats before the one division, so that with integer (or dyadic) weights the
+  // sum is exact and two branches that tie, tie whatever prefix they share: the tree compares
+  // whole branches, the exact-state search their continuations (rhp_watch.cpp).
+  return (1000 * base + config_.lambda_watch * p.entropy) / 1000.0;
 }
 
 }  // namespace cdp::detail

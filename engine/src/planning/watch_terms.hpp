@@ -10,17 +10,19 @@
 //
 // H_d the belief's entropy (milli-nats) after that step's predicted observation taken alone
 // against the current belief: the entropy after seeing the hider at its predicted pose when
-// the seeker sees it there while the hider does not see the seeker (the hider then acts by its
-// strategy, not by the evasion every strategy shares), and the current entropy otherwise. Each
-// step is scored alone so that the term adds up along a branch and the searches stay exact;
-// for observations that are independent given the strategy the sum of the drops bounds the
-// drop of them all from above. The observation is scored with the state likelihood of the
-// bank (Eq. 3), the filter's default.
+// the seeker sees it there while the hider does not see the seeker (so that, unless it remembers
+// an earlier sighting, its next move is its strategy's, not the evasion every strategy shares),
+// and the current entropy otherwise; a step that catches ends the branch and is not scored.
+// Each step is scored alone so that the term adds up along a branch and the searches stay
+// exact; in expectation, for observations independent given the strategy, the summed drops
+// bound the drop of them all from above. The observation is scored with the state likelihood
+// of the bank (Eq. 3), the filter's default.
 //
 // Interception: a strategy whose belief is at least `intercept_belief` is taken as learned
 // (IV.D: "it then selected actions to intercept the hider quickly once it learned the hider's
 // strategy"); its branches end on the time the seeker needs to meet the hider's predicted way
-// to its spot instead of the distance to the hider, and without the CDP term.
+// to its spot instead of the distance to the hider, and without the CDP term (the cone penalty
+// stays: a hider that sees the seeker leaves its way).
 
 #include <Eigen/Core>
 #include <unordered_map>

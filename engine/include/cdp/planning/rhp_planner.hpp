@@ -36,6 +36,9 @@
 // chain of unseen moves to the horizon rather than its memory), a dynamic programme over a DAG
 // with the bank's precomputed action tables, and shares one search between strategies that
 // agree wherever it looked (see rhp_planner.cpp). A test holds them to the same plan.
+//
+// cdp-watch (RhpConfig::watch, ours) adds the terms of watch_terms.hpp to both; search_merged
+// then hands off to search_watch, an exact-state search (rhp_watch.cpp).
 
 #include <Eigen/Core>
 #include <functional>
@@ -72,12 +75,14 @@ struct RhpConfig {
       0.95;  // a strategy at least this likely is planned against by interception
 };
 
-// The integer parts of one branch's cost, and its value lambda1 * cdp + lambda2 * task.
+// The integer parts of one branch's cost, and its value lambda1 * cdp + lambda2 * task (with
+// cdp-watch, + lambda3 * entropy / 1000).
 struct CostParts {
   int cdp_distance = 0;  // dist(hider at the end, s_crit)
-  int task = 0;          // dist(seeker, hider) at the end plus the cone penalties
-  int cone_steps = 0;    // how many predicted steps drew the penalty
-  int end_depth = 0;     // D, or the depth of the predicted catch
+  int task =
+      0;  // dist(seeker, hider) at the end (or the interception time) plus the cone penalties
+  int cone_steps = 0;  // how many predicted steps drew the penalty
+  int end_depth = 0;   // D, or the depth of the predicted catch
   bool caught = false;
   double value = 0;  // 0 for a catch
   // cdp-watch only (0 and false otherwise):
@@ -152,6 +157,9 @@ class RhpPlanner {
   // cdp-watch's search (search_merged calls it): a dynamic programme over the exact states
   // (seeker pose, predicted hider) of each depth, in rhp_watch.cpp.
   Plan search_watch(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const;
+  // Throws std::invalid_argument for watch settings out of range, or a map or horizon too large
+  // for search_watch's state keys.
+  void check_watch_config() const;
   // The hider's predicted poses under a strategy along a branch's seeker poses (depth 0 .. end),
   // predict() step by step from `hider`, which remembers no seeker at the root.
   void walk_predicted(int strategy, const Pose& hider, const std::vector<Pose>& seekers,
