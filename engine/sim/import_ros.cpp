@@ -20,14 +20,16 @@ namespace {
 std::pair<double, double> parse_point(const std::string& text) {
   const auto comma = text.find(',');
   const auto bad = [&]() {
-    return std::invalid_argument("--keep-around '" + text + "': expected X,Y in metres of the map frame, e.g. 1.5,-0.25");
+    return std::invalid_argument("--keep-around '" + text +
+                                 "': expected X,Y in metres of the map frame, e.g. 1.5,-0.25");
   };
   if (comma == std::string::npos) throw bad();
   try {
     std::size_t used_x = 0, used_y = 0;
     const std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
     const double x = std::stod(xs, &used_x), y = std::stod(ys, &used_y);
-    if (used_x != xs.size() || used_y != ys.size() || !std::isfinite(x) || !std::isfinite(y)) throw bad();
+    if (used_x != xs.size() || used_y != ys.size() || !std::isfinite(x) || !std::isfinite(y))
+      throw bad();
     return {x, y};
   } catch (const std::logic_error&) {
     throw bad();
@@ -46,14 +48,18 @@ bool valid_map_name(const std::string& s) {
 
 int import_ros(const ImportRosOptions& o) {
   const std::filesystem::path out(o.out);
-  if (out.extension() != ".yaml") throw std::invalid_argument("--out '" + o.out + "' must be a .yaml file");
+  if (out.extension() != ".yaml")
+    throw std::invalid_argument("--out '" + o.out + "' must be a .yaml file");
   const std::string name = out.stem().string();
   if (!valid_map_name(name)) {
-    throw std::invalid_argument("--out '" + o.out + "': the file's stem is the map's name, so it must be lowercase letters, "
-                                "digits and '-'");
+    throw std::invalid_argument(
+        "--out '" + o.out +
+        "': the file's stem is the map's name, so it must be lowercase letters, "
+        "digits and '-'");
   }
   // The map format's own bounds (docs/maps.md), checked here so the message names the option.
-  if (!(o.fov_angle > 0 && o.fov_angle <= 360)) throw std::invalid_argument("--fov-angle must be in (0, 360] degrees");
+  if (!(o.fov_angle > 0 && o.fov_angle <= 360))
+    throw std::invalid_argument("--fov-angle must be in (0, 360] degrees");
   RosImportOptions options;
   options.cell_m = o.cell_m;
   options.spot_count = o.spots;
@@ -72,19 +78,24 @@ int import_ros(const ImportRosOptions& o) {
   const World world(load_map_file(out));
   const Map& m = world.map();
   const RosMapInfo& info = imported.occupancy.info;
-  std::cout << o.ros_yaml << ": " << imported.occupancy.width << " x " << imported.occupancy.height << " pixels of "
-            << info.resolution << " m, mode " << ros_map_mode_name(info.mode) << (info.negate ? ", negate" : "") << "\n";
-  std::cout << "wrote " << out.string() << ": " << m.grid.rows() << "x" << m.grid.cols() << " cells of " << m.cell_size_m
-            << " m (about " << imported.pixels_per_cell_side << " pixels a side), " << world.node_count()
-            << " playable; " << (options.keep_around ? "kept the free region around the point" : "kept the largest free region")
-            << ", dropped " << imported.other_regions << " other" << (imported.other_regions == 1 ? "" : "s") << " ("
-            << imported.dropped_cells << " cells)\n";
-  std::cout << "start areas: hider " << m.hider_spawn.size() << " cells, seeker " << m.seeker_spawn.size() << " cells\n";
+  std::cout << o.ros_yaml << ": " << imported.occupancy.width << " x " << imported.occupancy.height
+            << " pixels of " << info.resolution << " m, mode " << ros_map_mode_name(info.mode)
+            << (info.negate ? ", negate" : "") << "\n";
+  std::cout << "wrote " << out.string() << ": " << m.grid.rows() << "x" << m.grid.cols()
+            << " cells of " << m.cell_size_m << " m (about " << imported.pixels_per_cell_side
+            << " pixels a side), " << world.node_count() << " playable; "
+            << (options.keep_around ? "kept the free region around the point"
+                                    : "kept the largest free region")
+            << ", dropped " << imported.other_regions << " other"
+            << (imported.other_regions == 1 ? "" : "s") << " (" << imported.dropped_cells
+            << " cells)\n";
+  std::cout << "start areas: hider " << m.hider_spawn.size() << " cells, seeker "
+            << m.seeker_spawn.size() << " cells\n";
   std::cout << "hiding spots (by occlusion):\n";
   for (std::size_t k = 0; k < m.hiding_spots.size(); ++k) {
     const auto& s = m.hiding_spots[k];
-    std::cout << "  " << k << " " << s.name << " [" << s.cell.row << ", " << s.cell.col << "], seen from "
-              << imported.spot_scores[k] << " cells\n";
+    std::cout << "  " << k << " " << s.name << " [" << s.cell.row << ", " << s.cell.col
+              << "], seen from " << imported.spot_scores[k] << " cells\n";
   }
   return 0;
 }

@@ -24,7 +24,8 @@ std::string probe(const std::filesystem::path& db) {
     problem = std::string("cannot open the database: ") + (c ? sqlite3_errmsg(c) : "out of memory");
   } else {
     sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(c, "PRAGMA user_version", -1, &s, nullptr) != SQLITE_OK || sqlite3_step(s) != SQLITE_ROW) {
+    if (sqlite3_prepare_v2(c, "PRAGMA user_version", -1, &s, nullptr) != SQLITE_OK ||
+        sqlite3_step(s) != SQLITE_ROW) {
       problem = std::string("cannot read the database: ") + sqlite3_errmsg(c);
     } else if (sqlite3_column_int(s, 0) == 0) {
       problem = "not a session log (no schema in it)";
@@ -37,8 +38,8 @@ std::string probe(const std::filesystem::path& db) {
 
 }  // namespace
 
-int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session, const std::string& format,
-                   std::ostream& out) {
+int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session,
+                   const std::string& format, std::ostream& out) {
   if (format != "csv" && format != "jsonl") {
     std::cerr << kPrefix << "unknown format '" << format << "' (the formats are csv and jsonl)\n";
     return 1;

@@ -118,7 +118,8 @@ void Room::update_summary() {
   summary_.inspectors = inspectors;
   summary_.outcome = outcome_;
   summary_.session = session_;
-  if (status_ == Status::Ended && !summary_.ended_at) summary_.ended_at = std::chrono::steady_clock::now();
+  if (status_ == Status::Ended && !summary_.ended_at)
+    summary_.ended_at = std::chrono::steady_clock::now();
 }
 
 SessionInfo Room::session_info() const {

@@ -2,14 +2,13 @@
 
 #include <sqlite3.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -83,22 +82,24 @@ END;
 
 // The columns as SessionLog reads them, in the order read_session() and read_step() take them.
 constexpr const char* kSessionColumns =
-    "s.id, s.room, s.map, s.method, s.hider_kind, s.strategy_asked, s.participant, s.seed, s.step_limit, "
+    "s.id, s.room, s.map, s.method, s.hider_kind, s.strategy_asked, s.participant, s.seed, "
+    "s.step_limit, "
     "s.step_period_ms, s.config_json, s.started_at, s.ended_at, s.outcome, s.steps";
 constexpr const char* kStepColumns =
-    "t.step, t.hider_row, t.hider_col, t.hider_heading, t.seeker_row, t.seeker_col, t.seeker_heading, "
+    "t.step, t.hider_row, t.hider_col, t.hider_heading, t.seeker_row, t.seeker_col, "
+    "t.seeker_heading, "
     "t.hider_sees_seeker, t.seeker_sees_hider, t.hider_action, t.seeker_action, t.hider_input, "
     "t.input_received_at, t.belief, t.planning_ms, t.seeker_mode";
 
 // The export's columns: the session's, then the step's, then belief_0..belief_{n-1}.
 constexpr std::array<const char*, 15> kSessionHeader{
-    "session_id",     "room",        "map",        "method",   "hider_kind",
-    "strategy_asked", "participant", "seed",       "step_limit", "step_period_ms",
-    "config_json",    "started_at",  "ended_at",   "outcome",  "steps"};
+    "session_id",     "room",        "map",      "method",     "hider_kind",
+    "strategy_asked", "participant", "seed",     "step_limit", "step_period_ms",
+    "config_json",    "started_at",  "ended_at", "outcome",    "steps"};
 constexpr std::array<const char*, 15> kStepHeader{
-    "step",          "hider_row",     "hider_col",         "hider_heading", "seeker_row",
+    "step",          "hider_row",      "hider_col",         "hider_heading",     "seeker_row",
     "seeker_col",    "seeker_heading", "hider_sees_seeker", "seeker_sees_hider", "hider_action",
-    "seeker_action", "hider_input",   "input_received_at", "planning_ms",   "seeker_mode"};
+    "seeker_action", "hider_input",    "input_received_at", "planning_ms",       "seeker_mode"};
 
 const std::array<std::string_view, 3> kOutcomes{"caught", "escaped", "abandoned"};
 
@@ -108,7 +109,8 @@ std::string step_text(std::int64_t session, int step) {
 }
 
 [[noreturn]] void fail(sqlite3* db, const fs::path& file, const std::string& what) {
-  throw std::runtime_error(file.string() + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+  throw std::runtime_error(file.string() + ": " + what + ": " +
+                           (db ? sqlite3_errmsg(db) : "out of memory"));
 }
 
 void exec(sqlite3* db, const fs::path& file, const char* sql, const std::string& what) {
@@ -120,7 +122,8 @@ struct StatementDeleter {
 };
 using Statement = std::unique_ptr<sqlite3_stmt, StatementDeleter>;
 
-sqlite3_stmt* prepare_raw(sqlite3* db, const fs::path& file, const std::string& sql, unsigned flags) {
+sqlite3_stmt* prepare_raw(sqlite3* db, const fs::path& file, const std::string& sql,
+                          unsigned flags) {
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v3(db, sql.c_str(), -1, flags, &s, nullptr) != SQLITE_OK) {
     sqlite3_finalize(s);
@@ -188,7 +191,8 @@ class Row {
   std::string text() {
     const int c = column(SQLITE_TEXT);
     const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(s_, c));
-    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s_, c))) : std::string();
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s_, c)))
+             : std::string();
   }
   std::optional<std::string> optional_text() {
     if (sqlite3_column_type(s_, col_) == SQLITE_NULL) {
@@ -200,7 +204,8 @@ class Row {
   std::int64_t int64() { return sqlite3_column_int64(s_, column(SQLITE_INTEGER)); }
   int integer() {
     const std::int64_t v = int64();
-    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) bad(col_ - 1, "out of range");
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      bad(col_ - 1, "out of range");
     return static_cast<int>(v);
   }
   bool flag() {
@@ -219,7 +224,8 @@ class Row {
     const std::string s = text();
     std::uint64_t v = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || ec != std::errc() || end != s.data() + s.size()) bad(col_ - 1, "'" + s + "' is not a uint64");
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+      bad(col_ - 1, "'" + s + "' is not a uint64");
     return v;
   }
   std::vector<double> belief() {
@@ -326,7 +332,9 @@ void append_csv_text(std::string& out, const std::string& v) {
 // connection (the server) commits steps.
 class ReadTransaction {
  public:
-  ReadTransaction(sqlite3* db, const fs::path& file) : db_(db) { exec(db, file, "BEGIN", "cannot begin a read"); }
+  ReadTransaction(sqlite3* db, const fs::path& file) : db_(db) {
+    exec(db, file, "BEGIN", "cannot begin a read");
+  }
   ~ReadTransaction() { sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr); }
   ReadTransaction(const ReadTransaction&) = delete;
   ReadTransaction& operator=(const ReadTransaction&) = delete;
@@ -362,7 +370,8 @@ void write(std::ostream& out, const std::string& text, const fs::path& file) {
 }  // namespace
 
 SessionLog::SessionLog(const std::filesystem::path& file) : file_(file) {
-  const int rc = sqlite3_open_v2(file.string().c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  const int rc = sqlite3_open_v2(file.string().c_str(), &db_,
+                                 SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     close();
@@ -383,7 +392,8 @@ SessionLog::SessionLog(const std::filesystem::path& file) : file_(file) {
         mode = r.text();
       }
       if (mode != "wal") {
-        throw std::runtime_error(file_.string() + ": cannot turn on WAL mode (the journal mode stays '" + mode + "')");
+        throw std::runtime_error(
+            file_.string() + ": cannot turn on WAL mode (the journal mode stays '" + mode + "')");
       }
     }
     // FULL, not WAL's usual NORMAL: with NORMAL a commit is not synced to disk, so a power cut or
@@ -393,17 +403,19 @@ SessionLog::SessionLog(const std::filesystem::path& file) : file_(file) {
     exec(db_, file_, "PRAGMA synchronous = FULL", "cannot set synchronous = FULL");
     open_schema();
 
-    insert_session_ = prepare_raw(db_, file_,
-                                  "INSERT INTO sessions (room, map, method, hider_kind, strategy_asked, participant, "
-                                  "seed, step_limit, step_period_ms, config_json, started_at) "
-                                  "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                                  SQLITE_PREPARE_PERSISTENT);
-    insert_step_ = prepare_raw(db_, file_,
-                               "INSERT INTO steps (session_id, step, hider_row, hider_col, hider_heading, seeker_row, "
-                               "seeker_col, seeker_heading, hider_sees_seeker, seeker_sees_hider, hider_action, "
-                               "seeker_action, hider_input, input_received_at, belief, planning_ms, seeker_mode) "
-                               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                               SQLITE_PREPARE_PERSISTENT);
+    insert_session_ = prepare_raw(
+        db_, file_,
+        "INSERT INTO sessions (room, map, method, hider_kind, strategy_asked, participant, "
+        "seed, step_limit, step_period_ms, config_json, started_at) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        SQLITE_PREPARE_PERSISTENT);
+    insert_step_ = prepare_raw(
+        db_, file_,
+        "INSERT INTO steps (session_id, step, hider_row, hider_col, hider_heading, seeker_row, "
+        "seeker_col, seeker_heading, hider_sees_seeker, seeker_sees_hider, hider_action, "
+        "seeker_action, hider_input, input_received_at, belief, planning_ms, seeker_mode) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        SQLITE_PREPARE_PERSISTENT);
     end_session_ = prepare_raw(db_, file_,
                                "UPDATE sessions SET ended_at = ?, outcome = ?, steps = ? "
                                "WHERE id = ? AND ended_at IS NULL",
@@ -436,11 +448,13 @@ void SessionLog::open_schema() {
   };
   const auto check_existing = [&](int version) {
     if (pragma_int("PRAGMA application_id") != kApplicationId) {
-      throw std::runtime_error(file_.string() + ": an SQLite file, but not a session log (another application_id)");
+      throw std::runtime_error(file_.string() +
+                               ": an SQLite file, but not a session log (another application_id)");
     }
     if (version > kSchemaVersion) {
-      throw std::runtime_error(file_.string() + ": the session log has schema version " + std::to_string(version) +
-                               ", newer than this program's " + std::to_string(kSchemaVersion) +
+      throw std::runtime_error(file_.string() + ": the session log has schema version " +
+                               std::to_string(version) + ", newer than this program's " +
+                               std::to_string(kSchemaVersion) +
                                "; open it with a newer cdp-server");
     }
   };
@@ -455,8 +469,9 @@ void SessionLog::open_schema() {
     version = pragma_int("PRAGMA user_version");
     if (version == 0) {
       if (pragma_int("SELECT count(*) FROM sqlite_master") != 0) {
-        throw std::runtime_error(file_.string() +
-                                 ": an SQLite file with tables, but not a session log (no schema version)");
+        throw std::runtime_error(
+            file_.string() +
+            ": an SQLite file with tables, but not a session log (no schema version)");
       }
       exec(db_, file_, kSchema, "cannot create the schema");
       exec(db_, file_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
@@ -500,8 +515,8 @@ void SessionLog::append_step(std::int64_t session, const StepRecord& step) {
   // the message can say what was wrong.
   for (std::size_t k = 0; k < step.belief.size(); ++k) {
     if (!std::isfinite(step.belief[k])) {
-      throw std::runtime_error(file_.string() + ": " + step_text(session, step.step) + ": belief[" + std::to_string(k) +
-                               "] is not a finite number");
+      throw std::runtime_error(file_.string() + ": " + step_text(session, step.step) + ": belief[" +
+                               std::to_string(k) + "] is not a finite number");
     }
   }
   if (!std::isfinite(step.planning_ms)) {
@@ -537,25 +552,32 @@ void SessionLog::append_step(std::int64_t session, const StepRecord& step) {
     case SQLITE_CONSTRAINT_PRIMARYKEY:
       throw std::runtime_error(file_.string() + ": " + what + ": the step is already in the log");
     case SQLITE_CONSTRAINT_FOREIGNKEY:
-      throw std::runtime_error(file_.string() + ": " + what + ": " + session_text(session) + " does not exist");
+      throw std::runtime_error(file_.string() + ": " + what + ": " + session_text(session) +
+                               " does not exist");
     default:
       fail(db_, file_, what);  // the trigger's "the session has ended" among them
   }
 }
 
-void SessionLog::end_session(std::int64_t session, const std::string& outcome, int steps, const std::string& ended_at) {
+void SessionLog::end_session(std::int64_t session, const std::string& outcome, int steps,
+                             const std::string& ended_at) {
   if (std::find(kOutcomes.begin(), kOutcomes.end(), outcome) == kOutcomes.end()) {
     throw std::invalid_argument("ending " + session_text(session) + ": outcome '" + outcome +
                                 "' is not caught, escaped or abandoned");
   }
   if (steps < 0) {
-    throw std::invalid_argument("ending " + session_text(session) + ": steps is " + std::to_string(steps));
+    throw std::invalid_argument("ending " + session_text(session) + ": steps is " +
+                                std::to_string(steps));
   }
   const std::string what = "cannot end " + session_text(session);
   std::lock_guard lock(mutex_);
   {
     const Use use(end_session_);
-    Binder(end_session_, db_, file_, what).text(ended_at).text(outcome).integer(steps).integer(session);
+    Binder(end_session_, db_, file_, what)
+        .text(ended_at)
+        .text(outcome)
+        .integer(steps)
+        .integer(session);
     if (sqlite3_step(end_session_) != SQLITE_DONE) fail(db_, file_, what);
     if (sqlite3_changes64(db_) == 1) return;
   }
@@ -566,7 +588,8 @@ void SessionLog::end_session(std::int64_t session, const std::string& outcome, i
 
 std::vector<SessionLog::Session> SessionLog::sessions() const {
   std::lock_guard lock(mutex_);
-  const auto s = prepare(db_, file_, std::string("SELECT ") + kSessionColumns + " FROM sessions s ORDER BY s.id");
+  const auto s = prepare(
+      db_, file_, std::string("SELECT ") + kSessionColumns + " FROM sessions s ORDER BY s.id");
   std::vector<Session> out;
   while (next_row(s.get(), db_, file_, "cannot read the sessions")) {
     Row r(s.get(), file_);
@@ -579,8 +602,8 @@ std::vector<StepRecord> SessionLog::steps(std::int64_t session) const {
   std::lock_guard lock(mutex_);
   const ReadTransaction snapshot(db_, file_);
   require_session(db_, file_, session);
-  const std::string sql =
-      std::string("SELECT ") + kStepColumns + " FROM steps t WHERE t.session_id = ? ORDER BY t.step";
+  const std::string sql = std::string("SELECT ") + kStepColumns +
+                          " FROM steps t WHERE t.session_id = ? ORDER BY t.step";
   const auto s = prepare(db_, file_, sql);
   const std::string what = "cannot read the steps of " + session_text(session);
   Binder(s.get(), db_, file_, what).integer(session);
@@ -604,7 +627,8 @@ void SessionLog::export_csv(std::ostream& out, std::optional<std::int64_t> sessi
     if (session) sql += " WHERE session_id = ?";
     const auto s = prepare(db_, file_, sql);
     if (session) Binder(s.get(), db_, file_, "cannot count the belief columns").integer(*session);
-    if (next_row(s.get(), db_, file_, "cannot count the belief columns")) width = sqlite3_column_int64(s.get(), 0);
+    if (next_row(s.get(), db_, file_, "cannot count the belief columns"))
+      width = sqlite3_column_int64(s.get(), 0);
   }
 
   std::string line;
@@ -660,7 +684,8 @@ void SessionLog::export_csv(std::ostream& out, std::optional<std::int64_t> sessi
     text(t.seeker_mode);
     for (std::int64_t k = 0; k < width; ++k) {
       line += ',';
-      if (static_cast<std::size_t>(k) < t.belief.size()) append_double(line, t.belief[static_cast<std::size_t>(k)]);
+      if (static_cast<std::size_t>(k) < t.belief.size())
+        append_double(line, t.belief[static_cast<std::size_t>(k)]);
     }
     line += "\r\n";
     write(out, line, file_);
@@ -716,7 +741,8 @@ void SessionLog::export_jsonl(std::ostream& out, std::optional<std::int64_t> ses
     j["belief"] = t.belief;
     // A person's input that is not valid UTF-8 is written with U+FFFD rather than failing the
     // whole export; the database keeps the bytes as sent.
-    write(out, j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n", file_);
+    write(out, j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n",
+          file_);
   }
 }
 

@@ -69,7 +69,8 @@ class TempDir {
 // A child process with its stdout and stderr in files.
 class Child {
  public:
-  Child(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err) : out_(out), err_(err) {
+  Child(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err)
+      : out_(out), err_(err) {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -119,7 +120,8 @@ struct HttpAnswer {
   std::string body;
 };
 
-HttpAnswer http_request(unsigned short port, http::verb verb, const std::string& target, const std::string& body = "") {
+HttpAnswer http_request(unsigned short port, http::verb verb, const std::string& target,
+                        const std::string& body = "") {
   net::io_context ioc;
   beast::tcp_stream stream(ioc);
   stream.expires_after(10s);
@@ -151,7 +153,8 @@ void expect_picture(const fs::path& png) {
   for (int r = 0; r < image.rows; r += 3) {
     for (int c = 0; c < image.cols; c += 3) {
       const auto& p = image.at<cv::Vec3b>(r, c);
-      colours.insert(static_cast<std::uint32_t>(p[0]) << 16 | static_cast<std::uint32_t>(p[1]) << 8 | p[2]);
+      colours.insert(static_cast<std::uint32_t>(p[0]) << 16 |
+                     static_cast<std::uint32_t>(p[1]) << 8 | p[2]);
     }
   }
   EXPECT_GT(colours.size(), 50u) << png << " is nearly one colour";
@@ -161,15 +164,18 @@ class ClientUnderXvfb : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    server_ = new Child({CDP_SERVER, "--port", "0", "--bind", "127.0.0.1", "--db", (dir_->path() / "sessions.sqlite").string(),
-                         "--inspector-token", kToken, "--log-level", "warn", "--resume-seconds", "5"},
+    server_ = new Child({CDP_SERVER, "--port", "0", "--bind", "127.0.0.1", "--db",
+                         (dir_->path() / "sessions.sqlite").string(), "--inspector-token", kToken,
+                         "--log-level", "warn", "--resume-seconds", "5"},
                         dir_->path() / "server.out", dir_->path() / "server.err");
     const std::regex url(R"(http://127\.0\.0\.1:(\d+)/)");
     for (int i = 0; i < 1000 && port_ == 0; ++i) {
       std::smatch m;
       const std::string out = server_->out();
-      if (std::regex_search(out, m, url)) port_ = static_cast<unsigned short>(std::stoi(m[1]));
-      else std::this_thread::sleep_for(20ms);
+      if (std::regex_search(out, m, url))
+        port_ = static_cast<unsigned short>(std::stoi(m[1]));
+      else
+        std::this_thread::sleep_for(20ms);
     }
   }
   static void TearDownTestSuite() {
@@ -180,7 +186,8 @@ class ClientUnderXvfb : public ::testing::Test {
     delete dir_;
   }
   void SetUp() override {
-    if (std::string(XVFB_RUN).empty()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup installs it)";
+    if (std::string(XVFB_RUN).empty())
+      GTEST_SKIP() << "xvfb-run is not installed (scripts/setup installs it)";
     ASSERT_NE(port_, 0) << "cdp-server did not print its port: " << server_->err();
   }
 
@@ -202,23 +209,28 @@ class ClientUnderXvfb : public ::testing::Test {
   static void add_gl_driver_to_keep(std::vector<std::string>& argv) {
     if (std::string(GL_DRIVER_TO_KEEP).empty()) return;
     const char* asan = std::getenv("ASAN_OPTIONS");
-    argv.insert(argv.end(), {"env", std::string("LD_PRELOAD=") + GL_DRIVER_TO_KEEP,
-                             std::string("ASAN_OPTIONS=") + (asan && *asan ? std::string(asan) + ":" : "") +
-                                 "verify_asan_link_order=0"});
+    argv.insert(argv.end(),
+                {"env", std::string("LD_PRELOAD=") + GL_DRIVER_TO_KEEP,
+                 std::string("ASAN_OPTIONS=") + (asan && *asan ? std::string(asan) + ":" : "") +
+                     "verify_asan_link_order=0"});
   }
 
   // Runs cdp-client under xvfb-run; returns its exit code.
-  static int run_client(std::vector<std::string> args, const std::string& name, std::string* out = nullptr,
-                        std::string* err = nullptr) {
-    std::vector<std::string> argv{XVFB_RUN, "-a", "-s", "-screen 0 " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + "x24"};
+  static int run_client(std::vector<std::string> args, const std::string& name,
+                        std::string* out = nullptr, std::string* err = nullptr) {
+    std::vector<std::string> argv{
+        XVFB_RUN, "-a", "-s",
+        "-screen 0 " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + "x24"};
     add_gl_driver_to_keep(argv);
-    argv.insert(argv.end(), {CDP_CLIENT, "--width", std::to_string(kWidth), "--height", std::to_string(kHeight)});
+    argv.insert(argv.end(), {CDP_CLIENT, "--width", std::to_string(kWidth), "--height",
+                             std::to_string(kHeight)});
     argv.insert(argv.end(), args.begin(), args.end());
     Child client(argv, dir_->path() / (name + ".out"), dir_->path() / (name + ".err"));
     const int rc = client.wait(120s);
     if (out) *out = client.out();
     if (err) *err = client.err();
-    if (rc != 0) ADD_FAILURE() << name << " exited with " << rc << ":\n" << client.out() << client.err();
+    if (rc != 0)
+      ADD_FAILURE() << name << " exited with " << rc << ":\n" << client.out() << client.err();
     return rc;
   }
 
@@ -234,12 +246,15 @@ Child* ClientUnderXvfb::server_ = nullptr;
 unsigned short ClientUnderXvfb::port_ = 0;
 
 TEST_F(ClientUnderXvfb, InspectorScreenshot) {
-  const json room = make_room({{"map", "small-dense-room"}, {"hider", "simulated"}, {"strategy", "behind-desk"},
-                               {"step_period_ms", 100}, {"seed", 21}});
+  const json room = make_room({{"map", "small-dense-room"},
+                               {"hider", "simulated"},
+                               {"strategy", "behind-desk"},
+                               {"step_period_ms", 100},
+                               {"seed", 21}});
   const fs::path png = dir_->path() / "inspector.png";
   std::string out;
-  ASSERT_EQ(run_client({"--connect", url(), "--role", "inspector", "--room", room.at("code"), "--token", kToken,
-                        "--screenshot", png.string(), "--frames", "90"},
+  ASSERT_EQ(run_client({"--connect", url(), "--role", "inspector", "--room", room.at("code"),
+                        "--token", kToken, "--screenshot", png.string(), "--frames", "90"},
                        "inspector", &out),
             0);
   EXPECT_NE(out.find("wrote"), std::string::npos) << out;
@@ -249,11 +264,15 @@ TEST_F(ClientUnderXvfb, InspectorScreenshot) {
 }
 
 TEST_F(ClientUnderXvfb, HiderScreenshotJoinsTheRoom) {
-  const json room = make_room({{"map", "small-dense-room"}, {"hider", "person"}, {"strategy", "behind-desk"}, {"seed", 4}});
+  const json room = make_room(
+      {{"map", "small-dense-room"}, {"hider", "person"}, {"strategy", "behind-desk"}, {"seed", 4}});
   EXPECT_EQ(room_summary(room.at("code")).at("status"), "waiting");
   const fs::path png = dir_->path() / "hider.png";
   // Without --room: the newest room waiting for a person hider, which is this one.
-  ASSERT_EQ(run_client({"--connect", url(), "--role", "hider", "--screenshot", png.string(), "--frames", "30"}, "hider"), 0);
+  ASSERT_EQ(run_client({"--connect", url(), "--role", "hider", "--screenshot", png.string(),
+                        "--frames", "30"},
+                       "hider"),
+            0);
   expect_picture(png);
   // The hider's hello started the session; its leaving made the room wait for it to rejoin.
   const json summary = room_summary(room.at("code"));
@@ -262,8 +281,12 @@ TEST_F(ClientUnderXvfb, HiderScreenshotJoinsTheRoom) {
 }
 
 TEST_F(ClientUnderXvfb, ReplayOfTheServersLog) {
-  const json room = make_room({{"map", "small-dense-room"}, {"hider", "simulated"}, {"strategy", "behind-cabinet"},
-                               {"step_period_ms", 0}, {"seed", 9}, {"step_limit", 60}});
+  const json room = make_room({{"map", "small-dense-room"},
+                               {"hider", "simulated"},
+                               {"strategy", "behind-cabinet"},
+                               {"step_period_ms", 0},
+                               {"seed", 9},
+                               {"step_limit", 60}});
   json summary;
   for (int i = 0; i < 1500; ++i) {
     summary = room_summary(room.at("code"));
@@ -275,8 +298,9 @@ TEST_F(ClientUnderXvfb, ReplayOfTheServersLog) {
   const int steps = summary.at("step").get<int>();
   const fs::path png = dir_->path() / "replay.png";
   std::string err;
-  ASSERT_EQ(run_client({"--replay", (dir_->path() / "sessions.sqlite").string(), "--session", std::to_string(session),
-                        "--step", std::to_string(steps / 2), "--screenshot", png.string(), "--frames", "5"},
+  ASSERT_EQ(run_client({"--replay", (dir_->path() / "sessions.sqlite").string(), "--session",
+                        std::to_string(session), "--step", std::to_string(steps / 2),
+                        "--screenshot", png.string(), "--frames", "5"},
                        "replay", nullptr, &err),
             0);
   // The server's game replays exactly: the seed and the logged hider actions make the same game.
@@ -292,9 +316,10 @@ TEST_F(ClientUnderXvfb, NoServerIsAnErrorInScreenshotMode) {
   a.close();
   std::vector<std::string> argv{XVFB_RUN, "-a"};
   add_gl_driver_to_keep(argv);
-  argv.insert(argv.end(), {CDP_CLIENT, "--connect", "ws://127.0.0.1:" + std::to_string(closed) + "/ws", "--role",
-                           "inspector", "--room", "NOPE1", "--token", kToken, "--screenshot",
-                           (dir_->path() / "none.png").string(), "--frames", "20"});
+  argv.insert(argv.end(),
+              {CDP_CLIENT, "--connect", "ws://127.0.0.1:" + std::to_string(closed) + "/ws",
+               "--role", "inspector", "--room", "NOPE1", "--token", kToken, "--screenshot",
+               (dir_->path() / "none.png").string(), "--frames", "20"});
   Child client(argv, dir_->path() / "none.out", dir_->path() / "none.err");
   EXPECT_EQ(client.wait(60s), 1);
   EXPECT_NE(client.err().find("no welcome"), std::string::npos) << client.err();
@@ -316,21 +341,28 @@ PlainRun run_plain(const std::vector<std::string>& args) {
 }
 
 TEST(ClientCommandLine, BadFlagsNameWhatIsWrong) {
-  auto expect_error = [](const std::vector<std::string>& args, const std::vector<std::string>& words) {
+  auto expect_error = [](const std::vector<std::string>& args,
+                         const std::vector<std::string>& words) {
     const PlainRun r = run_plain(args);
     EXPECT_NE(r.code, 0) << args.front();
-    for (const auto& w : words) EXPECT_NE(r.err.find(w), std::string::npos) << "missing \"" << w << "\" in: " << r.err;
+    for (const auto& w : words)
+      EXPECT_NE(r.err.find(w), std::string::npos) << "missing \"" << w << "\" in: " << r.err;
   };
-  expect_error({"--connect", "http://127.0.0.1:8080/ws", "--role", "hider"}, {"--connect", "ws://", "http://127.0.0.1:8080/ws"});
+  expect_error({"--connect", "http://127.0.0.1:8080/ws", "--role", "hider"},
+               {"--connect", "ws://", "http://127.0.0.1:8080/ws"});
   expect_error({"--connect", "ws://127.0.0.1:99999/ws", "--role", "hider"}, {"--connect", "99999"});
   expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--role", "thief"}, {"--role", "thief"});
   expect_error({"--frobnicate"}, {"--frobnicate"});
   expect_error({}, {"--connect", "--replay"});
   expect_error({"--replay", "x.sqlite"}, {"--session"});
-  expect_error({"--replay", "no-such-file.sqlite", "--session", "1"}, {"no-such-file.sqlite", "does not exist"});
+  expect_error({"--replay", "no-such-file.sqlite", "--session", "1"},
+               {"no-such-file.sqlite", "does not exist"});
   expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--role", "inspector"}, {"--token"});
-  expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--role", "hider", "--screenshot", "shot.jpg"}, {"--screenshot", ".png"});
-  expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--replay", "x.sqlite", "--session", "1"}, {"--connect", "--replay"});
+  expect_error(
+      {"--connect", "ws://127.0.0.1:8080/ws", "--role", "hider", "--screenshot", "shot.jpg"},
+      {"--screenshot", ".png"});
+  expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--replay", "x.sqlite", "--session", "1"},
+               {"--connect", "--replay"});
 }
 
 }  // namespace

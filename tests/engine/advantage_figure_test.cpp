@@ -227,10 +227,11 @@ std::vector<AdvantagePanel> example_sweep() {
         // it.
         const double angle = static_cast<double>(c / 3), range = static_cast<double>(c % 3);
         const double shift = std::array{0.0, 0.8, -0.6, 1.5, -0.3, 0.4, 2.0, 1.1}[r];
-        const double v = std::clamp(
-            -5.5 + 2.2 * static_cast<double>(m) + 0.9 * angle + 0.6 * range + shift +
-                std::sin(2.3 * static_cast<double>(r) + 1.1 * static_cast<double>(c) + static_cast<double>(m)),
-            -6.0, 6.0);
+        const double v =
+            std::clamp(-5.5 + 2.2 * static_cast<double>(m) + 0.9 * angle + 0.6 * range + shift +
+                           std::sin(2.3 * static_cast<double>(r) + 1.1 * static_cast<double>(c) +
+                                    static_cast<double>(m)),
+                       -6.0, 6.0);
         const double half = 1.4 + 0.45 * static_cast<double>((r * 7 + c * 3 + m) % 6);
         row.push_back({v, v - half, v + half});
       }

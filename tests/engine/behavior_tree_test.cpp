@@ -44,19 +44,22 @@ struct Fixture : ::testing::Test {
 using BehaviorTree = Fixture;
 
 TEST_F(BehaviorTree, SequenceStopsAtTheFirstChildThatDoesNotSucceed) {
-  Sequence seq("seq", list(h.condition("a", true), h.condition("b", false), h.condition("c", true)));
+  Sequence seq("seq",
+               list(h.condition("a", true), h.condition("b", false), h.condition("c", true)));
   EXPECT_EQ(seq.tick(ctx), Status::Failure);
   EXPECT_EQ(h.ticked, (std::vector<std::string>{"a", "b"}));
 }
 
 TEST_F(BehaviorTree, SequenceSucceedsWhenAllDo) {
-  Sequence seq("seq", list(h.condition("a", true), h.action("go", ActionNode::Result{Action::N, Status::Success})));
+  Sequence seq("seq", list(h.condition("a", true),
+                           h.action("go", ActionNode::Result{Action::N, Status::Success})));
   EXPECT_EQ(seq.tick(ctx), Status::Success);
   EXPECT_EQ(ctx.action, Action::N);
 }
 
 TEST_F(BehaviorTree, SelectorStopsAtTheFirstChildThatDoesNotFail) {
-  Selector sel("sel", list(h.condition("a", false), h.action("run", ActionNode::Result{Action::W, Status::Running}),
+  Selector sel("sel", list(h.condition("a", false),
+                           h.action("run", ActionNode::Result{Action::W, Status::Running}),
                            h.condition("never", true)));
   EXPECT_EQ(sel.tick(ctx), Status::Running);
   EXPECT_EQ(ctx.action, Action::W);

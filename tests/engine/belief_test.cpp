@@ -1,6 +1,6 @@
-// The belief over the policy bank (Eq. 3): bel(pi_i^t) proportional to P(s^t | pi_i) bel(pi_i^{t-1}),
-// worked by hand on explicit likelihoods, with the floor, the switching transition and the
-// per-step filter on a bank.
+// The belief over the policy bank (Eq. 3): bel(pi_i^t) proportional to P(s^t | pi_i)
+// bel(pi_i^{t-1}), worked by hand on explicit likelihoods, with the floor, the switching transition
+// and the per-step filter on a bank.
 
 #include "cdp/inference/belief.hpp"
 
@@ -33,9 +33,11 @@ Eigen::VectorXd vec(std::initializer_list<double> p) {
 void expect_probabilities(const Belief& b, const Eigen::VectorXd& expected, double tol = 1e-12) {
   const Eigen::VectorXd p = b.probabilities();
   ASSERT_EQ(p.size(), expected.size());
-  for (Eigen::Index i = 0; i < p.size(); ++i) EXPECT_NEAR(p(i), expected(i), tol) << "strategy " << i;
+  for (Eigen::Index i = 0; i < p.size(); ++i)
+    EXPECT_NEAR(p(i), expected(i), tol) << "strategy " << i;
   EXPECT_NEAR(p.sum(), 1.0, 1e-12);
-  for (Eigen::Index i = 0; i < p.size(); ++i) EXPECT_NEAR(b.probability(static_cast<int>(i)), p(i), 1e-15);
+  for (Eigen::Index i = 0; i < p.size(); ++i)
+    EXPECT_NEAR(b.probability(static_cast<int>(i)), p(i), 1e-15);
 }
 
 BeliefConfig no_floor() {
@@ -129,7 +131,8 @@ TEST(Belief, TheFloorHoldsForAStrategyJustAboveIt) {
   Belief d(3);
   d.update(logs({1 - 1.00001e-4 - 1e-9, 1.00001e-4, 1e-9}));
   const Eigen::VectorXd q = d.probabilities();
-  for (int i = 0; i < 3; ++i) EXPECT_GE(q(i), BeliefConfig{}.floor * (1 - 1e-12)) << "strategy " << i;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_GE(q(i), BeliefConfig{}.floor * (1 - 1e-12)) << "strategy " << i;
 }
 
 TEST(Belief, AStrategyAtTheFloorRecoversWithEvidence) {
@@ -161,7 +164,8 @@ TEST(Belief, SwitchingMixesTowardsUniform) {
   b.predict();
   expect_probabilities(b, vec({0.61, 0.13, 0.13, 0.13}));
   b.predict();
-  expect_probabilities(b, vec({0.8 * 0.61 + 0.05, 0.8 * 0.13 + 0.05, 0.8 * 0.13 + 0.05, 0.8 * 0.13 + 0.05}));
+  expect_probabilities(
+      b, vec({0.8 * 0.61 + 0.05, 0.8 * 0.13 + 0.05, 0.8 * 0.13 + 0.05, 0.8 * 0.13 + 0.05}));
   // Repeated, it forgets everything.
   for (int t = 0; t < 500; ++t) b.predict();
   expect_probabilities(b, Eigen::VectorXd::Constant(4, 0.25), 1e-9);
@@ -207,7 +211,8 @@ TEST(Belief, EntropyInNats) {
   EXPECT_NEAR(b.entropy(), 1.5 * std::log(2.0), 1e-12);
   // A certain belief (no floor) has none.
   Belief c(3, no_floor());
-  c.update(vec({0, -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}));
+  c.update(
+      vec({0, -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}));
   EXPECT_NEAR(c.entropy(), 0.0, 1e-15);
 }
 
@@ -221,7 +226,8 @@ TEST(Belief, RejectsBadConfigsAndInputs) {
   EXPECT_THROW(Belief(0), std::invalid_argument);
   EXPECT_THROW(Belief(-2), std::invalid_argument);
   EXPECT_THROW(Belief(3, with([](auto& c) { c.floor = -0.01; })), std::invalid_argument);
-  EXPECT_THROW(Belief(4, with([](auto& c) { c.floor = 0.25; })), std::invalid_argument);  // n * floor must be < 1
+  EXPECT_THROW(Belief(4, with([](auto& c) { c.floor = 0.25; })),
+               std::invalid_argument);  // n * floor must be < 1
   EXPECT_THROW(Belief(3, with([nan](auto& c) { c.floor = nan; })), std::invalid_argument);
   EXPECT_THROW(Belief(3, with([](auto& c) { c.switching = -0.1; })), std::invalid_argument);
   EXPECT_THROW(Belief(3, with([](auto& c) { c.switching = 1.1; })), std::invalid_argument);
@@ -231,7 +237,8 @@ TEST(Belief, RejectsBadConfigsAndInputs) {
   Belief b(3);
   EXPECT_THROW(b.update(Eigen::VectorXd::Zero(2)), std::invalid_argument);
   EXPECT_THROW(b.update(Eigen::VectorXd::Zero(4)), std::invalid_argument);
-  expect_probabilities(b, Eigen::VectorXd::Constant(3, 1.0 / 3));  // a rejected update changes nothing
+  expect_probabilities(b,
+                       Eigen::VectorXd::Constant(3, 1.0 / 3));  // a rejected update changes nothing
   EXPECT_EQ(likelihood_name(Likelihood::StateVisitation), "state");
   EXPECT_EQ(likelihood_name(Likelihood::Action), "action");
 }

@@ -62,7 +62,8 @@ std::set<Cell> critical_cells(const World& w, const CdpMap& m) {
 const std::vector<std::string> kPlus{
     "###.###", "###.###", "###.###", ".......", "###.###", "###.###", "###.###",
 };
-const std::vector<testing::TinySpot> kPlusSpots{{"north", 0, 3}, {"east", 3, 6}, {"south", 6, 3}, {"west", 3, 1}};
+const std::vector<testing::TinySpot> kPlusSpots{
+    {"north", 0, 3}, {"east", 3, 6}, {"south", 6, 3}, {"west", 3, 1}};
 
 TEST(CdpMap, PlusCorridorCountedByHand) {
   const auto w = tiny_world(kPlus, kPlusSpots);
@@ -105,7 +106,8 @@ TEST(CdpMap, ThetaChangesTheSet) {
   EXPECT_TRUE(CdpMap(bank, 5).critical_nodes().empty());  // more than there are strategies
   EXPECT_TRUE(CdpMap(bank, 9).critical_nodes().empty());
   // theta does not change the counts.
-  for (int v = 0; v < w->node_count(); ++v) EXPECT_EQ(CdpMap(bank, 1).divergence(v), CdpMap(bank, 5).divergence(v));
+  for (int v = 0; v < w->node_count(); ++v)
+    EXPECT_EQ(CdpMap(bank, 1).divergence(v), CdpMap(bank, 5).divergence(v));
 }
 
 TEST(CdpMap, GradedIsTheNormalisedEntropyOfTheActions) {
@@ -146,7 +148,9 @@ TEST(CdpMap, OpenRoomCountedByHand) {
   EXPECT_EQ(bank.unseen_action(2, w->node_of({0, 1})), Action::S);
   EXPECT_EQ(bank.unseen_action(1, w->node_of({1, 0})), Action::E);
   EXPECT_EQ(bank.unseen_action(3, w->node_of({1, 1})), Action::SE);
-  EXPECT_EQ(critical_cells(*w, m), (std::set<Cell>{{0, 0}, {0, 4}, {1, 1}, {1, 3}, {2, 2}, {3, 1}, {3, 3}, {4, 0}, {4, 4}}));
+  EXPECT_EQ(
+      critical_cells(*w, m),
+      (std::set<Cell>{{0, 0}, {0, 4}, {1, 1}, {1, 3}, {2, 2}, {3, 1}, {3, 3}, {4, 0}, {4, 4}}));
   // Graded: 1 on the diagonals; counts (2, 1, 1) elsewhere: 1.5 log 2 / log 4 = 0.75.
   EXPECT_NEAR(m.graded(w->node_of({2, 2})), 1.0, 1e-12);
   EXPECT_NEAR(m.graded(w->node_of({0, 1})), 0.75, 1e-12);
@@ -218,7 +222,8 @@ TEST(CdpMap, OnEveryShippedMapTheSetIsTheCellsAtOrAboveTheta) {
 TEST(CdpMap, TheMediumRoomHasTheSparseCriticalPointsTheDocsState) {
   // docs/game.md: with straight moves first, 121 of the medium room's 399 cells are CDPs at
   // theta = 4.
-  const auto env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/medium-dense-room.yaml"), cheap());
+  const auto env = Environment::build(
+      load_map_file(std::string(CDP_MAPS_DIR) + "/medium-dense-room.yaml"), cheap());
   EXPECT_EQ(env->cdp->node_count(), 399);
   EXPECT_EQ(env->cdp->critical_nodes().size(), 121u);
   EXPECT_EQ(env->cdp->theta(), kPaperTheta);

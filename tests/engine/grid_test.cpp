@@ -23,9 +23,9 @@ TEST(Grid, MovesGoToTheEightNeighboursAndFaceTheMove) {
 TEST(Grid, NoMoveOntoWallsObjectsOrOffTheGrid) {
   const auto w = tiny_world({"..#", ".T.", "..."});
   const Grid& g = w->grid();
-  EXPECT_FALSE(g.is_legal({0, 1}, Action::E));   // wall
-  EXPECT_FALSE(g.is_legal({1, 0}, Action::E));   // table
-  EXPECT_FALSE(g.is_legal({0, 0}, Action::N));   // off the grid
+  EXPECT_FALSE(g.is_legal({0, 1}, Action::E));  // wall
+  EXPECT_FALSE(g.is_legal({1, 0}, Action::E));  // table
+  EXPECT_FALSE(g.is_legal({0, 0}, Action::N));  // off the grid
   EXPECT_FALSE(g.is_legal({0, 0}, Action::W));
   EXPECT_TRUE(g.is_legal({0, 0}, Action::S));
   EXPECT_TRUE(g.is_legal({0, 0}, Action::Stay));

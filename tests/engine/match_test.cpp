@@ -49,7 +49,7 @@ TEST(Match, EscapesAtTheStepLimit) {
 TEST(Match, RejectsIllegalActionsAndBadStarts) {
   const auto w = tiny_world(kRoom);
   Match m(w, {{0, 0}, Heading::E}, {{3, 4}, Heading::W});
-  EXPECT_THROW(m.step(Action::N, Action::Stay), std::invalid_argument);   // off the grid
+  EXPECT_THROW(m.step(Action::N, Action::Stay), std::invalid_argument);  // off the grid
   EXPECT_THROW(m.step(Action::Stay, Action::SE), std::invalid_argument);
   EXPECT_EQ(m.state().step, 0);  // nothing was played
   EXPECT_THROW(Match(w, {{0, 0}, Heading::E}, {{0, 0}, Heading::W}), std::invalid_argument);
@@ -98,7 +98,8 @@ TEST(Match, RandomStartsUseTheSpawnCellsAndReplayUnderASeed) {
     EXPECT_GE(m1.state().seeker.cell.col, 7);
     EXPECT_FALSE(m1.seeker_sees_hider());
     EXPECT_FALSE(m1.hider_sees_seeker());
-    starts.insert({w->grid().index(m1.state().hider.cell), w->grid().index(m1.state().seeker.cell)});
+    starts.insert(
+        {w->grid().index(m1.state().hider.cell), w->grid().index(m1.state().seeker.cell)});
   }
   EXPECT_GT(starts.size(), 10u);  // the seed matters
 }

@@ -27,7 +27,9 @@ const std::vector<std::string> kCorridor{
 };
 constexpr int kWest = 0, kEast = 1;
 
-std::shared_ptr<const World> corridor() { return tiny_world(kCorridor, {{"west", 1, 0}, {"east", 1, 13}}); }
+std::shared_ptr<const World> corridor() {
+  return tiny_world(kCorridor, {{"west", 1, 0}, {"east", 1, 13}});
+}
 
 PolicyBankConfig small_config(std::uint64_t seed = 7) {
   PolicyBankConfig c;
@@ -85,7 +87,8 @@ TEST(PolicyBank, UnseenActionIsTheStrategysActionOnEveryNode) {
 TEST(PolicyBank, EvasiveStepIsEvasiveActionEverywhere) {
   for (const char* name : {"small-dense-room", "crossroad"}) {
     SCOPED_TRACE(name);
-    const auto w = World::build(load_map_file(std::filesystem::path(CDP_MAPS_DIR) / (std::string(name) + ".yaml")));
+    const auto w = World::build(
+        load_map_file(std::filesystem::path(CDP_MAPS_DIR) / (std::string(name) + ".yaml")));
     const PolicyBank bank(w, small_config());
     long compared = 0, differ_by_heading = 0;
     for (int v = 0; v < w->node_count(); ++v) {
@@ -93,7 +96,8 @@ TEST(PolicyBank, EvasiveStepIsEvasiveActionEverywhere) {
         const Action first = bank.evasive_step(v, s, Heading::E);
         for (int h = 0; h < kHeadingCount; ++h) {
           const Action a = bank.evasive_step(v, s, static_cast<Heading>(h));
-          ASSERT_EQ(a, evasive_action(*w, v, s, static_cast<Heading>(h))) << "hider " << v << " seeker " << s << " heading " << h;
+          ASSERT_EQ(a, evasive_action(*w, v, s, static_cast<Heading>(h)))
+              << "hider " << v << " seeker " << s << " heading " << h;
           differ_by_heading += a != first;
           ++compared;
         }
@@ -141,7 +145,8 @@ TEST(PolicyBank, VisitsConcentrateOnEachStrategysOwnPath) {
   const Eigen::RowVectorXd totals = bank.visits().colwise().sum();
   for (int i = 0; i < bank.size(); ++i) {
     EXPECT_GT(totals(i), 0);
-    EXPECT_LE(totals(i), PolicyBankConfig{}.rollouts_per_strategy * PolicyBankConfig{}.rollout_steps);
+    EXPECT_LE(totals(i),
+              PolicyBankConfig{}.rollouts_per_strategy * PolicyBankConfig{}.rollout_steps);
   }
 }
 
@@ -184,7 +189,8 @@ TEST(PolicyBank, StateActionCountsFollowTheStrategy) {
   }
   EXPECT_EQ(static_cast<Action>(best), Action::W);
   const Pose q{{1, 6}, Heading::E};
-  EXPECT_GT(bank.log_action_likelihood(q, Action::E)(kEast), bank.log_action_likelihood(q, Action::W)(kEast));
+  EXPECT_GT(bank.log_action_likelihood(q, Action::E)(kEast),
+            bank.log_action_likelihood(q, Action::W)(kEast));
 }
 
 TEST(PolicyBank, LikelihoodsAreFiniteAndNormalised) {
@@ -203,7 +209,8 @@ TEST(PolicyBank, LikelihoodsAreFiniteAndNormalised) {
         Eigen::VectorXd action_mass = Eigen::VectorXd::Zero(n);
         for (int i = 0; i < n; ++i) {
           // Smoothing: never log 0, never more than certainty.
-          ASSERT_TRUE(std::isfinite(ls(i))) << "node " << v << " heading " << h << " strategy " << i;
+          ASSERT_TRUE(std::isfinite(ls(i)))
+              << "node " << v << " heading " << h << " strategy " << i;
           ASSERT_LT(ls(i), 0.0);
           state_mass(i) += std::exp(ls(i));
         }
@@ -216,7 +223,8 @@ TEST(PolicyBank, LikelihoodsAreFiniteAndNormalised) {
             action_mass(i) += std::exp(la(i));
           }
         }
-        for (int i = 0; i < n; ++i) ASSERT_NEAR(action_mass(i), 1.0, 1e-9) << "node " << v << " heading " << h;
+        for (int i = 0; i < n; ++i)
+          ASSERT_NEAR(action_mass(i), 1.0, 1e-9) << "node " << v << " heading " << h;
       }
     }
     // Each strategy's P(s | pi) is a distribution over all states.
@@ -237,11 +245,13 @@ TEST(PolicyBank, AdditiveSmoothingByThePseudoCount) {
         for (int h = 0; h < kHeadingCount; ++h) {
           const Pose p{w->cell_of(v), static_cast<Heading>(h)};
           const double count = bank.visits()(bank.state_index(p), i);
-          EXPECT_NEAR(bank.log_state_likelihood(p)(i), std::log((count + a) / (total + a * states)), 1e-12);
+          EXPECT_NEAR(bank.log_state_likelihood(p)(i), std::log((count + a) / (total + a * states)),
+                      1e-12);
         }
       }
       // An unvisited state (a diagonal heading in the corridor) gets exactly the pseudo-count.
-      EXPECT_NEAR(bank.log_state_likelihood({{1, 5}, Heading::N})(i), std::log(a / (total + a * states)), 1e-12);
+      EXPECT_NEAR(bank.log_state_likelihood({{1, 5}, Heading::N})(i),
+                  std::log(a / (total + a * states)), 1e-12);
     }
   }
 }
@@ -270,16 +280,24 @@ TEST(PolicyBank, RejectsBadConfig) {
     return c;
   };
   EXPECT_THROW(PolicyBank(nullptr, small_config()), std::invalid_argument);
-  EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.rollouts_per_strategy = 0; })), std::invalid_argument);
-  EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.rollouts_per_strategy = -3; })), std::invalid_argument);
+  EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.rollouts_per_strategy = 0; })),
+               std::invalid_argument);
+  EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.rollouts_per_strategy = -3; })),
+               std::invalid_argument);
   EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.rollout_steps = 0; })), std::invalid_argument);
   EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.pseudo_count = 0; })), std::invalid_argument);
   EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.pseudo_count = -1; })), std::invalid_argument);
-  EXPECT_THROW(PolicyBank(w, with([](auto& c) { c.pseudo_count = std::numeric_limits<double>::quiet_NaN(); })),
+  EXPECT_THROW(PolicyBank(w, with([](auto& c) {
+                            c.pseudo_count = std::numeric_limits<double>::quiet_NaN();
+                          })),
                std::invalid_argument);
-  EXPECT_NO_THROW(PolicyBank(w, with([](auto& c) { c.rollouts_per_strategy = 1; c.rollout_steps = 1; })));
+  EXPECT_NO_THROW(PolicyBank(w, with([](auto& c) {
+                               c.rollouts_per_strategy = 1;
+                               c.rollout_steps = 1;
+                             })));
   // A map of one playable cell leaves no game to roll out.
-  EXPECT_THROW(PolicyBank(tiny_world({"###", "#.#", "###"}), small_config()), std::invalid_argument);
+  EXPECT_THROW(PolicyBank(tiny_world({"###", "#.#", "###"}), small_config()),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -9,14 +9,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -33,7 +32,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& haystack, std::string_view needle) { return haystack.find(needle) != std::string::npos; }
+bool contains(const std::string& haystack, std::string_view needle) {
+  return haystack.find(needle) != std::string::npos;
+}
 
 class TempDir {
  public:
@@ -64,17 +65,20 @@ class TempDir {
 // A binary PGM (P5) with `#` comment lines in its header, as map_saver writes them.
 fs::path write_pgm(const TempDir& dir, const std::string& name, int width, int height,
                    const std::vector<std::uint8_t>& pixels, int maxval = 255) {
-  std::string text = "P5\n# CREATOR: a test 0.050 m/pix\n" + std::to_string(width) + " " + std::to_string(height) +
-                     "\n# a comment between the size and maxval\n" + std::to_string(maxval) + "\n";
+  std::string text = "P5\n# CREATOR: a test 0.050 m/pix\n" + std::to_string(width) + " " +
+                     std::to_string(height) + "\n# a comment between the size and maxval\n" +
+                     std::to_string(maxval) + "\n";
   text.append(pixels.begin(), pixels.end());
   return dir.write(name, text);
 }
 
-std::string yaml_text(const std::string& image, const std::string& extra = "", double free_thresh = 0.196,
-                      double occupied_thresh = 0.65, int negate = 0, double resolution = 0.05) {
+std::string yaml_text(const std::string& image, const std::string& extra = "",
+                      double free_thresh = 0.196, double occupied_thresh = 0.65, int negate = 0,
+                      double resolution = 0.05) {
   std::ostringstream y;
-  y << "image: " << image << "\nresolution: " << resolution << "\norigin: [0.0, 0.0, 0.0]\nnegate: " << negate
-    << "\noccupied_thresh: " << occupied_thresh << "\nfree_thresh: " << free_thresh << "\n"
+  y << "image: " << image << "\nresolution: " << resolution
+    << "\norigin: [0.0, 0.0, 0.0]\nnegate: " << negate << "\noccupied_thresh: " << occupied_thresh
+    << "\nfree_thresh: " << free_thresh << "\n"
     << extra;
   return y.str();
 }
@@ -124,7 +128,8 @@ unrelated_key: ignored as map_server ignores it
   EXPECT_EQ(info.mode, RosMapMode::Scale);
   // No mode: trinary; negate as a bool; an absolute image path stays as it is.
   const RosMapInfo plain = parse_ros_map_info(
-      "image: /maps/x.png\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: false\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+      "image: /maps/x.png\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: false\noccupied_thresh: "
+      "0.65\nfree_thresh: 0.196\n",
       dir.path() / "x.yaml");
   EXPECT_EQ(plain.mode, RosMapMode::Trinary);
   EXPECT_FALSE(plain.negate);
@@ -140,7 +145,8 @@ TEST(RosMapInfo, IsDetectedByItsImageField) {
 
 TEST(RosMapInfo, MissingFieldsAreNamed) {
   const std::string good = yaml_text("a.pgm");
-  for (const char* field : {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh"}) {
+  for (const char* field :
+       {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh"}) {
     std::string text;
     std::istringstream in(good);
     for (std::string line; std::getline(in, line);) {
@@ -152,20 +158,31 @@ TEST(RosMapInfo, MissingFieldsAreNamed) {
 }
 
 TEST(RosMapInfo, BadValuesArePlacedAtTheirLine) {
-  const auto err = [](const std::string& text) { return error_of([&] { parse_ros_map_info(text, "m.yaml"); }); };
+  const auto err = [](const std::string& text) {
+    return error_of([&] { parse_ros_map_info(text, "m.yaml"); });
+  };
   // Thresholds out of order: line 6 is free_thresh.
   EXPECT_EQ(err(yaml_text("a.pgm", "", 0.7, 0.65)),
-            "m.yaml:6:14: thresholds out of order: free_thresh (0.7) must be below occupied_thresh (0.65)");
+            "m.yaml:6:14: thresholds out of order: free_thresh (0.7) must be below occupied_thresh "
+            "(0.65)");
   EXPECT_EQ(err(yaml_text("a.pgm", "", 0.5, 0.5)),
-            "m.yaml:6:14: thresholds out of order: free_thresh (0.5) must be below occupied_thresh (0.5)");
-  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", 0.1, 1.5)), "m.yaml:5:18: occupied_thresh must be in [0, 1]"));
-  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", -0.1, 0.5)), "m.yaml:6:14: free_thresh must be in [0, 1]"));
-  EXPECT_EQ(err(yaml_text("a.pgm", "mode: ternary\n")), "m.yaml:7:7: mode must be trinary, scale or raw, not 'ternary'");
-  EXPECT_EQ(err(yaml_text("a.pgm", "", 0.196, 0.65, 2)), "m.yaml:4:9: negate must be 0 or 1 (or false/true), not '2'");
-  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", 0.196, 0.65, 0, -1)), "m.yaml:2:13: resolution must be a positive"));
-  EXPECT_TRUE(contains(err("image: a.pgm\nresolution: 0.05\norigin: [0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n"),
+            "m.yaml:6:14: thresholds out of order: free_thresh (0.5) must be below occupied_thresh "
+            "(0.5)");
+  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", 0.1, 1.5)),
+                       "m.yaml:5:18: occupied_thresh must be in [0, 1]"));
+  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", -0.1, 0.5)),
+                       "m.yaml:6:14: free_thresh must be in [0, 1]"));
+  EXPECT_EQ(err(yaml_text("a.pgm", "mode: ternary\n")),
+            "m.yaml:7:7: mode must be trinary, scale or raw, not 'ternary'");
+  EXPECT_EQ(err(yaml_text("a.pgm", "", 0.196, 0.65, 2)),
+            "m.yaml:4:9: negate must be 0 or 1 (or false/true), not '2'");
+  EXPECT_TRUE(contains(err(yaml_text("a.pgm", "", 0.196, 0.65, 0, -1)),
+                       "m.yaml:2:13: resolution must be a positive"));
+  EXPECT_TRUE(contains(err("image: a.pgm\nresolution: 0.05\norigin: [0, 0]\nnegate: "
+                           "0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n"),
                        "m.yaml:3:9: origin must be [x, y, yaw]"));
-  EXPECT_TRUE(contains(err("image: a.pgm\nresolution: fine\n"), "m.yaml:2:13: resolution must be a number, not 'fine'"));
+  EXPECT_TRUE(contains(err("image: a.pgm\nresolution: fine\n"),
+                       "m.yaml:2:13: resolution must be a number, not 'fine'"));
   EXPECT_TRUE(contains(err("image: ''\n"), "m.yaml:1:8: image must name the map's image file"));
   EXPECT_TRUE(contains(err("image: [a\n"), "m.yaml:2:1: not valid YAML"));
 }
@@ -174,14 +191,16 @@ TEST(RosMapImage, MissingOrUnreadableImagesAreNamed) {
   TempDir dir;
   const fs::path y = dir.write("m.yaml", yaml_text("nowhere.pgm"));
   const std::string missing = error_of([&] { load_ros_occupancy(y); });
-  EXPECT_EQ(missing, y.string() + ":1:8: image '" + (dir.path() / "nowhere.pgm").string() + "' does not exist");
+  EXPECT_EQ(missing, y.string() + ":1:8: image '" + (dir.path() / "nowhere.pgm").string() +
+                         "' does not exist");
   dir.write("junk.png", "this is not a picture");
   const fs::path j = dir.write("j.yaml", yaml_text("junk.png"));
   EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(j); }), "junk.png' cannot be read"));
   fs::create_directories(dir.path() / "folder.pgm");
   const fs::path f = dir.write("f.yaml", yaml_text("folder.pgm"));
   EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(f); }), "folder.pgm' is not a file"));
-  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(dir.path() / "absent.yaml"); }), "cannot open the file"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(dir.path() / "absent.yaml"); }),
+                       "cannot open the file"));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -205,7 +224,8 @@ TEST(RosMapPixels, TrinaryComparesTheDocumentedProbabilityExactly) {
 TEST(RosMapPixels, NegateTurnsBlackFreeAndWhiteOccupied) {
   TempDir dir;
   write_pgm(dir, "n.pgm", 4, 1, {0, 255, 51, 205});
-  // negate: p = x / 255: 0 free, 255 occupied, 51 -> 0.2 exactly (unknown with free 0.2), 205 -> 0.804.
+  // negate: p = x / 255: 0 free, 255 occupied, 51 -> 0.2 exactly (unknown with free 0.2), 205 ->
+  // 0.804.
   const auto o = load_ros_occupancy(dir.write("n.yaml", yaml_text("n.pgm", "", 0.2, 0.65, 1)));
   EXPECT_EQ(row_values(o, 0), (std::vector<int>{0, 100, -1, 100}));
 }
@@ -233,7 +253,8 @@ TEST(RosMapPixels, ScaleKeepsIntermediateValues) {
   // free 0.25, occupied 0.75: between them, rint((p - 0.25) / 0.5 * 100). x = 128: p = 0.498 ->
   // 50; x = 180: p = 0.294 -> 9; x = 64: p = 0.749 -> 100 (at the top of the range, not above it).
   write_pgm(dir, "s.pgm", 5, 1, {255, 0, 128, 64, 180});
-  const auto o = load_ros_occupancy(dir.write("s.yaml", yaml_text("s.pgm", "mode: scale\n", 0.25, 0.75)));
+  const auto o =
+      load_ros_occupancy(dir.write("s.yaml", yaml_text("s.pgm", "mode: scale\n", 0.25, 0.75)));
   const auto expect = [](int x) {
     const double p = (255.0 - x) / 255.0;
     return static_cast<int>(std::rint((p - 0.25) / 0.5 * 100.0));
@@ -253,7 +274,8 @@ TEST(RosMapPixels, RawUsesTheValueAsIsAndIgnoresNegate) {
   TempDir dir;
   write_pgm(dir, "w.pgm", 5, 1, {0, 50, 100, 101, 255});
   for (int negate : {0, 1}) {
-    const auto o = load_ros_occupancy(dir.write("w.yaml", yaml_text("w.pgm", "mode: raw\n", 0.196, 0.65, negate)));
+    const auto o = load_ros_occupancy(
+        dir.write("w.yaml", yaml_text("w.pgm", "mode: raw\n", 0.196, 0.65, negate)));
     EXPECT_EQ(row_values(o, 0), (std::vector<int>{0, 50, 100, -1, -1})) << "negate " << negate;
   }
 }
@@ -289,29 +311,34 @@ TEST(RosMapPixels, AlphaIsAveragedInTrinaryAndMarksUnknownInScale) {
   deep.at<std::uint16_t>(0, 1) = 0;
   deep.at<std::uint16_t>(0, 2) = 205 * 257;
   ASSERT_TRUE(cv::imwrite((dir.path() / "d.png").string(), deep));
-  EXPECT_EQ(row_values(load_ros_occupancy(dir.write("d.yaml", yaml_text("d.png"))), 0), (std::vector<int>{0, 100, -1}));
+  EXPECT_EQ(row_values(load_ros_occupancy(dir.write("d.yaml", yaml_text("d.png"))), 0),
+            (std::vector<int>{0, 100, -1}));
   // A grey PNG reads like the PGM.
   cv::Mat grey(1, 2, CV_8UC1);
   grey.at<std::uint8_t>(0, 0) = 254;
   grey.at<std::uint8_t>(0, 1) = 205;
   ASSERT_TRUE(cv::imwrite((dir.path() / "g.png").string(), grey));
-  EXPECT_EQ(row_values(load_ros_occupancy(dir.write("g.yaml", yaml_text("g.png"))), 0), (std::vector<int>{0, -1}));
+  EXPECT_EQ(row_values(load_ros_occupancy(dir.write("g.yaml", yaml_text("g.png"))), 0),
+            (std::vector<int>{0, -1}));
 }
 
 // ---------------------------------------------------------------------------------------------
 // Import.
 
 // A picture of the map, one character a pixel: '.' free (254), '#' occupied (0), '?' unknown (205).
-fs::path write_ascii_pgm(const TempDir& dir, const std::string& name, const std::vector<std::string>& rows) {
+fs::path write_ascii_pgm(const TempDir& dir, const std::string& name,
+                         const std::vector<std::string>& rows) {
   std::vector<std::uint8_t> px;
   for (const auto& r : rows) {
     for (char ch : r) px.push_back(ch == '.' ? 254 : ch == '#' ? 0 : 205);
   }
-  return write_pgm(dir, name, static_cast<int>(rows.front().size()), static_cast<int>(rows.size()), px);
+  return write_pgm(dir, name, static_cast<int>(rows.front().size()), static_cast<int>(rows.size()),
+                   px);
 }
 
 std::vector<std::string> room_pixels(int width, int height) {
-  std::vector<std::string> rows(static_cast<std::size_t>(height), std::string(static_cast<std::size_t>(width), '.'));
+  std::vector<std::string> rows(static_cast<std::size_t>(height),
+                                std::string(static_cast<std::size_t>(width), '.'));
   for (auto& r : rows) r.front() = r.back() = '#';
   rows.front() = rows.back() = std::string(static_cast<std::size_t>(width), '#');
   return rows;
@@ -325,8 +352,8 @@ TEST(RosMapImport, TheDownSamplingRule) {
   const auto set = [&](int cell_r, int cell_c, int dr, int dc, char ch) {
     px[static_cast<std::size_t>(2 * cell_r + dr)][static_cast<std::size_t>(2 * cell_c + dc)] = ch;
   };
-  set(5, 5, 1, 1, '#');                                // one occupied pixel of four: blocked
-  set(5, 10, 0, 0, '?'), set(5, 10, 1, 1, '?');        // half unknown: still free
+  set(5, 5, 1, 1, '#');                          // one occupied pixel of four: blocked
+  set(5, 10, 0, 0, '?'), set(5, 10, 1, 1, '?');  // half unknown: still free
   set(5, 15, 0, 0, '?'), set(5, 15, 0, 1, '?'), set(5, 15, 1, 0, '?');  // mostly unknown: blocked
   write_ascii_pgm(dir, "d.pgm", px);
   RosImportOptions o;
@@ -368,15 +395,18 @@ TEST(RosMapImport, CellsPastTheImageEdgeCountTheirMissingPixelsAsUnknown) {
 fs::path two_rooms(const TempDir& dir) {
   std::vector<std::string> px(32, std::string(56, '#'));
   for (int r = 1; r <= 30; ++r) {
-    for (int c = 1; c <= 30; ++c) px[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = '.';
+    for (int c = 1; c <= 30; ++c)
+      px[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = '.';
   }
   for (int r = 1; r <= 20; ++r) {
-    for (int c = 34; c <= 53; ++c) px[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = '.';
+    for (int c = 34; c <= 53; ++c)
+      px[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = '.';
   }
   write_ascii_pgm(dir, "two.pgm", px);
   // 0.1 m pixels, 0.1 m cells: one pixel a cell; the image's bottom-left corner at (1, 2).
-  return dir.write("two.yaml", "image: two.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
-                               "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  return dir.write("two.yaml",
+                   "image: two.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
+                   "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
 }
 
 TEST(RosMapImport, KeepsTheLargestRegionOrTheOneAroundAPoint) {
@@ -400,12 +430,15 @@ TEST(RosMapImport, KeepsTheLargestRegionOrTheOneAroundAPoint) {
   EXPECT_EQ(east.map.grid.cols(), 22);
   // The description says where the cells are: grid cell [0, 0] (the wall around the room) is
   // pixel (row 0, col 33), whose centre is at x = 1 + 33.5 * 0.1, y = 2 + (32 - 0.5) * 0.1.
-  EXPECT_TRUE(contains(east.yaml, "x = 4.35 + 0.1 col, y = 5.15 - 0.1 row in the map frame")) << east.yaml;
+  EXPECT_TRUE(contains(east.yaml, "x = 4.35 + 0.1 col, y = 5.15 - 0.1 row in the map frame"))
+      << east.yaml;
   // A point in the wall, and one outside the map.
   o.keep_around = {{1.0 + 3.25, 2.0 + 2.0}};
-  EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "the point (4.25, 4) is in a blocked game cell"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }),
+                       "the point (4.25, 4) is in a blocked game cell"));
   o.keep_around = {{-5.0, 0.0}};
-  EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "the point (-5, 0) is outside the map"));
+  EXPECT_TRUE(
+      contains(error_of([&] { import_ros_map(y, o); }), "the point (-5, 0) is outside the map"));
   // With the origin turned by a quarter turn, the image's x axis is the map's y axis and its y
   // axis the map's -x: the east room's point (4, 2) from the origin is at (1 - 2, 2 + 4).
   std::string turned = two_rooms(dir).string();
@@ -415,7 +448,8 @@ TEST(RosMapImport, KeepsTheLargestRegionOrTheOneAroundAPoint) {
   const fs::path t = dir.write("turned.yaml", text);
   o.keep_around = {{-1.0, 6.0}};
   EXPECT_EQ(import_ros_map(t, o).region_cells, 400);
-  EXPECT_TRUE(contains(import_ros_map(t, o).yaml, "along the axes of the map's origin (rotated by its yaw)"));
+  EXPECT_TRUE(contains(import_ros_map(t, o).yaml,
+                       "along the axes of the map's origin (rotated by its yaw)"));
   o.keep_around = {{1.0 + 4.0, 2.0 + 2.0}};  // the unturned point is outside the turned map
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(t, o); }), "is outside the map"));
 }
@@ -437,7 +471,8 @@ TEST(RosMapImport, WritesAValidMapWithSpawnAreasAndNamedSpots) {
   EXPECT_FALSE(im.map.seeker_spawn.empty());
   std::set<std::string> names;
   std::set<Cell> spawn(im.map.hider_spawn.begin(), im.map.hider_spawn.end());
-  for (const Cell& c : im.map.seeker_spawn) EXPECT_TRUE(spawn.insert(c).second) << "spawn areas overlap";
+  for (const Cell& c : im.map.seeker_spawn)
+    EXPECT_TRUE(spawn.insert(c).second) << "spawn areas overlap";
   for (std::size_t k = 0; k < im.map.hiding_spots.size(); ++k) {
     const auto& s = im.map.hiding_spots[k];
     EXPECT_TRUE(names.insert(s.name).second) << s.name;
@@ -462,22 +497,26 @@ TEST(RosMapImport, NoPlayableAreaAndTooSmallAreasAreErrors) {
   TempDir dir;
   write_ascii_pgm(dir, "u.pgm", std::vector<std::string>(20, std::string(20, '?')));
   const fs::path u = dir.write("u.yaml", yaml_text("u.pgm"));
-  EXPECT_TRUE(contains(error_of([&] { import_ros_map(u, {}); }), u.string() + ": no playable area: none of the"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(u, {}); }),
+                       u.string() + ": no playable area: none of the"));
   // A room of 3 x 3 cells (9 pixels: the cells of pixels 0 and 8 hold the wall) has no two start
   // areas apart.
   write_ascii_pgm(dir, "s.pgm", room_pixels(9, 9));
   RosImportOptions o;
   o.cell_m = 0.1;
   const fs::path s = dir.write("s.yaml", yaml_text("s.pgm"));
-  EXPECT_TRUE(contains(error_of([&] { import_ros_map(s, o); }), "too small for two separate start areas"));
+  EXPECT_TRUE(
+      contains(error_of([&] { import_ros_map(s, o); }), "too small for two separate start areas"));
   // A corridor of 1 x 10 cells: room for the start areas at its ends, and only the middle two
   // cells, more than 3 steps from both ends, for spots.
   write_ascii_pgm(dir, "c.pgm", room_pixels(24, 6));
   const fs::path c = dir.write("c.yaml", yaml_text("c.pgm"));
-  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }), "(10 cells) has room for only 2 hiding spots"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }),
+                       "(10 cells) has room for only 2 hiding spots"));
   // Cells smaller than a pixel.
   o.cell_m = 0.01;
-  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }), "must be at least the map's resolution (0.05 m)"));
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }),
+                       "must be at least the map's resolution (0.05 m)"));
 }
 
 TEST(RosMapImport, LoadMapFileImportsARosYamlDirectly) {
@@ -525,9 +564,11 @@ TEST(HidingSpots, OccludedPlacesComeFirstAndSpotsStayApart) {
   });
   const auto one = choose_hiding_spots(*closed, 1, {}, 0);
   ASSERT_EQ(one.size(), 1u);
-  EXPECT_TRUE(one[0].cell == (Cell{1, 9}) || one[0].cell == (Cell{16, 9})) << one[0].cell.row << "," << one[0].cell.col;
+  EXPECT_TRUE(one[0].cell == (Cell{1, 9}) || one[0].cell == (Cell{16, 9}))
+      << one[0].cell.row << "," << one[0].cell.col;
   int least = closed->visibility().score(0);
-  for (int v = 0; v < closed->node_count(); ++v) least = std::min(least, closed->visibility().score(v));
+  for (int v = 0; v < closed->node_count(); ++v)
+    least = std::min(least, closed->visibility().score(v));
   EXPECT_EQ(one[0].score, least);
   // Two spots: both alcove ends, far apart.
   const auto two = choose_hiding_spots(*closed, 2, {}, 0);
@@ -588,7 +629,8 @@ TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
       const RosOccupancy o = load_ros_occupancy(f.path());
       EXPECT_GT(o.width, 0);
       EXPECT_GT(o.height, 0);
-      EXPECT_EQ(o.data.size(), static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height));
+      EXPECT_EQ(o.data.size(),
+                static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height));
       // Each of these maps has free and occupied pixels.
       EXPECT_TRUE(std::count(o.data.begin(), o.data.end(), kRosFree) > 0);
       EXPECT_TRUE(std::count(o.data.begin(), o.data.end(), kRosOccupied) > 0);
@@ -602,7 +644,8 @@ TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
     const RosOccupancy o = load_ros_occupancy(tb3);
     EXPECT_EQ(o.width, 384);
     EXPECT_EQ(o.height, 384);
-    const cv::Mat img = cv::imread((dir / "tb3_nav2_map" / "map.pgm").string(), cv::IMREAD_GRAYSCALE);
+    const cv::Mat img =
+        cv::imread((dir / "tb3_nav2_map" / "map.pgm").string(), cv::IMREAD_GRAYSCALE);
     long grey = 0;
     for (int r = 0; r < img.rows; ++r) {
       for (int c = 0; c < img.cols; ++c) {
@@ -619,7 +662,8 @@ TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
     const char* yaml;
     const char* name;
     double cell;
-  } shipped[] = {{"tb3_nav2_map/map.yaml", "tb3-world", 0.2}, {"nav2_depot/depot.yaml", "depot", 0.8}};
+  } shipped[] = {{"tb3_nav2_map/map.yaml", "tb3-world", 0.2},
+                 {"nav2_depot/depot.yaml", "depot", 0.8}};
   for (const auto& s : shipped) {
     const fs::path y = dir / s.yaml;
     const fs::path ours = fs::path(CDP_MAPS_DIR) / (std::string(s.name) + ".yaml");

@@ -11,13 +11,8 @@ namespace {
 using testing::tiny_world;
 
 const std::vector<std::string> kHall{
-    "..............",
-    "..............",
-    "..............",
-    "..............",
-    "..............",
-    "..............",
-    "..............",
+    "..............", "..............", "..............", "..............",
+    "..............", "..............", "..............",
 };
 
 std::vector<std::filesystem::path> shipped_maps() { return list_map_files(CDP_MAPS_DIR); }
@@ -70,14 +65,16 @@ TEST(Strategy, EvasionStartsWhenTheSeekerIsInViewAndLeavesItsCone) {
   const Action first = hider.act({h, seeker, 0});
   EXPECT_TRUE(hider.evading());
   EXPECT_NE(first, w->step_towards(h.cell, {3, 0}));  // not its way to the spot
-  EXPECT_GT(w->distance(Grid::apply(h, first).cell, seeker.cell), w->distance(h.cell, seeker.cell) - 1);
+  EXPECT_GT(w->distance(Grid::apply(h, first).cell, seeker.cell),
+            w->distance(h.cell, seeker.cell) - 1);
 
   // It keeps evading, without seeing the seeker any more, until it is out of the seeker's cone.
   h = Grid::apply(h, first);
   int steps = 1;
   while (w->sees(seeker, h.cell)) {
     ASSERT_LT(steps, 10) << "the hider never left the seeker's cone";
-    const Action a = hider.act({h, w->sees(h, seeker.cell) ? std::optional<Pose>(seeker) : std::nullopt, steps});
+    const Action a =
+        hider.act({h, w->sees(h, seeker.cell) ? std::optional<Pose>(seeker) : std::nullopt, steps});
     ASSERT_TRUE(hider.evading());
     h = Grid::apply(h, a);
     ++steps;

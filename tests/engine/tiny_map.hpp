@@ -19,23 +19,28 @@ struct TinySpot {
   int col;
 };
 
-inline std::string tiny_map_yaml(const std::vector<std::string>& rows, const std::vector<TinySpot>& spots,
-                                 double fov_angle = 90, double fov_range = 8, int connectivity = 8) {
-  std::string y = "name: tiny\nconnectivity: " + std::to_string(connectivity) +
-                  "\nfield_of_view: {angle: " + std::to_string(fov_angle) + ", range: " + std::to_string(fov_range) +
-                  "}\nlegend:\n  '.': floor\n  '#': wall\n  'T': {object: table}\n  'B': {object: box}\n"
-                  "  'h': {spawn: hider}\n  's': {spawn: seeker}\ngrid: |\n";
+inline std::string tiny_map_yaml(const std::vector<std::string>& rows,
+                                 const std::vector<TinySpot>& spots, double fov_angle = 90,
+                                 double fov_range = 8, int connectivity = 8) {
+  std::string y =
+      "name: tiny\nconnectivity: " + std::to_string(connectivity) +
+      "\nfield_of_view: {angle: " + std::to_string(fov_angle) +
+      ", range: " + std::to_string(fov_range) +
+      "}\nlegend:\n  '.': floor\n  '#': wall\n  'T': {object: table}\n  'B': {object: box}\n"
+      "  'h': {spawn: hider}\n  's': {spawn: seeker}\ngrid: |\n";
   for (const auto& r : rows) y += "  " + r + "\n";
   y += "hiding_spots:\n";
   for (const auto& s : spots) {
-    y += "  - {name: " + s.name + ", cell: [" + std::to_string(s.row) + ", " + std::to_string(s.col) + "]}\n";
+    y += "  - {name: " + s.name + ", cell: [" + std::to_string(s.row) + ", " +
+         std::to_string(s.col) + "]}\n";
   }
   return y;
 }
 
 inline std::shared_ptr<const World> tiny_world(const std::vector<std::string>& rows,
-                                               std::vector<TinySpot> spots = {}, double fov_angle = 90,
-                                               double fov_range = 8, int connectivity = 8) {
+                                               std::vector<TinySpot> spots = {},
+                                               double fov_angle = 90, double fov_range = 8,
+                                               int connectivity = 8) {
   if (spots.empty()) {
     // One spot on the first floor cell, so that the map is valid.
     for (int r = 0; r < static_cast<int>(rows.size()) && spots.empty(); ++r) {
@@ -47,7 +52,8 @@ inline std::shared_ptr<const World> tiny_world(const std::vector<std::string>& r
       }
     }
   }
-  return World::build(parse_map(tiny_map_yaml(rows, spots, fov_angle, fov_range, connectivity), "tiny.yaml"));
+  return World::build(
+      parse_map(tiny_map_yaml(rows, spots, fov_angle, fov_range, connectivity), "tiny.yaml"));
 }
 
 }  // namespace cdp::testing

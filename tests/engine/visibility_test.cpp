@@ -23,9 +23,9 @@ TEST(Visibility, SeesAheadNotBehind) {
 TEST(Visibility, ConeEdgesAreInsideAndJustPastThemIsOutside) {
   const auto w = tiny_world(kOpen9x14);  // 90 degrees, range 8
   const Pose east{{4, 4}, Heading::E};
-  EXPECT_TRUE(w->sees(east, {0, 8}));    // exactly 45 degrees off the heading
-  EXPECT_TRUE(w->sees(east, {8, 8}));    // -45 degrees
-  EXPECT_FALSE(w->sees(east, {0, 7}));   // 53 degrees
+  EXPECT_TRUE(w->sees(east, {0, 8}));   // exactly 45 degrees off the heading
+  EXPECT_TRUE(w->sees(east, {8, 8}));   // -45 degrees
+  EXPECT_FALSE(w->sees(east, {0, 7}));  // 53 degrees
   EXPECT_FALSE(w->sees(east, {8, 7}));
   EXPECT_TRUE(w->sees(east, {4, 12}));   // range 8 exactly
   EXPECT_FALSE(w->sees(east, {4, 13}));  // 9 cells away
@@ -115,7 +115,8 @@ TEST(Visibility, VisibleSetsMatchTheDirectComputation) {
     for (int h = 0; h < kHeadingCount; ++h) {
       const Pose viewer{w->cell_of(a), static_cast<Heading>(h)};
       for (int b = 0; b < w->node_count(); ++b) {
-        const bool direct = in_cone(viewer, w->cell_of(b), fov) && line_of_sight(w->grid(), viewer.cell, w->cell_of(b));
+        const bool direct = in_cone(viewer, w->cell_of(b), fov) &&
+                            line_of_sight(w->grid(), viewer.cell, w->cell_of(b));
         ASSERT_EQ(w->visibility().sees(a, viewer.heading, b), direct);
       }
     }

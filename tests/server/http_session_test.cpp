@@ -126,10 +126,11 @@ TEST(HttpSession, BadRoomRequestsGet400WithAClearError) {
 
 TEST(HttpSession, ARoomRunsWithItsOwnSeekerSettingsAndLogsThem) {
   TestServer server;
-  const json room = create_room(server.port(), {{"map", "crossroad"},
-                                                {"method", "distance"},
-                                                {"seeker", {{"horizon", 3}, {"lambda_task", 2.5},
-                                                            {"likelihood", "action"}}}});
+  const json room =
+      create_room(server.port(),
+                  {{"map", "crossroad"},
+                   {"method", "distance"},
+                   {"seeker", {{"horizon", 3}, {"lambda_task", 2.5}, {"likelihood", "action"}}}});
   // The answer shows every setting the room runs with: the ones asked for, the server's others.
   const json& s = room.at("seeker");
   EXPECT_EQ(s.at("horizon"), 3);

@@ -2,19 +2,18 @@
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
-
-#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "cdp/server/export_command.hpp"
@@ -31,8 +30,8 @@ class SessionLogTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("cdp_session_log_test_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    dir_ = fs::temp_directory_path() / ("cdp_session_log_test_" + std::to_string(::getpid()) + "_" +
+                                        info->test_suite_name() + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     file_ = dir_ / "log.db";
@@ -77,7 +76,8 @@ StepRecord step(int n, std::size_t strategies = 3) {
   s.seeker_action = "turn_left";
   s.hider_input = n % 2 ? "ArrowUp" : "";
   s.input_received_at = n % 2 ? "2024-05-01T10:00:0" + std::to_string(n % 10) + ".123Z" : "";
-  for (std::size_t k = 0; k < strategies; ++k) s.belief.push_back(1.0 / 3.0 + 1e-17 * static_cast<double>(k) + 0.1 * n);
+  for (std::size_t k = 0; k < strategies; ++k)
+    s.belief.push_back(1.0 / 3.0 + 1e-17 * static_cast<double>(k) + 0.1 * n);
   s.belief.push_back(5e-324);  // the smallest subnormal: must survive the text round trip
   s.planning_ms = 12.345678901234567 + n;
   s.seeker_mode = "plan";
@@ -130,7 +130,8 @@ class Raw {
   std::string text(const std::string& sql) const {
     sqlite3_stmt* s = nullptr;
     std::string out;
-    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW) {
+    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &s, nullptr) == SQLITE_OK &&
+        sqlite3_step(s) == SQLITE_ROW) {
       const auto* p = sqlite3_column_text(s, 0);
       out = p ? reinterpret_cast<const char*>(p) : "NULL";
     } else {
@@ -194,7 +195,8 @@ std::vector<std::vector<std::string>> read_csv(const std::string& text) {
 double number(const std::string& text) {
   double v = std::numeric_limits<double>::quiet_NaN();
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  EXPECT_TRUE(ec == std::errc() && end == text.data() + text.size()) << "not a number: '" << text << "'";
+  EXPECT_TRUE(ec == std::errc() && end == text.data() + text.size())
+      << "not a number: '" << text << "'";
   return v;
 }
 
@@ -210,7 +212,8 @@ std::vector<nlohmann::json> read_jsonl(const std::string& text) {
   std::vector<nlohmann::json> out;
   std::istringstream in(text);
   std::string line;
-  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));  // throws on a bad line
+  while (std::getline(in, line))
+    out.push_back(nlohmann::json::parse(line));  // throws on a bad line
   return out;
 }
 
@@ -219,8 +222,11 @@ TEST_F(SessionLogTest, CreatesTheSchema) {
   ASSERT_TRUE(fs::exists(file_));
   const Raw raw(file_);
   EXPECT_EQ(raw.text("PRAGMA user_version"), "1");
-  EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('sessions', 'steps')"), "2");
-  EXPECT_EQ(raw.text("SELECT count(*) FROM pragma_table_info('steps') WHERE pk > 0"), "2");  // (session_id, step)
+  EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN "
+                     "('sessions', 'steps')"),
+            "2");
+  EXPECT_EQ(raw.text("SELECT count(*) FROM pragma_table_info('steps') WHERE pk > 0"),
+            "2");  // (session_id, step)
   EXPECT_EQ(raw.text("SELECT type FROM pragma_table_info('sessions') WHERE name = 'seed'"), "TEXT");
   // Opening again keeps the file as it is.
   { SessionLog again(file_); }
@@ -334,7 +340,8 @@ TEST_F(SessionLogTest, WalModeIsOn) {
   SessionLog log(file_);
   log.append_step(log.begin_session(info()), step(1));
   const Raw raw(file_);
-  EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");  // stored in the file: every connection sees it
+  EXPECT_EQ(raw.text("PRAGMA journal_mode"),
+            "wal");  // stored in the file: every connection sees it
   EXPECT_TRUE(fs::exists(dir_ / "log.db-wal"));
 }
 
@@ -363,7 +370,8 @@ TEST_F(SessionLogTest, ThreadsAppendingToDifferentSessionsLoseNothing) {
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&, t] {
       ids[static_cast<std::size_t>(t)] = log.begin_session(info("P-" + std::to_string(t)));
-      for (int n = 1; n <= kSteps; ++n) log.append_step(ids[static_cast<std::size_t>(t)], step(n, 2 + t));
+      for (int n = 1; n <= kSteps; ++n)
+        log.append_step(ids[static_cast<std::size_t>(t)], step(n, 2 + t));
       log.end_session(ids[static_cast<std::size_t>(t)], "escaped", kSteps, "2024-05-01T11:00:00Z");
     });
   }
@@ -374,7 +382,8 @@ TEST_F(SessionLogTest, ThreadsAppendingToDifferentSessionsLoseNothing) {
   for (int t = 0; t < kThreads; ++t) {
     const auto read = reader.steps(ids[static_cast<std::size_t>(t)]);
     ASSERT_EQ(read.size(), static_cast<std::size_t>(kSteps));
-    for (int n = 1; n <= kSteps; ++n) expect_same(read[static_cast<std::size_t>(n - 1)], step(n, 2 + t));
+    for (int n = 1; n <= kSteps; ++n)
+      expect_same(read[static_cast<std::size_t>(n - 1)], step(n, 2 + t));
   }
 }
 
@@ -393,13 +402,41 @@ TEST_F(SessionLogTest, CsvExportParsesBack) {
   const auto rows = read_csv(out.str());
   ASSERT_EQ(rows.size(), 4u);  // header and three steps
   const auto& h = rows[0];
-  const std::vector<std::string> expected{
-      "session_id",  "room",       "map",          "method",        "hider_kind",     "strategy_asked",
-      "participant", "seed",       "step_limit",   "step_period_ms", "config_json",   "started_at",
-      "ended_at",    "outcome",    "steps",        "step",          "hider_row",      "hider_col",
-      "hider_heading", "seeker_row", "seeker_col", "seeker_heading", "hider_sees_seeker", "seeker_sees_hider",
-      "hider_action", "seeker_action", "hider_input", "input_received_at", "planning_ms", "seeker_mode",
-      "belief_0",    "belief_1",   "belief_2",     "belief_3",      "belief_4"};
+  const std::vector<std::string> expected{"session_id",
+                                          "room",
+                                          "map",
+                                          "method",
+                                          "hider_kind",
+                                          "strategy_asked",
+                                          "participant",
+                                          "seed",
+                                          "step_limit",
+                                          "step_period_ms",
+                                          "config_json",
+                                          "started_at",
+                                          "ended_at",
+                                          "outcome",
+                                          "steps",
+                                          "step",
+                                          "hider_row",
+                                          "hider_col",
+                                          "hider_heading",
+                                          "seeker_row",
+                                          "seeker_col",
+                                          "seeker_heading",
+                                          "hider_sees_seeker",
+                                          "seeker_sees_hider",
+                                          "hider_action",
+                                          "seeker_action",
+                                          "hider_input",
+                                          "input_received_at",
+                                          "planning_ms",
+                                          "seeker_mode",
+                                          "belief_0",
+                                          "belief_1",
+                                          "belief_2",
+                                          "belief_3",
+                                          "belief_4"};
   EXPECT_EQ(h, expected);
   for (const auto& r : rows) EXPECT_EQ(r.size(), h.size());
 
@@ -489,7 +526,8 @@ TEST_F(SessionLogTest, ExportOfOneSessionOnly) {
   const auto rows = read_csv(csv.str());
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].back(), "belief_1");  // b's width, not a's
-  for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r][column(rows[0], "participant")], "B");
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    EXPECT_EQ(rows[r][column(rows[0], "participant")], "B");
 
   std::ostringstream jsonl;
   log.export_jsonl(jsonl, a);
@@ -560,8 +598,8 @@ TEST_F(SessionLogTest, ExportCommandCodesAndMessages) {
     SessionLog log(file_);
     log.append_step(log.begin_session(info()), step(1));
   }
-  const auto run = [&](const fs::path& db, std::optional<std::int64_t> session, const std::string& format,
-                       std::string& err) {
+  const auto run = [&](const fs::path& db, std::optional<std::int64_t> session,
+                       const std::string& format, std::string& err) {
     std::ostringstream out;
     ::testing::internal::CaptureStderr();
     const int code = cdp::server::export_command(db, session, format, out);

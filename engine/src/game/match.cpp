@@ -7,18 +7,27 @@ namespace cdp {
 
 std::string_view outcome_name(Outcome o) {
   switch (o) {
-    case Outcome::Running: return "running";
-    case Outcome::Caught: return "caught";
-    case Outcome::Escaped: return "escaped";
+    case Outcome::Running:
+      return "running";
+    case Outcome::Caught:
+      return "caught";
+    case Outcome::Escaped:
+      return "escaped";
   }
   return "unknown";
 }
 
-Match::Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit, const Rules& rules)
-    : world_(std::move(world)), state_{hider, seeker, 0, Outcome::Running}, step_limit_(step_limit), rules_(rules) {
+Match::Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int step_limit,
+             const Rules& rules)
+    : world_(std::move(world)),
+      state_{hider, seeker, 0, Outcome::Running},
+      step_limit_(step_limit),
+      rules_(rules) {
   if (!world_) throw std::invalid_argument("Match: no world");
-  if (!world_->playable(hider.cell)) throw std::invalid_argument("Match: the hider's start cell is not playable");
-  if (!world_->playable(seeker.cell)) throw std::invalid_argument("Match: the seeker's start cell is not playable");
+  if (!world_->playable(hider.cell))
+    throw std::invalid_argument("Match: the hider's start cell is not playable");
+  if (!world_->playable(seeker.cell))
+    throw std::invalid_argument("Match: the seeker's start cell is not playable");
   if (hider.cell == seeker.cell) throw std::invalid_argument("Match: both sides start on one cell");
   if (step_limit_ <= 0) throw std::invalid_argument("Match: the step limit must be positive");
 }
@@ -42,14 +51,14 @@ std::pair<Pose, Pose> draw_start(const World& world, Rng& rng, const StartRule& 
   if (strict) {
     throw std::invalid_argument("map '" + world.map().name + "': no two start cells " +
                                 (start.whole_map ? "on the playable area" : "of the spawn areas") +
-                                " out of each other's view and at least " + std::to_string(start.min_distance) +
-                                " steps apart");
+                                " out of each other's view and at least " +
+                                std::to_string(start.min_distance) + " steps apart");
   }
   throw std::invalid_argument("Match: the map's spawn cells leave no two distinct start cells");
 }
 
-Match Match::random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit, const Rules& rules,
-                          const StartRule& start) {
+Match Match::random_start(std::shared_ptr<const World> world, Rng& rng, int step_limit,
+                          const Rules& rules, const StartRule& start) {
   const auto [h, s] = draw_start(*world, rng, start);
   return Match(std::move(world), h, s, step_limit, rules);
 }
@@ -58,10 +67,12 @@ void Match::step(Action hider, Action seeker) {
   if (over()) throw std::invalid_argument("Match::step: the game is over");
   const Grid& g = world_->grid();
   if (!g.is_legal(state_.hider.cell, hider)) {
-    throw std::invalid_argument("Match::step: illegal hider action " + std::string(action_name(hider)));
+    throw std::invalid_argument("Match::step: illegal hider action " +
+                                std::string(action_name(hider)));
   }
   if (!g.is_legal(state_.seeker.cell, seeker)) {
-    throw std::invalid_argument("Match::step: illegal seeker action " + std::string(action_name(seeker)));
+    throw std::invalid_argument("Match::step: illegal seeker action " +
+                                std::string(action_name(seeker)));
   }
   const Pose h0 = state_.hider, s0 = state_.seeker;
   state_.hider = Grid::apply(h0, hider);

@@ -6,7 +6,8 @@ namespace cdp {
 
 namespace {
 void check_children(const std::string& name, const std::vector<BehaviorPtr>& children) {
-  if (children.empty()) throw std::invalid_argument("behaviour node '" + name + "' has no children");
+  if (children.empty())
+    throw std::invalid_argument("behaviour node '" + name + "' has no children");
   for (const auto& c : children) {
     if (!c) throw std::invalid_argument("behaviour node '" + name + "' has a null child");
   }
@@ -44,7 +45,9 @@ Condition::Condition(std::string name, Predicate predicate)
   if (!predicate_) throw std::invalid_argument("condition '" + this->name() + "' has no predicate");
 }
 
-Status Condition::tick(HiderContext& ctx) const { return predicate_(ctx) ? Status::Success : Status::Failure; }
+Status Condition::tick(HiderContext& ctx) const {
+  return predicate_(ctx) ? Status::Success : Status::Failure;
+}
 
 ActionNode::ActionNode(std::string name, Behavior behavior)
     : BehaviorNode(std::move(name)), behavior_(std::move(behavior)) {
@@ -62,10 +65,14 @@ namespace {
 void describe_into(const BehaviorNode& node, int depth, std::string& out) {
   out.append(static_cast<std::size_t>(2 * depth), ' ');
   const auto* kids = node.children();
-  if (dynamic_cast<const Sequence*>(&node)) out += "sequence: ";
-  else if (dynamic_cast<const Selector*>(&node)) out += "selector: ";
-  else if (dynamic_cast<const Condition*>(&node)) out += "condition: ";
-  else out += "action: ";
+  if (dynamic_cast<const Sequence*>(&node))
+    out += "sequence: ";
+  else if (dynamic_cast<const Selector*>(&node))
+    out += "selector: ";
+  else if (dynamic_cast<const Condition*>(&node))
+    out += "condition: ";
+  else
+    out += "action: ";
   out += node.name();
   out += '\n';
   if (kids) {

@@ -54,14 +54,17 @@ HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot, Evasi
   const EvasionRule rule = evasion_;
   std::vector<BehaviorPtr> evade;
   evade.push_back(std::make_unique<Condition>(
-      rule == EvasionRule::OnTheWay ? "seeker in view, or still in the cone where it was last seen, away from " + name
-                                    : std::string("seeker in view, or still in the cone where it was last seen"),
+      rule == EvasionRule::OnTheWay
+          ? "seeker in view, or still in the cone where it was last seen, away from " + name
+          : std::string("seeker in view, or still in the cone where it was last seen"),
       [rule, goal](const HiderContext& ctx) {
-        return ctx.memory.seeker_estimate.has_value() && evades(rule, ctx.observation.self.cell == goal);
+        return ctx.memory.seeker_estimate.has_value() &&
+               evades(rule, ctx.observation.self.cell == goal);
       }));
   evade.push_back(std::make_unique<ActionNode>("evasive manoeuvre", [](HiderContext& ctx) {
     return std::optional<ActionNode::Result>(
-        {evasive_action(ctx.world, ctx.observation.self.cell, *ctx.memory.seeker_estimate), Status::Running});
+        {evasive_action(ctx.world, ctx.observation.self.cell, *ctx.memory.seeker_estimate),
+         Status::Running});
   }));
 
   std::vector<BehaviorPtr> hide;
@@ -74,10 +77,11 @@ HiderStrategy::HiderStrategy(std::shared_ptr<const World> world, int spot, Evasi
   std::vector<BehaviorPtr> root;
   root.push_back(std::make_unique<Sequence>("evade", std::move(evade)));
   root.push_back(std::make_unique<Sequence>("stay hidden", std::move(hide)));
-  root.push_back(std::make_unique<ActionNode>("go to " + name + " by the shortest path", [goal](HiderContext& ctx) {
-    return std::optional<ActionNode::Result>(
-        {ctx.world.step_towards(ctx.observation.self.cell, goal), Status::Running});
-  }));
+  root.push_back(std::make_unique<ActionNode>(
+      "go to " + name + " by the shortest path", [goal](HiderContext& ctx) {
+        return std::optional<ActionNode::Result>(
+            {ctx.world.step_towards(ctx.observation.self.cell, goal), Status::Running});
+      }));
   tree_ = std::make_unique<Selector>("hide at " + name, std::move(root));
 }
 
@@ -95,22 +99,24 @@ Action HiderStrategy::unseen_action(Cell cell) const {
   return act(HiderObservation{{cell, Heading::E}, std::nullopt, 0}, none);
 }
 
-SimulatedHider::SimulatedHider(std::vector<HiderStrategy> strategies, int start, const HiderModel& model,
-                               std::uint64_t seed)
+SimulatedHider::SimulatedHider(std::vector<HiderStrategy> strategies, int start,
+                               const HiderModel& model, std::uint64_t seed)
     : strategies_(std::move(strategies)), current_(start), model_(model), rng_(seed) {
   if (start < 0 || static_cast<std::size_t>(start) >= strategies_.size()) {
     throw std::invalid_argument("SimulatedHider: no strategy " + std::to_string(start));
   }
   if (!(model.switch_probability >= 0 && model.switch_probability <= 1) ||
       !(model.random_moves >= 0 && model.random_moves <= 1)) {
-    throw std::invalid_argument("SimulatedHider: the switch probability and random-move share must be in [0, 1]");
+    throw std::invalid_argument(
+        "SimulatedHider: the switch probability and random-move share must be in [0, 1]");
   }
 }
 
 Action SimulatedHider::act(const HiderObservation& obs) {
   const int n = static_cast<int>(strategies_.size());
   if (n > 1 && model_.switch_probability > 0 && rng_.uniform01() < model_.switch_probability) {
-    const int other = static_cast<int>(rng_.uniform_int(0, n - 2));  // uniform among the n - 1 others
+    const int other =
+        static_cast<int>(rng_.uniform_int(0, n - 2));  // uniform among the n - 1 others
     current_ = other < current_ ? other : other + 1;
     ++switches_;
   }
@@ -125,7 +131,8 @@ Action SimulatedHider::act(const HiderObservation& obs) {
   return legal[rng_.uniform_int(0, count - 1)];
 }
 
-std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world, EvasionRule evasion) {
+std::vector<HiderStrategy> make_strategies(const std::shared_ptr<const World>& world,
+                                           EvasionRule evasion) {
   std::vector<HiderStrategy> out;
   const int n = static_cast<int>(world->map().hiding_spots.size());
   out.reserve(static_cast<std::size_t>(n));
@@ -140,16 +147,16 @@ int find_strategy(const World& world, std::string_view name_or_index) {
   }
   int k = -1;
   const auto* end = name_or_index.data() + name_or_index.size();
-  if (auto [p, ec] = std::from_chars(name_or_index.data(), end, k); ec == std::errc() && p == end && k >= 0 &&
-                                                                    static_cast<std::size_t>(k) < spots.size()) {
+  if (auto [p, ec] = std::from_chars(name_or_index.data(), end, k);
+      ec == std::errc() && p == end && k >= 0 && static_cast<std::size_t>(k) < spots.size()) {
     return k;
   }
   std::string choices;
   for (std::size_t i = 0; i < spots.size(); ++i) {
     choices += (i ? ", " : "") + std::to_string(i) + " " + spots[i].name;
   }
-  throw std::invalid_argument("no strategy '" + std::string(name_or_index) + "' on map '" + world.map().name +
-                              "'; the strategies are: " + choices);
+  throw std::invalid_argument("no strategy '" + std::string(name_or_index) + "' on map '" +
+                              world.map().name + "'; the strategies are: " + choices);
 }
 
 }  // namespace cdp

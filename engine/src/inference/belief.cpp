@@ -6,14 +6,17 @@
 
 namespace cdp {
 
-std::string_view likelihood_name(Likelihood l) { return l == Likelihood::Action ? "action" : "state"; }
+std::string_view likelihood_name(Likelihood l) {
+  return l == Likelihood::Action ? "action" : "state";
+}
 
 Belief::Belief(int strategies, const BeliefConfig& config) : config_(config) {
   if (strategies <= 0) throw std::invalid_argument("Belief: no strategies");
   if (!(config_.floor >= 0 && config_.floor * strategies < 1)) {
     throw std::invalid_argument("Belief: the floor must be in [0, 1/n)");
   }
-  if (!(config_.switching >= 0 && config_.switching <= 1)) throw std::invalid_argument("Belief: switching must be in [0, 1]");
+  if (!(config_.switching >= 0 && config_.switching <= 1))
+    throw std::invalid_argument("Belief: switching must be in [0, 1]");
   log_ = Eigen::VectorXd::Constant(strategies, -std::log(static_cast<double>(strategies)));
 }
 
@@ -25,22 +28,27 @@ void Belief::predict() {
 }
 
 void Belief::update(const Eigen::VectorXd& log_likelihood) {
-  if (log_likelihood.size() != log_.size()) throw std::invalid_argument("Belief::update: wrong number of strategies");
+  if (log_likelihood.size() != log_.size())
+    throw std::invalid_argument("Belief::update: wrong number of strategies");
   log_ += log_likelihood;
   normalise_with_floor();
 }
 
-void Belief::step(const PolicyBank& bank, const std::optional<Pose>& observed, const std::optional<Pose>& previous) {
+void Belief::step(const PolicyBank& bank, const std::optional<Pose>& observed,
+                  const std::optional<Pose>& previous) {
   predict();
   if (!observed) return;
   if (config_.likelihood == Likelihood::Action && previous) {
     // The move between the two observations; a jump of more than one cell (impossible in one
     // step) cannot be an action, and then the state likelihood stands in.
-    const int dr = observed->cell.row - previous->cell.row, dc = observed->cell.col - previous->cell.col;
+    const int dr = observed->cell.row - previous->cell.row,
+              dc = observed->cell.col - previous->cell.col;
     if (std::abs(dr) <= 1 && std::abs(dc) <= 1) {
       Action a = Action::Stay;
       for (Action m : kAllActions) {
-        if (is_move(m) && heading_offset(action_heading(m)).drow == dr && heading_offset(action_heading(m)).dcol == dc) a = m;
+        if (is_move(m) && heading_offset(action_heading(m)).drow == dr &&
+            heading_offset(action_heading(m)).dcol == dc)
+          a = m;
       }
       update(bank.log_action_likelihood(*previous, a));
       return;

@@ -24,7 +24,8 @@ CdpMap::CdpMap(const PolicyBank& bank, int theta) : theta_(theta) {
       h -= p * std::log(p);
     }
     divergence_[static_cast<std::size_t>(v)] = distinct;
-    graded_[static_cast<std::size_t>(v)] = n > 1 ? h / std::log(static_cast<double>(std::min(n, kActionCount))) : 0.0;
+    graded_[static_cast<std::size_t>(v)] =
+        n > 1 ? h / std::log(static_cast<double>(std::min(n, kActionCount))) : 0.0;
     if (distinct >= theta_) critical_.push_back(v);
   }
 }

@@ -11,19 +11,22 @@ namespace cdp {
 PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfig& config)
     : world_(std::move(world)), config_(config) {
   if (!world_) throw std::invalid_argument("PolicyBank: no world");
-  if (config_.rollouts_per_strategy <= 0 || config_.rollout_steps <= 0 || !(config_.pseudo_count > 0)) {
+  if (config_.rollouts_per_strategy <= 0 || config_.rollout_steps <= 0 ||
+      !(config_.pseudo_count > 0)) {
     throw std::invalid_argument("PolicyBank: rollouts, steps and pseudo-count must be positive");
   }
   strategies_ = make_strategies(world_, config_.rules.evasion);
   const int n = size();
   const int nodes = world_->node_count();
-  if (n == 0 || nodes < 2) throw std::invalid_argument("PolicyBank: the map needs hiding spots and two playable cells");
+  if (n == 0 || nodes < 2)
+    throw std::invalid_argument("PolicyBank: the map needs hiding spots and two playable cells");
   const int states = nodes * kHeadingCount;
 
   unseen_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(nodes));
   for (int i = 0; i < n; ++i) {
     for (int v = 0; v < nodes; ++v) {
-      unseen_[static_cast<std::size_t>(i) * static_cast<std::size_t>(nodes) + static_cast<std::size_t>(v)] =
+      unseen_[static_cast<std::size_t>(i) * static_cast<std::size_t>(nodes) +
+              static_cast<std::size_t>(v)] =
           strategies_[static_cast<std::size_t>(i)].unseen_action(world_->cell_of(v));
     }
   }
@@ -38,9 +41,12 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
   constexpr std::size_t kMaxEvasionBytes = std::size_t{64} << 20;
   const double range = world_->map().field_of_view.range_cells;
   if (range >= 0) {
-    const int reach_r = static_cast<int>(std::min<double>(std::floor(range), world_->grid().rows() - 1));
-    const int reach_c = static_cast<int>(std::min<double>(std::floor(range), world_->grid().cols() - 1));
-    const std::size_t entries = static_cast<std::size_t>(nodes) * static_cast<std::size_t>(2 * reach_r + 1) *
+    const int reach_r =
+        static_cast<int>(std::min<double>(std::floor(range), world_->grid().rows() - 1));
+    const int reach_c =
+        static_cast<int>(std::min<double>(std::floor(range), world_->grid().cols() - 1));
+    const std::size_t entries = static_cast<std::size_t>(nodes) *
+                                static_cast<std::size_t>(2 * reach_r + 1) *
                                 static_cast<std::size_t>(2 * reach_c + 1) * kHeadingCount;
     if (entries <= kMaxEvasionBytes) {
       evasion_reach_rows_ = reach_r;
@@ -55,7 +61,8 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
             const int seeker = world_->node_of(Cell{h.row + r - reach_r, h.col + c - reach_c});
             if (seeker < 0) continue;
             for (int hd = 0; hd < kHeadingCount; ++hd) {
-              evasion_[evasion_index(v, r, c, static_cast<Heading>(hd))] = evasive_action(*world_, v, seeker, static_cast<Heading>(hd));
+              evasion_[evasion_index(v, r, c, static_cast<Heading>(hd))] =
+                  evasive_action(*world_, v, seeker, static_cast<Heading>(hd));
             }
           }
         }
@@ -76,7 +83,8 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
       };
       const Pose h = random_pose();
       Pose s = random_pose();
-      for (int tries = 0; tries < 100 && (s.cell == h.cell || world_->sees(s, h.cell) || world_->sees(h, s.cell));
+      for (int tries = 0;
+           tries < 100 && (s.cell == h.cell || world_->sees(s, h.cell) || world_->sees(h, s.cell));
            ++tries) {
         s = random_pose();
       }
@@ -90,7 +98,9 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
         const Action sa = seeker.act(m.seeker_observation(), rng);
         m.step(ha, sa);
         visits_(state_index(m.state().hider), i) += 1;
-        action_visits(static_cast<Eigen::Index>(state_index(before)) * kActionCount + static_cast<int>(ha), i) += 1;
+        action_visits(
+            static_cast<Eigen::Index>(state_index(before)) * kActionCount + static_cast<int>(ha),
+            i) += 1;
       }
     }
   }
@@ -103,7 +113,8 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
   }
   log_action_.resize(action_visits.rows(), n);
   for (int st = 0; st < states; ++st) {
-    const auto block = action_visits.middleRows(static_cast<Eigen::Index>(st) * kActionCount, kActionCount);
+    const auto block =
+        action_visits.middleRows(static_cast<Eigen::Index>(st) * kActionCount, kActionCount);
     const Eigen::RowVectorXd per_state = block.colwise().sum();
     for (int act = 0; act < kActionCount; ++act) {
       const Eigen::Index row = static_cast<Eigen::Index>(st) * kActionCount + act;

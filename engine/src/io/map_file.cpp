@@ -1,7 +1,5 @@
 #include "cdp/io/map_file.hpp"
 
-#include "cdp/io/ros_map.hpp"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -11,12 +9,16 @@
 #include <set>
 #include <sstream>
 
+#include "cdp/io/ros_map.hpp"
+
 namespace cdp {
 
 MapError::MapError(std::string file, int line, int column, std::string message)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) + (column > 0 ? ":" + std::to_string(column) : "")
-                                          : "") +
-                         ": " + message),
+    : std::runtime_error(
+          file +
+          (line > 0 ? ":" + std::to_string(line) + (column > 0 ? ":" + std::to_string(column) : "")
+                    : "") +
+          ": " + message),
       file_(std::move(file)),
       line_(line),
       column_(column),
@@ -24,8 +26,9 @@ MapError::MapError(std::string file, int line, int column, std::string message)
 
 namespace {
 
-const std::set<std::string> kTopLevelFields{"name",   "description",   "cell_size", "connectivity",
-                                            "field_of_view", "legend", "grid",      "hiding_spots"};
+const std::set<std::string> kTopLevelFields{"name",         "description",   "cell_size",
+                                            "connectivity", "field_of_view", "legend",
+                                            "grid",         "hiding_spots"};
 
 struct LegendEntry {
   CellKind kind = CellKind::Floor;
@@ -35,7 +38,9 @@ struct LegendEntry {
 };
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
-std::string cell_text(Cell c) { return "[" + std::to_string(c.row) + ", " + std::to_string(c.col) + "]"; }
+std::string cell_text(Cell c) {
+  return "[" + std::to_string(c.row) + ", " + std::to_string(c.col) + "]";
+}
 
 bool valid_name(const std::string& s) {
   if (s.empty() || s.front() == '-') return false;
@@ -54,10 +59,12 @@ class Reader {
 
   // The keys of a mapping, checked: each a plain value, none given twice (yaml-cpp keeps
   // duplicates, and a repeated field or legend symbol is a hand-editing slip to report).
-  std::vector<std::pair<std::string, YAML::Node>> keys(const YAML::Node& mapping, const std::string& where) const {
+  std::vector<std::pair<std::string, YAML::Node>> keys(const YAML::Node& mapping,
+                                                       const std::string& where) const {
     std::vector<std::pair<std::string, YAML::Node>> out;
     for (const auto& kv : mapping) {
-      if (!kv.first.IsScalar()) fail(kv.first, "a key " + where + " must be a plain value, not a list or mapping");
+      if (!kv.first.IsScalar())
+        fail(kv.first, "a key " + where + " must be a plain value, not a list or mapping");
       const std::string key = kv.first.Scalar();
       for (const auto& [seen, node] : out) {
         if (seen == key) {
@@ -85,7 +92,9 @@ class Reader {
     } catch (const YAML::ParserException& e) {
       fail_at(e.mark.line + 1, e.mark.column + 1, "not valid YAML: " + e.msg);
     }
-    if (!root.IsMap()) fail_at(1, 1, "a map file is a YAML mapping with the fields name, legend, grid, hiding_spots");
+    if (!root.IsMap())
+      fail_at(1, 1,
+              "a map file is a YAML mapping with the fields name, legend, grid, hiding_spots");
     for (const auto& [key, node] : keys(root, "at the top level")) {
       if (!kTopLevelFields.count(key)) {
         std::string all;
@@ -112,18 +121,22 @@ class Reader {
     if (root["description"]) map.description = scalar_string(root["description"], "description");
     if (root["cell_size"]) {
       map.cell_size_m = number(root["cell_size"], "cell_size");
-      if (!(map.cell_size_m > 0)) fail(root["cell_size"], "cell_size must be a positive number of metres");
+      if (!(map.cell_size_m > 0))
+        fail(root["cell_size"], "cell_size must be a positive number of metres");
     }
     Connectivity connectivity = Connectivity::Eight;
     if (root["connectivity"]) {
       const double c = number(root["connectivity"], "connectivity");
-      if (c == 4) connectivity = Connectivity::Four;
-      else if (c != 8) fail(root["connectivity"], "connectivity must be 4 or 8");
+      if (c == 4)
+        connectivity = Connectivity::Four;
+      else if (c != 8)
+        fail(root["connectivity"], "connectivity must be 4 or 8");
     }
     if (const auto fov = root["field_of_view"]) {
       if (!fov.IsMap()) fail(fov, "field_of_view must be a mapping with angle and range");
       for (const auto& [key, node] : keys(fov, "in field_of_view")) {
-        if (key != "angle" && key != "range") fail(node, "unknown field " + quote(key) + " in field_of_view (angle, range)");
+        if (key != "angle" && key != "range")
+          fail(node, "unknown field " + quote(key) + " in field_of_view (angle, range)");
       }
       if (fov["angle"]) {
         map.field_of_view.angle_degrees = number(fov["angle"], "field_of_view.angle");
@@ -133,7 +146,8 @@ class Reader {
       }
       if (fov["range"]) {
         map.field_of_view.range_cells = number(fov["range"], "field_of_view.range");
-        if (!(map.field_of_view.range_cells > 0)) fail(fov["range"], "field_of_view.range must be a positive number of cells");
+        if (!(map.field_of_view.range_cells > 0))
+          fail(fov["range"], "field_of_view.range must be a positive number of cells");
       }
     }
 
@@ -172,7 +186,10 @@ class Reader {
   }
 
   std::map<char, LegendEntry> read_legend(const YAML::Node& legend) {
-    if (!legend.IsMap()) fail(legend, "legend must map each grid symbol to floor, wall, {object: NAME} or {spawn: hider|seeker}");
+    if (!legend.IsMap())
+      fail(legend,
+           "legend must map each grid symbol to floor, wall, {object: NAME} or {spawn: "
+           "hider|seeker}");
     std::map<char, LegendEntry> out;
     keys(legend, "in the legend");
     for (const auto& kv : legend) {
@@ -189,15 +206,22 @@ class Reader {
       } else if (v.IsMap() && v.size() == 1 && v["object"]) {
         e.kind = CellKind::Object;
         e.object = scalar_string(v["object"], "legend " + quote(sym) + " object");
-        if (!valid_name(e.object)) fail(v["object"], "object name " + quote(e.object) + " must be lowercase letters, digits and '-'");
+        if (!valid_name(e.object))
+          fail(v["object"],
+               "object name " + quote(e.object) + " must be lowercase letters, digits and '-'");
       } else if (v.IsMap() && v.size() == 1 && v["spawn"]) {
         const std::string who = scalar_string(v["spawn"], "legend " + quote(sym) + " spawn");
-        if (who == "hider") e.hider_spawn = true;
-        else if (who == "seeker") e.seeker_spawn = true;
-        else if (who == "both") e.hider_spawn = e.seeker_spawn = true;
-        else fail(v["spawn"], "spawn must be hider, seeker or both, not " + quote(who));
+        if (who == "hider")
+          e.hider_spawn = true;
+        else if (who == "seeker")
+          e.seeker_spawn = true;
+        else if (who == "both")
+          e.hider_spawn = e.seeker_spawn = true;
+        else
+          fail(v["spawn"], "spawn must be hider, seeker or both, not " + quote(who));
       } else {
-        fail(v, "legend entry for " + quote(sym) + " must be floor, wall, {object: NAME} or {spawn: hider|seeker|both}");
+        fail(v, "legend entry for " + quote(sym) +
+                    " must be floor, wall, {object: NAME} or {spawn: hider|seeker|both}");
       }
       out[sym[0]] = e;
     }
@@ -221,7 +245,8 @@ class Reader {
     return {line0 + 1, at == std::string::npos ? 1 : static_cast<int>(at) + 1};
   }
 
-  void read_grid(const YAML::Node& grid, const std::map<char, LegendEntry>& legend, Connectivity connectivity, Map& map) {
+  void read_grid(const YAML::Node& grid, const std::map<char, LegendEntry>& legend,
+                 Connectivity connectivity, Map& map) {
     std::vector<std::string> rows;
     if (grid.IsScalar()) {
       std::istringstream in(grid.Scalar());
@@ -247,14 +272,17 @@ class Reader {
       const std::string& row = rows[static_cast<std::size_t>(r)];
       const auto [line, col0] = row_place(grid, r, row);
       if (row.size() != width) {
-        fail_at(line, col0, "grid row " + std::to_string(r) + " is " + std::to_string(row.size()) +
-                                " characters long, but row 0 is " + std::to_string(width) + " (rows must be equal)");
+        fail_at(line, col0,
+                "grid row " + std::to_string(r) + " is " + std::to_string(row.size()) +
+                    " characters long, but row 0 is " + std::to_string(width) +
+                    " (rows must be equal)");
       }
       for (int c = 0; c < n_cols; ++c) {
         const char ch = row[static_cast<std::size_t>(c)];
         const auto it = legend.find(ch);
         if (it == legend.end()) {
-          fail_at(line, col0 + c, std::string("unknown symbol '") + ch + "' in grid (not in legend)");
+          fail_at(line, col0 + c,
+                  std::string("unknown symbol '") + ch + "' in grid (not in legend)");
         }
         const LegendEntry& e = it->second;
         kinds.push_back(e.kind);
@@ -273,7 +301,8 @@ class Reader {
         if (e.seeker_spawn) map.seeker_spawn.push_back({r, c});
       }
     }
-    map.grid = Grid(n_rows, n_cols, std::move(kinds), std::move(object_ids), std::move(object_names), connectivity);
+    map.grid = Grid(n_rows, n_cols, std::move(kinds), std::move(object_ids),
+                    std::move(object_names), connectivity);
   }
 
   void read_hiding_spots(const YAML::Node& spots, Map& map) {
@@ -282,7 +311,8 @@ class Reader {
     }
     std::set<std::string> names;
     for (const auto& s : spots) {
-      if (!s.IsMap()) fail(s, "each hiding spot is a mapping with name, cell and optionally object");
+      if (!s.IsMap())
+        fail(s, "each hiding spot is a mapping with name, cell and optionally object");
       for (const auto& [key, node] : keys(s, "in a hiding spot")) {
         if (key != "name" && key != "cell" && key != "object") {
           fail(node, "unknown field " + quote(key) + " in a hiding spot (name, cell, object)");
@@ -292,26 +322,35 @@ class Reader {
       if (!s["cell"]) fail(s, "hiding spot is missing required field 'cell'");
       HidingSpot spot;
       spot.name = scalar_string(s["name"], "hiding spot name");
-      if (!valid_name(spot.name)) fail(s["name"], "hiding spot name " + quote(spot.name) + " must be lowercase letters, digits and '-'");
-      if (!names.insert(spot.name).second) fail(s["name"], "hiding spot name " + quote(spot.name) + " is used twice");
+      if (!valid_name(spot.name))
+        fail(s["name"],
+             "hiding spot name " + quote(spot.name) + " must be lowercase letters, digits and '-'");
+      if (!names.insert(spot.name).second)
+        fail(s["name"], "hiding spot name " + quote(spot.name) + " is used twice");
       const YAML::Node cell = s["cell"];
-      if (!cell.IsSequence() || cell.size() != 2) fail(cell, "hiding spot " + quote(spot.name) + ": cell must be [row, col]");
+      if (!cell.IsSequence() || cell.size() != 2)
+        fail(cell, "hiding spot " + quote(spot.name) + ": cell must be [row, col]");
       spot.cell = {integer(cell[0], "row"), integer(cell[1], "col")};
       const Grid& g = map.grid;
       if (!g.in_bounds(spot.cell)) {
-        fail(cell, "hiding spot " + quote(spot.name) + " at " + cell_text(spot.cell) + " is outside the grid (" +
-                       std::to_string(g.rows()) + " rows, " + std::to_string(g.cols()) + " columns)");
+        fail(cell, "hiding spot " + quote(spot.name) + " at " + cell_text(spot.cell) +
+                       " is outside the grid (" + std::to_string(g.rows()) + " rows, " +
+                       std::to_string(g.cols()) + " columns)");
       }
-      if (g.kind(spot.cell) == CellKind::Wall) fail(cell, "hiding spot " + quote(spot.name) + " at " + cell_text(spot.cell) + " is on a wall");
+      if (g.kind(spot.cell) == CellKind::Wall)
+        fail(cell,
+             "hiding spot " + quote(spot.name) + " at " + cell_text(spot.cell) + " is on a wall");
       if (g.kind(spot.cell) == CellKind::Object) {
-        fail(cell, "hiding spot " + quote(spot.name) + " at " + cell_text(spot.cell) + " is on object " +
-                       quote(std::string(*g.object_at(spot.cell))) + " (spots are floor cells; name the object with 'object:')");
+        fail(cell, "hiding spot " + quote(spot.name) + " at " + cell_text(spot.cell) +
+                       " is on object " + quote(std::string(*g.object_at(spot.cell))) +
+                       " (spots are floor cells; name the object with 'object:')");
       }
       if (s["object"]) {
         spot.object = scalar_string(s["object"], "hiding spot object");
         const auto& objs = g.object_names();
         if (std::find(objs.begin(), objs.end(), spot.object) == objs.end()) {
-          fail(s["object"], "hiding spot " + quote(spot.name) + " names object " + quote(spot.object) + ", which is not in the legend");
+          fail(s["object"], "hiding spot " + quote(spot.name) + " names object " +
+                                quote(spot.object) + ", which is not in the legend");
         }
       }
       spot_nodes_.push_back(cell);
@@ -343,15 +382,18 @@ class Reader {
       const auto& s = map.hiding_spots[k];
       if (!reached(s.cell)) {
         fail(spot_nodes_[k], "hiding spot " + quote(s.name) + " at " + cell_text(s.cell) +
-                                 " cannot be reached from hiding spot " + quote(map.hiding_spots.front().name));
+                                 " cannot be reached from hiding spot " +
+                                 quote(map.hiding_spots.front().name));
       }
     }
     const auto check_spawn = [&](const std::vector<Cell>& cells, const char* role) {
       for (const Cell& c : cells) {
         if (reached(c)) continue;
-        const auto [line, col0] = row_place(grid_node_, c.row, grid_rows_[static_cast<std::size_t>(c.row)]);
-        fail_at(line, col0 + c.col, std::string("spawn cell of the ") + role + " at " + cell_text(c) +
-                                        " cannot be reached from the hiding spots");
+        const auto [line, col0] =
+            row_place(grid_node_, c.row, grid_rows_[static_cast<std::size_t>(c.row)]);
+        fail_at(line, col0 + c.col,
+                std::string("spawn cell of the ") + role + " at " + cell_text(c) +
+                    " cannot be reached from the hiding spots");
       }
     };
     check_spawn(map.hider_spawn, "hider");
@@ -369,7 +411,9 @@ class Reader {
 
 }  // namespace
 
-Map parse_map(std::string_view text, const std::string& source) { return Reader(text, source).read(); }
+Map parse_map(std::string_view text, const std::string& source) {
+  return Reader(text, source).read();
+}
 
 Map load_map_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -383,7 +427,8 @@ Map load_map_file(const std::filesystem::path& file) {
   Map map = parse_map(buf.str(), file.string());
   if (map.name != file.stem().string()) {
     throw MapError(file.string(), 0, 0,
-                   "the map's name " + quote(map.name) + " differs from the file name " + quote(file.stem().string()));
+                   "the map's name " + quote(map.name) + " differs from the file name " +
+                       quote(file.stem().string()));
   }
   return map;
 }
@@ -398,15 +443,18 @@ std::vector<std::filesystem::path> list_map_files(const std::filesystem::path& d
   return files;
 }
 
-std::filesystem::path resolve_map(std::string_view name_or_path, const std::filesystem::path& maps_dir) {
+std::filesystem::path resolve_map(std::string_view name_or_path,
+                                  const std::filesystem::path& maps_dir) {
   const std::filesystem::path given(name_or_path);
   if (std::filesystem::is_regular_file(given)) return given;
   const auto named = maps_dir / (std::string(name_or_path) + ".yaml");
   if (std::filesystem::is_regular_file(named)) return named;
   std::string names;
-  for (const auto& f : list_map_files(maps_dir)) names += (names.empty() ? "" : ", ") + f.stem().string();
-  throw std::invalid_argument("no map '" + std::string(name_or_path) + "': not a file, and not a map in " +
-                              maps_dir.string() + " (" + (names.empty() ? "none there" : names) + ")");
+  for (const auto& f : list_map_files(maps_dir))
+    names += (names.empty() ? "" : ", ") + f.stem().string();
+  throw std::invalid_argument("no map '" + std::string(name_or_path) +
+                              "': not a file, and not a map in " + maps_dir.string() + " (" +
+                              (names.empty() ? "none there" : names) + ")");
 }
 
 }  // namespace cdp

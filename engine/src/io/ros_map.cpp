@@ -2,15 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "cdp/io/map_file.hpp"
@@ -21,9 +20,12 @@ namespace cdp {
 
 std::string_view ros_map_mode_name(RosMapMode m) {
   switch (m) {
-    case RosMapMode::Trinary: return "trinary";
-    case RosMapMode::Scale: return "scale";
-    case RosMapMode::Raw: return "raw";
+    case RosMapMode::Trinary:
+      return "trinary";
+    case RosMapMode::Scale:
+      return "scale";
+    case RosMapMode::Raw:
+      return "raw";
   }
   return "?";
 }
@@ -52,38 +54,48 @@ std::string number_text(double v) {
   return std::string(buf.data(), r.ptr);
 }
 
-[[noreturn]] void fail_at(const std::filesystem::path& file, const YAML::Node& at, const std::string& message) {
+[[noreturn]] void fail_at(const std::filesystem::path& file, const YAML::Node& at,
+                          const std::string& message) {
   const auto m = at.Mark();
-  throw MapError(file.string(), m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, message);
+  throw MapError(file.string(), m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0,
+                 message);
 }
 
 // The fields as nav2_map_server's loadMapYaml reads them: image, resolution, origin, negate,
 // occupied_thresh and free_thresh are required, mode defaults to trinary, other keys are ignored.
 class InfoReader {
  public:
-  InfoReader(std::string_view text, std::filesystem::path yaml) : text_(text), yaml_(std::move(yaml)) {}
+  InfoReader(std::string_view text, std::filesystem::path yaml)
+      : text_(text), yaml_(std::move(yaml)) {}
 
   RosMapInfo read() {
     try {
       root_ = YAML::Load(std::string(text_));
     } catch (const YAML::ParserException& e) {
-      throw MapError(yaml_.string(), e.mark.line + 1, e.mark.column + 1, "not valid YAML: " + e.msg);
+      throw MapError(yaml_.string(), e.mark.line + 1, e.mark.column + 1,
+                     "not valid YAML: " + e.msg);
     }
-    if (!root_.IsMap()) throw MapError(yaml_.string(), 1, 1, "a ROS map file is a YAML mapping with image, resolution, origin, ...");
+    if (!root_.IsMap())
+      throw MapError(yaml_.string(), 1, 1,
+                     "a ROS map file is a YAML mapping with image, resolution, origin, ...");
     RosMapInfo info;
     info.yaml = yaml_;
     const YAML::Node image = required("image");
-    if (!image.IsScalar() || image.Scalar().empty()) fail_at(yaml_, image, "image must name the map's image file");
+    if (!image.IsScalar() || image.Scalar().empty())
+      fail_at(yaml_, image, "image must name the map's image file");
     // Relative to the yaml's folder, as map_server resolves it (not to the working directory).
     const std::filesystem::path image_path(image.Scalar());
     info.image = image_path.is_absolute() ? image_path : yaml_.parent_path() / image_path;
 
     info.resolution = number("resolution");
-    if (!(info.resolution > 0)) fail_at(yaml_, root_["resolution"], "resolution must be a positive number of metres per pixel");
+    if (!(info.resolution > 0))
+      fail_at(yaml_, root_["resolution"],
+              "resolution must be a positive number of metres per pixel");
 
     const YAML::Node origin = required("origin");
     if (!origin.IsSequence() || origin.size() != 3) {
-      fail_at(yaml_, origin, "origin must be [x, y, yaw] (3 numbers), the pose of the image's lower-left corner");
+      fail_at(yaml_, origin,
+              "origin must be [x, y, yaw] (3 numbers), the pose of the image's lower-left corner");
     }
     info.origin_x = element(origin, 0, "origin x");
     info.origin_y = element(origin, 1, "origin y");
@@ -94,29 +106,38 @@ class InfoReader {
     // (map_server would treat any non-zero number as true).
     if (!negate.IsScalar()) fail_at(yaml_, negate, "negate must be 0 or 1");
     const std::string nv = negate.Scalar();
-    if (nv == "0" || nv == "false") info.negate = false;
-    else if (nv == "1" || nv == "true") info.negate = true;
-    else fail_at(yaml_, negate, "negate must be 0 or 1 (or false/true), not " + quote(nv));
+    if (nv == "0" || nv == "false")
+      info.negate = false;
+    else if (nv == "1" || nv == "true")
+      info.negate = true;
+    else
+      fail_at(yaml_, negate, "negate must be 0 or 1 (or false/true), not " + quote(nv));
 
     info.occupied_thresh = number("occupied_thresh");
     info.free_thresh = number("free_thresh");
     // map_server checks these only when saving; a map whose thresholds are out of order would
     // load as nonsense (every pixel both "above occupied" and "below free"), so it is refused.
-    if (!(info.free_thresh >= 0 && info.free_thresh <= 1)) fail_at(yaml_, root_["free_thresh"], "free_thresh must be in [0, 1]");
+    if (!(info.free_thresh >= 0 && info.free_thresh <= 1))
+      fail_at(yaml_, root_["free_thresh"], "free_thresh must be in [0, 1]");
     if (!(info.occupied_thresh >= 0 && info.occupied_thresh <= 1)) {
       fail_at(yaml_, root_["occupied_thresh"], "occupied_thresh must be in [0, 1]");
     }
     if (!(info.free_thresh < info.occupied_thresh)) {
-      fail_at(yaml_, root_["free_thresh"], "thresholds out of order: free_thresh (" + number_text(info.free_thresh) +
-                                               ") must be below occupied_thresh (" + number_text(info.occupied_thresh) + ")");
+      fail_at(yaml_, root_["free_thresh"],
+              "thresholds out of order: free_thresh (" + number_text(info.free_thresh) +
+                  ") must be below occupied_thresh (" + number_text(info.occupied_thresh) + ")");
     }
     if (const YAML::Node mode = root_["mode"]; mode && !mode.IsNull()) {
       if (!mode.IsScalar()) fail_at(yaml_, mode, "mode must be trinary, scale or raw");
       const std::string m = mode.Scalar();
-      if (m == "trinary") info.mode = RosMapMode::Trinary;
-      else if (m == "scale") info.mode = RosMapMode::Scale;
-      else if (m == "raw") info.mode = RosMapMode::Raw;
-      else fail_at(yaml_, mode, "mode must be trinary, scale or raw, not " + quote(m));
+      if (m == "trinary")
+        info.mode = RosMapMode::Trinary;
+      else if (m == "scale")
+        info.mode = RosMapMode::Scale;
+      else if (m == "raw")
+        info.mode = RosMapMode::Raw;
+      else
+        fail_at(yaml_, mode, "mode must be trinary, scale or raw, not " + quote(m));
     }
     return info;
   }
@@ -124,7 +145,8 @@ class InfoReader {
  private:
   YAML::Node required(const char* field) const {
     const YAML::Node n = root_[field];
-    if (!n || n.IsNull()) throw MapError(yaml_.string(), 1, 1, std::string("missing required field '") + field + "'");
+    if (!n || n.IsNull())
+      throw MapError(yaml_.string(), 1, 1, std::string("missing required field '") + field + "'");
     return n;
   }
   double as_number(const YAML::Node& n, const std::string& field) const {
@@ -170,7 +192,8 @@ int sample_max(const std::filesystem::path& image, int depth) {
       if (ch != '#') break;
       while (ch != EOF && ch != '\n' && ch != '\r') ch = in.get();
     }
-    if (ch == EOF || !std::isdigit(ch)) return by_depth;  // not a header we understand: OpenCV's reading stands
+    if (ch == EOF || !std::isdigit(ch))
+      return by_depth;  // not a header we understand: OpenCV's reading stands
     f = 0;
     while (ch != EOF && std::isdigit(ch)) {
       f = f * 10 + (ch - '0');
@@ -206,7 +229,8 @@ std::int8_t occupancy_of(const RosMapInfo& info, long sum, long alpha, long max)
   if (p < info.free_thresh) return kRosFree;
   if (info.mode == RosMapMode::Trinary) return kRosUnknown;
   // scale: the position between the thresholds, 0..100.
-  const double v = std::rint((p - info.free_thresh) / (info.occupied_thresh - info.free_thresh) * 100.0);
+  const double v =
+      std::rint((p - info.free_thresh) / (info.occupied_thresh - info.free_thresh) * 100.0);
   return static_cast<std::int8_t>(std::clamp(v, 0.0, 100.0));
 }
 
@@ -227,7 +251,9 @@ RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path
   return InfoReader(text, yaml).read();
 }
 
-RosMapInfo read_ros_map_info(const std::filesystem::path& yaml) { return parse_ros_map_info(read_text(yaml), yaml); }
+RosMapInfo read_ros_map_info(const std::filesystem::path& yaml) {
+  return parse_ros_map_info(read_text(yaml), yaml);
+}
 
 RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml) {
   const std::string text = read_text(yaml);
@@ -242,7 +268,8 @@ RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml) {
     column = image.Mark().column + 1;
   }
   const auto image_error = [&](const std::string& what) {
-    return MapError(yaml.string(), line, column, "image " + quote(info.image.string()) + " " + what);
+    return MapError(yaml.string(), line, column,
+                    "image " + quote(info.image.string()) + " " + what);
   };
   std::error_code ec;
   if (!std::filesystem::is_regular_file(info.image, ec)) {
@@ -255,10 +282,13 @@ RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml) {
   } catch (const cv::Exception& e) {
     throw image_error(std::string("cannot be read: ") + e.what());
   }
-  if (img.empty()) throw image_error("cannot be read (not a PGM, PNG or other image OpenCV decodes)");
-  if (img.depth() != CV_8U && img.depth() != CV_16U) throw image_error("has samples of an unsupported depth (8 or 16 bits are read)");
+  if (img.empty())
+    throw image_error("cannot be read (not a PGM, PNG or other image OpenCV decodes)");
+  if (img.depth() != CV_8U && img.depth() != CV_16U)
+    throw image_error("has samples of an unsupported depth (8 or 16 bits are read)");
   const int channels = img.channels();
-  if (channels < 1 || channels > 4) throw image_error("has " + std::to_string(channels) + " channels (1 to 4 are read)");
+  if (channels < 1 || channels > 4)
+    throw image_error("has " + std::to_string(channels) + " channels (1 to 4 are read)");
   out.width = img.cols;
   out.height = img.rows;
   const long max = sample_max(info.image, img.depth());
@@ -275,10 +305,13 @@ RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml) {
             img.depth() == CV_8U ? img.ptr<std::uint8_t>(r)[at] : img.ptr<std::uint16_t>(r)[at];
       }
       long sum = 0;
-      if (colours == 1) sum = 3 * s[0];
-      else sum = s[0] + s[1] + s[2];
+      if (colours == 1)
+        sum = 3 * s[0];
+      else
+        sum = s[0] + s[1] + s[2];
       const long alpha = has_alpha ? s[static_cast<std::size_t>(channels - 1)] : -1;
-      out.data[static_cast<std::size_t>(r) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(c)] =
+      out.data[static_cast<std::size_t>(r) * static_cast<std::size_t>(out.width) +
+               static_cast<std::size_t>(c)] =
           occupancy_of(info, std::min(sum, 3 * max), alpha >= 0 ? std::min(alpha, max) : -1, max);
     }
   }
@@ -346,17 +379,24 @@ CellRaster down_sample(const RosOccupancy& occ, double cell) {
       const std::size_t k = static_cast<std::size_t>(gr) * static_cast<std::size_t>(g.cols) +
                             static_cast<std::size_t>(cell_of_pixel(c, res, cell));
       switch (classify(occ.at(r, c))) {
-        case PixelClass::Free: ++free[k]; break;
-        case PixelClass::Occupied: ++occupied[k]; break;
-        case PixelClass::Unknown: break;
+        case PixelClass::Free:
+          ++free[k];
+          break;
+        case PixelClass::Occupied:
+          ++occupied[k];
+          break;
+        case PixelClass::Unknown:
+          break;
       }
     }
   }
   g.free.assign(n, 0);
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
-      const std::size_t k = static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(c);
-      const long area = per_row[static_cast<std::size_t>(g.rows - 1 - r)] * per_col[static_cast<std::size_t>(c)];
+      const std::size_t k = static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) +
+                            static_cast<std::size_t>(c);
+      const long area =
+          per_row[static_cast<std::size_t>(g.rows - 1 - r)] * per_col[static_cast<std::size_t>(c)];
       g.free[k] = occupied[k] == 0 && 2 * free[k] >= area ? 1 : 0;
     }
   }
@@ -366,7 +406,8 @@ CellRaster down_sample(const RosOccupancy& occ, double cell) {
 Grid raster_grid(const CellRaster& g) {
   std::vector<CellKind> kinds;
   for (char f : g.free) kinds.push_back(f ? CellKind::Floor : CellKind::Wall);
-  return Grid(g.rows, g.cols, std::move(kinds), std::vector<int>(g.free.size(), -1), {}, Connectivity::Eight);
+  return Grid(g.rows, g.cols, std::move(kinds), std::vector<int>(g.free.size(), -1), {},
+              Connectivity::Eight);
 }
 
 // Connected free regions under the game's moves (8 neighbours, no cut corners): a label per cell,
@@ -431,10 +472,13 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
   const RosMapInfo& info = occ.info;
   const std::string name = options.name.empty() ? ros_map_default_name(yaml) : options.name;
   if (!(options.cell_m >= info.resolution)) {
-    throw MapError(file, 0, 0, "the game cell (" + number_text(options.cell_m) +
-                                   " m) must be at least the map's resolution (" + number_text(info.resolution) + " m)");
+    throw MapError(file, 0, 0,
+                   "the game cell (" + number_text(options.cell_m) +
+                       " m) must be at least the map's resolution (" +
+                       number_text(info.resolution) + " m)");
   }
-  if (options.spot_count < 1 || options.spot_count > 26) throw MapError(file, 0, 0, "the number of hiding spots must be 1 to 26");
+  if (options.spot_count < 1 || options.spot_count > 26)
+    throw MapError(file, 0, 0, "the number of hiding spots must be 1 to 26");
   const double cell = options.cell_m;
   const CellRaster raster = down_sample(occ, cell);
   const Grid full = raster_grid(raster);
@@ -442,10 +486,13 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
 
   std::vector<int> sizes;
   const std::vector<int> label = label_regions(full, sizes);
-  const std::string rule = "(a " + number_text(cell) + " m cell is free when it holds no occupied pixel and at least half "
+  const std::string rule = "(a " + number_text(cell) +
+                           " m cell is free when it holds no occupied pixel and at least half "
                            "its pixels are free)";
   if (sizes.empty()) {
-    throw MapError(file, 0, 0, "no playable area: none of the " + std::to_string(full.size()) + " game cells is free " + rule);
+    throw MapError(file, 0, 0,
+                   "no playable area: none of the " + std::to_string(full.size()) +
+                       " game cells is free " + rule);
   }
   int keep = 0;
   if (options.keep_around) {
@@ -457,7 +504,9 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
     const std::string point = "the point (" + number_text(x) + ", " + number_text(y) + ")";
     if (!full.in_bounds(at)) throw MapError(file, 0, 0, point + " is outside the map");
     if (full.blocked(at)) {
-      throw MapError(file, 0, 0, point + " is in a blocked game cell " + rule + "; choose a point in free space");
+      throw MapError(
+          file, 0, 0,
+          point + " is in a blocked game cell " + rule + "; choose a point in free space");
     }
     keep = label[static_cast<std::size_t>(full.index(at))];
   } else {
@@ -482,7 +531,8 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
     c1 = std::max(c1, c.col);
   }
   const int rows = r1 - r0 + 3, cols = c1 - c0 + 3;
-  std::vector<std::string> grid(static_cast<std::size_t>(rows), std::string(static_cast<std::size_t>(cols), '#'));
+  std::vector<std::string> grid(static_cast<std::size_t>(rows),
+                                std::string(static_cast<std::size_t>(cols), '#'));
   for (int r = r0; r <= r1; ++r) {
     for (int c = c0; c <= c1; ++c) {
       if (label[static_cast<std::size_t>(full.index({r, c}))] == keep) {
@@ -507,7 +557,8 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
             .description = "",
             .source = file,
             .cell_size_m = cell,
-            .grid = Grid(rows, cols, std::move(kinds), std::vector<int>(static_cast<std::size_t>(rows * cols), -1), {},
+            .grid = Grid(rows, cols, std::move(kinds),
+                         std::vector<int>(static_cast<std::size_t>(rows * cols), -1), {},
                          Connectivity::Eight),
             .field_of_view = options.field_of_view,
             .hiding_spots = {HidingSpot{"probe", first, ""}},
@@ -521,16 +572,20 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
   } catch (const std::invalid_argument& e) {
     throw MapError(file, 0, 0, std::string("no playable area big enough for a game: ") + e.what());
   }
-  for (const Cell& c : spawns.hider) grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 'h';
-  for (const Cell& c : spawns.seeker) grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 's';
+  for (const Cell& c : spawns.hider)
+    grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 'h';
+  for (const Cell& c : spawns.seeker)
+    grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 's';
   // Spots keep one step more than the start areas off their centres: outside them, and not on
   // their edge, where a strategy would be over before it began.
-  const auto spots =
-      choose_hiding_spots(world, options.spot_count, {spawns.hider_centre, spawns.seeker_centre}, kSpawnRadius + 1);
+  const auto spots = choose_hiding_spots(
+      world, options.spot_count, {spawns.hider_centre, spawns.seeker_centre}, kSpawnRadius + 1);
   if (static_cast<int>(spots.size()) < options.spot_count) {
-    throw MapError(file, 0, 0, "the playable region (" + std::to_string(world.node_count()) + " cells) has room for only " +
-                                   std::to_string(spots.size()) + " hiding spots apart from the start areas, not " +
-                                   std::to_string(options.spot_count) + "; ask for fewer or use smaller cells");
+    throw MapError(file, 0, 0,
+                   "the playable region (" + std::to_string(world.node_count()) +
+                       " cells) has room for only " + std::to_string(spots.size()) +
+                       " hiding spots apart from the start areas, not " +
+                       std::to_string(options.spot_count) + "; ask for fewer or use smaller cells");
   }
 
   // The file. Positions in metres let a researcher find a cell on the original map.
@@ -538,23 +593,28 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
   const double y0 = info.origin_y + (raster.rows - (r0 - 1) - 0.5) * cell;
   const bool rotated = info.origin_yaw != 0;
   std::ostringstream y;
-  y << "# Imported with cdp-sim import-ros from the ROS map_server map " << yaml.filename().string() << ":\n"
-    << "#   image " << info.image.filename().string() << ", " << occ.width << " x " << occ.height << " pixels of "
-    << number_text(info.resolution) << " m, mode " << ros_map_mode_name(info.mode) << ", negate "
-    << (info.negate ? 1 : 0) << ", occupied_thresh " << number_text(info.occupied_thresh) << ", free_thresh "
-    << number_text(info.free_thresh) << ", origin [" << number_text(info.origin_x) << ", "
-    << number_text(info.origin_y) << ", " << number_text(info.origin_yaw) << "]\n"
-    << "#   cells of " << number_text(cell) << " m; kept " << out.region_cells << " free cells, dropped "
-    << out.other_regions << " other free region" << (out.other_regions == 1 ? "" : "s") << " (" << out.dropped_cells
-    << " cells)\n"
+  y << "# Imported with cdp-sim import-ros from the ROS map_server map " << yaml.filename().string()
+    << ":\n"
+    << "#   image " << info.image.filename().string() << ", " << occ.width << " x " << occ.height
+    << " pixels of " << number_text(info.resolution) << " m, mode " << ros_map_mode_name(info.mode)
+    << ", negate " << (info.negate ? 1 : 0) << ", occupied_thresh "
+    << number_text(info.occupied_thresh) << ", free_thresh " << number_text(info.free_thresh)
+    << ", origin [" << number_text(info.origin_x) << ", " << number_text(info.origin_y) << ", "
+    << number_text(info.origin_yaw) << "]\n"
+    << "#   cells of " << number_text(cell) << " m; kept " << out.region_cells
+    << " free cells, dropped " << out.other_regions << " other free region"
+    << (out.other_regions == 1 ? "" : "s") << " (" << out.dropped_cells << " cells)\n"
     << "name: " << name << "\n"
     << "description: >\n"
-    << "  Imported from the ROS map_server map " << yaml.filename().string() << " (" << occ.width << " x "
-    << occ.height << " pixels of " << number_text(info.resolution) << " m) with " << number_text(cell)
-    << " m cells.\n  Cell [row, col] has its centre at x = " << metres_text(x0) << " + " << number_text(cell)
-    << " col, y = " << metres_text(y0) << " - " << number_text(cell) << " row "
-    << (rotated ? "along the axes of the map's origin (rotated by its yaw)" : "in the map frame") << ".\n"
-    << "  The map has no labels: every blocked cell is wall, the start areas are far apart and the\n"
+    << "  Imported from the ROS map_server map " << yaml.filename().string() << " (" << occ.width
+    << " x " << occ.height << " pixels of " << number_text(info.resolution) << " m) with "
+    << number_text(cell) << " m cells.\n  Cell [row, col] has its centre at x = " << metres_text(x0)
+    << " + " << number_text(cell) << " col, y = " << metres_text(y0) << " - " << number_text(cell)
+    << " row "
+    << (rotated ? "along the axes of the map's origin (rotated by its yaw)" : "in the map frame")
+    << ".\n"
+    << "  The map has no labels: every blocked cell is wall, the start areas are far apart and "
+       "the\n"
     << "  hiding spots were chosen where few cells see them. Move them or add objects by hand.\n"
     << "cell_size: " << number_text(cell) << "\n"
     << "connectivity: 8\n"
@@ -568,7 +628,8 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
     << "  \"s\": {spawn: seeker}\n"
     << "grid: |\n";
   for (const auto& row : grid) y << "  " << row << "\n";
-  y << "# Chosen by occlusion (the visibility score: how many playable cells see the spot within the\n"
+  y << "# Chosen by occlusion (the visibility score: how many playable cells see the spot within "
+       "the\n"
     << "# view range) and spread apart; each name says where on the grid the spot is.\n"
     << "hiding_spots:\n";
   std::vector<std::string> names;
@@ -580,13 +641,15 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
     }
     names.push_back(spot_name);
     y << "  - name: " << spot_name << "\n"
-      << "    cell: [" << s.cell.row << ", " << s.cell.col << "]  # seen from " << s.score << " cells\n";
+      << "    cell: [" << s.cell.row << ", " << s.cell.col << "]  # seen from " << s.score
+      << " cells\n";
     out.spot_scores.push_back(s.score);
   }
   out.yaml = y.str();
   Map map = parse_map(out.yaml, file);
-  return RosImport{std::move(out.occupancy), std::move(map),          std::move(out.yaml),
-                   out.region_cells,         out.other_regions,       out.dropped_cells,
+  return RosImport{std::move(out.occupancy), std::move(map),
+                   std::move(out.yaml),      out.region_cells,
+                   out.other_regions,        out.dropped_cells,
                    out.pixels_per_cell_side, std::move(out.spot_scores)};
 }
 

@@ -6,9 +6,9 @@ namespace cdp {
 
 namespace {
 constexpr std::array<std::string_view, kHeadingCount> kHeadingNames{"E", "NE", "N", "NW",
-                                                                   "W", "SW", "S", "SE"};
-constexpr std::array<std::string_view, kActionCount> kActionNames{"stay", "E", "NE", "N", "NW",
-                                                                 "W",    "SW", "S", "SE"};
+                                                                    "W", "SW", "S", "SE"};
+constexpr std::array<std::string_view, kActionCount> kActionNames{"stay", "E",  "NE", "N", "NW",
+                                                                  "W",    "SW", "S",  "SE"};
 }  // namespace
 
 std::string_view heading_name(Heading h) { return kHeadingNames[static_cast<std::size_t>(h)]; }
@@ -46,10 +46,12 @@ Grid::Grid(int rows, int cols, std::vector<CellKind> kinds, std::vector<int> obj
       const Cell to{from.row + o.drow, from.col + o.dcol};
       if (blocked(to)) continue;
       // No cutting corners: a diagonal move passes both orthogonal neighbours.
-      if (diagonal && (blocked({from.row + o.drow, from.col}) || blocked({from.row, from.col + o.dcol}))) {
+      if (diagonal &&
+          (blocked({from.row + o.drow, from.col}) || blocked({from.row, from.col + o.dcol}))) {
         continue;
       }
-      mask |= static_cast<std::uint16_t>(1u << static_cast<int>(move_towards(static_cast<Heading>(h))));
+      mask |=
+          static_cast<std::uint16_t>(1u << static_cast<int>(move_towards(static_cast<Heading>(h))));
     }
     legal_mask_[static_cast<std::size_t>(i)] = mask;
   }

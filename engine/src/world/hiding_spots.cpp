@@ -49,15 +49,17 @@ SpawnAreas choose_spawn_areas(const World& w) {
   // twice that.
   const int needed = 2 * kSpawnRadius + 1;
   if (w.distances().between(hider, seeker) < needed) {
-    throw std::invalid_argument("the playable region (" + std::to_string(n) + (n == 1 ? " cell" : " cells") +
-                                ") is too small for two separate start areas: its two farthest cells are " +
-                                std::to_string(w.distances().between(hider, seeker)) + " steps apart, " +
-                                std::to_string(needed) + " are needed");
+    throw std::invalid_argument(
+        "the playable region (" + std::to_string(n) + (n == 1 ? " cell" : " cells") +
+        ") is too small for two separate start areas: its two farthest cells are " +
+        std::to_string(w.distances().between(hider, seeker)) + " steps apart, " +
+        std::to_string(needed) + " are needed");
   }
   return {w.cell_of(hider), w.cell_of(seeker), area_around(w, hider), area_around(w, seeker)};
 }
 
-std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count, const std::vector<Cell>& avoid, int keep_off) {
+std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count,
+                                            const std::vector<Cell>& avoid, int keep_off) {
   const int n = w.node_count();
   std::vector<int> candidates;
   for (int v = 0; v < n; ++v) {
@@ -84,7 +86,8 @@ std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count, const std
   };
   int diameter = 0;
   for (int v = 0; v < n; ++v) {
-    for (int u = v + 1; u < n; ++u) diameter = std::max(diameter, static_cast<int>(w.distances().between(v, u)));
+    for (int u = v + 1; u < n; ++u)
+      diameter = std::max(diameter, static_cast<int>(w.distances().between(v, u)));
   }
   // The more occluded half first, so that spreading the spots does not push them into the open;
   // all candidates when that half is too small to hold them at any separation.

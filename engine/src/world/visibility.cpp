@@ -29,7 +29,8 @@ bool line_of_sight(const Grid& grid, Cell from, Cell to) {
     } else {
       // Exactly through a corner: the two cells that only touch the ray there close it when
       // both are blocked.
-      if (grid.blocked({cur.row, cur.col + sx}) && grid.blocked({cur.row + sy, cur.col})) return false;
+      if (grid.blocked({cur.row, cur.col + sx}) && grid.blocked({cur.row + sy, cur.col}))
+        return false;
       cur.col += sx;
       cur.row += sy;
       ++i;
@@ -44,24 +45,28 @@ bool line_of_sight(const Grid& grid, Cell from, Cell to) {
 bool in_cone(const Pose& viewer, Cell to, const FieldOfView& fov) {
   if (to == viewer.cell) return true;
   const double dx = to.col - viewer.cell.col;
-  const double dy = -(to.row - viewer.cell.row);  // rows grow downwards; angles grow counter-clockwise
+  const double dy =
+      -(to.row - viewer.cell.row);  // rows grow downwards; angles grow counter-clockwise
   const double range2 = fov.range_cells * fov.range_cells;
   if (dx * dx + dy * dy > range2 + 1e-9) return false;
   if (fov.angle_degrees >= 360.0) return true;
   const double heading = heading_degrees(viewer.heading) * M_PI / 180.0;
   // The angle between the heading and the direction to the cell, by the dot product.
-  const double cos_between = (dx * std::cos(heading) + dy * std::sin(heading)) / std::sqrt(dx * dx + dy * dy);
+  const double cos_between =
+      (dx * std::cos(heading) + dy * std::sin(heading)) / std::sqrt(dx * dx + dy * dy);
   const double cos_half = std::cos(fov.angle_degrees * M_PI / 360.0);
   return cos_between >= cos_half - 1e-9;
 }
 
 int NodeSet::count() const {
   int n = 0;
-  for (std::size_t w = 0; w < (static_cast<std::size_t>(size_) + 63) / 64; ++w) n += std::popcount(words_[w]);
+  for (std::size_t w = 0; w < (static_cast<std::size_t>(size_) + 63) / 64; ++w)
+    n += std::popcount(words_[w]);
   return n;
 }
 
-VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov, const std::vector<Cell>& nodes)
+VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov,
+                                 const std::vector<Cell>& nodes)
     : nodes_(static_cast<int>(nodes.size())), words_((nodes.size() + 63) / 64) {
   const int n = nodes_;
   bits_.assign(static_cast<std::size_t>(n) * kHeadingCount * words_, 0);
@@ -77,7 +82,8 @@ VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov, const
       if (a != b) ++score_[static_cast<std::size_t>(b)];
       for (int h = 0; h < kHeadingCount; ++h) {
         if (in_cone({from, static_cast<Heading>(h)}, to, fov)) {
-          bits_[(static_cast<std::size_t>(a) * kHeadingCount + static_cast<std::size_t>(h)) * words_ +
+          bits_[(static_cast<std::size_t>(a) * kHeadingCount + static_cast<std::size_t>(h)) *
+                    words_ +
                 (static_cast<std::size_t>(b) >> 6)] |= std::uint64_t{1} << (b & 63);
         }
       }

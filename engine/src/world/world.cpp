@@ -18,7 +18,8 @@ std::vector<Cell> playable_cells(const Map& map) {
       if (g.free(g.cell(i))) seed = g.cell(i);
     }
   }
-  if (!seed || g.blocked(*seed)) throw std::invalid_argument("World: map '" + map.name + "' has no playable cell");
+  if (!seed || g.blocked(*seed))
+    throw std::invalid_argument("World: map '" + map.name + "' has no playable cell");
   std::vector<char> seen(static_cast<std::size_t>(g.size()), 0);
   std::vector<Cell> stack{*seed};
   seen[static_cast<std::size_t>(g.index(*seed))] = 1;
@@ -44,7 +45,8 @@ std::vector<Cell> playable_cells(const Map& map) {
 
 std::vector<int> index_nodes(const Grid& g, const std::vector<Cell>& nodes) {
   std::vector<int> node_of(static_cast<std::size_t>(g.size()), -1);
-  for (std::size_t k = 0; k < nodes.size(); ++k) node_of[static_cast<std::size_t>(g.index(nodes[k]))] = static_cast<int>(k);
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+    node_of[static_cast<std::size_t>(g.index(nodes[k]))] = static_cast<int>(k);
   return node_of;
 }
 
@@ -60,7 +62,8 @@ World::World(Map map)
   for (std::size_t v = 0; v < nodes_.size(); ++v) {
     for (Action a : kAllActions) {
       if (map_.grid.is_legal(nodes_[v], a)) {
-        neighbor_[v * kActionCount + static_cast<std::size_t>(a)] = node_of(Grid::apply({nodes_[v], Heading::E}, a).cell);
+        neighbor_[v * kActionCount + static_cast<std::size_t>(a)] =
+            node_of(Grid::apply({nodes_[v], Heading::E}, a).cell);
       }
     }
   }
@@ -68,8 +71,8 @@ World::World(Map map)
     if (marked.empty()) return nodes_;
     for (const Cell& c : marked) {
       if (!playable(c)) {
-        throw std::invalid_argument(std::string("World: a ") + role + " spawn cell of map '" + map_.name +
-                                    "' is not connected to the hiding spots");
+        throw std::invalid_argument(std::string("World: a ") + role + " spawn cell of map '" +
+                                    map_.name + "' is not connected to the hiding spots");
       }
     }
     return marked;
@@ -78,7 +81,8 @@ World::World(Map map)
   seeker_spawn_ = spawn(map_.seeker_spawn, "seeker");
   for (const HidingSpot& s : map_.hiding_spots) {
     if (!playable(s.cell)) {
-      throw std::invalid_argument("World: hiding spot '" + s.name + "' of map '" + map_.name + "' is not reachable");
+      throw std::invalid_argument("World: hiding spot '" + s.name + "' of map '" + map_.name +
+                                  "' is not reachable");
     }
   }
 }

@@ -23,7 +23,9 @@ namespace cdp::client {
 
 namespace {
 
-void glfw_error(int code, const char* text) { std::cerr << "cdp-client: GLFW error " << code << ": " << text << "\n"; }
+void glfw_error(int code, const char* text) {
+  std::cerr << "cdp-client: GLFW error " << code << ": " << text << "\n";
+}
 
 // The panels of one window, and where they sit at first (in shares of the window's size).
 struct Panels {
@@ -51,7 +53,8 @@ struct Panels {
     }
   }
 
-  void draw_hider(Frame& f, GLFWwindow* window, float w, float h, const Replay* r, double dt, bool& replay_moved) {
+  void draw_hider(Frame& f, GLFWwindow* window, float w, float h, const Replay* r, double dt,
+                  bool& replay_moved) {
     const float right = std::min(w * 0.34f, h * 0.62f);
     first_person.draw(f, window, {0, 0, w - right, h});
     map.draw(f, {w - right, 0, right, h * 0.62f});
@@ -69,13 +72,15 @@ struct Panels {
 int run_app(const AppOptions& options, Connection* connection, const Replay* replay) {
   glfwSetErrorCallback(glfw_error);
   if (!glfwInit()) {
-    std::cerr << "cdp-client: cannot start GLFW (is there a display? set DISPLAY, or run under xvfb-run)\n";
+    std::cerr << "cdp-client: cannot start GLFW (is there a display? set DISPLAY, or run under "
+                 "xvfb-run)\n";
     return 1;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
   if (options.screenshot) glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-  GLFWwindow* window = glfwCreateWindow(options.width, options.height, "cdp-client", nullptr, nullptr);
+  GLFWwindow* window =
+      glfwCreateWindow(options.width, options.height, "cdp-client", nullptr, nullptr);
   if (!window) {
     std::cerr << "cdp-client: cannot open a " << options.width << " x " << options.height
               << " window with OpenGL 3.0\n";
@@ -152,17 +157,18 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
         // What the picture shows, in words, for the bug report or the test that asked for it.
         std::string shows = "step " + std::to_string(snapshot.step()) + ", status " +
                             (snapshot.status.empty() ? "-" : snapshot.status);
-        if (snapshot.state) shows += snapshot.state->seeker ? ", the seeker in view" : ", the seeker not in view";
+        if (snapshot.state)
+          shows += snapshot.state->seeker ? ", the seeker in view" : ", the seeker not in view";
         if (snapshot.plan) shows += ", the plan of step " + std::to_string(snapshot.plan_step);
-        std::cout << "cdp-client: wrote " << options.screenshot->string() << " (" << fb_w << " x " << fb_h
-                  << ", frame " << frame_index << "): " << shows << "\n";
+        std::cout << "cdp-client: wrote " << options.screenshot->string() << " (" << fb_w << " x "
+                  << fb_h << ", frame " << frame_index << "): " << shows << "\n";
       } catch (const std::exception& e) {
         std::cerr << "cdp-client: " << e.what() << "\n";
         code = 1;
       }
       if (connection && !welcomed) {
-        std::cerr << "cdp-client: no welcome from the server in " << frame_index << " frames: " << snapshot.connection
-                  << "\n";
+        std::cerr << "cdp-client: no welcome from the server in " << frame_index
+                  << " frames: " << snapshot.connection << "\n";
         code = 1;
       }
       break;

@@ -18,9 +18,9 @@ struct AppOptions {
   int width = 1600;
   int height = 900;
   std::optional<std::filesystem::path> screenshot;  // write the last frame here, then exit
-  int frames = 60;                                   // how many frames screenshot mode renders
-  int replay_frame = 0;                              // the replay's first step shown
-  Role replay_role = Role::Inspector;                // whose view the replay shows
+  int frames = 60;                                  // how many frames screenshot mode renders
+  int replay_frame = 0;                             // the replay's first step shown
+  Role replay_role = Role::Inspector;               // whose view the replay shows
 };
 
 // Runs until the window closes (or the screenshot is written); returns the exit code. Exactly

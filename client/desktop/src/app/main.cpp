@@ -1,8 +1,8 @@
 // cdp-client: the desktop client of cdp-server (Dear ImGui, GLFW, OpenGL 3).
 //
-//   cdp-client --connect ws://127.0.0.1:8080/ws --role hider|inspector|spectator [--room R] [--token T]
-//   cdp-client --replay sessions.sqlite --session N [--step K] [--maps DIR] [--role hider]
-//   either with --screenshot FILE.png --frames N: render N frames, write the last, exit.
+//   cdp-client --connect ws://127.0.0.1:8080/ws --role hider|inspector|spectator [--room R]
+//   [--token T] cdp-client --replay sessions.sqlite --session N [--step K] [--maps DIR] [--role
+//   hider] either with --screenshot FILE.png --frames N: render N frames, write the last, exit.
 //
 // main only reads the flags and wires the connection or the replay into the render loop.
 
@@ -29,24 +29,35 @@ int main(int argc, char** argv) {
                       ->check(CLI::Validator(
                           [](std::string& s) {
                             const auto u = parse_ws_url(s);
-                            return std::holds_alternative<std::string>(u) ? std::get<std::string>(u) : std::string();
+                            return std::holds_alternative<std::string>(u) ? std::get<std::string>(u)
+                                                                          : std::string();
                           },
                           "URL"));
-  auto* role = app.add_option("--role", role_name, "hider, inspector or spectator (in replay: whose view)")
-                   ->check(CLI::IsMember({"hider", "inspector", "spectator"}))
-                   ->capture_default_str();
-  auto* room_opt = app.add_option("--room", room, "The room's code (default: the newest the role can join)");
+  auto* role =
+      app.add_option("--role", role_name, "hider, inspector or spectator (in replay: whose view)")
+          ->check(CLI::IsMember({"hider", "inspector", "spectator"}))
+          ->capture_default_str();
+  auto* room_opt =
+      app.add_option("--room", room, "The room's code (default: the newest the role can join)");
   auto* token_opt = app.add_option("--token", token, "The inspector token the server printed");
-  auto* replay = app.add_option("--replay", db, "A session log (SQLite) to replay, no server needed");
-  auto* session_opt = app.add_option("--session", session, "The session to replay (cdp-server export lists them)");
-  auto* step_opt = app.add_option("--step", options.replay_frame, "The replay's step shown first")->check(CLI::NonNegativeNumber);
+  auto* replay =
+      app.add_option("--replay", db, "A session log (SQLite) to replay, no server needed");
+  auto* session_opt =
+      app.add_option("--session", session, "The session to replay (cdp-server export lists them)");
+  auto* step_opt = app.add_option("--step", options.replay_frame, "The replay's step shown first")
+                       ->check(CLI::NonNegativeNumber);
   app.add_option("--maps", maps, "Folder of map files, for replay")->capture_default_str();
-  auto* shot = app.add_option("--screenshot", screenshot, "Render --frames frames, write the last as this PNG, exit");
+  auto* shot = app.add_option("--screenshot", screenshot,
+                              "Render --frames frames, write the last as this PNG, exit");
   app.add_option("--frames", options.frames, "Frames to render before the screenshot")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  app.add_option("--width", options.width, "Window width")->check(CLI::Range(320, 8192))->capture_default_str();
-  app.add_option("--height", options.height, "Window height")->check(CLI::Range(240, 8192))->capture_default_str();
+  app.add_option("--width", options.width, "Window width")
+      ->check(CLI::Range(320, 8192))
+      ->capture_default_str();
+  app.add_option("--height", options.height, "Window height")
+      ->check(CLI::Range(240, 8192))
+      ->capture_default_str();
   connect->excludes(replay);
   replay->excludes(connect);
   session_opt->needs(replay);
@@ -56,7 +67,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (!connect->count() && !replay->count()) {
-    std::cerr << "cdp-client: give --connect ws://HOST:PORT/ws (with --role) or --replay FILE --session N; see --help\n";
+    std::cerr << "cdp-client: give --connect ws://HOST:PORT/ws (with --role) or --replay FILE "
+                 "--session N; see --help\n";
     return 2;
   }
   if (replay->count() && !session) {
@@ -75,13 +87,14 @@ int main(int argc, char** argv) {
     if (replay->count()) {
       const Replay r(db, *session, maps);
       if (options.replay_frame >= r.frame_count()) {
-        std::cerr << "cdp-client: --step " << options.replay_frame << ": session " << *session << " has steps 0 to "
-                  << r.frame_count() - 1 << "\n";
+        std::cerr << "cdp-client: --step " << options.replay_frame << ": session " << *session
+                  << " has steps 0 to " << r.frame_count() - 1 << "\n";
         return 2;
       }
       options.replay_role = *cdp::server::parse_role(role_name);
       if (role->count() && role_name == "spectator") options.replay_role = cdp::server::Role::Hider;
-      if (r.diverged_at()) std::cerr << "cdp-client: the replay diverged from the log at " << r.divergence() << "\n";
+      if (r.diverged_at())
+        std::cerr << "cdp-client: the replay diverged from the log at " << r.divergence() << "\n";
       return run_app(options, nullptr, &r);
     }
     ConnectOptions c;
@@ -90,7 +103,8 @@ int main(int argc, char** argv) {
     c.room = room;
     c.token = token;
     if (c.role == cdp::server::Role::Inspector && !c.token) {
-      std::cerr << "cdp-client: --role inspector needs --token (the inspector token cdp-server printed)\n";
+      std::cerr << "cdp-client: --role inspector needs --token (the inspector token cdp-server "
+                   "printed)\n";
       return 2;
     }
     Connection connection(c);

@@ -19,11 +19,13 @@ std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, cons
   if (columns <= 0) return out;
   out.reserve(static_cast<std::size_t>(columns));
   const double heading = radians(heading_degrees(hider.heading));
-  const double half = radians(std::min(fov.angle_degrees, 179.0)) / 2;  // a screen shows < 180 degrees
+  const double half =
+      radians(std::min(fov.angle_degrees, 179.0)) / 2;  // a screen shows < 180 degrees
   const double ox = hider.cell.col + 0.5;
   const double oy = hider.cell.row + 0.5;
   for (int i = 0; i < columns; ++i) {
-    const double offset = half - (i + 0.5) / columns * 2 * half;  // left of the screen: counter-clockwise
+    const double offset =
+        half - (i + 0.5) / columns * 2 * half;  // left of the screen: counter-clockwise
     const double a = heading + offset;
     const double dx = std::cos(a);
     const double dy = -std::sin(a);  // rows grow downwards
@@ -64,7 +66,8 @@ std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, cons
   return out;
 }
 
-std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target, const FieldOfView& fov) {
+std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target,
+                                        const FieldOfView& fov) {
   const double dx = target.col - hider.cell.col;
   const double dy = -(target.row - hider.cell.row);
   const double dist = std::hypot(dx, dy);

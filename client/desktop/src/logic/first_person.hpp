@@ -15,9 +15,9 @@
 namespace cdp::client {
 
 struct RayHit {
-  bool hit = false;       // a wall or an object within range; else the ray ran out of the cone
-  double distance = 0;    // along the heading (no fish-eye), in cells
-  char symbol = '#';      // what it hit
+  bool hit = false;            // a wall or an object within range; else the ray ran out of the cone
+  double distance = 0;         // along the heading (no fish-eye), in cells
+  char symbol = '#';           // what it hit
   bool vertical_face = false;  // hit a face running north-south (shaded darker)
 };
 
@@ -34,6 +34,7 @@ struct SpritePlace {
   double x = 0.5;
   double distance = 1;
 };
-std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target, const FieldOfView& fov);
+std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target,
+                                        const FieldOfView& fov);
 
 }  // namespace cdp::client

@@ -11,7 +11,8 @@ TreeLayout::TreeLayout(const server::PlanView& plan) {
   for (std::size_t i = 0; i < tree.size(); ++i) {
     chosen_[i] = tree[i].chosen;
     // parse_plan guarantees every parent is an earlier node.
-    if (tree[i].parent >= 0) children_[static_cast<std::size_t>(tree[i].parent)].push_back(static_cast<int>(i));
+    if (tree[i].parent >= 0)
+      children_[static_cast<std::size_t>(tree[i].parent)].push_back(static_cast<int>(i));
   }
   for (auto& c : children_) {
     std::stable_sort(c.begin(), c.end(), [&](int a, int b) {
@@ -27,7 +28,10 @@ TreeLayout::TreeLayout(const server::PlanView& plan) {
     for (;;) {
       int next = -1;
       for (int c : children_[static_cast<std::size_t>(node)])
-        if (chosen_[static_cast<std::size_t>(c)]) { next = c; break; }
+        if (chosen_[static_cast<std::size_t>(c)]) {
+          next = c;
+          break;
+        }
       if (next < 0) break;
       chosen_path_.push_back(next);
       node = next;

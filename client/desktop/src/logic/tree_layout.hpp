@@ -22,7 +22,9 @@ class TreeLayout {
  public:
   explicit TreeLayout(const server::PlanView& plan);
 
-  const std::vector<int>& children(int node) const { return children_[static_cast<std::size_t>(node)]; }
+  const std::vector<int>& children(int node) const {
+    return children_[static_cast<std::size_t>(node)];
+  }
   // The chosen path, root first (the nodes marked chosen, following the first chosen child).
   const std::vector<int>& chosen_path() const { return chosen_path_; }
   int size() const { return static_cast<int>(children_.size()); }

@@ -39,7 +39,7 @@ struct StepHistory {
 struct Snapshot {
   std::uint64_t version = 0;  // grows with every change the network thread applies
   Role role = Role::Spectator;
-  std::string connection;     // "connecting", "connected", "closed: <why>", "replay"
+  std::string connection;  // "connecting", "connected", "closed: <why>", "replay"
   std::string room;
 
   std::optional<MapLayout> map;

@@ -113,7 +113,8 @@ struct Connection::Impl {
     auto& layer = beast::get_lowest_layer(ws);
     layer.expires_after(5s);
     layer.connect(endpoints, ec);
-    if (ec) throw std::runtime_error("cannot connect to " + options.url.text() + ": " + ec.message());
+    if (ec)
+      throw std::runtime_error("cannot connect to " + options.url.text() + ": " + ec.message());
     ws.handshake(options.url.host + ":" + options.url.port, options.url.target, ec);
     if (ec)
       throw std::runtime_error("the WebSocket handshake with " + options.url.text() +
@@ -142,9 +143,8 @@ struct Connection::Impl {
     ws.async_read(buffer, [this](beast::error_code ec, std::size_t) {
       if (ec) {
         open = false;
-        set_connection(ec == websocket::error::closed
-                           ? "closed by the server" + close_reason()
-                           : "closed: " + ec.message());
+        set_connection(ec == websocket::error::closed ? "closed by the server" + close_reason()
+                                                      : "closed: " + ec.message());
         return;
       }
       const std::string text = beast::buffers_to_string(buffer.data());
@@ -155,8 +155,8 @@ struct Connection::Impl {
         if (message) {
           apply_message(snapshot, message.value());
         } else {
-          note_error(snapshot, "a message from the server could not be read: " +
-                                   message.error().message);
+          note_error(snapshot,
+                     "a message from the server could not be read: " + message.error().message);
         }
       }
       read();
@@ -219,8 +219,9 @@ Connection::~Connection() {
 Snapshot Connection::sync(std::vector<Request>& requests) {
   for (Request& r : requests) {
     std::string text = std::visit([](const auto& m) { return server::to_json(m).dump(); }, r);
-    net::post(impl_->ws.get_executor(),
-              [impl = impl_.get(), text = std::move(text)]() mutable { impl->send(std::move(text)); });
+    net::post(impl_->ws.get_executor(), [impl = impl_.get(), text = std::move(text)]() mutable {
+      impl->send(std::move(text));
+    });
     if (const auto* a = std::get_if<server::ActionInput>(&r)) {
       std::lock_guard lock(impl_->mutex);
       impl_->snapshot.action_sent_for_step = a->step;

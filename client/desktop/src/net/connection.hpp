@@ -24,7 +24,8 @@ using Request = std::variant<server::ActionInput, server::Control>;
 struct ConnectOptions {
   WsUrl url;
   Role role = Role::Inspector;
-  std::optional<std::string> room;   // without one: the newest room this role can join (GET /api/rooms)
+  std::optional<std::string>
+      room;  // without one: the newest room this role can join (GET /api/rooms)
   std::optional<std::string> token;  // the inspector's
 };
 

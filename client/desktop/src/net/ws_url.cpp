@@ -20,13 +20,16 @@ std::variant<WsUrl, std::string> parse_ws_url(std::string_view url) {
     return "the URL " + shown + " has user information, which the server does not take";
   if (authority.starts_with("[")) {
     const auto close = authority.find(']');
-    if (close == std::string_view::npos) return "the URL " + shown + " has an unclosed [ in its host";
+    if (close == std::string_view::npos)
+      return "the URL " + shown + " has an unclosed [ in its host";
     u.host = std::string(authority.substr(1, close - 1));
     authority = authority.substr(close + 1);
     if (!authority.empty() && authority.front() != ':')
       return "the URL " + shown + " has something after its host that is not :PORT";
-    if (!authority.empty()) u.port = std::string(authority.substr(1));
-    else u.port = "80";
+    if (!authority.empty())
+      u.port = std::string(authority.substr(1));
+    else
+      u.port = "80";
   } else {
     const auto colon = authority.rfind(':');
     u.host = std::string(authority.substr(0, colon));
@@ -34,7 +37,8 @@ std::variant<WsUrl, std::string> parse_ws_url(std::string_view url) {
   }
   if (u.host.empty()) return "the URL " + shown + " has no host";
   for (char c : u.host) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == ':' || c == '_'))
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == ':' ||
+          c == '_'))
       return "the URL " + shown + " has the character '" + std::string(1, c) + "' in its host";
   }
   if (u.port.empty()) return "the URL " + shown + " has an empty port after ':'";

@@ -37,15 +37,15 @@ void FirstPersonPanel::read_input(Frame& frame, GLFWwindow* window) {
   const Heading h = s.state->hider.heading;
   if (ImGui::IsKeyPressed(GLFW_KEY_TAB, false)) relative = !relative;
   struct Key {
-    int a, b;     // two keys for one move
-    int turn;     // relative: 0 forward, 2 left, -2 right, 4 back, ...
+    int a, b;  // two keys for one move
+    int turn;  // relative: 0 forward, 2 left, -2 right, 4 back, ...
     Action absolute;
   };
   static constexpr Key keys[] = {
-      {GLFW_KEY_W, GLFW_KEY_UP, 0, Action::N},      {GLFW_KEY_S, GLFW_KEY_DOWN, 4, Action::S},
-      {GLFW_KEY_A, GLFW_KEY_LEFT, 2, Action::W},    {GLFW_KEY_D, GLFW_KEY_RIGHT, -2, Action::E},
-      {GLFW_KEY_Q, GLFW_KEY_KP_7, 1, Action::NW},   {GLFW_KEY_E, GLFW_KEY_KP_9, -1, Action::NE},
-      {GLFW_KEY_Z, GLFW_KEY_KP_1, 3, Action::SW},   {GLFW_KEY_C, GLFW_KEY_KP_3, -3, Action::SE},
+      {GLFW_KEY_W, GLFW_KEY_UP, 0, Action::N},    {GLFW_KEY_S, GLFW_KEY_DOWN, 4, Action::S},
+      {GLFW_KEY_A, GLFW_KEY_LEFT, 2, Action::W},  {GLFW_KEY_D, GLFW_KEY_RIGHT, -2, Action::E},
+      {GLFW_KEY_Q, GLFW_KEY_KP_7, 1, Action::NW}, {GLFW_KEY_E, GLFW_KEY_KP_9, -1, Action::NE},
+      {GLFW_KEY_Z, GLFW_KEY_KP_1, 3, Action::SW}, {GLFW_KEY_C, GLFW_KEY_KP_3, -3, Action::SE},
   };
   for (const Key& k : keys) {
     if (ImGui::IsKeyPressed(k.a, false) || ImGui::IsKeyPressed(k.b, false))
@@ -67,9 +67,11 @@ void FirstPersonPanel::read_input(Frame& frame, GLFWwindow* window) {
     GLFWgamepadstate pad;
     if (!glfwJoystickIsGamepad(j) || !glfwGetGamepadState(j, &pad)) continue;
     auto down = [&](int b) { return pad.buttons[b] == GLFW_PRESS; };
-    std::optional<Action> a = action_from_pad(down(GLFW_GAMEPAD_BUTTON_DPAD_UP), down(GLFW_GAMEPAD_BUTTON_DPAD_DOWN),
-                                              down(GLFW_GAMEPAD_BUTTON_DPAD_LEFT), down(GLFW_GAMEPAD_BUTTON_DPAD_RIGHT));
-    if (!a) a = action_from_stick(pad.axes[GLFW_GAMEPAD_AXIS_LEFT_X], pad.axes[GLFW_GAMEPAD_AXIS_LEFT_Y]);
+    std::optional<Action> a =
+        action_from_pad(down(GLFW_GAMEPAD_BUTTON_DPAD_UP), down(GLFW_GAMEPAD_BUTTON_DPAD_DOWN),
+                        down(GLFW_GAMEPAD_BUTTON_DPAD_LEFT), down(GLFW_GAMEPAD_BUTTON_DPAD_RIGHT));
+    if (!a)
+      a = action_from_stick(pad.axes[GLFW_GAMEPAD_AXIS_LEFT_X], pad.axes[GLFW_GAMEPAD_AXIS_LEFT_Y]);
     if (!a && down(GLFW_GAMEPAD_BUTTON_A)) a = Action::Stay;
     if (a && (a != gamepad_held || gamepad_step != s.state->step)) {
       send(frame, *a);
@@ -95,7 +97,8 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
   read_input(frame, window);
   const StateMessage& st = *s.state;
   const FieldOfView& fov = s.map->field_of_view;
-  ImGui::Text("step %d / %d   facing %s   %s", st.step, st.step_limit, std::string(heading_name(st.hider.heading)).c_str(),
+  ImGui::Text("step %d / %d   facing %s   %s", st.step, st.step_limit,
+              std::string(heading_name(st.hider.heading)).c_str(),
               st.seeker ? "THE SEEKER IS IN VIEW" : "the seeker is not in view");
   if (s.your_strategy) {
     ImGui::SameLine();
@@ -111,10 +114,12 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
   dl->PushClipRect(o, ImVec2(o.x + size.x, o.y + size.y), true);
   const float mid = o.y + size.y / 2;
   // Ceiling and floor fade into the dark beyond the cone's range.
-  dl->AddRectFilledMultiColor(o, ImVec2(o.x + size.x, mid), IM_COL32(70, 76, 92, 255), IM_COL32(70, 76, 92, 255),
-                              IM_COL32(12, 12, 16, 255), IM_COL32(12, 12, 16, 255));
-  dl->AddRectFilledMultiColor(ImVec2(o.x, mid), ImVec2(o.x + size.x, o.y + size.y), IM_COL32(12, 12, 12, 255),
-                              IM_COL32(12, 12, 12, 255), IM_COL32(150, 140, 120, 255), IM_COL32(150, 140, 120, 255));
+  dl->AddRectFilledMultiColor(o, ImVec2(o.x + size.x, mid), IM_COL32(70, 76, 92, 255),
+                              IM_COL32(70, 76, 92, 255), IM_COL32(12, 12, 16, 255),
+                              IM_COL32(12, 12, 16, 255));
+  dl->AddRectFilledMultiColor(ImVec2(o.x, mid), ImVec2(o.x + size.x, o.y + size.y),
+                              IM_COL32(12, 12, 12, 255), IM_COL32(12, 12, 12, 255),
+                              IM_COL32(150, 140, 120, 255), IM_COL32(150, 140, 120, 255));
   const int columns = std::clamp(static_cast<int>(size.x / 2), 16, 1024);
   const auto hits = cast_view([&](Cell c) { return s.symbol_at(c); }, st.hider, fov, columns);
   const float col_w = size.x / static_cast<float>(columns);
@@ -123,11 +128,13 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
     const RayHit& h = hits[static_cast<std::size_t>(i)];
     if (!h.hit) continue;
     const float height = std::min(size.y * 4, scale / static_cast<float>(h.distance));
-    const float f = (h.vertical_face ? 0.78f : 1.0f) * (1.0f / (1.0f + 0.18f * static_cast<float>(h.distance)));
+    const float f =
+        (h.vertical_face ? 0.78f : 1.0f) * (1.0f / (1.0f + 0.18f * static_cast<float>(h.distance)));
     // Objects are lower than walls: a desk or a cabinet, not the room's height.
     const float top_share = h.symbol == '#' ? 0.5f : 0.1f;
     const float x0 = o.x + static_cast<float>(i) * col_w;
-    dl->AddRectFilled(ImVec2(x0, mid - height * top_share), ImVec2(x0 + col_w + 0.5f, mid + height * 0.5f),
+    dl->AddRectFilled(ImVec2(x0, mid - height * top_share),
+                      ImVec2(x0 + col_w + 0.5f, mid + height * 0.5f),
                       shade(symbol_colour(h.symbol), f));
   }
   if (st.seeker) {
@@ -137,9 +144,12 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
       const float x = o.x + size.x * static_cast<float>(std::clamp(place_on->x, 0.0, 1.0));
       const float foot = mid + scale * 0.5f / d;
       const float w = height * 0.32f;
-      dl->AddRectFilled(ImVec2(x - w, foot - height * 0.8f), ImVec2(x + w, foot), IM_COL32(200, 40, 40, 255), w * 0.4f);
-      dl->AddCircleFilled(ImVec2(x, foot - height * 0.88f), w * 0.7f, IM_COL32(230, 80, 70, 255), 24);
-      dl->AddText(ImVec2(x - ImGui::CalcTextSize("seeker").x / 2, foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2),
+      dl->AddRectFilled(ImVec2(x - w, foot - height * 0.8f), ImVec2(x + w, foot),
+                        IM_COL32(200, 40, 40, 255), w * 0.4f);
+      dl->AddCircleFilled(ImVec2(x, foot - height * 0.88f), w * 0.7f, IM_COL32(230, 80, 70, 255),
+                          24);
+      dl->AddText(ImVec2(x - ImGui::CalcTextSize("seeker").x / 2,
+                         foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2),
                   IM_COL32(255, 255, 255, 255), "seeker");
     }
   }
@@ -147,19 +157,27 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
   const ImVec2 cc(o.x + size.x - 40, o.y + 40);
   dl->AddCircleFilled(cc, 28, IM_COL32(0, 0, 0, 140), 24);
   const double a = heading_degrees(st.hider.heading) * 3.14159265358979 / 180.0;
-  dl->AddLine(cc, ImVec2(cc.x + 22 * static_cast<float>(std::cos(a)), cc.y - 22 * static_cast<float>(std::sin(a))),
+  dl->AddLine(cc,
+              ImVec2(cc.x + 22 * static_cast<float>(std::cos(a)),
+                     cc.y - 22 * static_cast<float>(std::sin(a))),
               IM_COL32(120, 230, 120, 255), 3);
   dl->AddText(ImVec2(cc.x - 4, cc.y - 27), IM_COL32(255, 255, 255, 255), "N");
   dl->PopClipRect();
   char cone[96];
-  std::snprintf(cone, sizeof cone, "cone %.0f degrees, %.0f cells", fov.angle_degrees, fov.range_cells);
+  std::snprintf(cone, sizeof cone, "cone %.0f degrees, %.0f cells", fov.angle_degrees,
+                fov.range_cells);
   dl->AddText(ImVec2(o.x + 6, o.y + 4), IM_COL32(220, 220, 220, 255), cone);
 
-  const bool waiting = s.step_period_ms == 0 && s.action_sent_for_step == st.step && s.status == "running";
-  ImGui::Text("%s keys: W/up forward, S back, A/D left/right, Q/E/Z/C diagonals, Space stay (Tab: %s)",
-              relative ? "relative" : "map", relative ? "to map directions" : "to relative");
-  ImGui::TextDisabled("keypad 1-9 in map directions, 5 stay; gamepad: stick or d-pad (up is north), A stay.  %s",
-                      s.end ? ("The game ended: " + s.end->outcome).c_str() : waiting ? "Sent; waiting for the step." : "");
+  const bool waiting =
+      s.step_period_ms == 0 && s.action_sent_for_step == st.step && s.status == "running";
+  ImGui::Text(
+      "%s keys: W/up forward, S back, A/D left/right, Q/E/Z/C diagonals, Space stay (Tab: %s)",
+      relative ? "relative" : "map", relative ? "to map directions" : "to relative");
+  ImGui::TextDisabled(
+      "keypad 1-9 in map directions, 5 stay; gamepad: stick or d-pad (up is north), A stay.  %s",
+      s.end     ? ("The game ended: " + s.end->outcome).c_str()
+      : waiting ? "Sent; waiting for the step."
+                : "");
   ImGui::End();
 }
 

@@ -12,7 +12,8 @@ struct GLFWwindow;
 namespace cdp::client {
 
 struct FirstPersonPanel {
-  bool relative = true;  // keys relative to the hider's heading (W forward), else map directions (W north)
+  bool relative =
+      true;  // keys relative to the hider's heading (W forward), else map directions (W north)
   std::optional<Action> gamepad_held;  // the move the stick or pad holds, sent once per step
   int gamepad_step = -1;
   void draw(Frame& frame, GLFWwindow* window, const PanelPlace& place);

@@ -17,7 +17,8 @@ struct Grid2Screen {
   ImVec2 origin;
   float cell = 10;
   ImVec2 centre(const Cell& c) const {
-    return {origin.x + (static_cast<float>(c.col) + 0.5f) * cell, origin.y + (static_cast<float>(c.row) + 0.5f) * cell};
+    return {origin.x + (static_cast<float>(c.col) + 0.5f) * cell,
+            origin.y + (static_cast<float>(c.row) + 0.5f) * cell};
   }
   ImVec2 corner(int row, int col) const {
     return {origin.x + static_cast<float>(col) * cell, origin.y + static_cast<float>(row) * cell};
@@ -29,7 +30,8 @@ ImVec2 heading_vector(Heading h) {
   return {static_cast<float>(std::cos(a)), static_cast<float>(-std::sin(a))};
 }
 
-void draw_cone(ImDrawList* dl, const Grid2Screen& g, const Pose& p, const FieldOfView& fov, ImU32 colour) {
+void draw_cone(ImDrawList* dl, const Grid2Screen& g, const Pose& p, const FieldOfView& fov,
+               ImU32 colour) {
   const double a = heading_degrees(p.heading) * std::numbers::pi / 180.0;
   const double half = std::min(fov.angle_degrees, 360.0) * std::numbers::pi / 360.0;
   const ImVec2 c = g.centre(p.cell);
@@ -40,13 +42,15 @@ void draw_cone(ImDrawList* dl, const Grid2Screen& g, const Pose& p, const FieldO
   dl->PathFillConvex(colour);
 }
 
-void draw_agent(ImDrawList* dl, const Grid2Screen& g, const Pose& p, ImU32 colour, const char* label) {
+void draw_agent(ImDrawList* dl, const Grid2Screen& g, const Pose& p, ImU32 colour,
+                const char* label) {
   const ImVec2 c = g.centre(p.cell);
   const float r = std::max(3.0f, g.cell * 0.42f);
   dl->AddCircleFilled(c, r, colour, 20);
   dl->AddCircle(c, r, IM_COL32(20, 20, 20, 255), 20, 1.5f);
   const ImVec2 v = heading_vector(p.heading);
-  dl->AddLine(c, ImVec2(c.x + v.x * r * 1.6f, c.y + v.y * r * 1.6f), IM_COL32(20, 20, 20, 255), 2.5f);
+  dl->AddLine(c, ImVec2(c.x + v.x * r * 1.6f, c.y + v.y * r * 1.6f), IM_COL32(20, 20, 20, 255),
+              2.5f);
   const ImVec2 ts = ImGui::CalcTextSize(label);
   dl->AddText(ImVec2(c.x - ts.x / 2, c.y - ts.y / 2), IM_COL32(255, 255, 255, 255), label);
 }
@@ -79,8 +83,9 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float legend_h = ImGui::GetTextLineHeightWithSpacing() * 2;
-  const float cell = std::max(2.0f, std::floor(std::min(avail.x / static_cast<float>(map.cols),
-                                                         (avail.y - legend_h) / static_cast<float>(map.rows))));
+  const float cell =
+      std::max(2.0f, std::floor(std::min(avail.x / static_cast<float>(map.cols),
+                                         (avail.y - legend_h) / static_cast<float>(map.rows))));
   Grid2Screen g{ImGui::GetCursorScreenPos(), cell};
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 size(cell * static_cast<float>(map.cols), cell * static_cast<float>(map.rows));
@@ -96,7 +101,8 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
   // The hider's cone as the server sent it (hider, spectator): the cells it sees.
   if (s.state && show_cones) {
     for (const Cell& v : s.state->view)
-      dl->AddRectFilled(g.corner(v.row, v.col), g.corner(v.row + 1, v.col + 1), IM_COL32(80, 200, 120, 90));
+      dl->AddRectFilled(g.corner(v.row, v.col), g.corner(v.row + 1, v.col + 1),
+                        IM_COL32(80, 200, 120, 90));
   }
   // The heatmap.
   if (inspector && show_heatmap && s.cdp) {
@@ -104,10 +110,12 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
     for (const auto& [c, d] : s.cdp->divergence) top = std::max(top, d);
     for (const auto& [c, d] : s.cdp->divergence) {
       const Rgba col = heat_colour(d, top, s.cdp->theta);
-      if (col.a) dl->AddRectFilled(g.corner(c.row, c.col), g.corner(c.row + 1, c.col + 1), pack(col));
+      if (col.a)
+        dl->AddRectFilled(g.corner(c.row, c.col), g.corner(c.row + 1, c.col + 1), pack(col));
     }
     for (const Cell& c : s.cdp->critical)
-      dl->AddRect(g.corner(c.row, c.col), g.corner(c.row + 1, c.col + 1), IM_COL32(120, 0, 0, 255), 0, 0, 1.5f);
+      dl->AddRect(g.corner(c.row, c.col), g.corner(c.row + 1, c.col + 1), IM_COL32(120, 0, 0, 255),
+                  0, 0, 1.5f);
   }
   // Object letters, where the cells are big enough to read them.
   if (cell >= 14 && map.has_layout()) {
@@ -124,15 +132,18 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
   }
   // Grid lines, light, only when the cells are big enough to tell apart.
   if (cell >= 8) {
-    for (int r = 0; r <= map.rows; ++r) dl->AddLine(g.corner(r, 0), g.corner(r, map.cols), IM_COL32(0, 0, 0, 30));
-    for (int c = 0; c <= map.cols; ++c) dl->AddLine(g.corner(0, c), g.corner(map.rows, c), IM_COL32(0, 0, 0, 30));
+    for (int r = 0; r <= map.rows; ++r)
+      dl->AddLine(g.corner(r, 0), g.corner(r, map.cols), IM_COL32(0, 0, 0, 30));
+    for (int c = 0; c <= map.cols; ++c)
+      dl->AddLine(g.corner(0, c), g.corner(map.rows, c), IM_COL32(0, 0, 0, 30));
   }
   // Hiding spots, numbered as the strategies are.
   for (std::size_t i = 0; i < map.hiding_spots.size(); ++i) {
     const ImVec2 c = g.centre(map.hiding_spots[i].cell);
     const bool asked = (s.hider_strategy && *s.hider_strategy == map.hiding_spots[i].name) ||
                        (s.your_strategy && *s.your_strategy == map.hiding_spots[i].name);
-    dl->AddCircleFilled(c, cell * 0.3f, asked ? IM_COL32(255, 215, 0, 255) : IM_COL32(255, 255, 255, 220), 12);
+    dl->AddCircleFilled(c, cell * 0.3f,
+                        asked ? IM_COL32(255, 215, 0, 255) : IM_COL32(255, 255, 255, 220), 12);
     const std::string n = std::to_string(i);
     const ImVec2 ts = ImGui::CalcTextSize(n.c_str());
     dl->AddText(ImVec2(c.x - ts.x / 2, c.y - ts.y / 2), IM_COL32(0, 0, 0, 255), n.c_str());
@@ -157,7 +168,8 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
       for (;;) {
         const auto& n = p.tree[static_cast<std::size_t>(node)];
         seeker_path.push_back(g.centre(n.seeker.cell));
-        if (static_cast<std::size_t>(chosen) < n.hider.size()) hider_path.push_back(g.centre(n.hider[static_cast<std::size_t>(chosen)].cell));
+        if (static_cast<std::size_t>(chosen) < n.hider.size())
+          hider_path.push_back(g.centre(n.hider[static_cast<std::size_t>(chosen)].cell));
         int next = -1;
         for (std::size_t i = 0; i < p.tree.size(); ++i)
           if (p.tree[i].parent == node && p.tree[i].chosen) next = static_cast<int>(i);
@@ -166,10 +178,14 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
       }
       const bool stale = s.plan_step != in.step;
       const int alpha = stale ? 110 : 255;
-      dl->AddPolyline(seeker_path.data(), static_cast<int>(seeker_path.size()), IM_COL32(200, 30, 30, alpha), 0, 3.0f);
-      dl->AddPolyline(hider_path.data(), static_cast<int>(hider_path.size()), IM_COL32(20, 130, 50, alpha), 0, 3.0f);
-      for (const ImVec2& v : seeker_path) dl->AddCircleFilled(v, cell * 0.15f, IM_COL32(200, 30, 30, alpha));
-      for (const ImVec2& v : hider_path) dl->AddCircleFilled(v, cell * 0.15f, IM_COL32(20, 130, 50, alpha));
+      dl->AddPolyline(seeker_path.data(), static_cast<int>(seeker_path.size()),
+                      IM_COL32(200, 30, 30, alpha), 0, 3.0f);
+      dl->AddPolyline(hider_path.data(), static_cast<int>(hider_path.size()),
+                      IM_COL32(20, 130, 50, alpha), 0, 3.0f);
+      for (const ImVec2& v : seeker_path)
+        dl->AddCircleFilled(v, cell * 0.15f, IM_COL32(200, 30, 30, alpha));
+      for (const ImVec2& v : hider_path)
+        dl->AddCircleFilled(v, cell * 0.15f, IM_COL32(20, 130, 50, alpha));
       for (const Cell& c : p.critical_in_radius)
         dl->AddCircle(g.centre(c), cell * 0.45f, IM_COL32(255, 255, 255, alpha), 16, 2.0f);
     }
@@ -182,7 +198,8 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
 
   if (hovered) {
     const ImVec2 m = ImGui::GetMousePos();
-    const Cell c{static_cast<int>((m.y - g.origin.y) / cell), static_cast<int>((m.x - g.origin.x) / cell)};
+    const Cell c{static_cast<int>((m.y - g.origin.y) / cell),
+                 static_cast<int>((m.x - g.origin.x) / cell)};
     if (s.on_map(c)) {
       ImGui::BeginTooltip();
       ImGui::Text("[%d, %d] '%c'", c.row, c.col, s.symbol_at(c));
@@ -190,16 +207,19 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
         if (legend_symbol == s.symbol_at(c)) ImGui::Text("%s", meaning.c_str());
       if (s.cdp) {
         for (const auto& [dc, d] : s.cdp->divergence)
-          if (dc == c) ImGui::Text("strategy divergence %d%s", d, d >= s.cdp->theta ? " (a CDP)" : "");
+          if (dc == c)
+            ImGui::Text("strategy divergence %d%s", d, d >= s.cdp->theta ? " (a CDP)" : "");
       }
       for (std::size_t i = 0; i < map.hiding_spots.size(); ++i)
-        if (map.hiding_spots[i].cell == c) ImGui::Text("spot %zu: %s", i, map.hiding_spots[i].name.c_str());
+        if (map.hiding_spots[i].cell == c)
+          ImGui::Text("spot %zu: %s", i, map.hiding_spots[i].name.c_str());
       ImGui::EndTooltip();
     }
   }
   if (inspector) {
     ImGui::TextDisabled("H hider, S seeker, numbers the hiding spots (gold: the one asked)");
-    ImGui::TextDisabled("heat: strategy divergence, CDPs outlined; red/green: planned seeker / predicted hider");
+    ImGui::TextDisabled(
+        "heat: strategy divergence, CDPs outlined; red/green: planned seeker / predicted hider");
   } else {
     ImGui::TextDisabled("H you, S the seeker (only when you see it); green: your cone");
   }

@@ -38,11 +38,14 @@ bool ReplayPanel::draw(const Replay& replay, double dt, const PanelPlace& place)
     }
     frame = Replay::clamp_frame(frame, replay.frame_count());
     const ReplayStep& st = replay.step(frame);
-    ImGui::Text("step %d: %s%s", st.inspect.step, st.inspect.mode.c_str(), st.plan ? " (plan replayed)" : "");
+    ImGui::Text("step %d: %s%s", st.inspect.step, st.inspect.mode.c_str(),
+                st.plan ? " (plan replayed)" : "");
     if (replay.diverged_at()) {
       ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 140, 80, 255));
-      ImGui::TextWrapped("The replay diverged from the log at %s; from there the log's values are shown, without plans.",
-                         replay.divergence().c_str());
+      ImGui::TextWrapped(
+          "The replay diverged from the log at %s; from there the log's values are shown, without "
+          "plans.",
+          replay.divergence().c_str());
       ImGui::PopStyleColor();
     } else {
       ImGui::TextDisabled("every step replayed as logged (poses, actions, modes, belief)");

@@ -45,12 +45,14 @@ void TimingsPanel::draw(Frame& frame, const PanelPlace& place) {
   std::sort(plan_ms.begin(), plan_ms.end());
   const double median = plan_ms.empty() ? 0 : plan_ms[plan_ms.size() / 2];
   if (s.inspect) {
-    ImGui::Text("step %d: %.2f ms (%s)%s", s.inspect->step, s.inspect->planning_ms, s.inspect->mode.c_str(),
-                s.inspect->overrun ? "  OVERRUN" : "");
+    ImGui::Text("step %d: %.2f ms (%s)%s", s.inspect->step, s.inspect->planning_ms,
+                s.inspect->mode.c_str(), s.inspect->overrun ? "  OVERRUN" : "");
   }
   ImGui::Text("plans: %d, median %.2f ms, worst step %.2f ms", planned, median, worst);
-  ImGui::Text("period %s, overruns %d", s.step_period_ms > 0 ? (std::to_string(s.step_period_ms) + " ms").c_str() : "lock-step",
-              overruns);
+  ImGui::Text(
+      "period %s, overruns %d",
+      s.step_period_ms > 0 ? (std::to_string(s.step_period_ms) + " ms").c_str() : "lock-step",
+      overruns);
   if (s.plan) ImGui::Text("latest plan: %lld search states expanded", s.plan->expanded);
   std::string mode_text;
   for (const auto& [m, count] : modes) mode_text += m + " " + std::to_string(count) + "  ";
@@ -64,7 +66,8 @@ void TimingsPanel::draw(Frame& frame, const PanelPlace& place) {
   dl->AddRectFilled(o, ImVec2(o.x + size.x, o.y + size.y), IM_COL32(30, 30, 36, 255));
   // The x axis grows with the game (at least 20 steps wide), so that a young game is not
   // squeezed into the left edge of a 100-step axis.
-  const int limit = std::max(std::min(20, std::max(1, s.step_limit)), s.history.empty() ? 1 : s.history.back().step);
+  const int limit = std::max(std::min(20, std::max(1, s.step_limit)),
+                             s.history.empty() ? 1 : s.history.back().step);
   // Scaled to the worst step: the period (often 100 times longer) is drawn only when in range.
   const double top = worst * 1.15 + 1e-3;
   const float bar = std::max(1.0f, size.x / static_cast<float>(limit) - 1);
@@ -72,7 +75,8 @@ void TimingsPanel::draw(Frame& frame, const PanelPlace& place) {
     if (h.step == 0) continue;
     const float x = o.x + size.x * static_cast<float>(h.step - 1) / static_cast<float>(limit);
     const float y = o.y + size.y * (1 - static_cast<float>(h.planning_ms / top));
-    dl->AddRectFilled(ImVec2(x, y), ImVec2(x + bar, o.y + size.y), h.overrun ? IM_COL32(255, 40, 40, 255) : mode_colour(h.mode));
+    dl->AddRectFilled(ImVec2(x, y), ImVec2(x + bar, o.y + size.y),
+                      h.overrun ? IM_COL32(255, 40, 40, 255) : mode_colour(h.mode));
   }
   if (s.step_period_ms > 0 && s.step_period_ms <= top) {
     const float y = o.y + size.y * (1 - static_cast<float>(s.step_period_ms / top));
@@ -81,8 +85,8 @@ void TimingsPanel::draw(Frame& frame, const PanelPlace& place) {
   char label[48];
   std::snprintf(label, sizeof label, "%.2f ms", top);
   dl->AddText(ImVec2(o.x + 4, o.y + 2), IM_COL32(200, 200, 200, 255), label);
-  dl->AddText(ImVec2(o.x + 4, o.y + size.y - ImGui::GetTextLineHeight() - 2), IM_COL32(200, 200, 200, 255),
-              "orange plan, blue queue, green explore");
+  dl->AddText(ImVec2(o.x + 4, o.y + size.y - ImGui::GetTextLineHeight() - 2),
+              IM_COL32(200, 200, 200, 255), "orange plan, blue queue, green explore");
   ImGui::End();
 }
 

@@ -35,9 +35,9 @@ class ReplayError : public std::runtime_error {
 SeekerConfig parse_seeker_config(const std::string& config_json);
 
 struct ReplayStep {
-  InspectMessage inspect;       // what the inspector was shown after this step (step 0: the start)
+  InspectMessage inspect;        // what the inspector was shown after this step (step 0: the start)
   std::optional<PlanView> plan;  // the plan behind this step's seeker action, replayed
-  StateMessage state;            // what the hider was shown: its cone's cells, the seeker only in view
+  StateMessage state;  // what the hider was shown: its cone's cells, the seeker only in view
 };
 
 class Replay {
@@ -45,7 +45,8 @@ class Replay {
   // Reads session `session` of the log `db` and replays it on its map, found by name in
   // `maps_dir` (or the logged name as a path). Throws ReplayError: no such file or session, a
   // map that cannot be found or read, bad settings, a logged move that is illegal.
-  Replay(const std::filesystem::path& db, std::int64_t session, const std::filesystem::path& maps_dir);
+  Replay(const std::filesystem::path& db, std::int64_t session,
+         const std::filesystem::path& maps_dir);
 
   // Steps 0 (the start) .. the last logged step.
   int frame_count() const { return static_cast<int>(steps_.size()); }

@@ -16,7 +16,6 @@
 //   uniformly drawn one (the transition becomes (1 - e) I + e/n; the paper's future work).
 
 #include <Eigen/Core>
-
 #include <optional>
 #include <string_view>
 
@@ -41,7 +40,8 @@ class Belief {
   // then, when the hider was observed, the update with the bank's likelihood. `previous` is the
   // hider's pose observed one step before, if it was; the action likelihood needs it and falls
   // back to the state likelihood without it.
-  void step(const PolicyBank& bank, const std::optional<Pose>& observed, const std::optional<Pose>& previous);
+  void step(const PolicyBank& bank, const std::optional<Pose>& observed,
+            const std::optional<Pose>& previous);
 
   // The update alone, from log-likelihoods (one per strategy).
   void update(const Eigen::VectorXd& log_likelihood);

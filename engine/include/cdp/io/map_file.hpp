@@ -43,6 +43,7 @@ std::vector<std::filesystem::path> list_map_files(const std::filesystem::path& d
 
 // A map given on a command line: a path to a file, or the name of a map in `maps_dir`.
 // Throws std::invalid_argument naming the value and the maps that exist.
-std::filesystem::path resolve_map(std::string_view name_or_path, const std::filesystem::path& maps_dir);
+std::filesystem::path resolve_map(std::string_view name_or_path,
+                                  const std::filesystem::path& maps_dir);
 
 }  // namespace cdp

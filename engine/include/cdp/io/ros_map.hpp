@@ -30,7 +30,7 @@ struct RosMapInfo {
   double resolution = 0;        // metres per pixel
   double origin_x = 0;          // the pose of the image's lower-left corner in the map frame
   double origin_y = 0;
-  double origin_yaw = 0;        // radians, counter-clockwise
+  double origin_yaw = 0;  // radians, counter-clockwise
   bool negate = false;
   double occupied_thresh = 0;
   double free_thresh = 0;
@@ -50,7 +50,8 @@ struct RosOccupancy {
   int height = 0;
   std::vector<std::int8_t> data;  // row-major, width * height: -1, or 0..100
   std::int8_t at(int row, int col) const {
-    return data[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(col)];
+    return data[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                static_cast<std::size_t>(col)];
   }
 };
 
@@ -84,8 +85,8 @@ struct RosImportOptions {
 // What an import made, for the command's report and the tests.
 struct RosImport {
   RosOccupancy occupancy;
-  Map map;            // parsed back from `yaml`, so it is exactly what a file would load
-  std::string yaml;   // the map in the project's format
+  Map map;                       // parsed back from `yaml`, so it is exactly what a file would load
+  std::string yaml;              // the map in the project's format
   int region_cells = 0;          // playable cells kept
   int other_regions = 0;         // free regions dropped
   int dropped_cells = 0;         // their cells

@@ -33,7 +33,8 @@ class Rng {
   template <typename T>
   const T& pick(std::span<const T> items) {
     if (items.empty()) throw std::invalid_argument("Rng::pick: no items");
-    return items[static_cast<std::size_t>(uniform_int(0, static_cast<std::int64_t>(items.size()) - 1))];
+    return items[static_cast<std::size_t>(
+        uniform_int(0, static_cast<std::int64_t>(items.size()) - 1))];
   }
 
   // A fresh seed for a sub-generator, so that independent parts of one run stay independent.

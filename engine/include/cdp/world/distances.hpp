@@ -20,7 +20,8 @@ class DistanceTable {
 
   // Distance between two nodes (dense indices), kUnreachable when there is no path.
   std::uint16_t between(int a, int b) const {
-    return table_[static_cast<std::size_t>(a) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(b)];
+    return table_[static_cast<std::size_t>(a) * static_cast<std::size_t>(n_) +
+                  static_cast<std::size_t>(b)];
   }
   int node_count() const { return n_; }
 

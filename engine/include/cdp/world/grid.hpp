@@ -30,8 +30,8 @@ struct Offset {
 };
 
 constexpr Offset heading_offset(Heading h) {
-  constexpr std::array<Offset, kHeadingCount> offsets{{
-      {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}, {1, 1}}};
+  constexpr std::array<Offset, kHeadingCount> offsets{
+      {{0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}, {1, 1}}};
   return offsets[static_cast<std::size_t>(h)];
 }
 constexpr double heading_degrees(Heading h) { return 45.0 * static_cast<int>(h); }
@@ -48,9 +48,9 @@ struct Pose {
 // each adjacent cell from an inhabited cell"; the hider has the same action space.
 enum class Action : std::uint8_t { Stay = 0, E, NE, N, NW, W, SW, S, SE };
 inline constexpr int kActionCount = 9;
-inline constexpr std::array<Action, kActionCount> kAllActions{
-    Action::Stay, Action::E, Action::NE, Action::N, Action::NW,
-    Action::W,    Action::SW, Action::S, Action::SE};
+inline constexpr std::array<Action, kActionCount> kAllActions{Action::Stay, Action::E,  Action::NE,
+                                                              Action::N,    Action::NW, Action::W,
+                                                              Action::SW,   Action::S,  Action::SE};
 
 constexpr bool is_move(Action a) { return a != Action::Stay; }
 constexpr Heading action_heading(Action a) {  // precondition: is_move(a)
@@ -77,7 +77,9 @@ class Grid {
   int size() const { return rows_ * cols_; }
   Connectivity connectivity() const { return connectivity_; }
 
-  bool in_bounds(Cell c) const { return c.row >= 0 && c.row < rows_ && c.col >= 0 && c.col < cols_; }
+  bool in_bounds(Cell c) const {
+    return c.row >= 0 && c.row < rows_ && c.col >= 0 && c.col < cols_;
+  }
   int index(Cell c) const { return c.row * cols_ + c.col; }
   Cell cell(int index) const { return {index / cols_, index % cols_}; }
 

@@ -38,7 +38,7 @@ struct ChosenSpot {
 // still fits `count` spots among the more occluded half of the candidates (among all of them if
 // the half cannot hold them). Returns fewer than `count` only when even a separation of one step
 // cannot fit them.
-std::vector<ChosenSpot> choose_hiding_spots(const World& world, int count, const std::vector<Cell>& avoid,
-                                            int keep_off);
+std::vector<ChosenSpot> choose_hiding_spots(const World& world, int count,
+                                            const std::vector<Cell>& avoid, int keep_off);
 
 }  // namespace cdp

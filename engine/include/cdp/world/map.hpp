@@ -27,8 +27,8 @@ struct FieldOfView {
 struct Map {
   std::string name;
   std::string description;
-  std::string source;          // where it was loaded from, for messages
-  double cell_size_m = 0.3;    // metres per cell, for drawing and for imported maps
+  std::string source;        // where it was loaded from, for messages
+  double cell_size_m = 0.3;  // metres per cell, for drawing and for imported maps
   Grid grid;
   FieldOfView field_of_view;
   std::vector<HidingSpot> hiding_spots;

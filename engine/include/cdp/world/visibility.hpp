@@ -28,12 +28,15 @@ bool in_cone(const Pose& viewer, Cell to, const FieldOfView& fov);
 class NodeSet {
  public:
   NodeSet(const std::uint64_t* words, int size) : words_(words), size_(size) {}
-  bool contains(int node) const { return (words_[static_cast<std::size_t>(node) >> 6] >> (node & 63)) & 1u; }
+  bool contains(int node) const {
+    return (words_[static_cast<std::size_t>(node) >> 6] >> (node & 63)) & 1u;
+  }
   int size() const { return size_; }
   int count() const;
   // ORs this set into a bit vector of at least (size + 63) / 64 words.
   void add_to(std::vector<std::uint64_t>& bits) const {
-    for (std::size_t w = 0; w < (static_cast<std::size_t>(size_) + 63) / 64; ++w) bits[w] |= words_[w];
+    for (std::size_t w = 0; w < (static_cast<std::size_t>(size_) + 63) / 64; ++w)
+      bits[w] |= words_[w];
   }
 
  private:
@@ -59,7 +62,8 @@ class VisibilityTable {
   // All visible sets in one block, a row of words per (node, heading): the planner tests these
   // bits in its inner loop, so they should sit together in memory.
   const std::uint64_t* row(int from, Heading h) const {
-    return &bits_[(static_cast<std::size_t>(from) * kHeadingCount + static_cast<std::size_t>(h)) * words_];
+    return &bits_[(static_cast<std::size_t>(from) * kHeadingCount + static_cast<std::size_t>(h)) *
+                  words_];
   }
   int nodes_ = 0;
   std::size_t words_ = 0;

@@ -42,9 +42,13 @@ class World {
     return neighbor_[static_cast<std::size_t>(node) * kActionCount + static_cast<std::size_t>(a)];
   }
   // All nine of a node's neighbours in action order, -1 where the move is illegal.
-  const int* neighbors(int node) const { return &neighbor_[static_cast<std::size_t>(node) * kActionCount]; }
+  const int* neighbors(int node) const {
+    return &neighbor_[static_cast<std::size_t>(node) * kActionCount];
+  }
   // The legal moves from a node, bit a set when action a is legal (Stay always is).
-  std::uint16_t legal_moves(int node) const { return map_.grid.legal_mask(map_.grid.index(cell_of(node))); }
+  std::uint16_t legal_moves(int node) const {
+    return map_.grid.legal_mask(map_.grid.index(cell_of(node)));
+  }
 
   int distance(Cell a, Cell b) const { return distances_.between(node_of(a), node_of(b)); }
   const DistanceTable& distances() const { return distances_; }

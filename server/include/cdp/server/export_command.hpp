@@ -15,7 +15,7 @@ namespace cdp::server {
 // than csv and jsonl, a database file that does not exist or is not a session log, a session that
 // does not exist, or output that cannot be written. A missing file is never created: a mistyped
 // path must not leave an empty database behind and "succeed" with a header and no rows.
-int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session, const std::string& format,
-                   std::ostream& out);
+int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session,
+                   const std::string& format, std::ostream& out);
 
 }  // namespace cdp::server

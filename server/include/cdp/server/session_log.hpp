@@ -26,33 +26,33 @@ struct sqlite3_stmt;
 namespace cdp::server {
 
 struct SessionInfo {
-  std::string room;                 // the room's code
-  std::string map;                  // the map's name
-  std::string method;               // cdp, distance, random
-  std::string hider_kind;           // "person" or "simulated"
-  std::string strategy_asked;       // the strategy the person is asked to follow (or the simulated one)
-  std::string participant;          // the participant id, as the study designer gave it
-  std::uint64_t seed = 0;           // the seed of the start and of the seeker's random choices
+  std::string room;            // the room's code
+  std::string map;             // the map's name
+  std::string method;          // cdp, distance, random
+  std::string hider_kind;      // "person" or "simulated"
+  std::string strategy_asked;  // the strategy the person is asked to follow (or the simulated one)
+  std::string participant;     // the participant id, as the study designer gave it
+  std::uint64_t seed = 0;      // the seed of the start and of the seeker's random choices
   int step_limit = 100;
-  int step_period_ms = 0;           // 0: lock-step
-  std::string config_json;          // the seeker's settings, as JSON, for exact replay
-  std::string started_at;           // ISO 8601 UTC
+  int step_period_ms = 0;   // 0: lock-step
+  std::string config_json;  // the seeker's settings, as JSON, for exact replay
+  std::string started_at;   // ISO 8601 UTC
 };
 
 struct StepRecord {
-  int step = 0;                      // the step number after this step (1, 2, ...)
+  int step = 0;  // the step number after this step (1, 2, ...)
   // Poses after the step: cell and heading (0..7, counter-clockwise from east).
   int hider_row = 0, hider_col = 0, hider_heading = 0;
   int seeker_row = 0, seeker_col = 0, seeker_heading = 0;
   bool hider_sees_seeker = false;
   bool seeker_sees_hider = false;
-  std::string hider_action;          // the action the hider played this step (action_name())
+  std::string hider_action;  // the action the hider played this step (action_name())
   std::string seeker_action;
-  std::string hider_input;           // what the person sent ("" for a simulated hider or no input)
-  std::string input_received_at;     // ISO 8601 UTC with milliseconds, "" when none
-  std::vector<double> belief;        // after this step's update, one per strategy
-  double planning_ms = 0;            // the seeker's decision time for this step
-  std::string seeker_mode;           // plan, queue, explore, random
+  std::string hider_input;        // what the person sent ("" for a simulated hider or no input)
+  std::string input_received_at;  // ISO 8601 UTC with milliseconds, "" when none
+  std::vector<double> belief;     // after this step's update, one per strategy
+  double planning_ms = 0;         // the seeker's decision time for this step
+  std::string seeker_mode;        // plan, queue, explore, random
 };
 
 class SessionLog {
@@ -73,7 +73,8 @@ class SessionLog {
   // Ends a session: outcome is "caught", "escaped" or "abandoned"; steps is the last step number.
   // Throws std::invalid_argument for another outcome, a negative steps or an unknown session, and
   // std::runtime_error for a session that has already ended (its outcome is kept).
-  void end_session(std::int64_t session, const std::string& outcome, int steps, const std::string& ended_at);
+  void end_session(std::int64_t session, const std::string& outcome, int steps,
+                   const std::string& ended_at);
 
   struct Session {
     std::int64_t id = 0;
@@ -82,7 +83,8 @@ class SessionLog {
     std::optional<std::string> outcome;
     int steps = 0;
   };
-  // All sessions by id; the steps of one in step order (std::invalid_argument if it does not exist).
+  // All sessions by id; the steps of one in step order (std::invalid_argument if it does not
+  // exist).
   std::vector<Session> sessions() const;
   std::vector<StepRecord> steps(std::int64_t session) const;
 
