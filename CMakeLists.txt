@@ -52,6 +52,7 @@ target_include_directories(cdp_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 set(CDP_MAPS_DIR ${CMAKE_SOURCE_DIR}/maps)
 
 add_subdirectory(engine)
+add_subdirectory(session)
 add_subdirectory(server)
 add_subdirectory(client/desktop)
 add_subdirectory(client/web)

@@ -1,22 +1,5 @@
-# The game server: rooms, the authoritative step, HTTP + WebSocket (Boost.Beast), the session log.
-find_package(SQLite3 REQUIRED)
-
-# The session log (SQLite), a library of its own so that tests and the export command use it
-# without the network.
-add_library(cdp_session_log
-  src/session_log.cpp
-  src/export_command.cpp
-)
-target_include_directories(cdp_session_log PUBLIC include)
-target_link_libraries(cdp_session_log PUBLIC SQLite::SQLite3 PRIVATE nlohmann_json::nlohmann_json cdp_warnings)
-
-# The wire protocol (docs/protocol.md): the message structs, their JSON and their parsers, both
-# ways. A library of its own so that the desktop client reads the server's messages with the
-# same definition without linking the network, the rooms or spdlog.
-add_library(cdp_protocol src/protocol.cpp)
-target_include_directories(cdp_protocol PUBLIC include)
-target_link_libraries(cdp_protocol PUBLIC cdp_engine nlohmann_json::nlohmann_json PRIVATE cdp_warnings)
-
+# The game server: rooms, the authoritative step, HTTP + WebSocket (Boost.Beast). The protocol and
+# the session log it writes are the session library's (session/).
 # The server proper (all but main), a library so that the tests run it in-process.
 find_package(Boost 1.74 REQUIRED)
 find_package(spdlog REQUIRED)
@@ -30,8 +13,8 @@ add_library(cdp_server
   src/server.cpp
   src/step_stats.cpp
 )
-target_include_directories(cdp_server PUBLIC include src)
-target_link_libraries(cdp_server PUBLIC cdp_protocol cdp_engine cdp_session_log Boost::headers nlohmann_json::nlohmann_json
+target_include_directories(cdp_server PUBLIC src)
+target_link_libraries(cdp_server PUBLIC cdp_session cdp_engine Boost::headers nlohmann_json::nlohmann_json
                                         spdlog::spdlog Threads::Threads PRIVATE cdp_warnings)
 # GCC 12 at -O2 with the sanitizers reports -Wmaybe-uninitialized inside Beast's HTTP parser
 # (boost::optional in basic_parser.hpp), a false positive in code that is not ours; every user of

@@ -39,7 +39,9 @@ cdp_test(ros_map_test)
 # The command line, as a user meets it: exit codes and messages of cdp-sim.
 add_subdirectory(sim)
 
-# The game server: the session log, and what else the server adds (see server/CMakeLists.txt).
+# The session library: the protocol and the session log (see session/CMakeLists.txt).
+add_subdirectory(session)
+# The game server (see server/CMakeLists.txt).
 add_subdirectory(server)
 add_subdirectory(desktop)
 

@@ -26,7 +26,7 @@ add_library(cdp_client_core
   src/logic/hider_input.cpp
 )
 target_include_directories(cdp_client_core PUBLIC src)
-target_link_libraries(cdp_client_core PUBLIC cdp_protocol cdp_session_log cdp_engine Boost::headers
+target_link_libraries(cdp_client_core PUBLIC cdp_session cdp_engine Boost::headers
                                              nlohmann_json::nlohmann_json Threads::Threads PRIVATE cdp_warnings)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # The same exemption as the server's: GCC 12 with the sanitizers warns inside Beast.

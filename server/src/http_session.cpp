@@ -5,9 +5,9 @@
 #include <boost/beast/websocket.hpp>
 #include <nlohmann/json.hpp>
 
-#include "cdp/server/protocol.hpp"
 #include "room.hpp"
 #include "server_state.hpp"
+#include "session_names.hpp"
 #include "websocket_session.hpp"
 
 namespace cdp::server {

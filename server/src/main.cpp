@@ -15,9 +15,9 @@
 #include <iostream>
 #include <optional>
 
-#include "cdp/server/export_command.hpp"
 #include "room.hpp"
 #include "server.hpp"
+#include "session_names.hpp"
 
 #ifndef CDP_MAPS_DIR
 #define CDP_MAPS_DIR "maps"
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (export_cmd->parsed())
-    return cdp::server::export_command(export_db, export_session, export_format, std::cout);
+    return cdp::session::export_command(export_db, export_session, export_format, std::cout);
 
   spdlog::set_level(spdlog::level::from_str(log_level));
   config.limits.resume_window = std::chrono::seconds(resume_seconds);
@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
                                : std::string("web client: none (no --web-root)\n"))
               << "inspector token: " << server.inspector_token() << "\n";
     if (!open_room.empty()) {
-      cdp::server::RoomRequest request;
+      cdp::session::RoomRequest request;
       request.map = open_room;
       const auto room = server.state().create_room(request);
       if (!room) {

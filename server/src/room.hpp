@@ -36,8 +36,7 @@
 
 #include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
-#include "cdp/server/protocol.hpp"
-#include "cdp/server/session_log.hpp"
+#include "session_names.hpp"
 #include "step_stats.hpp"
 
 namespace cdp::server {

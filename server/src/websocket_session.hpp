@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "cdp/server/protocol.hpp"
+#include "session_names.hpp"
 
 namespace cdp::server {
 

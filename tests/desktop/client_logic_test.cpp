@@ -12,7 +12,7 @@
 #include "cdp/hider/strategy.hpp"
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
-#include "cdp/server/session_log.hpp"
+#include "cdp/session/session_log.hpp"
 #include "logic/first_person.hpp"
 #include "logic/heatmap.hpp"
 #include "logic/hider_input.hpp"
@@ -28,14 +28,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using server::ServerMessage;
+using session::ServerMessage;
 
 std::shared_ptr<const Environment> environment(const std::string& name) {
   return Environment::build(load_map_file(resolve_map(name, CDP_MAPS_DIR)));
 }
 
 ServerMessage parsed(const json& j) {
-  auto p = server::parse_server_message(j.dump());
+  auto p = session::parse_server_message(j.dump());
   if (!p) throw std::runtime_error(p.error().message);
   return p.value();
 }
@@ -44,18 +44,18 @@ ServerMessage parsed(const json& j) {
 
 Snapshot inspector_snapshot(const Environment& env) {
   Snapshot s;
-  server::WelcomeMessage w;
+  session::WelcomeMessage w;
   w.role = Role::Inspector;
   w.room = "ROOM1";
-  w.map = server::map_layout_json(env.world->map());
+  w.map = session::map_layout_json(env.world->map());
   w.status = "running";
   for (const auto& st : env.bank->strategies()) w.strategies.push_back(st.name());
-  EXPECT_FALSE(apply_message(s, parsed(server::to_json(w))));
+  EXPECT_FALSE(apply_message(s, parsed(session::to_json(w))));
   return s;
 }
 
-server::InspectMessage inspect_at(const Environment& env, int step, double first_p) {
-  server::InspectMessage m;
+session::InspectMessage inspect_at(const Environment& env, int step, double first_p) {
+  session::InspectMessage m;
   m.step = step;
   m.hider = {env.world->cell_of(0), Heading::E};
   m.seeker = {env.world->cell_of(1), Heading::W};
@@ -74,7 +74,7 @@ TEST(Snapshot, InspectorHistoryAndLatestPlan) {
   ASSERT_TRUE(s.map);
   EXPECT_EQ(s.map->rows, env->world->grid().rows());
   const auto v0 = s.version;
-  EXPECT_FALSE(apply_message(s, parsed(server::to_json(inspect_at(*env, 0, 0.2)))));
+  EXPECT_FALSE(apply_message(s, parsed(session::to_json(inspect_at(*env, 0, 0.2)))));
   EXPECT_GT(s.version, v0);
 
   RhpPlanner planner(*env->bank, *env->cdp);
@@ -83,9 +83,9 @@ TEST(Snapshot, InspectorHistoryAndLatestPlan) {
   const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
   auto planned = inspect_at(*env, 1, 0.4);
   planned.mode = "plan";
-  planned.plan = server::plan_json(plan, *env->bank);
-  EXPECT_FALSE(apply_message(s, parsed(server::to_json(planned))));
-  EXPECT_FALSE(apply_message(s, parsed(server::to_json(inspect_at(*env, 2, 0.6)))));
+  planned.plan = session::plan_json(plan, *env->bank);
+  EXPECT_FALSE(apply_message(s, parsed(session::to_json(planned))));
+  EXPECT_FALSE(apply_message(s, parsed(session::to_json(inspect_at(*env, 2, 0.6)))));
   ASSERT_EQ(s.history.size(), 3u);
   EXPECT_DOUBLE_EQ(s.history[2].belief[0], 0.6);
   // The latest plan stays shown, with the step it came from.
@@ -94,7 +94,7 @@ TEST(Snapshot, InspectorHistoryAndLatestPlan) {
   EXPECT_EQ(s.plan->tree.size(), plan.tree.size());
   EXPECT_EQ(s.step(), 2);
   // A step seen again (a rejoin) replaces the history's tail instead of doubling it.
-  EXPECT_FALSE(apply_message(s, parsed(server::to_json(inspect_at(*env, 2, 0.7)))));
+  EXPECT_FALSE(apply_message(s, parsed(session::to_json(inspect_at(*env, 2, 0.7)))));
   ASSERT_EQ(s.history.size(), 3u);
   EXPECT_DOUBLE_EQ(s.history[2].belief[0], 0.7);
 }
@@ -105,7 +105,7 @@ TEST(Snapshot, RefusesWhatContradictsTheMap) {
   auto m = inspect_at(*env, 0, 0.5);
   m.seeker.cell = {400, 3};
   const auto before = s.inspect;
-  const auto error = apply_message(s, parsed(server::to_json(m)));
+  const auto error = apply_message(s, parsed(session::to_json(m)));
   ASSERT_TRUE(error);
   EXPECT_NE(error->find("seeker"), std::string::npos) << *error;
   EXPECT_NE(error->find("[400,3]"), std::string::npos) << *error;
@@ -113,52 +113,52 @@ TEST(Snapshot, RefusesWhatContradictsTheMap) {
   ASSERT_EQ(s.errors.size(), 1u);
   m = inspect_at(*env, 0, 0.5);
   m.belief.pop_back();
-  EXPECT_TRUE(apply_message(s, parsed(server::to_json(m))));
+  EXPECT_TRUE(apply_message(s, parsed(session::to_json(m))));
   // A state before any welcome has no map to be drawn on.
   Snapshot fresh;
-  server::StateMessage st;
+  session::StateMessage st;
   st.status = "running";
-  EXPECT_TRUE(apply_message(fresh, parsed(server::to_json(st))));
+  EXPECT_TRUE(apply_message(fresh, parsed(session::to_json(st))));
 }
 
 TEST(Snapshot, HiderRemembersWhatItSawOfAHiddenMap) {
   const auto env = environment("small-dense-room");
   Snapshot s;
-  server::WelcomeMessage w;
+  session::WelcomeMessage w;
   w.role = Role::Hider;
   w.room = "R";
-  w.map = server::map_size_json(env->world->map());
+  w.map = session::map_size_json(env->world->map());
   w.show_map = false;
   w.status = "waiting";
-  ASSERT_FALSE(apply_message(s, parsed(server::to_json(w))));
+  ASSERT_FALSE(apply_message(s, parsed(session::to_json(w))));
   EXPECT_FALSE(s.map->has_layout());
   EXPECT_EQ(s.symbol_at({3, 3}), ' ');
-  server::StateMessage st;
+  session::StateMessage st;
   st.hider = {{3, 4}, Heading::N};
   st.view = {{3, 4}, {2, 4}};
   st.blocked_in_view = std::vector<std::pair<Cell, char>>{{{1, 4}, 'B'}, {{0, 4}, '#'}};
   st.status = "running";
-  ASSERT_FALSE(apply_message(s, parsed(server::to_json(st))));
+  ASSERT_FALSE(apply_message(s, parsed(session::to_json(st))));
   EXPECT_EQ(s.symbol_at({1, 4}), 'B');
   EXPECT_EQ(s.symbol_at({0, 4}), '#');
   EXPECT_EQ(s.symbol_at({2, 4}), ' ');
   EXPECT_FALSE(s.state->seeker);  // nothing the server did not send
   EXPECT_EQ(s.symbol_at({-1, 0}), '#');
-  server::StateMessage later = st;
+  session::StateMessage later = st;
   later.step = 1;
   later.blocked_in_view = std::vector<std::pair<Cell, char>>{};
-  ASSERT_FALSE(apply_message(s, parsed(server::to_json(later))));
+  ASSERT_FALSE(apply_message(s, parsed(session::to_json(later))));
   EXPECT_EQ(s.symbol_at({1, 4}), 'B');  // remembered
 }
 
 TEST(Snapshot, EndAndErrorsAreKept) {
   Snapshot s;
-  ASSERT_FALSE(apply_message(s, parsed(server::end_message("escaped", 100))));
+  ASSERT_FALSE(apply_message(s, parsed(session::end_message("escaped", 100))));
   EXPECT_EQ(s.end->outcome, "escaped");
   EXPECT_EQ(s.status, "ended");
   for (int i = 0; i < 20; ++i)
-    apply_message(s, parsed(server::error_message(server::ErrorCode::OutOfTurn,
-                                                  "late " + std::to_string(i))));
+    apply_message(s, parsed(session::error_message(session::ErrorCode::OutOfTurn,
+                                                   "late " + std::to_string(i))));
   EXPECT_EQ(s.errors.size(), kMaxErrorsKept);
   EXPECT_NE(s.errors.back().find("late 19"), std::string::npos);
   EXPECT_NE(s.errors.back().find("out_of_turn"), std::string::npos);
@@ -166,11 +166,11 @@ TEST(Snapshot, EndAndErrorsAreKept) {
 
 // ---- the tree explorer's outline --------------------------------------------------------------
 
-server::PlanView small_tree() {
+session::PlanView small_tree() {
   // root -> a (chosen, cost 2) -> a1 (chosen) ; root -> b (cost 1) -> b1 ; root -> c (cost 3)
-  server::PlanView p;
+  session::PlanView p;
   auto node = [&](int parent, int depth, double cost, bool chosen) {
-    server::PlanNodeView n;
+    session::PlanNodeView n;
     n.parent = parent;
     n.depth = depth;
     n.cost = cost;
@@ -214,7 +214,7 @@ TEST(TreeLayout, ExpandAndCollapse) {
   // A collapsed parent hides its expanded children.
   EXPECT_EQ(nodes_of(t.rows({2, 3})), (std::vector<int>{0}));
   EXPECT_EQ(t.rows({}).front().expanded, false);
-  EXPECT_TRUE(TreeLayout(server::PlanView{}).rows({0}).empty());
+  EXPECT_TRUE(TreeLayout(session::PlanView{}).rows({0}).empty());
 }
 
 TEST(TreeLayout, ThePlannersTreeHasItsChosenPathToFullDepth) {
@@ -223,7 +223,7 @@ TEST(TreeLayout, ThePlannersTreeHasItsChosenPathToFullDepth) {
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
   const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
-  const auto view = server::parse_plan(server::plan_json(plan, *env->bank));
+  const auto view = session::parse_plan(session::plan_json(plan, *env->bank));
   ASSERT_TRUE(view.ok());
   const TreeLayout t(view.value());
   ASSERT_FALSE(t.chosen_path().empty());
@@ -242,7 +242,7 @@ TEST(WatchView, ShownForCdpWatchOrAPlanWithWatchData) {
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
   Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
-  auto view = [&] { return server::parse_plan(server::plan_json(plan, *env->bank)).value(); };
+  auto view = [&] { return session::parse_plan(session::plan_json(plan, *env->bank)).value(); };
   EXPECT_FALSE(shows_watch(view(), std::string("cdp")));
   EXPECT_FALSE(shows_watch(view(), std::nullopt));
   EXPECT_TRUE(shows_watch(view(), std::string(kWatchMethod)));
@@ -438,7 +438,7 @@ struct LoggedGame {
 
 // Plays one game as a room plays it (the same order of draws from one seeded generator: the
 // start, then the seeker's choices; a simulated hider) and logs it as the room does.
-LoggedGame play_and_log(server::SessionLog& log, const std::string& map, const std::string& method,
+LoggedGame play_and_log(session::SessionLog& log, const std::string& map, const std::string& method,
                         int strategy, std::uint64_t seed, int step_limit) {
   const auto env = environment(map);
   SeekerConfig config;
@@ -447,7 +447,7 @@ LoggedGame play_and_log(server::SessionLog& log, const std::string& map, const s
   Match match = Match::random_start(env->world, rng, step_limit);
   auto seeker = make_seeker(method, *env->bank, *env->cdp, config);
   SimulatedHider hider(env->bank->strategy(strategy));
-  server::SessionInfo info;
+  session::SessionInfo info;
   info.room = "TEST1";
   info.map = map;
   info.method = method;
@@ -463,7 +463,7 @@ LoggedGame play_and_log(server::SessionLog& log, const std::string& map, const s
     const Action s = seeker->act(match.seeker_observation(), rng);
     const Action h = hider.act(match.hider_observation());
     match.step(h, s);
-    server::StepRecord r;
+    session::StepRecord r;
     r.step = match.state().step;
     r.hider_row = match.state().hider.cell.row;
     r.hider_col = match.state().hider.cell.col;
@@ -494,7 +494,7 @@ TEST(Replay, RebuildsTheGameAndItsPlans) {
   const fs::path db = dir.path() / "sessions.sqlite";
   LoggedGame game;
   {
-    server::SessionLog log(db);
+    session::SessionLog log(db);
     play_and_log(log, "small-dense-room", "distance", 1, 11, 60);
     game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
   }
@@ -535,7 +535,7 @@ TEST(Replay, TheHidersViewHoldsOnlyWhatTheHiderWasSent) {
   const fs::path db = dir.path() / "sessions.sqlite";
   LoggedGame game;
   {
-    server::SessionLog log(db);
+    session::SessionLog log(db);
     game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
   }
   const Replay r(db, game.session, CDP_MAPS_DIR);
@@ -578,7 +578,7 @@ TEST(Replay, SaysWhereALogDiffersFromItsReplay) {
   const fs::path db = dir.path() / "sessions.sqlite";
   LoggedGame game;
   {
-    server::SessionLog log(db);
+    session::SessionLog log(db);
     game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
   }
   ASSERT_GE(game.steps, 4);
@@ -611,7 +611,7 @@ TEST(Replay, BadInputNamesWhatIsWrong) {
   };
   EXPECT_NE(message_of(dir.path() / "none.sqlite", 1).find("does not exist"), std::string::npos);
   {
-    server::SessionLog log(db);
+    session::SessionLog log(db);
     play_and_log(log, "small-dense-room", "random", 0, 3, 10);
   }
   const std::string m = message_of(db, 42);

@@ -1,20 +1,18 @@
 # One test file per server source, each added with one line:
 #   cdp_server_test(NAME [LIBRARY...])
-# builds tests/server/NAME.cpp against the session log, and the LIBRARYs given (cdp_server,
+# builds tests/server/NAME.cpp against the session library, and the LIBRARYs given (cdp_server,
 # cdp_engine, ...) for a test that needs more. Each GoogleTest case is its own ctest entry.
 find_package(Threads REQUIRED)
 
 function(cdp_server_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} cdp_session_log nlohmann_json::nlohmann_json Threads::Threads
+  target_link_libraries(${name} PRIVATE ${ARGN} cdp_session nlohmann_json::nlohmann_json Threads::Threads
                                         GTest::gtest_main cdp_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_definitions(${name} PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-cdp_server_test(session_log_test)
-cdp_server_test(protocol_test cdp_server)
 cdp_server_test(http_session_test cdp_server)
 cdp_server_test(websocket_session_test cdp_server)
 cdp_server_test(room_test cdp_server)

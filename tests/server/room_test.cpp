@@ -6,7 +6,7 @@
 #include <set>
 #include <thread>
 
-#include "cdp/server/session_log.hpp"
+#include "cdp/session/session_log.hpp"
 #include "cdp/study/episode.hpp"
 #include "test_server.hpp"
 

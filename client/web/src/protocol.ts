@@ -1,4 +1,4 @@
-// The cdp-server protocol, mirrored from server/include/cdp/server/protocol.hpp (the one
+// The cdp-server protocol, mirrored from session/include/cdp/session/protocol.hpp (the one
 // definition; docs/protocol.md shows every message). Only the shapes the web client reads or
 // writes are typed here; a field the server adds later is ignored, not an error.
 

@@ -91,18 +91,19 @@ int main(int argc, char** argv) {
                   << " has steps 0 to " << r.frame_count() - 1 << "\n";
         return 2;
       }
-      options.replay_role = *cdp::server::parse_role(role_name);
-      if (role->count() && role_name == "spectator") options.replay_role = cdp::server::Role::Hider;
+      options.replay_role = *cdp::session::parse_role(role_name);
+      if (role->count() && role_name == "spectator")
+        options.replay_role = cdp::session::Role::Hider;
       if (r.diverged_at())
         std::cerr << "cdp-client: the replay diverged from the log at " << r.divergence() << "\n";
       return run_app(options, nullptr, &r);
     }
     ConnectOptions c;
     c.url = std::get<WsUrl>(parse_ws_url(url));
-    c.role = *cdp::server::parse_role(role_name);
+    c.role = *cdp::session::parse_role(role_name);
     c.room = room;
     c.token = token;
-    if (c.role == cdp::server::Role::Inspector && !c.token) {
+    if (c.role == cdp::session::Role::Inspector && !c.token) {
       std::cerr << "cdp-client: --role inspector needs --token (the inspector token cdp-server "
                    "printed)\n";
       return 2;

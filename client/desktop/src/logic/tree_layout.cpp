@@ -4,7 +4,7 @@
 
 namespace cdp::client {
 
-TreeLayout::TreeLayout(const server::PlanView& plan) {
+TreeLayout::TreeLayout(const session::PlanView& plan) {
   const auto& tree = plan.tree;
   children_.resize(tree.size());
   chosen_.resize(tree.size());

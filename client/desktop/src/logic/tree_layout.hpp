@@ -6,7 +6,7 @@
 #include <set>
 #include <vector>
 
-#include "cdp/server/protocol.hpp"
+#include "cdp/session/protocol.hpp"
 
 namespace cdp::client {
 
@@ -20,7 +20,7 @@ struct TreeRow {
 
 class TreeLayout {
  public:
-  explicit TreeLayout(const server::PlanView& plan);
+  explicit TreeLayout(const session::PlanView& plan);
 
   const std::vector<int>& children(int node) const {
     return children_[static_cast<std::size_t>(node)];

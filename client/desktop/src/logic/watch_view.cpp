@@ -8,13 +8,13 @@ namespace {
 
 bool has_watch(const CostParts& p) { return p.watch_steps != 0 || p.entropy != 0 || p.intercept; }
 
-bool has_watch(const server::PlanNodeView& n) {
+bool has_watch(const session::PlanNodeView& n) {
   return n.watched || n.entropy_after != 0 || has_watch(n.parts);
 }
 
 }  // namespace
 
-bool shows_watch(const server::PlanView& plan, const std::optional<std::string>& method) {
+bool shows_watch(const session::PlanView& plan, const std::optional<std::string>& method) {
   if (method == kWatchMethod) return true;
   for (const auto& s : plan.strategies)
     if (has_watch(s.parts)) return true;

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "cdp/server/protocol.hpp"
+#include "cdp/session/protocol.hpp"
 
 namespace cdp::client {
 
@@ -14,7 +14,7 @@ inline constexpr const char* kWatchMethod = "cdp-watch";
 
 // The seeker's method is cdp-watch, or some strategy or node of the plan carries watch data (a
 // replayed log names its method; a live page may not know it yet).
-bool shows_watch(const server::PlanView& plan, const std::optional<std::string>& method);
+bool shows_watch(const session::PlanView& plan, const std::optional<std::string>& method);
 
 // Nats with two decimals: "0.69".
 std::string nats_text(double nats);

@@ -52,8 +52,8 @@ void record_history(Snapshot& s, StepHistory h) {
   s.history.push_back(std::move(h));
 }
 
-std::optional<std::string> apply_one(Snapshot& s, const server::WelcomeMessage& w) {
-  const auto layout = server::parse_map_layout(w.map);
+std::optional<std::string> apply_one(Snapshot& s, const session::WelcomeMessage& w) {
+  const auto layout = session::parse_map_layout(w.map);
   if (!layout) return "welcome: " + layout.error().message;
   s.role = w.role;
   s.room = w.room;
@@ -101,7 +101,7 @@ std::optional<std::string> apply_one(Snapshot& s, const InspectMessage& m) {
            " strategies, the welcome named " + std::to_string(s.strategies.size());
   std::optional<PlanView> plan;
   if (!m.plan.is_null()) {
-    auto p = server::parse_plan(m.plan);
+    auto p = session::parse_plan(m.plan);
     if (!p) return "inspect: " + p.error().message;
     if (!p.value().tree.empty() && p.value().tree.front().hider.size() != s.strategies.size())
       return "inspect: the plan predicts " + std::to_string(p.value().tree.front().hider.size()) +
@@ -140,13 +140,13 @@ std::optional<std::string> apply_one(Snapshot& s, const EndMessage& m) {
   return std::nullopt;
 }
 
-std::optional<std::string> apply_one(Snapshot& s, const server::ErrorNotice& m) {
-  s.errors.push_back(std::string(server::error_code_name(m.error.code)) + ": " + m.error.message);
+std::optional<std::string> apply_one(Snapshot& s, const session::ErrorNotice& m) {
+  s.errors.push_back(std::string(session::error_code_name(m.error.code)) + ": " + m.error.message);
   if (s.errors.size() > kMaxErrorsKept) s.errors.erase(s.errors.begin());
   return std::nullopt;
 }
 
-std::optional<std::string> apply_one(Snapshot&, const server::Pong&) { return std::nullopt; }
+std::optional<std::string> apply_one(Snapshot&, const session::Pong&) { return std::nullopt; }
 
 }  // namespace
 

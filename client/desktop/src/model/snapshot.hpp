@@ -13,19 +13,19 @@
 #include <string>
 #include <vector>
 
-#include "cdp/server/protocol.hpp"
+#include "cdp/session/protocol.hpp"
 
 namespace cdp::client {
 
-using server::CdpMapMessage;
-using server::EndMessage;
-using server::InspectMessage;
-using server::MapLayout;
-using server::PlanNodeView;
-using server::PlanView;
-using server::Role;
-using server::ServerMessage;
-using server::StateMessage;
+using session::CdpMapMessage;
+using session::EndMessage;
+using session::InspectMessage;
+using session::MapLayout;
+using session::PlanNodeView;
+using session::PlanView;
+using session::Role;
+using session::ServerMessage;
+using session::StateMessage;
 
 // One step of the inspector's history: enough for the belief chart and the timings panel.
 struct StepHistory {

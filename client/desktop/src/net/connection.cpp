@@ -122,12 +122,12 @@ struct Connection::Impl {
     layer.expires_never();
     ws.set_option(websocket::stream_base::timeout::suggested(beast::role_type::client));
     ws.read_message_max(8 << 20);  // an inspector's first messages carry a whole map
-    server::Hello hello;
+    session::Hello hello;
     hello.role = options.role;
     hello.room = room;
     hello.token = options.token;
     ws.text(true);
-    ws.write(net::buffer(server::to_json(hello).dump()), ec);
+    ws.write(net::buffer(session::to_json(hello).dump()), ec);
     if (ec) throw std::runtime_error("sending hello failed: " + ec.message());
     open = true;
     {
@@ -149,7 +149,7 @@ struct Connection::Impl {
       }
       const std::string text = beast::buffers_to_string(buffer.data());
       buffer.consume(buffer.size());
-      const auto message = server::parse_server_message(text);
+      const auto message = session::parse_server_message(text);
       {
         std::lock_guard lock(mutex);
         if (message) {
@@ -218,11 +218,11 @@ Connection::~Connection() {
 
 Snapshot Connection::sync(std::vector<Request>& requests) {
   for (Request& r : requests) {
-    std::string text = std::visit([](const auto& m) { return server::to_json(m).dump(); }, r);
+    std::string text = std::visit([](const auto& m) { return session::to_json(m).dump(); }, r);
     net::post(impl_->ws.get_executor(), [impl = impl_.get(), text = std::move(text)]() mutable {
       impl->send(std::move(text));
     });
-    if (const auto* a = std::get_if<server::ActionInput>(&r)) {
+    if (const auto* a = std::get_if<session::ActionInput>(&r)) {
       std::lock_guard lock(impl_->mutex);
       impl_->snapshot.action_sent_for_step = a->step;
     }

@@ -19,7 +19,7 @@
 
 namespace cdp::client {
 
-using Request = std::variant<server::ActionInput, server::Control>;
+using Request = std::variant<session::ActionInput, session::Control>;
 
 struct ConnectOptions {
   WsUrl url;

@@ -13,7 +13,7 @@ void ControlsPanel::draw(Frame& frame, const PanelPlace& place) {
   }
   ImGui::TextWrapped("%s", s.connection.c_str());
   ImGui::Text("room %s  as %s", s.room.empty() ? "-" : s.room.c_str(),
-              std::string(server::role_name(s.role)).c_str());
+              std::string(session::role_name(s.role)).c_str());
   if (s.method) {  // the inspector's: the hider is not told which seeker it plays
     ImGui::SameLine();
     ImGui::Text("  method %s", s.method->c_str());
@@ -38,15 +38,15 @@ void ControlsPanel::draw(Frame& frame, const PanelPlace& place) {
     const bool ended = s.status == "ended";
     ImGui::BeginDisabled(ended || s.status == "paused");
     if (ImGui::Button("Pause"))
-      frame.requests.push_back(server::Control{server::ControlCommand::Pause});
+      frame.requests.push_back(session::Control{session::ControlCommand::Pause});
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(ended || s.status != "paused");
     if (ImGui::Button("Step"))
-      frame.requests.push_back(server::Control{server::ControlCommand::Step});
+      frame.requests.push_back(session::Control{session::ControlCommand::Step});
     ImGui::SameLine();
     if (ImGui::Button("Resume"))
-      frame.requests.push_back(server::Control{server::ControlCommand::Resume});
+      frame.requests.push_back(session::Control{session::ControlCommand::Resume});
     ImGui::EndDisabled();
   }
   for (const std::string& e : s.errors) {

@@ -6,7 +6,7 @@
 #include "cdp/game/match.hpp"
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
-#include "cdp/server/session_log.hpp"
+#include "cdp/session/session_log.hpp"
 
 namespace cdp::client {
 
@@ -153,14 +153,14 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   std::error_code ec;
   if (!std::filesystem::is_regular_file(db, ec))
     throw ReplayError("the session log " + db.string() + " does not exist");
-  std::optional<server::SessionLog> log;
+  std::optional<session::SessionLog> log;
   try {
     log.emplace(db);
   } catch (const std::exception& e) {
     throw ReplayError(e.what());
   }
-  std::optional<server::SessionLog::Session> found;
-  std::vector<server::SessionLog::Session> sessions = log->sessions();
+  std::optional<session::SessionLog::Session> found;
+  std::vector<session::SessionLog::Session> sessions = log->sessions();
   for (auto& s : sessions)
     if (s.id == session) found = s;
   if (!found) {
@@ -170,8 +170,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
                       std::to_string(session) +
                       (ids.empty() ? " (it has none)" : " (it has " + ids + ")"));
   }
-  const std::vector<server::StepRecord> records = log->steps(session);
-  const server::SessionInfo& info = found->info;
+  const std::vector<session::StepRecord> records = log->steps(session);
+  const session::SessionInfo& info = found->info;
   outcome_ = found->outcome.value_or("not ended");
   title_ = "session " + std::to_string(session) + ": " + info.map + ", " + info.method + ", " +
            info.hider_kind + " hider" +
@@ -200,7 +200,7 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   base_.role = Role::Inspector;
   base_.connection = "replay of " + db.filename().string();
   base_.room = info.room;
-  const auto layout = server::parse_map_layout(server::map_layout_json(env->world->map()));
+  const auto layout = session::parse_map_layout(session::map_layout_json(env->world->map()));
   if (!layout) throw ReplayError("the map \"" + info.map + "\": " + layout.error().message);
   base_.map = layout.value();
   base_.method = info.method;
@@ -208,8 +208,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   for (const auto& s : env->bank->strategies()) base_.strategies.push_back(s.name());
   base_.step_limit = info.step_limit;
   base_.step_period_ms = info.step_period_ms;
-  const auto cdp = server::parse_server_message(
-      server::cdp_map_message(*env->cdp, *env->world, config.rhp.cdp_radius).dump());
+  const auto cdp = session::parse_server_message(
+      session::cdp_map_message(*env->cdp, *env->world, config.rhp.cdp_radius).dump());
   if (cdp) base_.cdp = std::get<CdpMapMessage>(cdp.value());
   if (found->outcome) base_.end = EndMessage{*found->outcome, found->steps};
 
@@ -250,7 +250,7 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   steps_.push_back(std::move(start));
 
   int expected = 1;
-  for (const server::StepRecord& r : records) {
+  for (const session::StepRecord& r : records) {
     if (r.step != expected)
       throw ReplayError("session " + std::to_string(session) + ": step " + std::to_string(r.step) +
                         " follows step " + std::to_string(expected - 1));
@@ -318,10 +318,10 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
           diverge(r.step,
                   "the replayed belief differs from the logged one by " + std::to_string(worst));
         } else if (const Plan* plan = seeker->last_plan(); plan && mode == "plan") {
-          const auto view = server::parse_plan(server::plan_json(*plan, *env->bank));
+          const auto view = session::parse_plan(session::plan_json(*plan, *env->bank));
           if (view) {
             s.plan = view.value();
-            s.inspect.plan = server::plan_json(*plan, *env->bank);
+            s.inspect.plan = session::plan_json(*plan, *env->bank);
           }
         }
       }

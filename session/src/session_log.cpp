@@ -1,4 +1,4 @@
-#include "cdp/server/session_log.hpp"
+#include "cdp/session/session_log.hpp"
 
 #include <sqlite3.h>
 
@@ -13,7 +13,7 @@
 #include <string_view>
 #include <system_error>
 
-namespace cdp::server {
+namespace cdp::session {
 
 namespace {
 
@@ -746,4 +746,4 @@ void SessionLog::export_jsonl(std::ostream& out, std::optional<std::int64_t> ses
   }
 }
 
-}  // namespace cdp::server
+}  // namespace cdp::session

@@ -37,7 +37,7 @@ class CdpMap;
 struct Plan;
 }  // namespace cdp
 
-namespace cdp::server {
+namespace cdp::session {
 
 inline constexpr int kProtocolVersion = 1;
 
@@ -362,4 +362,4 @@ struct PlanView {
 // deeper than its parent, every node predicting the hider under each strategy.
 Parsed<PlanView> parse_plan(const nlohmann::json& plan) noexcept;
 
-}  // namespace cdp::server
+}  // namespace cdp::session

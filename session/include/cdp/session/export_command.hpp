@@ -8,7 +8,7 @@
 #include <ostream>
 #include <string>
 
-namespace cdp::server {
+namespace cdp::session {
 
 // Writes all sessions' steps, or one session's, as CSV or JSON Lines (SessionLog::export_csv,
 // export_jsonl) and returns the exit code: 0, or 1 with a message on stderr for a format other
@@ -18,4 +18,4 @@ namespace cdp::server {
 int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session,
                    const std::string& format, std::ostream& out);
 
-}  // namespace cdp::server
+}  // namespace cdp::session

@@ -1,4 +1,4 @@
-#include "cdp/server/session_log.hpp"
+#include "cdp/session/session_log.hpp"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -16,14 +16,14 @@
 #include <thread>
 #include <vector>
 
-#include "cdp/server/export_command.hpp"
+#include "cdp/session/export_command.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using cdp::server::SessionInfo;
-using cdp::server::SessionLog;
-using cdp::server::StepRecord;
+using cdp::session::SessionInfo;
+using cdp::session::SessionLog;
+using cdp::session::StepRecord;
 
 // A folder of its own per test (and per process: ctest runs tests in parallel), removed after.
 class SessionLogTest : public ::testing::Test {
@@ -585,7 +585,7 @@ TEST_F(SessionLogTest, ExportCommandOnAMissingDatabaseFails) {
   const fs::path missing = dir_ / "missing.db";
   std::ostringstream out;
   ::testing::internal::CaptureStderr();
-  const int code = cdp::server::export_command(missing, std::nullopt, "csv", out);
+  const int code = cdp::session::export_command(missing, std::nullopt, "csv", out);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(code, 1);
   EXPECT_NE(err.find(missing.string()), std::string::npos) << err;
@@ -602,7 +602,7 @@ TEST_F(SessionLogTest, ExportCommandCodesAndMessages) {
                        const std::string& format, std::string& err) {
     std::ostringstream out;
     ::testing::internal::CaptureStderr();
-    const int code = cdp::server::export_command(db, session, format, out);
+    const int code = cdp::session::export_command(db, session, format, out);
     err = ::testing::internal::GetCapturedStderr();
     return std::make_pair(code, out.str());
   };

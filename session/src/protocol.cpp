@@ -1,4 +1,4 @@
-#include "cdp/server/protocol.hpp"
+#include "cdp/session/protocol.hpp"
 
 #include <array>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "cdp/planning/rhp_planner.hpp"
 #include "cdp/planning/seekers.hpp"
 
-namespace cdp::server {
+namespace cdp::session {
 
 using nlohmann::json;
 
@@ -581,11 +581,11 @@ json to_json(const Control& m) {
 
 json ping_message() { return {{"type", "ping"}}; }
 
-}  // namespace cdp::server
+}  // namespace cdp::session
 
 // ---- the server's messages, read back -------------------------------------------------------
 
-namespace cdp::server {
+namespace cdp::session {
 
 std::optional<ErrorCode> parse_error_code(std::string_view name) {
   for (int i = 0; i <= static_cast<int>(ErrorCode::BadRequest); ++i) {
@@ -1083,4 +1083,4 @@ Parsed<PlanView> parse_plan(const json& plan) noexcept {
   }
 }
 
-}  // namespace cdp::server
+}  // namespace cdp::session

@@ -1,4 +1,4 @@
-#include "cdp/server/export_command.hpp"
+#include "cdp/session/export_command.hpp"
 
 #include <sqlite3.h>
 
@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "cdp/server/session_log.hpp"
+#include "cdp/session/session_log.hpp"
 
-namespace cdp::server {
+namespace cdp::session {
 
 namespace {
 
@@ -79,4 +79,4 @@ int export_command(const std::filesystem::path& db, std::optional<std::int64_t> 
   return 0;
 }
 
-}  // namespace cdp::server
+}  // namespace cdp::session

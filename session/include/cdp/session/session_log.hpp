@@ -23,7 +23,7 @@
 struct sqlite3;
 struct sqlite3_stmt;
 
-namespace cdp::server {
+namespace cdp::session {
 
 struct SessionInfo {
   std::string room;            // the room's code
@@ -113,4 +113,4 @@ class SessionLog {
   sqlite3_stmt* end_session_ = nullptr;
 };
 
-}  // namespace cdp::server
+}  // namespace cdp::session

@@ -1,19 +1,29 @@
 // The protocol's parsers: every client message, every way it can be wrong, and never a throw;
 // the room request's fields; and the shapes of the server's messages.
 
-#include "cdp/server/protocol.hpp"
+#include "cdp/session/protocol.hpp"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 
+#include "cdp/inference/environment.hpp"
+#include "cdp/io/map_file.hpp"
 #include "cdp/planning/rhp_planner.hpp"
-#include "test_server.hpp"
 
-namespace cdp::server {
+namespace cdp::session {
 namespace {
 
 using nlohmann::json;
+
+// The engine's environments, built once per test program.
+std::shared_ptr<const Environment> environment(const std::string& map) {
+  static std::map<std::string, std::shared_ptr<const Environment>> cache;
+  auto& env = cache[map];
+  if (!env)
+    env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/" + map + ".yaml"));
+  return env;
+}
 
 ErrorCode code_of(std::string_view text) {
   const auto p = parse_client_message(text);
@@ -112,7 +122,7 @@ TEST(Protocol, StateShowsTheSeekerOnlyWhenSet) {
 }
 
 TEST(Protocol, MapLayoutUsesTheFileSymbols) {
-  const auto env = test::environment("small-dense-room");
+  const auto env = environment("small-dense-room");
   const json j = map_layout_json(env->world->map());
   ASSERT_EQ(j.at("grid").size(), static_cast<std::size_t>(env->world->grid().rows()));
   EXPECT_EQ(j.at("grid").at(0), "################");
@@ -124,7 +134,7 @@ TEST(Protocol, MapLayoutUsesTheFileSymbols) {
 }
 
 TEST(Protocol, PlanJsonCarriesTheBoundedTree) {
-  const auto env = test::environment("small-dense-room");
+  const auto env = environment("small-dense-room");
   RhpPlanner planner(*env->bank, *env->cdp);
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
@@ -155,7 +165,7 @@ ProtocolError server_error_of(const json& j) {
 }
 
 TEST(ProtocolServerMessages, WelcomeRoundTripsForEachRole) {
-  const auto env = test::environment("small-dense-room");
+  const auto env = environment("small-dense-room");
   WelcomeMessage w;
   w.role = Role::Inspector;
   w.room = "KQWZB";
@@ -198,7 +208,7 @@ TEST(ProtocolServerMessages, WelcomeRoundTripsForEachRole) {
 }
 
 TEST(ProtocolServerMessages, MapLayoutReadsBackTheMap) {
-  const auto env = test::environment("small-dense-room");
+  const auto env = environment("small-dense-room");
   const Map& map = env->world->map();
   const auto l = parse_map_layout(map_layout_json(map));
   ASSERT_TRUE(l.ok()) << l.error().message;
@@ -261,7 +271,7 @@ TEST(ProtocolServerMessages, StateRoundTripsWithAndWithoutTheSeeker) {
 }
 
 TEST(ProtocolServerMessages, InspectRoundTripsWithItsPlan) {
-  const auto env = test::environment("small-dense-room");
+  const auto env = environment("small-dense-room");
   RhpPlanner planner(*env->bank, *env->cdp);
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
@@ -352,7 +362,7 @@ struct WatchedPlan {
 };
 
 WatchedPlan watched_plan() {
-  WatchedPlan w{test::environment("small-dense-room"), {}};
+  WatchedPlan w{environment("small-dense-room"), {}};
   RhpPlanner planner(*w.env->bank, *w.env->cdp);
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(w.env->bank->size(), 1.0 / w.env->bank->size());
@@ -442,7 +452,7 @@ TEST(ProtocolServerMessages, WatchPartsOfTheWrongKindAreRefusedByName) {
 }
 
 TEST(ProtocolServerMessages, CdpMapEndErrorPongRoundTrip) {
-  const auto env = test::environment("small-dense-room");
+  const auto env = environment("small-dense-room");
   const auto m = parse_as<CdpMapMessage>(cdp_map_message(*env->cdp, *env->world, 8));
   EXPECT_EQ(m.theta, env->cdp->theta());
   EXPECT_EQ(m.radius, 8);
@@ -527,4 +537,4 @@ TEST(ProtocolServerMessages, BadServerMessagesNameWhatIsWrong) {
 }
 
 }  // namespace
-}  // namespace cdp::server
+}  // namespace cdp::session
