@@ -20,7 +20,8 @@ add_custom_command(
   COMMENT "Installing the web client's npm packages"
   VERBATIM)
 
-file(GLOB WEB_SOURCES CONFIGURE_DEPENDS ${WEB_DIR}/src/*.ts ${WEB_DIR}/src/*.css)
+# Recursive: the inspector's panels are in src/inspect/.
+file(GLOB_RECURSE WEB_SOURCES CONFIGURE_DEPENDS ${WEB_DIR}/src/*.ts ${WEB_DIR}/src/*.css)
 set(WEB_PAGES ${WEB_DIR}/index.html ${WEB_DIR}/play/index.html ${WEB_DIR}/inspect/index.html)
 add_custom_command(
   OUTPUT ${WEB_OUT}/index.html
