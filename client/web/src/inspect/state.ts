@@ -1,0 +1,78 @@
+// What the inspector knows of its room, from the server's messages. The page owns the one
+// RoomState and records each message into it here; the panels are handed it to draw from and
+// never change it, so that what a panel shows follows from the messages alone.
+
+import { GridModel } from "../grid";
+import type { CdpMapMessage, Inspect, Plan, Welcome } from "../protocol";
+
+export interface BeliefSample {
+  step: number;
+  p: number[]; // in the belief's order
+}
+
+export interface Timing {
+  step: number;
+  ms: number;
+  overrun: boolean;
+}
+
+export interface PlanAt {
+  step: number;
+  plan: Plan;
+}
+
+export interface RoomState {
+  welcome: Welcome | null;
+  grid: GridModel | null;
+  cdp: CdpMapMessage | null;
+  latest: Inspect | null;
+  // The latest plan and the step it was made at: while the seeker plays its queue or explores,
+  // the map and the tree keep showing the plan it follows.
+  lastPlan: PlanAt | null;
+  history: BeliefSample[];
+  timings: Timing[];
+}
+
+// What the panels draw from: the room once its welcome, and so its map, has arrived. Read-only:
+// only the functions below change the room.
+export interface Room {
+  readonly welcome: Welcome;
+  readonly grid: GridModel;
+  readonly cdp: CdpMapMessage | null;
+  readonly latest: Inspect | null;
+  readonly lastPlan: PlanAt | null;
+  readonly history: readonly BeliefSample[];
+  readonly timings: readonly Timing[];
+}
+
+export function emptyRoom(): RoomState {
+  return { welcome: null, grid: null, cdp: null, latest: null, lastPlan: null, history: [], timings: [] };
+}
+
+export function isReady(s: RoomState): s is RoomState & Room {
+  return s.welcome !== null && s.grid !== null;
+}
+
+export function recordWelcome(s: RoomState, msg: Welcome): void {
+  s.welcome = msg;
+  s.grid = new GridModel(msg.map);
+}
+
+// One belief sample and one timing per step: pausing and resuming report the same step again.
+// The "start" report has no decision behind it, so no timing.
+export function recordInspect(s: RoomState, m: Inspect): void {
+  s.latest = m;
+  if (m.plan) s.lastPlan = { step: m.step, plan: m.plan };
+  const h = s.history;
+  if (h.length === 0 || h[h.length - 1].step !== m.step) h.push({ step: m.step, p: m.belief.map((b) => b.p) });
+  const t = s.timings;
+  if (m.mode !== "start" && (t.length === 0 || t[t.length - 1].step !== m.step))
+    t.push({ step: m.step, ms: m.planning_ms, overrun: m.overrun });
+}
+
+// Another room from the login form: its histories start empty. The rest is replaced as the new
+// room's messages arrive.
+export function restartHistory(s: RoomState): void {
+  s.history.length = 0;
+  s.timings.length = 0;
+}
