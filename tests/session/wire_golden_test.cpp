@@ -1,0 +1,127 @@
+// The messages on the wire, held to files: a change to the protocol's structs or their JSON that
+// changes a byte of what a client receives fails here, and must then be versioned
+// (kProtocolVersion) and written in docs/protocol.md. After a deliberate change, run the test
+// with CDP_UPDATE_GOLDEN=1 to rewrite the files, and read their diff.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "cdp/inference/environment.hpp"
+#include "cdp/io/map_file.hpp"
+#include "cdp/planning/rhp_planner.hpp"
+#include "cdp/session/protocol.hpp"
+
+namespace cdp::session {
+namespace {
+
+using nlohmann::json;
+
+std::shared_ptr<const Environment> environment(const std::string& map) {
+  static std::map<std::string, std::shared_ptr<const Environment>> cache;
+  auto& env = cache[map];
+  if (!env)
+    env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/" + map + ".yaml"));
+  return env;
+}
+
+// Compares `message` with the file tests/session/golden/NAME.json, one JSON document pretty
+// printed; rewrites the file instead when CDP_UPDATE_GOLDEN is set.
+void expect_golden(const std::string& name, const json& message) {
+  const std::string file = std::string(CDP_GOLDEN_DIR) + "/" + name + ".json";
+  const std::string text = message.dump(1) + "\n";
+  if (std::getenv("CDP_UPDATE_GOLDEN")) {
+    std::ofstream(file) << text;
+    return;
+  }
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file << " is missing; run with CDP_UPDATE_GOLDEN=1 to write it";
+  std::stringstream want;
+  want << in.rdbuf();
+  EXPECT_EQ(text, want.str()) << "the wire form of " << name << " changed";
+}
+
+WelcomeMessage welcome_on(const std::string& map, Role role, bool layout) {
+  const auto env = environment(map);
+  WelcomeMessage w;
+  w.role = role;
+  w.room = "KQWZ";
+  w.map = layout ? map_layout_json(env->world->map()) : map_size_json(env->world->map());
+  w.show_map = layout;
+  w.step_limit = 100;
+  w.status = "waiting";
+  if (role == Role::Inspector) {
+    w.method = "cdp";
+    w.hider_strategy = env->bank->strategy(1).name();
+    for (const auto& s : env->bank->strategies()) w.strategies.push_back(s.name());
+  } else {
+    w.your_strategy = env->bank->strategy(1).name();
+    w.resume_token = "0123456789abcdef";
+  }
+  return w;
+}
+
+TEST(WireGolden, WelcomeWithTheLayout) {
+  expect_golden("welcome-inspector-crossroad",
+                to_json(welcome_on("crossroad", Role::Inspector, true)));
+}
+
+TEST(WireGolden, WelcomeWithTheSizeOnly) {
+  expect_golden("welcome-hider-crossroad-no-layout",
+                to_json(welcome_on("crossroad", Role::Hider, false)));
+}
+
+InspectMessage planned_inspect(const std::string& map, bool watch) {
+  const auto env = environment(map);
+  RhpConfig config;
+  config.watch = watch;
+  RhpPlanner planner(*env->bank, *env->cdp, config);
+  Eigen::VectorXd belief = Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
+  belief(0) *= 3;
+  belief /= belief.sum();
+  const Pose seeker{{12, 12}, Heading::N};
+  const Pose hider{{9, 9}, Heading::S};
+  const Plan plan = planner.search_merged(seeker, hider, belief);
+  InspectMessage m;
+  m.step = 7;
+  m.hider = hider;
+  m.seeker = seeker;
+  m.seeker_sees_hider = true;
+  m.hider_action = Action::N;
+  m.seeker_action = plan.action;
+  m.hider_input = "N";
+  for (int i = 0; i < env->bank->size(); ++i)
+    m.belief.emplace_back(env->bank->strategy(i).name(), belief(i));
+  m.mode = "plan";
+  m.planning_ms = 0.25;
+  m.plan = plan_json(plan, *env->bank);
+  m.status = "running";
+  return m;
+}
+
+TEST(WireGolden, InspectWithThePlan) {
+  expect_golden("inspect-small-dense-room", to_json(planned_inspect("small-dense-room", false)));
+}
+
+TEST(WireGolden, InspectWithTheWatchPlan) {
+  expect_golden("inspect-small-dense-room-watch",
+                to_json(planned_inspect("small-dense-room", true)));
+}
+
+TEST(WireGolden, StateWithoutTheLayout) {
+  StateMessage m;
+  m.step = 3;
+  m.hider = {{4, 5}, Heading::NE};
+  m.view = {{4, 5}, {3, 6}};
+  m.blocked_in_view = std::vector<std::pair<Cell, char>>{{{2, 7}, '#'}, {{3, 8}, 'B'}};
+  m.seeker = Pose{{3, 6}, Heading::SW};
+  m.status = "running";
+  expect_golden("state-no-layout", to_json(m));
+}
+
+}  // namespace
+}  // namespace cdp::session
