@@ -8,6 +8,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "cdp/session/role_views.hpp"
 #include "server_state.hpp"
 #include "websocket_session.hpp"
 
@@ -144,7 +145,7 @@ WelcomeMessage Room::welcome_for(Role role) const {
   w.room = setup_.code;
   const Map& map = env_->world->map();
   const bool layout = role == Role::Inspector || setup_.request.show_map;
-  w.map = layout ? map_layout_json(map) : map_size_json(map);
+  w.map = map_layout(map, layout);
   w.show_map = layout;
   const std::optional<std::string> asked =
       setup_.strategy >= 0
@@ -166,36 +167,9 @@ WelcomeMessage Room::welcome_for(Role role) const {
 }
 
 StateMessage Room::state_message() const {
-  const World& world = *env_->world;
-  StateMessage m;
-  m.step = match_.state().step;
-  m.step_limit = match_.step_limit();
-  m.hider = match_.state().hider;
-  const HiderObservation obs = match_.hider_observation();
-  m.seeker = obs.seeker;  // the engine's rule: only when in the hider's cone
-  const NodeSet seen = world.visibility().visible(world.node_of(m.hider.cell), m.hider.heading);
-  for (int n = 0; n < world.node_count(); ++n) {
-    if (seen.contains(n)) m.view.push_back(world.cell_of(n));
-  }
-  if (!setup_.request.show_map) {
-    // The faces of walls and objects the hider sees: static layout, nothing of the seeker.
-    const Map& map = world.map();
-    const int range = static_cast<int>(std::ceil(map.field_of_view.range_cells));
-    std::vector<std::pair<Cell, char>> blocked;
-    for (int r = m.hider.cell.row - range; r <= m.hider.cell.row + range; ++r) {
-      for (int c = m.hider.cell.col - range; c <= m.hider.cell.col + range; ++c) {
-        const Cell cell{r, c};
-        if (!world.grid().in_bounds(cell) || !world.grid().blocked(cell)) continue;
-        if (in_cone(m.hider, cell, map.field_of_view) &&
-            line_of_sight(world.grid(), m.hider.cell, cell)) {
-          blocked.emplace_back(cell, map_symbol(map, cell));
-        }
-      }
-    }
-    m.blocked_in_view = std::move(blocked);
-  }
-  m.status = std::string(status_name(status_));
-  return m;
+  const MatchState& s = match_.state();
+  return session::hider_state(*env_->world, s.hider, s.seeker, s.step, match_.step_limit(),
+                              setup_.request.show_map, std::string(status_name(status_)));
 }
 
 InspectMessage Room::inspect_message(const std::optional<Action>& hider_action,
@@ -452,7 +426,7 @@ void Room::begin_cycle() {
     d.mode = std::string(self->seeker_->last_mode());
     d.belief = belief_of(*self->seeker_);
     const Plan* plan = self->seeker_->last_plan();
-    d.plan = plan && d.mode == "plan" ? plan_json(*plan, *self->env_->bank) : json(nullptr);
+    if (plan && d.mode == "plan") d.plan = plan_view(*plan, *self->env_->bank);
     net::post(self->strand_,
               [self, d = std::move(d)]() mutable { self->on_decision(std::move(d)); });
   });

@@ -109,7 +109,7 @@ class Room : public std::enable_shared_from_this<Room> {
     double planning_ms = 0;
     std::string mode;
     std::vector<double> belief;
-    nlohmann::json plan;  // plan_json or null
+    std::optional<PlanView> plan;  // when the seeker planned
   };
   struct Input {  // the person's latest action for the current step
     Action action = Action::Stay;
@@ -170,7 +170,7 @@ class Room : public std::enable_shared_from_this<Room> {
   std::vector<double> last_belief_;
   double last_planning_ms_ = 0;
   std::string last_mode_ = "start";
-  nlohmann::json last_plan_;
+  std::optional<PlanView> last_plan_;
   std::optional<Action> last_hider_action_;  // the latest step's, for broadcast_status
   std::optional<Action> last_seeker_action_;
   std::optional<std::string> last_hider_input_;

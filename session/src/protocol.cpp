@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "cdp/inference/cdp_map.hpp"
 #include "cdp/inference/policy_bank.hpp"
@@ -383,40 +384,58 @@ json fov_json(const FieldOfView& f) {
 
 }  // namespace
 
-json map_size_json(const Map& map) {
-  return {{"name", map.name},
-          {"rows", map.grid.rows()},
-          {"cols", map.grid.cols()},
-          {"cell_size", map.cell_size_m},
-          {"connectivity", static_cast<int>(map.grid.connectivity())},
-          {"field_of_view", fov_json(map.field_of_view)}};
-}
-
-json map_layout_json(const Map& map) {
-  json j = map_size_json(map);
-  json rows = json::array();
+MapLayout map_layout(const Map& map, bool with_layout) {
+  MapLayout l;
+  l.name = map.name;
+  l.rows = map.grid.rows();
+  l.cols = map.grid.cols();
+  l.cell_size = map.cell_size_m;
+  l.connectivity = static_cast<int>(map.grid.connectivity());
+  l.field_of_view = map.field_of_view;
+  if (!with_layout) return l;
   for (int r = 0; r < map.grid.rows(); ++r) {
     std::string line;
     for (int c = 0; c < map.grid.cols(); ++c) line += map_symbol(map, {r, c});
-    rows.push_back(line);
+    l.grid.push_back(std::move(line));
   }
-  j["grid"] = std::move(rows);
-  json legend = {{".", "floor"}, {"#", "wall"}};
-  json objects = json::array();
+  // The legend in the order, and with the one meaning per symbol, that its JSON object has, so
+  // that a layout read back from the wire equals the one sent.
+  std::map<std::string, std::string> legend = {{".", "floor"}, {"#", "wall"}};
   const auto& names = map.grid.object_names();
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string symbol(1, i < map.object_symbols.size() ? map.object_symbols[i] : 'O');
-    legend[symbol] = names[i];
-    json cells = json::array();
-    for (const Cell& c : map.grid.object_cells(names[i])) cells.push_back(cell_json(c));
-    objects.push_back({{"name", names[i]}, {"symbol", symbol}, {"cells", std::move(cells)}});
+    const char symbol = i < map.object_symbols.size() ? map.object_symbols[i] : 'O';
+    legend[std::string(1, symbol)] = names[i];
+    l.objects.push_back({names[i], symbol, map.grid.object_cells(names[i])});
   }
+  for (const auto& [symbol, meaning] : legend) l.legend.emplace_back(symbol[0], meaning);
+  for (const auto& s : map.hiding_spots) l.hiding_spots.push_back({s.name, s.cell, s.object});
+  return l;
+}
+
+json to_json(const MapLayout& m) {
+  json j = {{"name", m.name},
+            {"rows", m.rows},
+            {"cols", m.cols},
+            {"cell_size", m.cell_size},
+            {"connectivity", m.connectivity},
+            {"field_of_view", fov_json(m.field_of_view)}};
+  if (!m.has_layout()) return j;
+  j["grid"] = m.grid;
+  json legend = json::object();
+  // Later entries win, as a JSON object keeps one value per key.
+  for (const auto& [symbol, meaning] : m.legend) legend[std::string(1, symbol)] = meaning;
   j["legend"] = std::move(legend);
+  json objects = json::array();
+  for (const auto& o : m.objects) {
+    json cells = json::array();
+    for (const Cell& c : o.cells) cells.push_back(cell_json(c));
+    objects.push_back(
+        {{"name", o.name}, {"symbol", std::string(1, o.symbol)}, {"cells", std::move(cells)}});
+  }
   j["objects"] = std::move(objects);
   json spots = json::array();
-  for (const auto& s : map.hiding_spots) {
+  for (const auto& s : m.hiding_spots)
     spots.push_back({{"name", s.name}, {"cell", cell_json(s.cell)}, {"object", s.object}});
-  }
   j["hiding_spots"] = std::move(spots);
   return j;
 }
@@ -426,7 +445,7 @@ json to_json(const WelcomeMessage& m) {
             {"version", kProtocolVersion},
             {"role", std::string(role_name(m.role))},
             {"room", m.room},
-            {"map", m.map},
+            {"map", to_json(m.map)},
             {"show_map", m.show_map},
             {"step_limit", m.step_limit},
             {"step_period_ms", m.step_period_ms},
@@ -472,7 +491,7 @@ json to_json(const InspectMessage& m) {
             {"mode", m.mode},
             {"planning_ms", m.planning_ms},
             {"overrun", m.overrun},
-            {"plan", m.plan},
+            {"plan", m.plan ? to_json(*m.plan) : json(nullptr)},
             {"status", m.status}};
   if (m.hider_action) j["hider_action"] = std::string(action_name(*m.hider_action));
   if (m.seeker_action) j["seeker_action"] = std::string(action_name(*m.seeker_action));
@@ -480,55 +499,81 @@ json to_json(const InspectMessage& m) {
   return j;
 }
 
-json plan_json(const Plan& plan, const PolicyBank& bank) {
-  const World& world = bank.world();
+PlanView plan_view(const Plan& plan, const PolicyBank& bank) {
   auto strategy_name = [&](int i) {
     return i >= 0 && i < bank.size() ? bank.strategy(i).name() : std::string("?");
   };
-  auto actions_json = [](const std::vector<Action>& actions) {
-    json a = json::array();
-    for (Action x : actions) a.push_back(std::string(action_name(x)));
-    return a;
-  };
-  auto parts_json = [](const CostParts& p) {
-    return json{
-        {"cdp_distance", p.cdp_distance}, {"task", p.task},       {"cone_steps", p.cone_steps},
-        {"end_depth", p.end_depth},       {"caught", p.caught},   {"value", p.value},
-        {"watch_steps", p.watch_steps},   {"entropy", p.entropy}, {"intercept", p.intercept}};
-  };
-  json strategies = json::array();
+  PlanView v;
+  v.action = plan.action;
+  v.strategy = strategy_name(plan.strategy);
+  v.cost = plan.cost;
+  v.queue = plan.queue;
   for (std::size_t i = 0; i < plan.strategies.size(); ++i) {
     const auto& s = plan.strategies[i];
-    strategies.push_back({{"strategy", strategy_name(static_cast<int>(i))},
+    v.strategies.push_back({strategy_name(static_cast<int>(i)), s.cost, s.parts, s.actions});
+  }
+  for (const PlanNode& n : plan.tree) {
+    v.tree.push_back({n.parent, n.depth, n.action, n.seeker, n.hider, n.parts, n.cost, n.chosen,
+                      n.watched, n.entropy_after});
+  }
+  for (int node : plan.critical_in_radius)
+    v.critical_in_radius.push_back(bank.world().cell_of(node));
+  v.expanded = plan.expanded;
+  return v;
+}
+
+namespace {
+
+json actions_json(const std::vector<Action>& actions) {
+  json a = json::array();
+  for (Action x : actions) a.push_back(std::string(action_name(x)));
+  return a;
+}
+
+json parts_json(const CostParts& p) {
+  return json{
+      {"cdp_distance", p.cdp_distance}, {"task", p.task},       {"cone_steps", p.cone_steps},
+      {"end_depth", p.end_depth},       {"caught", p.caught},   {"value", p.value},
+      {"watch_steps", p.watch_steps},   {"entropy", p.entropy}, {"intercept", p.intercept}};
+}
+
+json node_json(const PlanNodeView& n) {
+  json hider = json::array();
+  for (const Pose& p : n.hider) hider.push_back(pose_json(p));
+  return {{"parent", n.parent},
+          {"depth", n.depth},
+          {"action", std::string(action_name(n.action))},
+          {"seeker", pose_json(n.seeker)},
+          {"hider", std::move(hider)},
+          {"parts", parts_json(n.parts)},
+          {"cost", n.cost},
+          {"chosen", n.chosen},
+          {"watched", n.watched},
+          {"entropy_after", n.entropy_after}};
+}
+
+}  // namespace
+
+json to_json(const PlanView& p) {
+  json strategies = json::array();
+  for (const auto& s : p.strategies) {
+    strategies.push_back({{"strategy", s.strategy},
                           {"cost", s.cost},
                           {"parts", parts_json(s.parts)},
                           {"actions", actions_json(s.actions)}});
   }
   json tree = json::array();
-  for (const PlanNode& n : plan.tree) {
-    json hider = json::array();
-    for (const Pose& p : n.hider) hider.push_back(pose_json(p));
-    tree.push_back({{"parent", n.parent},
-                    {"depth", n.depth},
-                    {"action", std::string(action_name(n.action))},
-                    {"seeker", pose_json(n.seeker)},
-                    {"hider", std::move(hider)},
-                    {"parts", parts_json(n.parts)},
-                    {"cost", n.cost},
-                    {"chosen", n.chosen},
-                    {"watched", n.watched},
-                    {"entropy_after", n.entropy_after}});
-  }
+  for (const PlanNodeView& n : p.tree) tree.push_back(node_json(n));
   json critical = json::array();
-  for (int node : plan.critical_in_radius) critical.push_back(cell_json(world.cell_of(node)));
-  return {{"action", std::string(action_name(plan.action))},
-          {"strategy", strategy_name(plan.strategy)},
-          {"cost", plan.cost},
-          {"queue", actions_json(plan.queue)},
+  for (const Cell& c : p.critical_in_radius) critical.push_back(cell_json(c));
+  return {{"action", std::string(action_name(p.action))},
+          {"strategy", p.strategy},
+          {"cost", p.cost},
+          {"queue", actions_json(p.queue)},
           {"strategies", std::move(strategies)},
           {"tree", std::move(tree)},
           {"critical_in_radius", std::move(critical)},
-          {"expanded", plan.expanded}};
+          {"expanded", p.expanded}};
 }
 
 json cdp_map_message(const CdpMap& cdp, const World& world, int radius) {
@@ -932,8 +977,7 @@ WelcomeMessage read_welcome(const json& obj) {
   w.role = *r;
   w.room = string_field(obj, "", "room");
   w.resume_token = optional_string(obj, "", "resume_token");
-  w.map = field(obj, "", "map");
-  read_map_layout(w.map);  // checked here; the client reads it typed with parse_map_layout
+  w.map = read_map_layout(field(obj, "", "map"));
   w.show_map = bool_field(obj, "", "show_map");
   w.your_strategy = optional_string(obj, "", "your_strategy");
   w.hider_strategy = optional_string(obj, "", "hider_strategy");
@@ -995,8 +1039,8 @@ InspectMessage read_inspect(const json& obj) {
   m.mode = string_field(obj, "", "mode");
   m.planning_ms = number_field(obj, "", "planning_ms");
   m.overrun = bool_field(obj, "", "overrun");
-  m.plan = field(obj, "", "plan");
-  if (!m.plan.is_null()) read_plan(m.plan);  // checked; read typed with parse_plan
+  const json& plan = field(obj, "", "plan");
+  if (!plan.is_null()) m.plan = read_plan(plan);
   m.status = status_field(obj);
   return m;
 }

@@ -47,7 +47,7 @@ Snapshot inspector_snapshot(const Environment& env) {
   session::WelcomeMessage w;
   w.role = Role::Inspector;
   w.room = "ROOM1";
-  w.map = session::map_layout_json(env.world->map());
+  w.map = session::map_layout(env.world->map());
   w.status = "running";
   for (const auto& st : env.bank->strategies()) w.strategies.push_back(st.name());
   EXPECT_FALSE(apply_message(s, parsed(session::to_json(w))));
@@ -64,7 +64,6 @@ session::InspectMessage inspect_at(const Environment& env, int step, double firs
     m.belief.emplace_back(env.bank->strategy(i).name(), i == 0 ? first_p : (1 - first_p) / (n - 1));
   m.mode = "explore";
   m.status = "running";
-  m.plan = nullptr;
   return m;
 }
 
@@ -83,7 +82,7 @@ TEST(Snapshot, InspectorHistoryAndLatestPlan) {
   const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
   auto planned = inspect_at(*env, 1, 0.4);
   planned.mode = "plan";
-  planned.plan = session::plan_json(plan, *env->bank);
+  planned.plan = session::plan_view(plan, *env->bank);
   EXPECT_FALSE(apply_message(s, parsed(session::to_json(planned))));
   EXPECT_FALSE(apply_message(s, parsed(session::to_json(inspect_at(*env, 2, 0.6)))));
   ASSERT_EQ(s.history.size(), 3u);
@@ -127,7 +126,7 @@ TEST(Snapshot, HiderRemembersWhatItSawOfAHiddenMap) {
   session::WelcomeMessage w;
   w.role = Role::Hider;
   w.room = "R";
-  w.map = session::map_size_json(env->world->map());
+  w.map = session::map_layout(env->world->map(), false);
   w.show_map = false;
   w.status = "waiting";
   ASSERT_FALSE(apply_message(s, parsed(session::to_json(w))));
@@ -223,7 +222,7 @@ TEST(TreeLayout, ThePlannersTreeHasItsChosenPathToFullDepth) {
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
   const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
-  const auto view = session::parse_plan(session::plan_json(plan, *env->bank));
+  const auto view = session::parse_plan(session::to_json(session::plan_view(plan, *env->bank)));
   ASSERT_TRUE(view.ok());
   const TreeLayout t(view.value());
   ASSERT_FALSE(t.chosen_path().empty());
@@ -242,7 +241,7 @@ TEST(WatchView, ShownForCdpWatchOrAPlanWithWatchData) {
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
   Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
-  auto view = [&] { return session::parse_plan(session::plan_json(plan, *env->bank)).value(); };
+  auto view = [&] { return session::plan_view(plan, *env->bank); };
   EXPECT_FALSE(shows_watch(view(), std::string("cdp")));
   EXPECT_FALSE(shows_watch(view(), std::nullopt));
   EXPECT_TRUE(shows_watch(view(), std::string(kWatchMethod)));

@@ -14,5 +14,6 @@ endfunction()
 
 cdp_session_test(protocol_test)
 cdp_session_test(session_log_test)
+cdp_session_test(role_views_test)
 cdp_session_test(wire_golden_test)
 target_compile_definitions(wire_golden_test PRIVATE CDP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -123,7 +123,7 @@ TEST(Protocol, StateShowsTheSeekerOnlyWhenSet) {
 
 TEST(Protocol, MapLayoutUsesTheFileSymbols) {
   const auto env = environment("small-dense-room");
-  const json j = map_layout_json(env->world->map());
+  const json j = to_json(map_layout(env->world->map()));
   ASSERT_EQ(j.at("grid").size(), static_cast<std::size_t>(env->world->grid().rows()));
   EXPECT_EQ(j.at("grid").at(0), "################");
   EXPECT_EQ(j.at("grid").at(1).get<std::string>().substr(0, 7),
@@ -139,7 +139,7 @@ TEST(Protocol, PlanJsonCarriesTheBoundedTree) {
   const Eigen::VectorXd belief =
       Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
   const Plan plan = planner.search_merged({{12, 12}, Heading::N}, {{9, 9}, Heading::S}, belief);
-  const json j = plan_json(plan, *env->bank);
+  const json j = to_json(plan_view(plan, *env->bank));
   EXPECT_EQ(j.at("tree").size(), plan.tree.size());
   EXPECT_LE(j.at("tree").size(), 21u);
   EXPECT_EQ(j.at("strategies").size(), static_cast<std::size_t>(env->bank->size()));
@@ -169,7 +169,7 @@ TEST(ProtocolServerMessages, WelcomeRoundTripsForEachRole) {
   WelcomeMessage w;
   w.role = Role::Inspector;
   w.room = "KQWZB";
-  w.map = map_layout_json(env->world->map());
+  w.map = map_layout(env->world->map());
   w.show_map = true;
   w.hider_strategy = "behind-cabinet";
   w.method = "cdp";
@@ -194,7 +194,7 @@ TEST(ProtocolServerMessages, WelcomeRoundTripsForEachRole) {
   WelcomeMessage h;
   h.role = Role::Hider;
   h.room = "ABCDE";
-  h.map = map_size_json(env->world->map());
+  h.map = map_layout(env->world->map(), false);
   h.show_map = false;
   h.your_strategy = "behind-desk";
   h.resume_token = "9b1c";
@@ -210,7 +210,7 @@ TEST(ProtocolServerMessages, WelcomeRoundTripsForEachRole) {
 TEST(ProtocolServerMessages, MapLayoutReadsBackTheMap) {
   const auto env = environment("small-dense-room");
   const Map& map = env->world->map();
-  const auto l = parse_map_layout(map_layout_json(map));
+  const auto l = parse_map_layout(to_json(map_layout(map)));
   ASSERT_TRUE(l.ok()) << l.error().message;
   EXPECT_EQ(l.value().name, map.name);
   EXPECT_EQ(l.value().rows, map.grid.rows());
@@ -232,17 +232,17 @@ TEST(ProtocolServerMessages, MapLayoutReadsBackTheMap) {
   }
   EXPECT_EQ(l.value().objects.size(), map.grid.object_names().size());
 
-  const auto size_only = parse_map_layout(map_size_json(map));
+  const auto size_only = parse_map_layout(to_json(map_layout(map, false)));
   ASSERT_TRUE(size_only.ok());
   EXPECT_FALSE(size_only.value().has_layout());
 
-  json bad = map_layout_json(map);
+  json bad = to_json(map_layout(map));
   bad["grid"][3] = "#..";
   EXPECT_NE(parse_map_layout(bad).error().message.find("map.grid[3]"), std::string::npos);
-  bad = map_layout_json(map);
+  bad = to_json(map_layout(map));
   bad["grid"][2] = std::string(static_cast<std::size_t>(map.grid.cols()), '?');
   EXPECT_NE(parse_map_layout(bad).error().message.find("legend"), std::string::npos);
-  bad = map_layout_json(map);
+  bad = to_json(map_layout(map));
   bad["hiding_spots"][0]["cell"] = json::array({999, 1});
   EXPECT_NE(parse_map_layout(bad).error().message.find("map.hiding_spots[0].cell"),
             std::string::npos);
@@ -291,7 +291,7 @@ TEST(ProtocolServerMessages, InspectRoundTripsWithItsPlan) {
   m.mode = "plan";
   m.planning_ms = 1.75;
   m.overrun = true;
-  m.plan = plan_json(plan, *env->bank);
+  m.plan = plan_view(plan, *env->bank);
   m.status = "running";
   const auto r = parse_as<InspectMessage>(to_json(m));
   EXPECT_EQ(r.step, 5);
@@ -307,9 +307,8 @@ TEST(ProtocolServerMessages, InspectRoundTripsWithItsPlan) {
   EXPECT_TRUE(r.overrun);
   EXPECT_EQ(r.plan, m.plan);
 
-  const auto v = parse_plan(r.plan);
-  ASSERT_TRUE(v.ok()) << v.error().message;
-  const PlanView& p = v.value();
+  ASSERT_TRUE(r.plan);
+  const PlanView& p = *r.plan;
   EXPECT_EQ(p.action, plan.action);
   EXPECT_EQ(p.strategy, env->bank->strategy(plan.strategy).name());
   EXPECT_DOUBLE_EQ(p.cost, plan.cost);
@@ -341,11 +340,11 @@ TEST(ProtocolServerMessages, InspectRoundTripsWithItsPlan) {
     EXPECT_EQ(p.critical_in_radius[i], env->world->cell_of(plan.critical_in_radius[i]));
 
   // A tree whose node names a later parent, or a missing hider pose, is refused by name.
-  json bad = m.plan;
+  json bad = to_json(*m.plan);
   ASSERT_GE(bad["tree"].size(), 2u);
   bad["tree"][1]["parent"] = 5;
   EXPECT_NE(parse_plan(bad).error().message.find("plan.tree[1].parent"), std::string::npos);
-  bad = m.plan;
+  bad = to_json(*m.plan);
   bad["tree"][1]["hider"].erase(0);
   EXPECT_NE(parse_plan(bad).error().message.find("plan.tree[1].hider"), std::string::npos);
   json inspect = to_json(m);
@@ -382,7 +381,7 @@ WatchedPlan watched_plan() {
 
 TEST(ProtocolServerMessages, PlanCarriesTheWatchParts) {
   const WatchedPlan w = watched_plan();
-  const auto v = parse_plan(plan_json(w.plan, *w.env->bank));
+  const auto v = parse_plan(to_json(plan_view(w.plan, *w.env->bank)));
   ASSERT_TRUE(v.ok()) << v.error().message;
   const PlanView& p = v.value();
   EXPECT_EQ(p.strategies.at(0).parts.watch_steps, 2);
@@ -401,7 +400,7 @@ TEST(ProtocolServerMessages, PlanCarriesTheWatchParts) {
 TEST(ProtocolServerMessages, PlanWithoutTheWatchPartsReadsAsTheDefaults) {
   // As logged before the cdp-watch seeker: none of its fields.
   const WatchedPlan w = watched_plan();
-  json j = plan_json(w.plan, *w.env->bank);
+  json j = to_json(plan_view(w.plan, *w.env->bank));
   auto strip_parts = [](json& parts) {
     for (const char* key : {"watch_steps", "entropy", "intercept"}) parts.erase(key);
   };
@@ -429,7 +428,7 @@ TEST(ProtocolServerMessages, PlanWithoutTheWatchPartsReadsAsTheDefaults) {
 
 TEST(ProtocolServerMessages, WatchPartsOfTheWrongKindAreRefusedByName) {
   const WatchedPlan w = watched_plan();
-  const json good = plan_json(w.plan, *w.env->bank);
+  const json good = to_json(plan_view(w.plan, *w.env->bank));
   auto error_of = [&](const std::function<void(json&)>& spoil) {
     json bad = good;
     spoil(bad);
@@ -523,8 +522,9 @@ TEST(ProtocolServerMessages, BadServerMessagesNameWhatIsWrong) {
   EXPECT_NE(server_error_of(j).message.find("status"), std::string::npos);
   WelcomeMessage w;
   w.status = "waiting";
-  w.map = json{{"name", "m"}};
-  EXPECT_NE(server_error_of(to_json(w)).message.find("map.rows"), std::string::npos);
+  j = to_json(w);
+  j["map"] = json{{"name", "m"}};
+  EXPECT_NE(server_error_of(j).message.find("map.rows"), std::string::npos);
   j = to_json(w);
   j["version"] = 2;
   EXPECT_NE(server_error_of(j).message.find("version"), std::string::npos);

@@ -50,7 +50,7 @@ WelcomeMessage welcome_on(const std::string& map, Role role, bool layout) {
   WelcomeMessage w;
   w.role = role;
   w.room = "KQWZ";
-  w.map = layout ? map_layout_json(env->world->map()) : map_size_json(env->world->map());
+  w.map = map_layout(env->world->map(), layout);
   w.show_map = layout;
   w.step_limit = 100;
   w.status = "waiting";
@@ -98,7 +98,7 @@ InspectMessage planned_inspect(const std::string& map, bool watch) {
     m.belief.emplace_back(env->bank->strategy(i).name(), belief(i));
   m.mode = "plan";
   m.planning_ms = 0.25;
-  m.plan = plan_json(plan, *env->bank);
+  m.plan = plan_view(plan, *env->bank);
   m.status = "running";
   return m;
 }

@@ -53,11 +53,9 @@ void record_history(Snapshot& s, StepHistory h) {
 }
 
 std::optional<std::string> apply_one(Snapshot& s, const session::WelcomeMessage& w) {
-  const auto layout = session::parse_map_layout(w.map);
-  if (!layout) return "welcome: " + layout.error().message;
   s.role = w.role;
   s.room = w.room;
-  s.map = layout.value();
+  s.map = w.map;
   s.your_strategy = w.your_strategy;
   s.hider_strategy = w.hider_strategy;
   s.method = w.method;
@@ -99,15 +97,9 @@ std::optional<std::string> apply_one(Snapshot& s, const InspectMessage& m) {
   if (!s.strategies.empty() && !m.belief.empty() && m.belief.size() != s.strategies.size())
     return "inspect: the belief has " + std::to_string(m.belief.size()) +
            " strategies, the welcome named " + std::to_string(s.strategies.size());
-  std::optional<PlanView> plan;
-  if (!m.plan.is_null()) {
-    auto p = session::parse_plan(m.plan);
-    if (!p) return "inspect: " + p.error().message;
-    if (!p.value().tree.empty() && p.value().tree.front().hider.size() != s.strategies.size())
-      return "inspect: the plan predicts " + std::to_string(p.value().tree.front().hider.size()) +
-             " strategies, the welcome named " + std::to_string(s.strategies.size());
-    plan = std::move(p.value());
-  }
+  if (m.plan && !m.plan->tree.empty() && m.plan->tree.front().hider.size() != s.strategies.size())
+    return "inspect: the plan predicts " + std::to_string(m.plan->tree.front().hider.size()) +
+           " strategies, the welcome named " + std::to_string(s.strategies.size());
   StepHistory h;
   h.step = m.step;
   for (const auto& [name, p] : m.belief) h.belief.push_back(p);
@@ -115,8 +107,8 @@ std::optional<std::string> apply_one(Snapshot& s, const InspectMessage& m) {
   h.mode = m.mode;
   h.overrun = m.overrun;
   record_history(s, std::move(h));
-  if (plan) {
-    s.plan = std::move(plan);
+  if (m.plan) {
+    s.plan = m.plan;
     s.plan_step = m.step;
   }
   s.inspect = m;

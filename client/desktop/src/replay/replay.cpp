@@ -6,6 +6,7 @@
 #include "cdp/game/match.hpp"
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
+#include "cdp/session/role_views.hpp"
 #include "cdp/session/session_log.hpp"
 
 namespace cdp::client {
@@ -74,20 +75,11 @@ std::optional<Action> logged_action(const std::string& name, const std::string& 
   return a;
 }
 
-// What the server sent the hider after a step (Room::state_message, with the layout shown): the
-// playable cells of its cone and the seeker's pose only when the engine says the hider sees it.
-StateMessage hider_state(const World& world, const Pose& hider, const Pose& seeker, int step,
-                         int step_limit, const std::string& status) {
-  StateMessage m;
-  m.step = step;
-  m.step_limit = step_limit;
-  m.hider = hider;
-  const NodeSet seen = world.visibility().visible(world.node_of(hider.cell), hider.heading);
-  for (int n = 0; n < world.node_count(); ++n)
-    if (seen.contains(n)) m.view.push_back(world.cell_of(n));
-  if (world.sees(hider, seeker.cell)) m.seeker = seeker;
-  m.status = status;
-  return m;
+// What the server sent the hider at that step, by the one rule (role_views.hpp). The log does
+// not say whether the room hid the layout; the replay shows it (the researcher may see it).
+StateMessage hider_view(const World& world, const InspectMessage& step, int step_limit) {
+  return session::hider_state(world, step.hider, step.seeker, step.step, step_limit, true,
+                              step.status);
 }
 
 }  // namespace
@@ -200,9 +192,7 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   base_.role = Role::Inspector;
   base_.connection = "replay of " + db.filename().string();
   base_.room = info.room;
-  const auto layout = session::parse_map_layout(session::map_layout_json(env->world->map()));
-  if (!layout) throw ReplayError("the map \"" + info.map + "\": " + layout.error().message);
-  base_.map = layout.value();
+  base_.map = session::map_layout(env->world->map());
   base_.method = info.method;
   if (!info.strategy_asked.empty()) base_.hider_strategy = info.strategy_asked;
   for (const auto& s : env->bank->strategies()) base_.strategies.push_back(s.name());
@@ -244,9 +234,7 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   start.inspect.belief = belief_of();
   start.inspect.mode = "start";
   start.inspect.status = records.empty() ? "waiting" : "running";
-  start.inspect.plan = nullptr;
-  start.state = hider_state(*env->world, start.inspect.hider, start.inspect.seeker, 0,
-                            info.step_limit, start.inspect.status);
+  start.state = hider_view(*env->world, start.inspect, info.step_limit);
   steps_.push_back(std::move(start));
 
   int expected = 1;
@@ -286,10 +274,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
     s.inspect.mode = r.seeker_mode;
     s.inspect.planning_ms = r.planning_ms;
     s.inspect.overrun = info.step_period_ms > 0 && r.planning_ms > info.step_period_ms;
-    s.inspect.plan = nullptr;
     s.inspect.status = (found->outcome && r.step == found->steps) ? "ended" : "running";
-    s.state =
-        hider_state(*env->world, hider, seeker_pose, r.step, info.step_limit, s.inspect.status);
+    s.state = hider_view(*env->world, s.inspect, info.step_limit);
     if (s.state.seeker.has_value() != r.hider_sees_seeker)
       diverge(r.step, "the log says the hider " +
                           std::string(r.hider_sees_seeker ? "saw" : "did not see") +
@@ -318,11 +304,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
           diverge(r.step,
                   "the replayed belief differs from the logged one by " + std::to_string(worst));
         } else if (const Plan* plan = seeker->last_plan(); plan && mode == "plan") {
-          const auto view = session::parse_plan(session::plan_json(*plan, *env->bank));
-          if (view) {
-            s.plan = view.value();
-            s.inspect.plan = session::plan_json(*plan, *env->bank);
-          }
+          s.plan = session::plan_view(*plan, *env->bank);
+          s.inspect.plan = s.plan;
         }
       }
     }

@@ -22,6 +22,7 @@ struct HidingSpot {
 struct FieldOfView {
   double angle_degrees = 90.0;  // the full opening angle, 0 < angle <= 360
   double range_cells = 8.0;     // Euclidean, centre to centre
+  friend bool operator==(const FieldOfView&, const FieldOfView&) = default;
 };
 
 struct Map {

@@ -28,13 +28,13 @@
 #include <vector>
 
 #include "cdp/game/match.hpp"
-#include "cdp/planning/rhp_planner.hpp"
+#include "cdp/planning/plan.hpp"
 #include "cdp/world/map.hpp"
 
 namespace cdp {
 class PolicyBank;
 class CdpMap;
-struct Plan;
+class World;
 }  // namespace cdp
 
 namespace cdp::session {
@@ -184,20 +184,89 @@ nlohmann::json pose_json(const Pose& p);
 // [3,7]
 nlohmann::json cell_json(const Cell& c);
 
-// The static layout of a map: what the hider may know before it plays (when show_map is set).
-// grid: one string a row in the file's symbols ('.' floor, '#' wall, each object's symbol);
-// legend: symbol -> "floor", "wall" or the object's name.
-nlohmann::json map_layout_json(const Map& map);
-// Only the size and the field of view, for a hider that may not see the layout.
-nlohmann::json map_size_json(const Map& map);
+// A welcome's "map": the size and field of view always; the layout (grid, legend, objects,
+// hiding spots) only when the receiver may see it (has_layout()). The static layout is what the
+// hider may know before it plays (when show_map is set): grid is one string a row in the map
+// file's symbols ('.' floor, '#' wall, each object's symbol), legend maps symbol -> "floor",
+// "wall" or the object's name.
+struct MapLayout {
+  struct Object {
+    std::string name;
+    char symbol = 'O';
+    std::vector<Cell> cells;
+    friend bool operator==(const Object&, const Object&) = default;
+  };
+  struct Spot {
+    std::string name;
+    Cell cell;
+    std::string object;
+    friend bool operator==(const Spot&, const Spot&) = default;
+  };
+  std::string name;
+  int rows = 0;
+  int cols = 0;
+  double cell_size = 0;
+  int connectivity = 8;
+  FieldOfView field_of_view;
+  std::vector<std::string> grid;  // rows x cols symbols; empty without the layout
+  std::vector<std::pair<char, std::string>> legend;
+  std::vector<Object> objects;
+  std::vector<Spot> hiding_spots;
+
+  bool has_layout() const { return !grid.empty(); }
+  friend bool operator==(const MapLayout&, const MapLayout&) = default;
+};
+// The map as a welcome carries it: with the layout, or only the size and the field of view (for a
+// hider that may not see the layout).
+MapLayout map_layout(const Map& map, bool with_layout = true);
+nlohmann::json to_json(const MapLayout& m);
 // A cell's symbol in the map file's terms: '.' floor, '#' wall, or the object's symbol.
 char map_symbol(const Map& map, Cell c);
+
+// A plan as the inspector is sent it (plan_view): the planner's Plan with strategies named as in
+// the bank and CDP nodes as cells.
+struct PlanStrategyView {
+  std::string strategy;
+  double cost = 0;
+  CostParts parts;
+  std::vector<Action> actions;
+  friend bool operator==(const PlanStrategyView&, const PlanStrategyView&) = default;
+};
+struct PlanNodeView {
+  int parent = -1;  // an earlier node's index, -1 for the root (node 0)
+  int depth = 0;
+  Action action = Action::Stay;
+  Pose seeker;
+  std::vector<Pose> hider;  // predicted under each strategy, in the bank's order
+  CostParts parts;
+  double cost = 0;
+  bool chosen = false;
+  // cdp-watch's predicted observation here (PlanNode); false and 0 in logs from before it.
+  bool watched = false;      // the seeker sees the hider while the hider does not see it
+  double entropy_after = 0;  // the belief's entropy in nats after that observation
+  friend bool operator==(const PlanNodeView&, const PlanNodeView&) = default;
+};
+struct PlanView {
+  Action action = Action::Stay;
+  std::string strategy;
+  double cost = 0;
+  std::vector<Action> queue;
+  std::vector<PlanStrategyView> strategies;
+  std::vector<PlanNodeView> tree;
+  std::vector<Cell> critical_in_radius;
+  long long expanded = 0;
+  friend bool operator==(const PlanView&, const PlanView&) = default;
+};
+// The planner's output for the inspector: the chosen action and strategy, each strategy's cost,
+// and the bounded tree (Plan::tree: the chosen path and the best alternatives to full depth).
+PlanView plan_view(const Plan& plan, const PolicyBank& bank);
+nlohmann::json to_json(const PlanView& p);
 
 struct WelcomeMessage {
   Role role = Role::Spectator;
   std::string room;
   std::optional<std::string> resume_token;  // the hider's, to rejoin after a disconnect
-  nlohmann::json map;                       // map_layout_json or map_size_json
+  MapLayout map;                            // map_layout(map, show_map)
   bool show_map = true;
   std::optional<std::string> your_strategy;   // the hider's: the strategy it is asked to follow
   std::optional<std::string> hider_strategy;  // the inspector's: the strategy asked of the hider
@@ -237,15 +306,11 @@ struct InspectMessage {
   std::vector<std::pair<std::string, double>> belief;  // strategy name, probability
   std::string mode;  // how the seeker decided: plan, queue, explore, random
   double planning_ms = 0;
-  bool overrun = false;  // planning took longer than the step period
-  nlohmann::json plan;   // plan_json, or null when the seeker did not plan
+  bool overrun = false;          // planning took longer than the step period
+  std::optional<PlanView> plan;  // null on the wire when the seeker did not plan
   std::string status;
 };
 nlohmann::json to_json(const InspectMessage& m);
-
-// The planner's output for the inspector: the chosen action and strategy, each strategy's cost,
-// and the bounded tree (Plan::tree: the chosen path and the best alternatives to full depth).
-nlohmann::json plan_json(const Plan& plan, const PolicyBank& bank);
 
 // The Critical Decision Points of a map (Eq. 1), sent to an inspector once per room: every
 // playable cell's strategy divergence, the CDPs (divergence >= theta), and the radius around the
@@ -291,75 +356,20 @@ struct Pong {};
 using ServerMessage = std::variant<WelcomeMessage, StateMessage, InspectMessage, CdpMapMessage,
                                    EndMessage, ErrorNotice, Pong>;
 
-// One server message. A welcome's map is checked with parse_map_layout and an inspect's plan
-// with parse_plan; both are kept as JSON in the structs (the server's shape), and a client reads
-// them typed with the two functions below.
+// One server message, with a welcome's map read by parse_map_layout and an inspect's plan by
+// parse_plan.
 Parsed<ServerMessage> parse_server_message(std::string_view text) noexcept;
 
 std::optional<ErrorCode> parse_error_code(std::string_view name);
 std::optional<Heading> parse_heading(std::string_view name);
 
-// A welcome's "map": the size and field of view always; the layout (grid, legend, objects,
-// hiding spots) only when the receiver may see it (has_layout()).
-struct MapLayout {
-  struct Object {
-    std::string name;
-    char symbol = 'O';
-    std::vector<Cell> cells;
-  };
-  struct Spot {
-    std::string name;
-    Cell cell;
-    std::string object;
-  };
-  std::string name;
-  int rows = 0;
-  int cols = 0;
-  double cell_size = 0;
-  int connectivity = 8;
-  FieldOfView field_of_view;
-  std::vector<std::string> grid;  // rows x cols symbols; empty without the layout
-  std::vector<std::pair<char, std::string>> legend;
-  std::vector<Object> objects;
-  std::vector<Spot> hiding_spots;
-
-  bool has_layout() const { return !grid.empty(); }
-};
-// Checks that the grid has rows x cols symbols, each in the legend, and every cell on the map.
+// A welcome's "map" read back. Checks that the grid has rows x cols symbols, each in the legend,
+// and every cell on the map.
 Parsed<MapLayout> parse_map_layout(const nlohmann::json& map) noexcept;
 
-// plan_json, read back. Strategies are named as in the bank.
-struct PlanStrategyView {
-  std::string strategy;
-  double cost = 0;
-  CostParts parts;
-  std::vector<Action> actions;
-};
-struct PlanNodeView {
-  int parent = -1;  // an earlier node's index, -1 for the root (node 0)
-  int depth = 0;
-  Action action = Action::Stay;
-  Pose seeker;
-  std::vector<Pose> hider;  // predicted under each strategy, in the bank's order
-  CostParts parts;
-  double cost = 0;
-  bool chosen = false;
-  // cdp-watch's predicted observation here (PlanNode); false and 0 in logs from before it.
-  bool watched = false;      // the seeker sees the hider while the hider does not see it
-  double entropy_after = 0;  // the belief's entropy in nats after that observation
-};
-struct PlanView {
-  Action action = Action::Stay;
-  std::string strategy;
-  double cost = 0;
-  std::vector<Action> queue;
-  std::vector<PlanStrategyView> strategies;
-  std::vector<PlanNodeView> tree;
-  std::vector<Cell> critical_in_radius;
-  long long expanded = 0;
-};
-// Checks the tree's shape too: node 0 the only root, every parent an earlier node, a child one
-// deeper than its parent, every node predicting the hider under each strategy.
+// An inspect's "plan" read back. Checks the tree's shape too: node 0 the only root, every parent an
+// earlier node, a child one deeper than its parent, every node predicting the hider under each
+// strategy.
 Parsed<PlanView> parse_plan(const nlohmann::json& plan) noexcept;
 
 }  // namespace cdp::session
