@@ -1,6 +1,6 @@
-// cdp-sim sweep: the sensitivity sweep on the command line. The cells and their outputs are in
-// cdp/study/sweep.hpp; here are the environments each cell needs, the work list, its shards,
-// the progress line and the report.
+// cdp-sim sweep: the sensitivity sweep on the command line. The cells and their results are in
+// cdp/study/sweep.hpp, their files in report/sweep.hpp; here are the environments each cell
+// needs, the work list, its shards, the progress line and the report.
 
 #include "cdp/study/sweep.hpp"
 
@@ -11,6 +11,7 @@
 
 #include "cdp/io/map_file.hpp"
 #include "commands.hpp"
+#include "report/sweep.hpp"
 
 namespace cdp::sim {
 
@@ -207,14 +208,14 @@ int sweep(const std::filesystem::path& maps_dir, const SweepOptions& o) {
   std::vector<std::vector<EpisodeRow>> rows;
   if (!o.merge.empty()) {
     std::vector<std::filesystem::path> dirs(o.merge.begin(), o.merge.end());
-    rows = merge_sweep_shards(dirs, sweep_cells_json(spec, cells), cells.size());
+    rows = report::merge_sweep_shards(dirs, report::sweep_cells_json(spec, cells), cells.size());
     check_complete(rows, maps, o.episodes);
     std::cerr << "sweep: merged " << dirs.size() << " folder" << (dirs.size() == 1 ? "" : "s")
               << "\n";
   } else {
     rows = run_cells(maps, cells, o, jobs);
   }
-  const auto results = write_sweep_outputs(o.out, spec, cells, std::move(rows), bootstrap);
+  const auto results = report::write_sweep_outputs(o.out, spec, cells, std::move(rows), bootstrap);
   print_report(cells, results, o.out);
   std::cerr << "sweep: done in " << elapsed_seconds(t0) << " s\n";
   return 0;

@@ -1,117 +1,41 @@
 // The sensitivity sweep: the cells a spec makes (their count, order, labels and settings), every
 // axis's setter and its errors, the parsing of an axis on the command line, the default spec,
-// the per-cell summary on hand-made rows, the files and their shards joined, and the common
-// random numbers that make the cells comparable (every cell plays the same starts).
+// the per-cell summary on hand-made rows, and the common random numbers that make the cells
+// comparable (every cell plays the same starts). The files are tests/sim/report/sweep_test.cpp's.
 
 #include "cdp/study/sweep.hpp"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
-#include <map>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cdp/inference/environment.hpp"
 #include "cdp/study/episode.hpp"
+#include "sweep_rows.hpp"
 #include "tiny_map.hpp"
 
 namespace cdp {
 namespace {
 
+using testing::hand_made;
+using testing::HandMade;
+using testing::paper_base;
+using testing::quick_bootstrap;
+using testing::row;
 using testing::tiny_map_yaml;
 using testing::TinySpot;
-
-// The base of most tests: the paper's rule set and the study's design.
-SweepSettings paper_base() {
-  SweepSettings s;
-  s.rules = paper_rules();
-  s.design = study_design();
-  return s;
-}
 
 SweepSettings project_base() {
   SweepSettings s;
   s.rules = project_rules();
   s.design = study_design();
   return s;
-}
-
-// A folder of its own under the system's temporary folder, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    std::string path = (std::filesystem::temp_directory_path() / "cdp-sweep-test-XXXXXX").string();
-    if (::mkdtemp(path.data()) == nullptr) throw std::runtime_error("mkdtemp failed: " + path);
-    path_ = path;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string line; std::getline(s, line);) out.push_back(line);
-  return out;
-}
-
-EpisodeRow row(std::string map, std::string method, int strategy, int episode, int steps,
-               bool caught, int sightings = 0) {
-  EpisodeRow r;
-  r.map = std::move(map);
-  r.method = std::move(method);
-  r.strategy = strategy;
-  r.strategy_name = "spot" + std::to_string(strategy);
-  r.episode = episode;
-  r.seed = episode_seed(1, r.map, strategy, episode);
-  r.result.steps = steps;
-  r.result.caught = caught;
-  r.result.sightings = sightings;
-  r.result.plans = steps / 2;
-  r.result.planning_ms = 0.25 * steps;
-  return r;
-}
-
-void expect_same_rows(const std::vector<EpisodeRow>& a, const std::vector<EpisodeRow>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    SCOPED_TRACE("row " + std::to_string(i));
-    EXPECT_EQ(a[i].map, b[i].map);
-    EXPECT_EQ(a[i].method, b[i].method);
-    EXPECT_EQ(a[i].strategy, b[i].strategy);
-    EXPECT_EQ(a[i].strategy_name, b[i].strategy_name);
-    EXPECT_EQ(a[i].episode, b[i].episode);
-    EXPECT_EQ(a[i].seed, b[i].seed);
-    EXPECT_EQ(a[i].result.steps, b[i].result.steps);
-    EXPECT_EQ(a[i].result.caught, b[i].result.caught);
-    EXPECT_EQ(a[i].result.identified_step, b[i].result.identified_step);
-    EXPECT_EQ(a[i].result.sightings, b[i].result.sightings);
-    EXPECT_EQ(a[i].result.plans, b[i].result.plans);
-    EXPECT_EQ(a[i].result.planning_ms, b[i].result.planning_ms);
-  }
 }
 
 // The message of the std::invalid_argument that `f` throws, or "" (and a failure) if none.
@@ -420,50 +344,7 @@ TEST(SweepAxes, TheDefaultSpecIsTheDocumentedSweep) {
 
 // ---- The summary -----------------------------------------------------------------------------
 
-// Two cells of one map "room", worked out by hand (cdp against distance):
-//   cell 0: strategy 0: cdp 10 20, distance 14 20; strategy 1: cdp 30 100, distance 100 100
-//           (100: an escape) -> differences -4 0 -70 0, mean -18.5; 2 faster, 2 same, 0 slower;
-//           cdp sightings 3 5 0 8 (mean 4), cdp caught 3 of 4, distance 2 of 4
-//   cell 1: cdp 8 40, distance 12 30 -> differences -4 +10, mean 3; 1 faster, 1 slower;
-//           cdp sightings 2 1 (mean 1.5), both caught every time
-// The distance rows' sightings (50) must not count as the CDP seeker's.
-struct HandMade {
-  SweepSpec spec;
-  std::vector<SweepCell> cells;
-  std::vector<std::vector<EpisodeRow>> rows;
-};
-
-HandMade hand_made() {
-  HandMade h;
-  h.spec.vary = {{"cone-penalty", {"0"}}};
-  h.cells = make_sweep_cells(h.spec, paper_base());
-  h.rows = {
-      {
-          row("room", "distance", 1, 1, 100, false, 50),
-          row("room", "cdp", 0, 0, 10, true, 3),
-          row("room", "cdp", 0, 1, 20, true, 5),
-          row("room", "distance", 0, 0, 14, true, 50),
-          row("room", "cdp", 1, 0, 30, true, 0),
-          row("room", "cdp", 1, 1, 100, false, 8),
-          row("room", "distance", 0, 1, 20, true, 50),
-          row("room", "distance", 1, 0, 100, false, 50),
-      },
-      {
-          row("room", "cdp", 0, 0, 8, true, 2),
-          row("room", "distance", 0, 0, 12, true, 50),
-          row("room", "cdp", 1, 0, 40, true, 1),
-          row("room", "distance", 1, 0, 30, true, 50),
-      },
-  };
-  return h;
-}
-
-BootstrapOptions quick_bootstrap() {
-  BootstrapOptions b;
-  b.resamples = 1000;
-  return b;
-}
-
+// On the hand-made rows of sweep_rows.hpp, whose numbers its comment works out.
 TEST(SweepSummary, HandMadeRows) {
   const HandMade h = hand_made();
   ASSERT_EQ(h.cells.size(), 2u);
@@ -550,112 +431,6 @@ TEST(SweepSummary, TheDistanceCatchRateCountsOnlyDistanceRows) {
   EXPECT_DOUBLE_EQ(results[1].distance_catch_rate, 1);
   EXPECT_DOUBLE_EQ(results[1].cdp_catch_rate, 1);
   EXPECT_DOUBLE_EQ(results[1].paired.mean_difference, 3);
-}
-
-// ---- The files -------------------------------------------------------------------------------
-
-TEST(SweepFiles, OutputsOfTwoCells) {
-  const TempDir dir;
-  const HandMade h = hand_made();
-  const auto results = write_sweep_outputs(dir.path(), h.spec, h.cells, h.rows, quick_bootstrap());
-  ASSERT_EQ(results.size(), 2u);
-  EXPECT_DOUBLE_EQ(results[0].paired.mean_difference, -18.5);
-
-  EXPECT_EQ(read_text(dir.path() / "cells.json"), sweep_cells_json(h.spec, h.cells) + "\n");
-  for (int c = 0; c < 2; ++c) {
-    SCOPED_TRACE("cell " + std::to_string(c));
-    const auto file = dir.path() / "cells" / std::to_string(c) / "episodes.csv";
-    ASSERT_TRUE(std::filesystem::exists(file));
-    auto expected = h.rows[static_cast<std::size_t>(c)];
-    sort_rows(expected);
-    expect_same_rows(read_episodes_csv(file), expected);
-  }
-
-  const auto csv = lines_of(read_text(dir.path() / "sweep.csv"));
-  ASSERT_EQ(csv.size(), 3u);  // the header and one line per cell and map
-  EXPECT_EQ(
-      csv[0].rfind("cell,column,variant,map,pairs,mean_cdp,mean_distance,mean_difference,", 0), 0u)
-      << csv[0];
-  EXPECT_EQ(csv[1].rfind("0,,base,room,4,40.000,58.500,-18.500,", 0), 0u) << csv[1];
-  EXPECT_NE(csv[1].find(",2,2,0,4.000,0.750,0.500"), std::string::npos) << csv[1];
-  EXPECT_EQ(csv[2].rfind("1,,cone-penalty=0,room,2,24.000,21.000,3.000,", 0), 0u) << csv[2];
-  EXPECT_NE(csv[2].find(",1,0,1,1.500,1.000,1.000"), std::string::npos) << csv[2];
-
-  const std::string md = read_text(dir.path() / "sweep.md");
-  EXPECT_NE(md.find("## room"), std::string::npos) << md;
-  EXPECT_NE(md.find("| base | "), std::string::npos) << md;
-  // One pair per strategy: no interval (n/a), and so not bold.
-  EXPECT_NE(md.find("| cone-penalty=0 | 3.0 n/a |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| variant | all |"), std::string::npos) << md;
-  EXPECT_NE(md.find("-18.5 ["), std::string::npos) << md;
-
-  const auto png = dir.path() / "sweep.png";
-  ASSERT_TRUE(std::filesystem::exists(png));
-  EXPECT_GT(std::filesystem::file_size(png), 0u);
-  EXPECT_EQ(read_text(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-}
-
-TEST(SweepFiles, ShardsJoinIntoTheWholeRows) {
-  const TempDir whole, one, two, merged;
-  const HandMade h = hand_made();
-  // Each shard holds every other row of every cell.
-  std::vector<std::vector<EpisodeRow>> first(h.rows.size()), second(h.rows.size());
-  for (std::size_t c = 0; c < h.rows.size(); ++c) {
-    for (std::size_t i = 0; i < h.rows[c].size(); ++i) {
-      (i % 2 ? second : first)[c].push_back(h.rows[c][i]);
-    }
-  }
-  write_sweep_outputs(whole.path(), h.spec, h.cells, h.rows, quick_bootstrap());
-  write_sweep_outputs(one.path(), h.spec, h.cells, first, quick_bootstrap());
-  write_sweep_outputs(two.path(), h.spec, h.cells, second, quick_bootstrap());
-
-  const std::string json = sweep_cells_json(h.spec, h.cells);
-  const auto rows = merge_sweep_shards({one.path(), two.path()}, json, h.cells.size());
-  ASSERT_EQ(rows.size(), h.cells.size());
-  for (std::size_t c = 0; c < rows.size(); ++c) {
-    SCOPED_TRACE("cell " + std::to_string(c));
-    auto expected = h.rows[c];
-    sort_rows(expected);
-    expect_same_rows(rows[c], expected);
-  }
-  // Written again, the joined rows give the whole run's table.
-  write_sweep_outputs(merged.path(), h.spec, h.cells, rows, quick_bootstrap());
-  EXPECT_EQ(read_text(merged.path() / "sweep.csv"), read_text(whole.path() / "sweep.csv"));
-  EXPECT_EQ(read_text(merged.path() / "sweep.md"), read_text(whole.path() / "sweep.md"));
-
-  // A shard given twice overlaps itself.
-  EXPECT_THROW(merge_sweep_shards({one.path(), one.path()}, json, h.cells.size()),
-               std::runtime_error);
-}
-
-TEST(SweepFiles, AShardOfAnotherSweepIsRefused) {
-  const TempDir one, other, empty;
-  const HandMade h = hand_made();
-  write_sweep_outputs(one.path(), h.spec, h.cells, h.rows, quick_bootstrap());
-  // The same number of cells, with other settings: cone-penalty=1 instead of 0.
-  SweepSpec spec;
-  spec.vary = {{"cone-penalty", {"1"}}};
-  const auto cells = make_sweep_cells(spec, paper_base());
-  ASSERT_EQ(cells.size(), h.cells.size());
-  write_sweep_outputs(other.path(), spec, cells, h.rows, quick_bootstrap());
-
-  const std::string json = sweep_cells_json(h.spec, h.cells);
-  try {
-    merge_sweep_shards({one.path(), other.path()}, json, h.cells.size());
-    ADD_FAILURE() << "accepted another sweep's shard";
-  } catch (const std::runtime_error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find((other.path() / "cells.json").string()), std::string::npos) << m;
-  }
-  // A folder without cells.json, and one that does not exist.
-  try {
-    merge_sweep_shards({one.path(), empty.path()}, json, h.cells.size());
-    ADD_FAILURE() << "accepted a folder without cells.json";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(empty.path().string()), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(merge_sweep_shards({one.path() / "missing"}, json, h.cells.size()),
-               std::runtime_error);
 }
 
 // ---- Common random numbers ---------------------------------------------------------------------

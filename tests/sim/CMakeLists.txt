@@ -25,3 +25,14 @@ foreach(case IN LISTS cdp_cli_cases)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case}
                    $<TARGET_FILE:cdp-sim> ${CDP_MAPS_DIR})
 endforeach()
+
+# The study's report library (engine/sim/report/): one test file per source, as for the engine.
+function(cdp_report_test name)
+  add_executable(report_${name} report/${name}.cpp)
+  target_link_libraries(report_${name} PRIVATE cdp_study_report GTest::gtest_main cdp_warnings)
+  target_include_directories(report_${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  gtest_discover_tests(report_${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cdp_report_test(format_test)
+cdp_report_test(sweep_test)

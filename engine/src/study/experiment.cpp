@@ -19,6 +19,7 @@
 
 #include "cdp/study/mechanism.hpp"
 #include "cdp/study/paired.hpp"
+#include "cdp/util/text.hpp"
 
 namespace cdp {
 
@@ -72,12 +73,6 @@ std::vector<std::string> split_commas(std::string_view text) {
 bool parse_int(std::string_view s, int& out) {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   return ec == std::errc() && end == s.data() + s.size() && !s.empty();
-}
-
-std::string join(const std::vector<std::string>& items, std::string_view sep) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? std::string(sep) : "") + items[i];
-  return out;
 }
 
 }  // namespace

@@ -13,17 +13,10 @@
 // episode), whatever the cell, so the cells differ only in their settings (common random
 // numbers), and within a cell both methods meet the same start (a paired comparison).
 //
-// Outputs, in one folder:
-//   cells.json            the cells: id, label, the values of every axis, and their settings
-//   cells/ID/episodes.csv every episode of a cell (the input of merge_sweep)
-//   sweep.csv, sweep.md   per cell and map: CDP minus Baseline 2, start by start, with its
-//                         bootstrap interval, the counts of faster / same / slower starts, and
-//                         the CDP seeker's sightings per episode
-//   sweep.png             the heatmap: one panel per map, a column per grid combination, a row
-//                         per variant, coloured by the mean paired difference
+// The sweep's files (cells.json, every cell's episodes, the table and the heatmap) are written
+// by cdp-sim's report library (engine/sim/report/sweep.hpp).
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -61,6 +54,11 @@ struct SweepAxis {
 //   hider-switch  the simulated hider's probability per step of changing strategy
 //   hider-random  the simulated hider's share of random moves
 const std::vector<std::string>& sweep_axis_names();
+
+// The settings as JSON (text): the rules, the seeker, theta and the design, each as its own
+// JSON says (rules_json, seeker_config_json, episode_design_json). Two settings that give the
+// same text play the same episodes.
+std::string sweep_settings_json(const SweepSettings& s);
 
 // Sets `value` of axis `name` in `s`. Throws std::invalid_argument naming the axis and the
 // value (and the axes, for an unknown name) when it does not apply.
@@ -117,24 +115,5 @@ struct SweepResult {
 std::vector<SweepResult> summarize_sweep(const std::vector<SweepCell>& cells,
                                          const std::vector<std::vector<EpisodeRow>>& rows_by_cell,
                                          const BootstrapOptions& bootstrap);
-
-// cells.json's text, and its reading back (the cells' ids, labels and settings' JSON), for
-// merge_sweep to check that shards belong to one sweep.
-std::string sweep_cells_json(const SweepSpec& spec, const std::vector<SweepCell>& cells);
-
-// Writes cells.json, cells/ID/episodes.csv, sweep.csv, sweep.md and sweep.png into `dir`.
-// Returns the results.
-std::vector<SweepResult> write_sweep_outputs(const std::filesystem::path& dir,
-                                             const SweepSpec& spec,
-                                             const std::vector<SweepCell>& cells,
-                                             std::vector<std::vector<EpisodeRow>> rows_by_cell,
-                                             const BootstrapOptions& bootstrap);
-
-// The rows of every cell from the shards' folders. Throws std::runtime_error naming the folder
-// when its cells.json is not `cells_json` (a shard of another sweep, or run with other flags),
-// and what merge_shards throws when a cell's rows overlap.
-std::vector<std::vector<EpisodeRow>> merge_sweep_shards(
-    const std::vector<std::filesystem::path>& dirs, const std::string& cells_json,
-    std::size_t cell_count);
 
 }  // namespace cdp
