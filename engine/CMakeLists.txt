@@ -29,7 +29,8 @@ add_library(cdp_engine
 )
 target_include_directories(cdp_engine PUBLIC include)
 target_link_libraries(cdp_engine PUBLIC cdp_opencv Eigen3::Eigen PRIVATE yaml-cpp cdp_warnings)
-# The study runner: JSON summaries, and its episodes run over threads.
+# Settings as JSON (the rules, the seeker, the study's design), and the study's episodes run over
+# threads. The study's files are cdp-sim's (sim/CMakeLists.txt).
 find_package(Threads REQUIRED)
 target_link_libraries(cdp_engine PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 

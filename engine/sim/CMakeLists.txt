@@ -3,6 +3,10 @@
 # so that its tests link it without the command line.
 add_library(cdp_study_report STATIC
   report/format.cpp
+  report/episodes_csv.cpp
+  report/gnuplot.cpp
+  report/experiment.cpp
+  report/paired.cpp
   report/sweep.cpp
 )
 target_include_directories(cdp_study_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

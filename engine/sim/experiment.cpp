@@ -1,12 +1,12 @@
 // cdp-sim experiment and cdp-sim merge: the simulation study on the command line. The work is
-// in cdp/study/experiment.hpp; here are the choice of maps, the progress line and the report.
+// in cdp/study/experiment.hpp, its files in report/experiment.hpp; here are the choice of maps,
+// the progress line and the report.
 
 #include "cdp/study/experiment.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -14,6 +14,9 @@
 
 #include "cdp/io/map_file.hpp"
 #include "commands.hpp"
+#include "report/episodes_csv.hpp"
+#include "report/experiment.hpp"
+#include "report/format.hpp"
 
 namespace cdp::sim {
 
@@ -59,17 +62,17 @@ std::vector<std::filesystem::path> chosen_maps(const std::string& maps,
   return files;
 }
 
-void print_report(const OutputReport& report, const std::filesystem::path& out) {
-  std::cout << summary_markdown_table(report.summary);
-  if (!report.paired_table.empty()) std::cout << "\n" << report.paired_table;
+void print_report(const report::OutputReport& outputs, const std::filesystem::path& out) {
+  std::cout << report::summary_markdown_table(outputs.summary);
+  if (!outputs.paired_table.empty()) std::cout << "\n" << outputs.paired_table;
   std::cout << "\nwrote " << (out / "episodes.csv").string()
             << ", summary.json, summary.md, fig5.dat, fig5.gp";
-  if (!report.paired_table.empty())
+  if (!outputs.paired_table.empty())
     std::cout << ", paired.md, paired.json (cdp-watch's: paired-watch.*)";
-  std::cout << (report.figure_drawn ? ", fig5.png\n" : "\n");
+  std::cout << (outputs.figure_drawn ? ", fig5.png\n" : "\n");
   std::cout << "the mechanism (plans changed by the CDP term, entropy drops, identification): "
             << (out / "mechanism.md").string() << ", mechanism.json\n";
-  if (!report.figure_drawn) std::cerr << "cdp-sim: warning: " << report.figure_warning << "\n";
+  if (!outputs.figure_drawn) std::cerr << "cdp-sim: warning: " << outputs.figure_warning << "\n";
 }
 
 // settings.json: what produced this folder's numbers, so that a run can be repeated exactly.
@@ -87,10 +90,7 @@ void write_settings(const ExperimentOptions& o, const std::vector<std::string>& 
       {"rules", nlohmann::json::parse(rules_json(study_rules(o.study)))},
       {"design", nlohmann::json::parse(episode_design_json(episode_design(o.study, o.step_limit)))},
   };
-  const auto file = std::filesystem::path(o.out) / "settings.json";
-  std::ofstream out(file);
-  out << settings.dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  report::write_text(std::filesystem::path(o.out) / "settings.json", settings.dump(2) + "\n");
 }
 
 }  // namespace
@@ -158,21 +158,21 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
 
   const ProgressCallback progress = progress_printer("experiment");
   auto rows = run_work(maps, items, run, progress);
-  const OutputReport report = write_outputs(o.out, std::move(rows), o.step_limit);
+  const report::OutputReport outputs = report::write_outputs(o.out, std::move(rows), o.step_limit);
   write_settings(o, methods);
-  print_report(report, o.out);
+  print_report(outputs, o.out);
   std::cerr << "experiment: done in " << clock_text(seconds_since(t0)) << "\n";
   return 0;
 }
 
 int merge(const std::filesystem::path& out, const std::vector<std::string>& shard_dirs) {
   std::vector<std::filesystem::path> dirs(shard_dirs.begin(), shard_dirs.end());
-  auto rows = merge_shards(dirs);
+  auto rows = report::merge_shards(dirs);
   std::cerr << "merge: " << rows.size() << " episodes from " << dirs.size() << " folder"
             << (dirs.size() == 1 ? "" : "s") << "\n";
   // The step limit is not in the CSV; write_outputs takes it from the escapes.
-  const OutputReport report = write_outputs(out, std::move(rows));
-  print_report(report, out);
+  const report::OutputReport outputs = report::write_outputs(out, std::move(rows));
+  print_report(outputs, out);
   return 0;
 }
 

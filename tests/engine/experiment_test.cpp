@@ -1,24 +1,23 @@
 // The study runner: seeds that make a paired comparison, shards and thread counts that change
-// nothing, the aggregation behind Fig. 5, and the files (CSV round-trip, merge, outputs).
+// nothing, and the aggregation behind Fig. 5. The files are tests/sim/report/'s.
 
 #include "cdp/study/experiment.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <tuple>
 
+#include "study_rows.hpp"
 #include "tiny_map.hpp"
 
 namespace cdp {
 namespace {
 
+using testing::episode_row;
+using testing::expect_same_rows;
 using testing::tiny_map_yaml;
 using testing::TinySpot;
 
@@ -62,63 +61,6 @@ class Experiment : public ::testing::Test {
 std::vector<StudyMap>* Experiment::maps_ = nullptr;
 
 const std::vector<std::string> kMethods{"cdp", "distance", "random"};
-
-// Rows equal in everything but the planning time, which is wall-clock.
-void expect_same_rows(const std::vector<EpisodeRow>& a, const std::vector<EpisodeRow>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    SCOPED_TRACE("row " + std::to_string(i));
-    EXPECT_EQ(a[i].map, b[i].map);
-    EXPECT_EQ(a[i].method, b[i].method);
-    EXPECT_EQ(a[i].strategy, b[i].strategy);
-    EXPECT_EQ(a[i].strategy_name, b[i].strategy_name);
-    EXPECT_EQ(a[i].episode, b[i].episode);
-    EXPECT_EQ(a[i].seed, b[i].seed);
-    EXPECT_EQ(a[i].result.steps, b[i].result.steps);
-    EXPECT_EQ(a[i].result.caught, b[i].result.caught);
-    EXPECT_EQ(a[i].result.identified_step, b[i].result.identified_step);
-    EXPECT_EQ(a[i].result.sightings, b[i].result.sightings);
-    EXPECT_EQ(a[i].result.plans, b[i].result.plans);
-    EXPECT_EQ(a[i].result.changed_plans, b[i].result.changed_plans);
-    EXPECT_EQ(a[i].result.unseen_sightings, b[i].result.unseen_sightings);
-    EXPECT_EQ(a[i].result.cdp_sightings, b[i].result.cdp_sightings);
-    EXPECT_EQ(a[i].result.cdp_entropy_drop, b[i].result.cdp_entropy_drop);  // deterministic
-    EXPECT_EQ(a[i].result.other_sightings, b[i].result.other_sightings);
-    EXPECT_EQ(a[i].result.other_entropy_drop, b[i].result.other_entropy_drop);
-  }
-}
-
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("cdp-experiment-test-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-EpisodeRow row(std::string map, std::string method, int strategy, int episode, int steps,
-               bool caught, int identified = -1, int plans = 0, double ms = 0) {
-  EpisodeRow r;
-  r.map = std::move(map);
-  r.method = std::move(method);
-  r.strategy = strategy;
-  r.strategy_name = "spot" + std::to_string(strategy);
-  r.episode = episode;
-  r.seed = episode_seed(1, r.map, strategy, episode);
-  r.result.steps = steps;
-  r.result.caught = caught;
-  r.result.identified_step = identified;
-  r.result.plans = plans;
-  r.result.planning_ms = ms;
-  return r;
-}
 
 // ---- Seeds -------------------------------------------------------------------------------------
 
@@ -270,9 +212,12 @@ TEST(ExperimentSummary, MeanAndStandardError) {
 
 TEST(ExperimentSummary, HandMadeRows) {
   const std::vector<EpisodeRow> rows{
-      row("m1", "cdp", 0, 0, 10, true, 4, 5, 10.0),  row("m1", "cdp", 0, 1, 20, true, -1, 3, 2.0),
-      row("m1", "cdp", 1, 0, 100, false, 8, 2, 4.0), row("m1", "random", 0, 0, 40, true),
-      row("m1", "random", 1, 0, 100, false),         row("m0", "cdp", 0, 0, 7, true),
+      episode_row("m1", "cdp", 0, 0, 10, true, 4, 5, 10.0),
+      episode_row("m1", "cdp", 0, 1, 20, true, -1, 3, 2.0),
+      episode_row("m1", "cdp", 1, 0, 100, false, 8, 2, 4.0),
+      episode_row("m1", "random", 0, 0, 40, true),
+      episode_row("m1", "random", 1, 0, 100, false),
+      episode_row("m0", "cdp", 0, 0, 7, true),
   };
   const auto s = summarize(rows);
   ASSERT_EQ(s.size(), 3u);
@@ -310,159 +255,6 @@ TEST(ExperimentSummary, HandMadeRows) {
   EXPECT_EQ(k[1].episodes, 2);
   EXPECT_EQ(k[2].method, "random");
   EXPECT_EQ(k[3].strategy, 1);
-}
-
-// ---- Files -----------------------------------------------------------------------------------
-
-TEST(ExperimentFiles, CsvRoundTrip) {
-  const auto dir = fresh_dir("csv");
-  std::vector<EpisodeRow> rows{row("m1", "cdp", 0, 0, 10, true, 4, 5, 12.345),
-                               row("m1", "random", 1, 3, 100, false, -1, 0, 0)};
-  rows[1].strategy_name = "behind the \"big\", red sofa";  // quoting
-  rows[1].seed = 0xffffffffffffffffULL;                    // the full 64 bits
-  rows[0].result.sightings = 9;
-  rows[0].result.planning_ms = 1.0 / 3;  // not short in decimal
-  rows[0].result.changed_plans = 2;
-  rows[0].result.unseen_sightings = 7;
-  rows[0].result.cdp_sightings = 4;
-  rows[0].result.cdp_entropy_drop = 0.1 + 0.2;  // not short in decimal either
-  rows[0].result.other_sightings = 5;
-  rows[0].result.other_entropy_drop = -1.0 / 7;  // a switching belief's entropy may rise
-  write_episodes_csv(dir / "episodes.csv", rows);
-  const std::string text = read_text(dir / "episodes.csv");
-  EXPECT_EQ(text.substr(0, text.find('\n')), kEpisodesCsvHeader);
-  EXPECT_NE(text.find(",100,0,,0,0,0,0,0,0,0,0,0\n"), std::string::npos)
-      << text;  // an unset identified_step is empty
-
-  const auto back = read_episodes_csv(dir / "episodes.csv");
-  expect_same_rows(rows, back);
-  ASSERT_EQ(back.size(), 2u);
-  EXPECT_EQ(back[0].result.planning_ms, 1.0 / 3);  // exactly
-  EXPECT_EQ(back[0].result.changed_plans, 2);
-  EXPECT_EQ(back[0].result.cdp_entropy_drop, 0.1 + 0.2);
-  EXPECT_EQ(back[0].result.other_entropy_drop, -1.0 / 7);
-  EXPECT_EQ(back[1].result.identified_step, -1);
-  std::filesystem::remove_all(dir);
-}
-
-TEST(ExperimentFiles, CsvErrorsNameFileAndLine) {
-  const auto dir = fresh_dir("csv-bad");
-  const auto expect_error = [&](const std::string& text, const std::string& part) {
-    { std::ofstream(dir / "episodes.csv") << text; }
-    try {
-      read_episodes_csv(dir / "episodes.csv");
-      ADD_FAILURE() << "accepted: " << text;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("episodes.csv"), std::string::npos) << e.what();
-    }
-  };
-  const std::string h = std::string(kEpisodesCsvHeader) + "\n";
-  expect_error("map,method\n", ":1: unexpected header");
-  // A file written before the mechanism's columns: the header names what was expected.
-  expect_error(
-      "map,method,strategy,strategy_name,episode,seed,steps,caught,identified_step,sightings,"
-      "plans,planning_ms\n",
-      ":1: unexpected header 'map,method,strategy,strategy_name,episode,seed,steps,caught,"
-      "identified_step,sightings,plans,planning_ms', expected " +
-          std::string(kEpisodesCsvHeader));
-  const std::string tail = ",0,0,0,0,0,0,0\n";  // changed_plans .. planning_ms
-  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0" + tail + "m,cdp,0,s,1,1,10\n", ":3: 7 fields");
-  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0,0,0,0,0,0\n", ":2: 16 fields, expected 18");
-  expect_error(h + "m,cdp,x,s,0,1,10,1,,0,0" + tail, ":2: strategy 'x'");
-  expect_error(h + "m,cdp,0,s,0,1,10,yes,,0,0" + tail, ":2: caught 'yes'");
-  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0,0,0,0,x,0,0,0\n", ":2: cdp_entropy_drop 'x'");
-  expect_error(h + "m,cdp,0,s,0,1,10,1,,0,0,0,0.5,0,0,0,0,0\n", ":2: unseen_sightings '0.5'");
-  EXPECT_THROW(read_episodes_csv(dir / "missing.csv"), std::runtime_error);
-  std::filesystem::remove_all(dir);
-}
-
-TEST(ExperimentFiles, MergeJoinsShardsAndRejectsDuplicates) {
-  const auto a = fresh_dir("merge-a"), b = fresh_dir("merge-b"), c = fresh_dir("merge-c");
-  write_episodes_csv(a / "episodes.csv",
-                     {row("m", "random", 1, 0, 50, true), row("m", "cdp", 0, 0, 10, true)});
-  write_episodes_csv(b / "episodes.csv", {row("m", "cdp", 0, 1, 20, true)});
-  write_episodes_csv(c / "episodes.csv",
-                     {row("m", "cdp", 0, 1, 30, true)});  // the same episode as in b
-
-  const auto merged = merge_shards({a, b});
-  ASSERT_EQ(merged.size(), 3u);
-  EXPECT_EQ(merged[0].method, "cdp");  // sorted
-  EXPECT_EQ(merged[0].episode, 0);
-  EXPECT_EQ(merged[1].episode, 1);
-  EXPECT_EQ(merged[2].method, "random");
-
-  try {
-    merge_shards({a, b, c});
-    ADD_FAILURE() << "accepted a duplicate";
-  } catch (const std::runtime_error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("map m, method cdp, strategy 0, episode 1"), std::string::npos) << m;
-    EXPECT_NE(m.find((b / "episodes.csv").string()), std::string::npos) << m;
-    EXPECT_NE(m.find((c / "episodes.csv").string()), std::string::npos) << m;
-  }
-  EXPECT_THROW(merge_shards({a, a}), std::runtime_error);  // one shard given twice
-  for (const auto& d : {a, b, c}) std::filesystem::remove_all(d);
-}
-
-TEST(ExperimentFiles, OutputsWithoutGnuplot) {
-  const auto dir = fresh_dir("outputs");
-  const std::vector<EpisodeRow> rows{row("m1", "random", 0, 0, 100, false),
-                                     row("m1", "cdp", 0, 0, 10, true, 3, 2, 1.5),
-                                     row("m0", "cdp", 0, 0, 7, true)};
-  FigureOptions missing;
-  missing.gnuplot = "/nonexistent/gnuplot";
-  const OutputReport rep = write_outputs(dir, rows, std::nullopt, missing);
-  EXPECT_FALSE(rep.figure_drawn);
-  EXPECT_NE(rep.figure_warning.find("gnuplot"), std::string::npos);
-  ASSERT_EQ(rep.summary.size(), 3u);
-  for (const char* f : {"episodes.csv", "summary.json", "summary.md", "fig5.dat", "fig5.gp",
-                        "mechanism.md", "mechanism.json"}) {
-    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
-  }
-  EXPECT_FALSE(std::filesystem::exists(dir / "fig5.png"));
-  // The CSV is sorted; the rows read back.
-  const auto back = read_episodes_csv(dir / "episodes.csv");
-  ASSERT_EQ(back.size(), 3u);
-  EXPECT_EQ(back[0].map, "m0");
-  EXPECT_EQ(back[2].method, "random");
-
-  const std::string json = read_text(dir / "summary.json");
-  for (const char* key :
-       {"\"map\"", "\"method\"", "\"episodes\"", "\"mean_steps\"", "\"se_steps\"", "\"catch_rate\"",
-        "\"mean_identified_step\"", "\"identified_rate\"", "\"mean_planning_ms_per_plan\""}) {
-    EXPECT_NE(json.find(key), std::string::npos) << key;
-  }
-  EXPECT_NE(json.find("null"), std::string::npos);  // random: no plans, never identified
-  const std::string md = read_text(dir / "summary.md");
-  EXPECT_NE(md.find("| m1 | cdp | 1 | 10.00 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("## m1: mean steps per strategy"), std::string::npos) << md;
-  // One mechanism row per (map, method), sorted; the random seeker's changed share is n/a.
-  const std::string mech = read_text(dir / "mechanism.md");
-  EXPECT_LT(mech.find("| m0 | cdp | 1 |"), mech.find("| m1 | cdp | 1 | 2 |")) << mech;
-  EXPECT_NE(mech.find("| m1 | random | 1 | 0 | n/a |"), std::string::npos) << mech;
-  EXPECT_NE(read_text(dir / "mechanism.json").find("\"changed_share\""), std::string::npos);
-  // The escape's steps name the step limit in the figure's label.
-  EXPECT_NE(read_text(dir / "fig5.gp").find("step limit, 100"), std::string::npos);
-  const std::string dat = read_text(dir / "fig5.dat");
-  EXPECT_NE(dat.find("\"m0\"  7.0000 0.0000  NaN NaN"), std::string::npos)
-      << dat;  // m0 has no random rows
-  std::filesystem::remove_all(dir);
-}
-
-TEST(ExperimentFiles, FigureWithGnuplot) {
-  if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "gnuplot is not installed";
-  const auto dir = fresh_dir("figure");
-  const OutputReport rep =
-      write_outputs(dir,
-                    {row("m", "cdp", 0, 0, 10, true), row("m", "cdp", 0, 1, 14, true),
-                     row("m", "random", 0, 0, 60, true)},
-                    100);
-  EXPECT_TRUE(rep.figure_drawn) << rep.figure_warning;
-  EXPECT_TRUE(std::filesystem::exists(dir / "fig5.png"));
-  EXPECT_GT(std::filesystem::file_size(dir / "fig5.png"), 1000u);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,15 +1,35 @@
 #pragma once
-// What the study's tests compare rows with: every field, the planning time only when asked,
-// since it is wall-clock in rows that were played.
+// The study's rows in tests: made by hand, and compared field by field (the planning time only
+// when asked, since it is wall-clock in rows that were played).
 
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cdp/study/experiment.hpp"
 
 namespace cdp::testing {
+
+// A row of strategy "spotK" whose seed is the study's for base seed 1.
+inline EpisodeRow episode_row(std::string map, std::string method, int strategy, int episode,
+                              int steps, bool caught, int identified = -1, int plans = 0,
+                              double ms = 0) {
+  EpisodeRow r;
+  r.map = std::move(map);
+  r.method = std::move(method);
+  r.strategy = strategy;
+  r.strategy_name = "spot" + std::to_string(strategy);
+  r.episode = episode;
+  r.seed = episode_seed(1, r.map, strategy, episode);
+  r.result.steps = steps;
+  r.result.caught = caught;
+  r.result.identified_step = identified;
+  r.result.plans = plans;
+  r.result.planning_ms = ms;
+  return r;
+}
 
 inline void expect_same_rows(const std::vector<EpisodeRow>& a, const std::vector<EpisodeRow>& b,
                              bool with_planning_ms = false) {

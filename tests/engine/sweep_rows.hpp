@@ -8,6 +8,7 @@
 
 #include "cdp/study/episode.hpp"
 #include "cdp/study/sweep.hpp"
+#include "study_rows.hpp"
 
 namespace cdp::testing {
 
@@ -19,20 +20,12 @@ inline SweepSettings paper_base() {
   return s;
 }
 
+// A row whose plans and planning time follow from its steps.
 inline EpisodeRow row(std::string map, std::string method, int strategy, int episode, int steps,
                       bool caught, int sightings = 0) {
-  EpisodeRow r;
-  r.map = std::move(map);
-  r.method = std::move(method);
-  r.strategy = strategy;
-  r.strategy_name = "spot" + std::to_string(strategy);
-  r.episode = episode;
-  r.seed = episode_seed(1, r.map, strategy, episode);
-  r.result.steps = steps;
-  r.result.caught = caught;
+  EpisodeRow r = episode_row(std::move(map), std::move(method), strategy, episode, steps, caught,
+                             -1, steps / 2, 0.25 * steps);
   r.result.sightings = sightings;
-  r.result.plans = steps / 2;
-  r.result.planning_ms = 0.25 * steps;
   return r;
 }
 

@@ -35,4 +35,8 @@ function(cdp_report_test name)
 endfunction()
 
 cdp_report_test(format_test)
+cdp_report_test(episodes_csv_test)
+cdp_report_test(gnuplot_test)
+cdp_report_test(experiment_test)
+cdp_report_test(paired_test)
 cdp_report_test(sweep_test)

@@ -11,6 +11,7 @@
 #include "cdp/io/advantage_figure.hpp"
 #include "cdp/io/render.hpp"
 #include "cdp/util/text.hpp"
+#include "report/episodes_csv.hpp"
 #include "report/format.hpp"
 
 namespace cdp::report {

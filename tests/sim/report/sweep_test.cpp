@@ -12,6 +12,7 @@
 
 #include "engine/study_rows.hpp"
 #include "engine/sweep_rows.hpp"
+#include "report/episodes_csv.hpp"
 #include "report_testing.hpp"
 
 namespace cdp::report {

@@ -1,30 +1,23 @@
 #pragma once
 // The paper's simulation study (IV.C-D, Fig. 5) as a batch: every map x seeker method x
 // ground-truth hider strategy x episode, run over threads, optionally split into shards that
-// run on different machines and are merged afterwards, then aggregated into a table and the
-// figure.
+// run on different machines and are merged afterwards, then aggregated into the numbers of the
+// study's table and of Fig. 5.
 //
 // Reproducibility is the point of the design:
 // - An episode's seed comes from (base seed, map name, strategy index, episode number) only.
 //   It does not depend on the method, so every method meets the same starts (a paired
 //   comparison), nor on the episode's place in the work list, so any shard split and any thread
 //   count give the same rows.
-// - Rows are sorted before they are written, so the CSV of a run, of its shards merged, and of
-//   any --jobs are identical except for the planning times (wall-clock).
+// - Rows come sorted (sort_rows), so a run, its shards merged, and any --jobs give the same rows
+//   in the same order, equal except for the planning times (wall-clock).
 //
-// Outputs of one run (write_outputs), all in one folder:
-//   episodes.csv   one row per episode (kEpisodesCsvHeader); the raw data, and the input of merge
-//   summary.json   one object per (map, method): the numbers of Fig. 5 and a few more
-//   summary.md     the same as a Markdown table, plus mean steps per strategy for each map
-//   fig5.dat/.gp   the figure's data and a gnuplot script, for a researcher to restyle
-//   fig5.png       the figure, when gnuplot is installed
-//   paired.md/json the CDP seeker minus each baseline, start by start, with bootstrap
-//                  intervals (paired.hpp); when the rows hold cdp and another method
-//   mechanism.md/json  how the methods differ on the way to the catch (mechanism.hpp)
+// The study's files (episodes.csv, which merge reads back, the summary, Fig. 5, the paired
+// comparison and the mechanism's table) are written by cdp-sim's report library
+// (engine/sim/report/experiment.hpp).
 
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -142,7 +135,7 @@ EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& item,
                      const SeekerConfig& config, const EpisodeDesign& design);
 
 // Sorts by (map, method, strategy, episode), names compared as strings: the order of every
-// file written here, and one that merge can reproduce from the rows alone.
+// study file, and one that merge can reproduce from the rows alone.
 void sort_rows(std::vector<EpisodeRow>& rows);
 
 // ---- Aggregation ---------------------------------------------------------------------------
@@ -186,55 +179,5 @@ std::vector<SummaryRow> summarize(const std::vector<EpisodeRow>& rows);
 
 // One row per (map, strategy, method) present in `rows`, sorted in that order.
 std::vector<StrategySummaryRow> summarize_by_strategy(const std::vector<EpisodeRow>& rows);
-
-// ---- Files -----------------------------------------------------------------------------------
-
-inline constexpr std::string_view kEpisodesCsvHeader =
-    "map,method,strategy,strategy_name,episode,seed,steps,caught,identified_step,sightings,plans,"
-    "changed_plans,unseen_sightings,cdp_sightings,cdp_entropy_drop,other_sightings,"
-    "other_entropy_drop,planning_ms";
-
-// Writes the header and one line per row, in the given order. identified_step is empty when
-// it is -1; caught is 0 or 1; the entropy drops and planning_ms in the shortest form that reads
-// back exactly; planning_ms, the one wall-clock column, last. Fields
-// with a comma or quote are quoted as RFC 4180 says; a name with a line break is refused
-// (std::invalid_argument), since the reader takes one record per line.
-void write_episodes_csv(const std::filesystem::path& file, const std::vector<EpisodeRow>& rows);
-
-// Reads what write_episodes_csv wrote: write then read gives the same rows. Throws
-// std::runtime_error "FILE:LINE: message" on a missing file, a header other than
-// kEpisodesCsvHeader (such as a file written before the mechanism's columns), a wrong field
-// count or a field that does not parse.
-std::vector<EpisodeRow> read_episodes_csv(const std::filesystem::path& file);
-
-// The main table of summary.md: one line per (map, method). Also what cdp-sim prints.
-std::string summary_markdown_table(const std::vector<SummaryRow>& summary);
-
-struct FigureOptions {
-  std::string gnuplot = "gnuplot";  // the program; tests name a missing one
-};
-
-// What write_outputs did.
-struct OutputReport {
-  std::vector<SummaryRow> summary;
-  bool figure_drawn = false;
-  std::string figure_warning;  // why fig5.png is missing, when it is
-  std::string paired_table;    // paired.md's pooled table, "" when there was nothing to pair
-};
-
-// Sorts the rows and writes every output listed at the top of this file into `dir` (created
-// if missing; existing files of the same names are replaced). `step_limit` is named in the
-// figure's label; when not given, it is taken from the escaped rows (all escapes end at it).
-// A missing or failing gnuplot is not an error: fig5.dat and fig5.gp are still written and the
-// report says why there is no picture. Throws std::runtime_error when a file cannot be written.
-OutputReport write_outputs(const std::filesystem::path& dir, std::vector<EpisodeRow> rows,
-                           std::optional<int> step_limit = std::nullopt,
-                           const FigureOptions& figure = {});
-
-// Reads episodes.csv from every folder and returns all rows, sorted. Throws
-// std::runtime_error naming the (map, method, strategy, episode) and both files when a key
-// appears twice (a shard given twice, or overlapping shard runs), and whatever
-// read_episodes_csv throws.
-std::vector<EpisodeRow> merge_shards(const std::vector<std::filesystem::path>& shard_dirs);
 
 }  // namespace cdp
