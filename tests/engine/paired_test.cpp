@@ -1,6 +1,6 @@
 // The paired comparison of seeker methods: pairing by start on a sample worked out by hand, the
 // percentile ranks, and the stratified bootstrap interval's behaviour (points, shifts, strata,
-// seeds, coverage), then the tables and JSON that report it.
+// seeds, coverage). The tables and JSON that report it are tests/sim/report/paired_test.cpp's.
 
 #include "cdp/study/paired.hpp"
 
@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -122,8 +121,6 @@ TEST(PairedDifferences, HandMadeSampleGivesTheNumbersWorkedOutByHand) {
   EXPECT_TRUE(std::isnan(d[5].ci.low));
   EXPECT_TRUE(std::isnan(d[5].ci.high));
   EXPECT_TRUE(std::isnan(d[6].ci.low));
-  EXPECT_NE(paired_markdown_table(d).find("| 1 | 2.00 | n/a |"), std::string::npos)
-      << paired_markdown_table(d);
 }
 
 TEST(PairedDifferences, PooledIntervalIsStratifiedByStrategy) {
@@ -296,64 +293,6 @@ TEST(StratifiedBootstrap, RefusesEmptyInputAndBadOptions) {
   EXPECT_THROW(paired_differences(sample(), "cdp", level), std::invalid_argument);
   std::vector<double> none;
   EXPECT_THROW(percentile_interval(none, 0.95), std::invalid_argument);
-}
-
-// ---- Reports -----------------------------------------------------------------------------------
-
-TEST(PairedReports, MarkdownTablesHoldTheNumbers) {
-  auto d = paired_differences(sample(), "cdp", quick());
-  d[0].ci = {-9.126, -1.5};  // a known interval, to read back at two decimals
-  const std::string pooled = paired_markdown_table(d);
-  EXPECT_NE(
-      pooled.find("| map | method - baseline | pairs | mean difference | 95% CI | faster | same | "
-                  "slower |"),
-      std::string::npos);
-  EXPECT_NE(pooled.find("| room | cdp - distance | 6 | -5.00 | [-9.13, -1.50] | 3 | 2 | 1 |"),
-            std::string::npos)
-      << pooled;
-  EXPECT_NE(pooled.find("| room | cdp - random | 3 | -20.00 |"), std::string::npos) << pooled;
-  EXPECT_NE(pooled.find("| zoo | cdp - distance | 1 | 2.00 | n/a | 0 | 0 | 1 |"), std::string::npos)
-      << pooled;
-  EXPECT_EQ(std::count(pooled.begin(), pooled.end(), '\n'), 2 + 3);  // header, rule, pooled rows
-
-  const std::string by_strategy = paired_strategy_markdown_table(d);
-  EXPECT_NE(by_strategy.find("| room | 0 east | cdp - distance | 3 | 0.00 |"), std::string::npos)
-      << by_strategy;
-  EXPECT_NE(by_strategy.find("| room | 1 south | cdp - distance | 3 | -10.00 |"),
-            std::string::npos);
-  EXPECT_NE(by_strategy.find("| 2 | 1 | 0 |"), std::string::npos);
-  EXPECT_EQ(by_strategy.find("| 6 |"), std::string::npos);  // no pooled row
-  EXPECT_EQ(std::count(by_strategy.begin(), by_strategy.end(), '\n'), 2 + 4);
-
-  BootstrapOptions ninety = quick();
-  ninety.level = 0.9;
-  EXPECT_NE(paired_markdown_table(paired_differences(sample(), "cdp", ninety)).find("| 90% CI |"),
-            std::string::npos);
-}
-
-TEST(PairedReports, JsonHoldsEveryField) {
-  const auto d = paired_differences(sample(), "cdp", quick());
-  const auto j = nlohmann::json::parse(paired_json(d));
-  ASSERT_TRUE(j.is_array());
-  ASSERT_EQ(j.size(), d.size());
-  EXPECT_EQ(j[0]["map"], "room");
-  EXPECT_EQ(j[0]["method"], "cdp");
-  EXPECT_EQ(j[0]["baseline"], "distance");
-  EXPECT_EQ(j[0]["strategy"], -1);
-  EXPECT_EQ(j[0]["strategy_name"], "");
-  EXPECT_EQ(j[0]["pairs"], 6);
-  EXPECT_EQ(j[0]["mean_method"], 20.0);
-  EXPECT_EQ(j[0]["mean_baseline"], 25.0);
-  EXPECT_EQ(j[0]["mean_difference"], -5.0);
-  EXPECT_EQ(j[0]["ci"]["low"].get<double>(), d[0].ci.low);
-  EXPECT_EQ(j[0]["ci"]["high"].get<double>(), d[0].ci.high);
-  EXPECT_EQ(j[0]["level"], 0.95);
-  EXPECT_EQ(j[0]["faster"], 3);
-  EXPECT_EQ(j[0]["same"], 2);
-  EXPECT_EQ(j[0]["slower"], 1);
-  EXPECT_EQ(j[2]["strategy"], 1);
-  EXPECT_EQ(j[2]["strategy_name"], "south");
-  EXPECT_EQ(nlohmann::json::parse(paired_json({})), nlohmann::json::array());
 }
 
 }  // namespace

@@ -1,11 +1,89 @@
 #include "report/paired.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "report/format.hpp"
 
 namespace cdp::report {
+
+// ---- Tables and JSON --------------------------------------------------------------------------
+
+namespace {
+
+// Steps to two decimals, without the "-0.00" that a tiny negative rounding error would print.
+std::string steps(double v) {
+  const std::string s = fixed(v, 2);
+  return s == "-0.00" ? "0.00" : s;
+}
+
+std::string ci_header(const std::vector<PairedDifference>& d) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g%% CI", 100 * (d.empty() ? 0.95 : d.front().level));
+  return buf;
+}
+
+// The columns both tables share, from "method - baseline" on.
+std::string comparison_cells(const PairedDifference& r) {
+  std::ostringstream md;
+  const std::string ci =
+      std::isnan(r.ci.low) ? "n/a" : "[" + steps(r.ci.low) + ", " + steps(r.ci.high) + "]";
+  md << r.method << " - " << r.baseline << " | " << r.pairs << " | " << steps(r.mean_difference)
+     << " | " << ci << " | " << r.faster << " | " << r.same << " | " << r.slower << " |\n";
+  return md.str();
+}
+
+}  // namespace
+
+std::string paired_markdown_table(const std::vector<PairedDifference>& d) {
+  std::ostringstream md;
+  md << "| map | method - baseline | pairs | mean difference | " << ci_header(d)
+     << " | faster | same | slower |\n"
+     << "|---|---|--:|--:|--:|--:|--:|--:|\n";
+  for (const auto& r : d) {
+    if (r.strategy == -1) md << "| " << r.map << " | " << comparison_cells(r);
+  }
+  return md.str();
+}
+
+std::string paired_strategy_markdown_table(const std::vector<PairedDifference>& d) {
+  std::ostringstream md;
+  md << "| map | strategy | method - baseline | pairs | mean difference | " << ci_header(d)
+     << " | faster | same | slower |\n"
+     << "|---|---|---|--:|--:|--:|--:|--:|--:|\n";
+  for (const auto& r : d) {
+    if (r.strategy == -1) continue;
+    md << "| " << r.map << " | " << r.strategy << " " << r.strategy_name << " | "
+       << comparison_cells(r);
+  }
+  return md.str();
+}
+
+std::string paired_json(const std::vector<PairedDifference>& d) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : d) {
+    list.push_back({{"map", r.map},
+                    {"method", r.method},
+                    {"baseline", r.baseline},
+                    {"strategy", r.strategy},
+                    {"strategy_name", r.strategy_name},
+                    {"pairs", r.pairs},
+                    {"mean_method", r.mean_method},
+                    {"mean_baseline", r.mean_baseline},
+                    {"mean_difference", r.mean_difference},
+                    {"ci", {{"low", r.ci.low}, {"high", r.ci.high}}},
+                    {"level", r.level},
+                    {"faster", r.faster},
+                    {"same", r.same},
+                    {"slower", r.slower}});
+  }
+  return list.dump(2);
+}
+
+// ---- Files -------------------------------------------------------------------------------------
 
 namespace {
 
@@ -88,7 +166,8 @@ std::string write_paired(const std::filesystem::path& dir, const std::vector<Epi
     std::filesystem::remove(dir / (stem + ext));
   if (d.empty()) return "";
   write_text(dir / (stem + ".md"), paired_markdown(d, method));
-  write_text(dir / (stem + ".json"), paired_json(d) + "\n");
+  // A blank line ends the file, as it always has, so that a rerun's file compares equal.
+  write_text(dir / (stem + ".json"), paired_json(d) + "\n\n");
   std::vector<std::string> baselines, maps;
   for (const auto& r : d) {
     add_once(baselines, r.baseline);

@@ -1,7 +1,7 @@
 #pragma once
-// The paired comparison's files (cdp/study/paired.hpp): STEM.md and STEM.json, the tables and
-// every number, and STEM.dat, STEM.gp and STEM.png, a panel per baseline with each map's mean
-// paired difference and its interval.
+// The paired comparison (cdp/study/paired.hpp) as tables and JSON, and its files: STEM.md and
+// STEM.json, the tables and every number, and STEM.dat, STEM.gp and STEM.png, a panel per
+// baseline with each map's mean paired difference and its interval.
 
 #include <filesystem>
 #include <string>
@@ -11,6 +11,18 @@
 #include "report/gnuplot.hpp"
 
 namespace cdp::report {
+
+// A Markdown table of the pooled rows of `d`, in its order:
+// | map | method - baseline | pairs | mean difference | 95% CI | faster | same | slower |
+// with steps to two decimals; the CI column names the rows' level.
+std::string paired_markdown_table(const std::vector<PairedDifference>& d);
+
+// The same for the per-strategy rows, with a strategy column ("3 east") after the map.
+std::string paired_strategy_markdown_table(const std::vector<PairedDifference>& d);
+
+// A JSON array with one object per row of `d` holding every field of PairedDifference (the
+// interval as "ci": {"low", "high"}); numbers in full precision.
+std::string paired_json(const std::vector<PairedDifference>& d);
 
 // Writes STEM.md, .json, .dat, .gp and .png into `dir`: `method` against each other method of
 // the rows but `left_out` (none when empty), start by start, when the rows hold it and another

@@ -1,15 +1,12 @@
-// Paired differences between seeker methods, their stratified bootstrap intervals, and the
-// tables and JSON that report them (see paired.hpp).
+// Paired differences between seeker methods and their stratified bootstrap intervals (see
+// paired.hpp).
 
 #include "cdp/study/paired.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
-#include <nlohmann/json.hpp>
-#include <sstream>
 #include <utility>
 
 #include "cdp/util/rng.hpp"
@@ -191,81 +188,6 @@ std::vector<PairedDifference> paired_differences(const std::vector<EpisodeRow>& 
     }
   }
   return out;
-}
-
-// ---- Reports ---------------------------------------------------------------------------------
-
-namespace {
-
-// Two decimals, without the "-0.00" that a tiny negative rounding error would print.
-std::string fixed2(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  const std::string s = buf;
-  return s == "-0.00" ? "0.00" : s;
-}
-
-std::string ci_header(const std::vector<PairedDifference>& d) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g%% CI", 100 * (d.empty() ? 0.95 : d.front().level));
-  return buf;
-}
-
-// The columns both tables share, from "method - baseline" on.
-std::string comparison_cells(const PairedDifference& r) {
-  std::ostringstream md;
-  const std::string ci =
-      std::isnan(r.ci.low) ? "n/a" : "[" + fixed2(r.ci.low) + ", " + fixed2(r.ci.high) + "]";
-  md << r.method << " - " << r.baseline << " | " << r.pairs << " | " << fixed2(r.mean_difference)
-     << " | " << ci << " | " << r.faster << " | " << r.same << " | " << r.slower << " |\n";
-  return md.str();
-}
-
-}  // namespace
-
-std::string paired_markdown_table(const std::vector<PairedDifference>& d) {
-  std::ostringstream md;
-  md << "| map | method - baseline | pairs | mean difference | " << ci_header(d)
-     << " | faster | same | slower |\n"
-     << "|---|---|--:|--:|--:|--:|--:|--:|\n";
-  for (const auto& r : d) {
-    if (r.strategy == -1) md << "| " << r.map << " | " << comparison_cells(r);
-  }
-  return md.str();
-}
-
-std::string paired_strategy_markdown_table(const std::vector<PairedDifference>& d) {
-  std::ostringstream md;
-  md << "| map | strategy | method - baseline | pairs | mean difference | " << ci_header(d)
-     << " | faster | same | slower |\n"
-     << "|---|---|---|--:|--:|--:|--:|--:|--:|\n";
-  for (const auto& r : d) {
-    if (r.strategy == -1) continue;
-    md << "| " << r.map << " | " << r.strategy << " " << r.strategy_name << " | "
-       << comparison_cells(r);
-  }
-  return md.str();
-}
-
-std::string paired_json(const std::vector<PairedDifference>& d) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& r : d) {
-    list.push_back({{"map", r.map},
-                    {"method", r.method},
-                    {"baseline", r.baseline},
-                    {"strategy", r.strategy},
-                    {"strategy_name", r.strategy_name},
-                    {"pairs", r.pairs},
-                    {"mean_method", r.mean_method},
-                    {"mean_baseline", r.mean_baseline},
-                    {"mean_difference", r.mean_difference},
-                    {"ci", {{"low", r.ci.low}, {"high", r.ci.high}}},
-                    {"level", r.level},
-                    {"faster", r.faster},
-                    {"same", r.same},
-                    {"slower", r.slower}});
-  }
-  return list.dump(2) + "\n";
 }
 
 }  // namespace cdp

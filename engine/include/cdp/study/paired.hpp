@@ -10,7 +10,8 @@
 //
 // Reproducibility: every interval is drawn from a fresh Rng(BootstrapOptions::seed), so a row's
 // interval depends only on its own pairs and the options, not on which other maps, methods or
-// strategies the report holds.
+// strategies the report holds. The report's tables and files are cdp-sim's
+// (engine/sim/report/paired.hpp).
 
 #include <cstdint>
 #include <stdexcept>
@@ -68,21 +69,10 @@ struct PairedDifference {
 // episode) key present for both methods; unpaired rows are ignored, and a baseline with no pair
 // at all gives no rows. A map without `method` gives no rows. Sorted by map, baseline, then
 // strategy (-1 first). Throws std::invalid_argument when a (map, method, strategy, episode) key
-// appears twice, since it could not say which row to pair (merge_shards refuses such input too).
+// appears twice, since it could not say which row to pair (a merge of shards refuses such input
+// too).
 std::vector<PairedDifference> paired_differences(const std::vector<EpisodeRow>& rows,
                                                  const std::string& method,
                                                  const BootstrapOptions& o = {});
-
-// A Markdown table of the pooled rows of `d`, in its order:
-// | map | method - baseline | pairs | mean difference | 95% CI | faster | same | slower |
-// with steps to two decimals; the CI column names the rows' level.
-std::string paired_markdown_table(const std::vector<PairedDifference>& d);
-
-// The same for the per-strategy rows, with a strategy column ("3 east") after the map.
-std::string paired_strategy_markdown_table(const std::vector<PairedDifference>& d);
-
-// A JSON array with one object per row of `d` holding every field of PairedDifference (the
-// interval as "ci": {"low", "high"}); numbers in full precision.
-std::string paired_json(const std::vector<PairedDifference>& d);
 
 }  // namespace cdp
