@@ -7,6 +7,7 @@ add_library(cdp_study_report STATIC
   report/gnuplot.cpp
   report/experiment.cpp
   report/paired.cpp
+  report/mechanism.cpp
   report/sweep.cpp
 )
 target_include_directories(cdp_study_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

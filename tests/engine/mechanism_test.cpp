@@ -1,4 +1,5 @@
-// The mechanism's table: pooling of the episodes' counts into shares and means per (map, method).
+// The mechanism's rows: pooling of the episodes' counts into shares and means per (map, method).
+// Their table and JSON are tests/sim/report/mechanism_test.cpp's.
 
 #include "cdp/study/mechanism.hpp"
 
@@ -97,24 +98,6 @@ TEST(Mechanism, WhatIsNotMeasuredIsNotSet) {
   EXPECT_FALSE(w.changed_share);
   EXPECT_FALSE(w.unseen_share);
   EXPECT_FALSE(w.other_entropy_drop);
-}
-
-TEST(Mechanism, MarkdownAndJson) {
-  const auto m = mechanism_rows(kRows);
-  const std::string md = mechanism_markdown(m);
-  EXPECT_NE(md.find("| m1 | cdp | 4 | 10 | 0.300 | 2.50 | 0.500 | 0.250 (3) | 0.057 (7) | 0.750 | "
-                    "7.00 | 5.0 |"),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("| m1 | distance | 2 | 4 | n/a | 2.00 | 0.250 | - (0) | 0.200 (4) |"),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("| m0 | cdp-watch | 1 | 0 | - |"), std::string::npos) << md;
-  EXPECT_NE(md.find("*changed*"), std::string::npos);  // the paragraph names the columns
-  const std::string js = mechanism_json(m);
-  EXPECT_NE(js.find("\"changed_share\": 0.3"), std::string::npos) << js;
-  EXPECT_NE(js.find("\"changed_share\": null"), std::string::npos) << js;
-  EXPECT_NE(js.find("\"median_identified_step\": 7.5"), std::string::npos) << js;
 }
 
 }  // namespace

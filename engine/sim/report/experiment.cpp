@@ -9,6 +9,7 @@
 #include "cdp/study/mechanism.hpp"
 #include "report/episodes_csv.hpp"
 #include "report/format.hpp"
+#include "report/mechanism.hpp"
 #include "report/paired.hpp"
 
 namespace cdp::report {

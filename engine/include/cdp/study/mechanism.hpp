@@ -25,8 +25,7 @@
 //   mean_identified_step,  the mean and the median (the mean of the two middle values for an
 //   median_identified_step even count) of identified_step over those episodes; none if none
 //
-// Written by write_outputs as mechanism.md (mechanism_markdown) and mechanism.json
-// (mechanism_json).
+// cdp-sim writes the rows as mechanism.md and mechanism.json (engine/sim/report/mechanism.hpp).
 
 #include <optional>
 #include <string>
@@ -57,12 +56,5 @@ struct MechanismRow {
 
 // One row per (map, method) present in `rows`, sorted by map then method (as summarize).
 std::vector<MechanismRow> mechanism_rows(const std::vector<EpisodeRow>& rows);
-
-// mechanism.md: a title, a paragraph saying what each column measures, and the table.
-std::string mechanism_markdown(const std::vector<MechanismRow>& rows);
-
-// mechanism.json: an array of one object per row, fields named as in MechanismRow, null for
-// what is not set.
-std::string mechanism_json(const std::vector<MechanismRow>& rows);
 
 }  // namespace cdp
