@@ -500,10 +500,40 @@ case_play_tree() {
   if grep -q "plan from seeker" "$tmp/out"; then fail "the random seeker printed a plan"; fi
 }
 
+# An experiment in two shards, merged, gives the unsharded run's files but for the planning
+# times: episodes.csv's last column, and the ms per plan of the summary made of it. A merge of
+# the merged folder writes its files again byte for byte (the CSV reads back exactly).
+case_experiment_shards_merge() {
+  local f
+  local flags=(--maps small-dense-room,crossroad --methods cdp,distance,random --episodes 2 --jobs 2)
+  run experiment "${flags[@]}" --out "$tmp/A"
+  expect_rc 0
+  run experiment "${flags[@]}" --shard 1/2 --out "$tmp/S1"
+  expect_rc 0
+  run experiment "${flags[@]}" --shard 2/2 --out "$tmp/S2"
+  expect_rc 0
+  run merge --out "$tmp/M" "$tmp/S1" "$tmp/S2"
+  expect_rc 0
+  expect_in "$tmp/err" "merge: 84 episodes from 2 folders"
+  expect_in "$tmp/out" "| crossroad | cdp | 16 |"
+  for f in fig5.dat fig5.gp mechanism.md mechanism.json paired.md paired.json paired.dat paired.gp; do
+    cmp -s "$tmp/A/$f" "$tmp/M/$f" || fail "the merged $f differs from the unsharded run's"
+  done
+  cmp -s <(cut -d, -f1-17 "$tmp/A/episodes.csv") <(cut -d, -f1-17 "$tmp/M/episodes.csv") ||
+    fail "the merged episodes.csv differs from the unsharded run's"
+  cmp -s <(sed -E 's/\| [0-9.]+ \|$/|/' "$tmp/A/summary.md") <(sed -E 's/\| [0-9.]+ \|$/|/' "$tmp/M/summary.md") ||
+    fail "the merged summary.md differs from the unsharded run's"
+  run merge --out "$tmp/M2" "$tmp/M"
+  expect_rc 0
+  for f in episodes.csv summary.json summary.md fig5.dat fig5.gp mechanism.md paired.md paired.json; do
+    cmp -s "$tmp/M/$f" "$tmp/M2/$f" || fail "a merge of the merged folder changed $f"
+  done
+}
+
 cases="validate_shipped validate_bad maps render play_deterministic play_seed_matters play_tree"
 cases="$cases play_bad_strategy play_bad_map import_ros import_ros_errors"
 cases="$cases sweep_shards_join sweep_merge_wrong_flags sweep_merge_other_seed sweep_bad_axis"
-cases="$cases experiment_rules"
+cases="$cases experiment_rules experiment_shards_merge"
 cases="$cases play_paper_rules switching_help"
 if [ "$case_name" = all ]; then
   selected=$cases
