@@ -14,6 +14,7 @@ add_library(cdp_engine
   src/inference/cdp_map.cpp
   src/planning/random_exploration.cpp
   src/planning/rhp_planner.cpp
+  src/planning/rhp_merged.cpp
   src/planning/rhp_watch.cpp
   src/planning/watch_terms.cpp
   src/planning/seekers.cpp

@@ -35,7 +35,7 @@
 // depth (the seeker's pose, its heading only where the hider can still see it, and the hider's
 // chain of unseen moves to the horizon rather than its memory), a dynamic programme over a DAG
 // with the bank's precomputed action tables, and shares one search between strategies that
-// agree wherever it looked (see rhp_planner.cpp). A test holds them to the same plan.
+// agree wherever it looked (see rhp_merged.hpp). A test holds them to the same plan.
 //
 // cdp-watch (RhpConfig::watch, ours) adds the terms of watch_terms.hpp to both; search_merged
 // then hands off to search_watch, an exact-state search (rhp_watch.cpp).
@@ -52,8 +52,9 @@
 namespace cdp {
 
 namespace detail {
+class MergedSearch;
 class WatchTerms;
-}
+}  // namespace detail
 
 struct RhpConfig {
   int horizon = 5;            // D; the paper's D is 5
@@ -152,6 +153,7 @@ class RhpPlanner {
   PredictedHider predict(int strategy, const PredictedHider& hider, const Pose& seeker) const;
 
  private:
+  friend class detail::MergedSearch;  // search_merged's search (rhp_merged.hpp) reads the Context
   struct Context;
   Context context(const Pose& hider) const;
   // cdp-watch's search (search_merged calls it): a dynamic programme over the exact states
