@@ -1,5 +1,9 @@
 // The merged search of Alg. 1 and Eq. 2. Why each of its merges is exact is argued above the
 // class, in rhp_merged.hpp; the numbers in parentheses below refer to those arguments.
+//
+// The helpers of solve() are marked always_inline: together they are the search's inner loop,
+// and left to its heuristics the compiler keeps some of them out of line, which costs a decision
+// more instructions than the one body they replace.
 
 #include "rhp_merged.hpp"
 
@@ -218,7 +222,7 @@ void MergedSearch::walk_hider(int strategy, const std::vector<Pose>& seekers,
 
 // The strategy's unseen action at a node, the only place the search reads the strategy: the
 // node is noted as asked (5).
-inline Action MergedSearch::unseen_action(int strategy, int node) {
+[[gnu::always_inline]] inline Action MergedSearch::unseen_action(int strategy, int node) {
   if (buf_.asked_mark[static_cast<std::size_t>(node)] != buf_.asked_run) {
     buf_.asked_mark[static_cast<std::size_t>(node)] = buf_.asked_run;
     buf_.asked.push_back(node);
@@ -331,8 +335,8 @@ void MergedSearch::solve(int depth, int k) {
 // Takes the candidate branch under action a when strictly better than the best so far (1). At
 // the root it also keeps the branch as the best under that first action.
 template <bool Root>
-inline void MergedSearch::consider(Choice& choice, Action a, double value, std::uint64_t info,
-                                   int child) {
+[[gnu::always_inline]] inline void MergedSearch::consider(Choice& choice, Action a, double value,
+                                                          std::uint64_t info, int child) {
   if constexpr (Root) {
     CostParts& p = first_[static_cast<std::size_t>(a)];
     p.cdp_distance = cdp_of(info);
@@ -354,7 +358,8 @@ inline void MergedSearch::consider(Choice& choice, Action a, double value, std::
 }
 
 // What a state offers the one above: its best with the penalty of arriving there (1).
-inline void MergedSearch::offer_up(State& out, bool penalty, Choice choice) const {
+[[gnu::always_inline]] inline void MergedSearch::offer_up(State& out, bool penalty,
+                                                          Choice choice) const {
   out.best_action = static_cast<Action>(choice.move >> 32);
   out.best_child = static_cast<int>(static_cast<std::uint32_t>(choice.move));
   if (penalty) {  // a caught branch keeps its penalties in its parts, as in the tree
@@ -369,7 +374,7 @@ inline void MergedSearch::offer_up(State& out, bool penalty, Choice choice) cons
 // Eq. 2 at the horizon: the nine leaves below a state of depth D - 1, as one integer minimum
 // where that is exact (6), else one by one.
 template <bool Root>
-inline void MergedSearch::score_leaves(const Here& here, Choice& choice) {
+[[gnu::always_inline]] inline void MergedSearch::score_leaves(const Here& here, Choice& choice) {
   const LeafHider leaf = leaf_hider(here);
   const int least = least_leaf_key(here, leaf);
   const int task = least >> 4;
@@ -393,7 +398,7 @@ inline void MergedSearch::score_leaves(const Here& here, Choice& choice) {
 
 // The hider's pose at D below a state of depth D - 1, shared by all nine leaves (6): its
 // response when it sees the seeker, else the end of its chain, whose CDP terms are known.
-inline MergedSearch::LeafHider MergedSearch::leaf_hider(const Here& here) {
+[[gnu::always_inline]] inline MergedSearch::LeafHider MergedSearch::leaf_hider(const Here& here) {
   if (here.sighted) {
     const Hider h1 =
         respond(strategy_, here.hider, static_cast<int>(pose_code(here.seeker, here.heading)));
@@ -408,7 +413,8 @@ inline MergedSearch::LeafHider MergedSearch::leaf_hider(const Here& here) {
 // The least leaf key (6) when the seeker is at least two steps from the hider's pose at D: the
 // first move in action order that gains a step without drawing a cone penalty. Else (no such
 // move, or closer) the largest int.
-inline int MergedSearch::first_gaining_move(const Here& here, const LeafHider& leaf) const {
+[[gnu::always_inline]] inline int MergedSearch::first_gaining_move(const Here& here,
+                                                                   const LeafHider& leaf) const {
   const Hider& h1 = leaf.hider;
   if (const int gap = dist_.between(here.seeker, h1.node); gap >= 2) {
     const bool avoid_cone = leaf.near && cone_penalty_ > 0;  // a penalty of 0 costs nothing
@@ -426,7 +432,8 @@ inline int MergedSearch::first_gaining_move(const Here& here, const LeafHider& l
 
 // The least of the nine leaves' integer keys, task * 16 + action or the action alone for a catch
 // (6).
-inline int MergedSearch::least_leaf_key(const Here& here, const LeafHider& leaf) const {
+[[gnu::always_inline]] inline int MergedSearch::least_leaf_key(const Here& here,
+                                                               const LeafHider& leaf) const {
   int least = first_gaining_move(here, leaf);
   if (least != std::numeric_limits<int>::max()) return least;
   const Hider& h1 = leaf.hider;
@@ -445,8 +452,9 @@ inline int MergedSearch::least_leaf_key(const Here& here, const LeafHider& leaf)
 
 // The nine leaves compared by value one by one, as the tree does.
 template <bool Root>
-inline void MergedSearch::score_leaves_by_value(const Here& here, const LeafHider& leaf,
-                                                Choice& choice) {
+[[gnu::always_inline]] inline void MergedSearch::score_leaves_by_value(const Here& here,
+                                                                       const LeafHider& leaf,
+                                                                       Choice& choice) {
   const Hider& h1 = leaf.hider;
   for (Action a : kAllActions) {
     const int s1 = here.neighbors[static_cast<std::size_t>(a)];
@@ -466,7 +474,7 @@ inline void MergedSearch::score_leaves_by_value(const Here& here, const LeafHide
 // hider's one response (its chain's next pose, or its response to the seeker it sees), into a
 // state of the next depth that is merged with its equals (2, 3) and solved once.
 template <bool Root>
-inline void MergedSearch::expand_children(const Here& here, Choice& choice) {
+[[gnu::always_inline]] inline void MergedSearch::expand_children(const Here& here, Choice& choice) {
   const int d = here.depth;
   const NextChain next = next_chain(here);
   for (std::uint32_t moves = here.legal; moves != 0; moves &= moves - 1) {
@@ -487,7 +495,7 @@ inline void MergedSearch::expand_children(const Here& here, Choice& choice) {
 // The hider's chain at depth d + 1 below a state, the same for every seeker action: the next of
 // its chain, or the chain of its response when it sees the seeker (3). Gives the chain a block
 // of slots for the states of depth d + 1 that have it, when it has none yet.
-inline MergedSearch::NextChain MergedSearch::next_chain(const Here& here) {
+[[gnu::always_inline]] inline MergedSearch::NextChain MergedSearch::next_chain(const Here& here) {
   const int c1 = here.sighted
                      ? chain_at(here.depth + 1,
                                 respond(strategy_, here.hider,
@@ -508,8 +516,9 @@ inline MergedSearch::NextChain MergedSearch::next_chain(const Here& here) {
 // of the hider's chain before D sees the cell; else, with m the first depth at which one does,
 // the evasive step from the seeker's pose there (9 .. 17) when m is D - 1, and the heading
 // (0 .. 7) otherwise.
-inline std::size_t MergedSearch::seeker_code(int depth, const NextChain& next, int s1,
-                                             Heading heading1) const {
+[[gnu::always_inline]] inline std::size_t MergedSearch::seeker_code(int depth,
+                                                                    const NextChain& next, int s1,
+                                                                    Heading heading1) const {
   if (!((buf_.chain_bits[next.sees + (static_cast<std::size_t>(s1) >> 6)] >> (s1 & 63)) & 1u))
     return kHeadingCount;
   int m = depth + 1, cm = next.id;
@@ -528,8 +537,9 @@ inline std::size_t MergedSearch::seeker_code(int depth, const NextChain& next, i
 // The state of depth d + 1 with the seeker on local node `local1` (node s1) and heading code
 // `code`, and the hider on chain `next`: the one already made (merged, and solved), else a new
 // one, solved now (1).
-inline int MergedSearch::child_state(int depth, const NextChain& next, int local1, int s1,
-                                     Heading heading1, std::size_t code) {
+[[gnu::always_inline]] inline int MergedSearch::child_state(int depth, const NextChain& next,
+                                                            int local1, int s1, Heading heading1,
+                                                            std::size_t code) {
   auto& layer = buf_.layers[static_cast<std::size_t>(depth) + 1];
   Slot& slot = buf_.slots[next.slots + static_cast<std::size_t>(local1) * kCodes + code];
   if (slot.stamp == buf_.stamp) return slot.state;
