@@ -1,13 +1,37 @@
-# The desktop client's tests: its logic without a window (client_logic_test), and the client
-# itself under Xvfb with Mesa's software OpenGL against a cdp-server child (client_xvfb_test).
+# The desktop client's tests. One test file per source of client/desktop/src that holds logic,
+# in the same folders, each added with one line:
+#   cdp_client_test(FOLDER/NAME [LIBRARY...])
+# builds FOLDER/NAME.cpp into client_NAME against cdp_client_core (no window, no display), and
+# the LIBRARYs given for a test that needs more. Each GoogleTest case is its own ctest entry.
+#   model/snapshot_test      model/snapshot: the messages applied, what contradicts the map refused
+#   net/ws_url_test          net/ws_url: --connect's URL
+#   net/connection_test      net/connection: pick_room
+#   replay/replay_test       replay/replay: a logged session rebuilt, plans included
+#   logic/*_test             logic/tree_layout, watch_view, heatmap, first_person, hider_input
+# client_xvfb_test runs the client itself (app/: main, app, screenshot) under Xvfb with Mesa's
+# software OpenGL against a cdp-server child. test_environment.hpp holds what several share.
 include(GoogleTest)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_executable(client_logic_test client_logic_test.cpp)
-target_link_libraries(client_logic_test PRIVATE cdp_client_core GTest::gtest_main cdp_warnings)
-target_compile_definitions(client_logic_test PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
-gtest_discover_tests(client_logic_test DISCOVERY_TIMEOUT 60)
+function(cdp_client_test path)
+  get_filename_component(name ${path} NAME)
+  add_executable(client_${name} ${path}.cpp)
+  target_link_libraries(client_${name} PRIVATE ${ARGN} cdp_client_core GTest::gtest_main cdp_warnings)
+  target_include_directories(client_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(client_${name} PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
+  gtest_discover_tests(client_${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cdp_client_test(model/snapshot_test)
+cdp_client_test(net/ws_url_test)
+cdp_client_test(net/connection_test)
+cdp_client_test(replay/replay_test)
+cdp_client_test(logic/tree_layout_test)
+cdp_client_test(logic/watch_view_test)
+cdp_client_test(logic/heatmap_test)
+cdp_client_test(logic/first_person_test)
+cdp_client_test(logic/hider_input_test)
 
 # The client under Xvfb (Mesa's software OpenGL) against a cdp-server child. Without xvfb-run
 # the window tests skip, saying so; the command-line tests run everywhere.

@@ -1,0 +1,282 @@
+// Replay of a session log: a game logged as a room logs it is rebuilt exactly, plans included;
+// the hider's view holds only what the hider was sent; a log that differs from its replay is
+// found and the step named; bad files, sessions and seeker settings are named.
+
+#include "replay/replay.hpp"
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <filesystem>
+
+#include "cdp/hider/strategy.hpp"
+#include "cdp/session/session_log.hpp"
+#include "test_environment.hpp"
+
+namespace cdp::client::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "cdp-client-test-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+struct LoggedGame {
+  std::int64_t session = 0;
+  int steps = 0;
+  int planned_steps = 0;
+  std::vector<std::vector<double>> beliefs;
+};
+
+// Plays one game as a room plays it (the same order of draws from one seeded generator: the
+// start, then the seeker's choices; a simulated hider) and logs it as the room does.
+LoggedGame play_and_log(session::SessionLog& log, const std::string& map, const std::string& method,
+                        int strategy, std::uint64_t seed, int step_limit) {
+  const auto env = environment(map);
+  SeekerConfig config;
+  config.rhp.influence = method == "cdp";
+  Rng rng(seed);
+  Match match = Match::random_start(env->world, rng, step_limit);
+  auto seeker = make_seeker(method, *env->bank, *env->cdp, config);
+  SimulatedHider hider(env->bank->strategy(strategy));
+  session::SessionInfo info;
+  info.room = "TEST1";
+  info.map = map;
+  info.method = method;
+  info.hider_kind = "simulated";
+  info.strategy_asked = env->bank->strategy(strategy).name();
+  info.seed = seed;
+  info.step_limit = step_limit;
+  info.config_json = seeker_config_json(config);
+  info.started_at = "2026-01-01T00:00:00.000Z";
+  LoggedGame game;
+  game.session = log.begin_session(info);
+  while (!match.over()) {
+    const Action s = seeker->act(match.seeker_observation(), rng);
+    const Action h = hider.act(match.hider_observation());
+    match.step(h, s);
+    session::StepRecord r;
+    r.step = match.state().step;
+    r.hider_row = match.state().hider.cell.row;
+    r.hider_col = match.state().hider.cell.col;
+    r.hider_heading = static_cast<int>(match.state().hider.heading);
+    r.seeker_row = match.state().seeker.cell.row;
+    r.seeker_col = match.state().seeker.cell.col;
+    r.seeker_heading = static_cast<int>(match.state().seeker.heading);
+    r.hider_sees_seeker = match.hider_sees_seeker();
+    r.seeker_sees_hider = match.seeker_sees_hider();
+    r.hider_action = std::string(action_name(h));
+    r.seeker_action = std::string(action_name(s));
+    const Eigen::VectorXd p = seeker->belief()->probabilities();
+    r.belief.assign(p.data(), p.data() + p.size());
+    r.planning_ms = 1.5;
+    r.seeker_mode = std::string(seeker->last_mode());
+    game.planned_steps += r.seeker_mode == "plan" ? 1 : 0;
+    game.beliefs.push_back(r.belief);
+    log.append_step(game.session, r);
+  }
+  game.steps = match.state().step;
+  log.end_session(game.session, std::string(outcome_name(match.state().outcome)), game.steps,
+                  "2026-01-01T00:01:00.000Z");
+  return game;
+}
+
+TEST(Replay, RebuildsTheGameAndItsPlans) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  LoggedGame game;
+  {
+    session::SessionLog log(db);
+    play_and_log(log, "small-dense-room", "distance", 1, 11, 60);
+    game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
+  }
+  ASSERT_GT(game.planned_steps, 0) << "pick a seed where the seeker plans at least once";
+  const Replay r(db, game.session, CDP_MAPS_DIR);
+  EXPECT_FALSE(r.diverged_at()) << r.divergence();
+  ASSERT_EQ(r.frame_count(), game.steps + 1);
+  int plans = 0;
+  for (int f = 1; f < r.frame_count(); ++f) {
+    const ReplayStep& st = r.step(f);
+    EXPECT_EQ(st.inspect.step, f);
+    plans += st.plan ? 1 : 0;
+    EXPECT_EQ(st.plan.has_value(), st.inspect.mode == "plan") << f;
+    ASSERT_EQ(st.inspect.belief.size(), game.beliefs[static_cast<std::size_t>(f - 1)].size());
+    EXPECT_DOUBLE_EQ(st.inspect.belief[0].second, game.beliefs[static_cast<std::size_t>(f - 1)][0]);
+  }
+  EXPECT_EQ(plans, game.planned_steps);
+  EXPECT_EQ(r.step(0).inspect.mode, "start");
+  EXPECT_NE(r.title().find("session " + std::to_string(game.session)), std::string::npos);
+
+  // The snapshot at a frame: history up to it, the latest plan at or before it, the end only at
+  // the last frame.
+  const int mid = r.frame_count() / 2;
+  const Snapshot s = r.snapshot(mid);
+  EXPECT_EQ(s.role, Role::Inspector);
+  EXPECT_EQ(s.history.size(), static_cast<std::size_t>(mid + 1));
+  EXPECT_EQ(s.step(), mid);
+  EXPECT_LE(s.plan_step, mid);
+  EXPECT_FALSE(s.end);
+  ASSERT_TRUE(s.cdp);
+  EXPECT_TRUE(r.snapshot(r.frame_count() - 1).end);
+  EXPECT_EQ(r.snapshot(-5).step(), 0);
+  EXPECT_EQ(r.snapshot(100000).step(), game.steps);
+}
+
+TEST(Replay, TheHidersViewHoldsOnlyWhatTheHiderWasSent) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  LoggedGame game;
+  {
+    session::SessionLog log(db);
+    game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
+  }
+  const Replay r(db, game.session, CDP_MAPS_DIR);
+  const auto env = environment("small-dense-room");
+  int in_view = 0;
+  for (int f = 0; f < r.frame_count(); ++f) {
+    const Snapshot h = r.snapshot(f, Role::Hider);
+    EXPECT_EQ(h.role, Role::Hider);
+    EXPECT_FALSE(h.inspect);
+    EXPECT_FALSE(h.plan);
+    EXPECT_FALSE(h.cdp);
+    EXPECT_TRUE(h.history.empty());
+    ASSERT_TRUE(h.state);
+    const InspectMessage& truth = r.step(f).inspect;
+    EXPECT_EQ(h.state->hider, truth.hider);
+    // The seeker exactly when the hider saw it, as the server's state carries it.
+    EXPECT_EQ(h.state->seeker.has_value(), env->world->sees(truth.hider, truth.seeker.cell)) << f;
+    if (f > 0) {
+      EXPECT_EQ(h.state->seeker.has_value(), truth.hider_sees_seeker) << f;
+    }
+    if (h.state->seeker) {
+      EXPECT_EQ(*h.state->seeker, truth.seeker);
+      ++in_view;
+    }
+    for (const Cell& c : h.state->view) EXPECT_TRUE(env->world->playable(c));
+    EXPECT_FALSE(h.state->view.empty());
+  }
+  EXPECT_GT(in_view, 0) << "pick a game in which the hider sees the seeker";
+}
+
+TEST(Replay, ClampsTheTimeline) {
+  EXPECT_EQ(Replay::clamp_frame(-1, 10), 0);
+  EXPECT_EQ(Replay::clamp_frame(3, 10), 3);
+  EXPECT_EQ(Replay::clamp_frame(10, 10), 9);
+  EXPECT_EQ(Replay::clamp_frame(5, 0), 0);
+}
+
+TEST(Replay, SaysWhereALogDiffersFromItsReplay) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  LoggedGame game;
+  {
+    session::SessionLog log(db);
+    game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
+  }
+  ASSERT_GE(game.steps, 4);
+  {
+    // The log says the game was played with another seed: the replayed start differs.
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(db.string().c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, "UPDATE sessions SET seed = '6'", nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  const Replay r(db, game.session, CDP_MAPS_DIR);
+  ASSERT_TRUE(r.diverged_at());
+  EXPECT_NE(r.divergence().find("step"), std::string::npos);
+  // The logged values are still shown, without plans from the divergence on.
+  EXPECT_EQ(r.frame_count(), game.steps + 1);
+  for (int f = *r.diverged_at(); f < r.frame_count(); ++f) EXPECT_FALSE(r.step(f).plan);
+}
+
+TEST(Replay, BadInputNamesWhatIsWrong) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  auto message_of = [&](const fs::path& file, std::int64_t session) {
+    try {
+      Replay r(file, session, CDP_MAPS_DIR);
+    } catch (const ReplayError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message_of(dir.path() / "none.sqlite", 1).find("does not exist"), std::string::npos);
+  {
+    session::SessionLog log(db);
+    play_and_log(log, "small-dense-room", "random", 0, 3, 10);
+  }
+  const std::string m = message_of(db, 42);
+  EXPECT_NE(m.find("no session 42"), std::string::npos) << m;
+  EXPECT_NE(m.find("it has 1"), std::string::npos) << m;
+  EXPECT_THROW(parse_seeker_config("{}"), ReplayError);
+  try {
+    parse_seeker_config(R"({"rhp":{"horizon":5},"belief":{},"search":"merged"})");
+    FAIL();
+  } catch (const ReplayError& e) {
+    EXPECT_NE(std::string(e.what()).find("rhp.lambda_cdp"), std::string::npos) << e.what();
+  }
+  SeekerConfig c;
+  c.rhp.horizon = 3;
+  c.belief.likelihood = Likelihood::Action;
+  c.search = SearchKind::Tree;
+  const SeekerConfig back = parse_seeker_config(seeker_config_json(c));
+  EXPECT_EQ(back.rhp.horizon, 3);
+  EXPECT_EQ(back.belief.likelihood, Likelihood::Action);
+  EXPECT_EQ(back.search, SearchKind::Tree);
+  EXPECT_EQ(seeker_config_json(back), seeker_config_json(c));
+}
+
+// The cdp-watch settings: a log from before them replays with watch off, one with them keeps
+// them, and one of the wrong kind is refused by name.
+TEST(Replay, ReadsTheWatchSettingsWhenLogged) {
+  const json logged = json::parse(seeker_config_json(SeekerConfig{}));
+  json old = logged;
+  for (const char* key : {"watch", "lambda_watch", "intercept_belief"}) old["rhp"].erase(key);
+  const SeekerConfig defaults = parse_seeker_config(old.dump());
+  EXPECT_FALSE(defaults.rhp.watch);
+  EXPECT_DOUBLE_EQ(defaults.rhp.lambda_watch, RhpConfig{}.lambda_watch);
+  EXPECT_DOUBLE_EQ(defaults.rhp.intercept_belief, RhpConfig{}.intercept_belief);
+
+  json watch = logged;
+  watch["rhp"]["watch"] = true;
+  watch["rhp"]["lambda_watch"] = 2.5;
+  watch["rhp"]["intercept_belief"] = 0.75;
+  const SeekerConfig c = parse_seeker_config(watch.dump());
+  EXPECT_TRUE(c.rhp.watch);
+  EXPECT_DOUBLE_EQ(c.rhp.lambda_watch, 2.5);
+  EXPECT_DOUBLE_EQ(c.rhp.intercept_belief, 0.75);
+
+  auto error_of = [&](const char* key, const json& value) {
+    json bad = logged;
+    bad["rhp"][key] = value;
+    try {
+      parse_seeker_config(bad.dump());
+    } catch (const ReplayError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of("watch", 1), "config_json: \"rhp.watch\" must be true or false");
+  EXPECT_EQ(error_of("lambda_watch", "1"), "config_json: \"rhp.lambda_watch\" must be a number");
+  EXPECT_EQ(error_of("intercept_belief", nullptr),
+            "config_json: \"rhp.intercept_belief\" must be a number");
+}
+
+}  // namespace
+}  // namespace cdp::client::test
