@@ -2,6 +2,9 @@
 #   cdp_server_test(NAME [LIBRARY...])
 # builds tests/server/NAME.cpp against the session library, and the LIBRARYs given (cdp_server,
 # cdp_engine, ...) for a test that needs more. Each GoogleTest case is its own ctest entry.
+# room, websocket_session and http_session are tested through a whole server in-process
+# (test_server.hpp, which also runs server.cpp's start and stop in every one of them); listener,
+# server_state and step_stats on their own; main by cli_test.sh against the built cdp-server.
 find_package(Threads REQUIRED)
 
 function(cdp_server_test name)
@@ -16,6 +19,9 @@ endfunction()
 cdp_server_test(http_session_test cdp_server)
 cdp_server_test(websocket_session_test cdp_server)
 cdp_server_test(room_test cdp_server)
+cdp_server_test(server_state_test cdp_server)
+cdp_server_test(step_stats_test cdp_server)
+cdp_server_test(listener_test cdp_server)
 
 # The cdp-server command line: flags and their errors, a real start that serves the web client and
 # the room --open-room made, export's errors. One ctest entry per case of cli_test.sh.

@@ -1,0 +1,297 @@
+// What every session of one server shares, without the network: the maps it loads (a bad file
+// skipped, none at all refused), the inspector token, rooms made from a request (the map and the
+// strategy checked, the seed kept or drawn, the room's seeker settings over the server's), the
+// room list and its counts, the ended rooms swept after their retention, and the sessions in
+// progress ended as abandoned at shutdown. The io_context is not run by a thread: the tests run
+// its ready work themselves (poll), so that a room is exactly where they left it.
+
+#include "server_state.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "room.hpp"
+#include "test_server.hpp"
+
+namespace cdp::server::test {
+namespace {
+
+const std::string kMap = "small-dense-room";
+const std::string kToken2 = "token-1234";
+
+// A maps folder with two of the shipped maps.
+void copy_maps(const fs::path& dir) {
+  fs::create_directories(dir);
+  for (const char* name : {"crossroad", "small-dense-room"}) {
+    const std::string file = std::string(name) + ".yaml";
+    fs::copy_file(fs::path(CDP_MAPS_DIR) / file, dir / file);
+  }
+}
+
+ServerConfig config_in(const fs::path& dir) {
+  ServerConfig config;
+  config.maps_dir = dir / "maps";
+  config.db = dir / "sessions.sqlite";
+  config.inspector_token = kToken2;
+  config.planner_threads = 1;
+  return config;
+}
+
+// The state over a fresh folder; its io_context outlives it (the rooms' handlers hold them).
+struct StateInDir {
+  explicit StateInDir(const std::function<void(ServerConfig&)>& adjust = {}) {
+    copy_maps(dir.path() / "maps");
+    ServerConfig config = config_in(dir.path());
+    if (adjust) adjust(config);
+    state = std::make_shared<ServerState>(ioc, std::move(config));
+  }
+  TempDir dir;
+  net::io_context ioc;
+  std::shared_ptr<ServerState> state;
+};
+
+RoomRequest person_room() {
+  RoomRequest r;
+  r.map = kMap;
+  r.hider = HiderKind::Person;
+  return r;
+}
+
+// A simulated room whose first step is a minute away: running once started, still at step 0.
+RoomRequest slow_simulated_room() {
+  RoomRequest r;
+  r.map = kMap;
+  r.hider = HiderKind::Simulated;
+  r.strategy = "0";
+  r.step_period_ms = session::kMaxStepPeriodMs;
+  r.seed = 3;
+  return r;
+}
+
+std::shared_ptr<Room> made(ServerState& state, const RoomRequest& request) {
+  auto room = state.create_room(request);
+  if (!room) throw std::runtime_error(room.error().message);
+  return room.value();
+}
+
+std::string error_of(ServerState& state, const RoomRequest& request, ErrorCode code) {
+  auto room = state.create_room(request);
+  if (room) return "a room was made";
+  EXPECT_EQ(room.error().code, code) << room.error().message;
+  return room.error().message;
+}
+
+TEST(ServerState, LoadsEveryMapAndSkipsABadFile) {
+  StateInDir s([](ServerConfig& c) { write_file(c.maps_dir / "broken.yaml", "name: [\n"); });
+  const json maps = s.state->maps_json();
+  ASSERT_EQ(maps.size(), 2u) << maps.dump();
+  EXPECT_EQ(maps[0].at("name"), "crossroad");
+  EXPECT_EQ(maps[1].at("name"), kMap);
+  const auto env = environment(kMap);
+  EXPECT_EQ(maps[1].at("rows"), env->world->grid().rows());
+  EXPECT_EQ(maps[1].at("cols"), env->world->grid().cols());
+  EXPECT_EQ(maps[1].at("strategies").size(), static_cast<std::size_t>(env->bank->size()));
+  EXPECT_EQ(maps[1].at("description"), env->world->map().description);
+}
+
+TEST(ServerState, RefusesAFolderWithoutMapsAndALogItCannotOpen) {
+  TempDir dir;
+  net::io_context ioc;
+  ServerConfig empty = config_in(dir.path());
+  fs::create_directories(empty.maps_dir);
+  write_file(empty.maps_dir / "broken.yaml", "name: [\n");
+  try {
+    ServerState state(ioc, empty);
+    ADD_FAILURE() << "a folder without a good map was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no map could be loaded from"), std::string::npos)
+        << e.what();
+  }
+  ServerConfig no_log = config_in(dir.path());
+  copy_maps(no_log.maps_dir);
+  no_log.db = dir.path() / "no-such-folder" / "sessions.sqlite";
+  try {
+    ServerState state(ioc, no_log);
+    ADD_FAILURE() << "a session log in a missing folder was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open the session log"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ServerState, TheInspectorTokenMatchesOnlyExactly) {
+  StateInDir s;
+  EXPECT_TRUE(s.state->inspector_token_matches(kToken2));
+  for (const char* wrong : {"token-1235", "token-123", "token-12345", "", "TOKEN-1234"})
+    EXPECT_FALSE(s.state->inspector_token_matches(wrong)) << wrong;
+  // A state without a token lets no inspector in, not even one sending none.
+  StateInDir none([](ServerConfig& c) { c.inspector_token.clear(); });
+  EXPECT_FALSE(none.state->inspector_token_matches(""));
+}
+
+TEST(ServerState, GeneratedTokensAre32HexDigitsAndDiffer) {
+  const std::string a = generate_token(), b = generate_token();
+  EXPECT_EQ(a.size(), 32u);
+  EXPECT_EQ(a.find_first_not_of("0123456789abcdef"), std::string::npos) << a;
+  EXPECT_NE(a, b);
+}
+
+TEST(ServerState, ARoomIsMadeFromTheRequestOverTheServersSettings) {
+  StateInDir s([](ServerConfig& c) { c.seeker.rhp.horizon = 4; });
+  RoomRequest request = person_room();
+  request.method = "distance";
+  request.strategy = "1";  // the bank's index
+  request.seed = 42;
+  request.seeker.lambda_task = 2.5;
+  const auto room = made(*s.state, request);
+  EXPECT_EQ(s.state->find_room(room->code()), room);
+  const RoomSetup& setup = room->setup();
+  EXPECT_EQ(setup.strategy, 1);
+  EXPECT_EQ(setup.strategy_name, environment(kMap)->bank->strategy(1).name());
+  EXPECT_EQ(setup.seed, 42u);
+  EXPECT_EQ(setup.seeker.rhp.horizon, 4);               // the server's
+  EXPECT_DOUBLE_EQ(setup.seeker.rhp.lambda_task, 2.5);  // the room's
+  EXPECT_FALSE(setup.seeker.rhp.influence);             // the distance seeker's
+  EXPECT_EQ(s.state->config().seeker.rhp.lambda_task, SeekerConfig{}.rhp.lambda_task);
+  // Without a seed one is drawn; two rooms do not share it.
+  const auto a = made(*s.state, person_room());
+  const auto b = made(*s.state, person_room());
+  EXPECT_NE(a->setup().seed, b->setup().seed);
+  EXPECT_EQ(s.state->find_room("NOPE1"), nullptr);
+}
+
+TEST(ServerState, RoomCodesAreFiveUnambiguousLettersAndUnique) {
+  StateInDir s;
+  std::set<std::string> codes;
+  for (int i = 0; i < 30; ++i) {
+    const std::string code = made(*s.state, person_room())->code();
+    ASSERT_EQ(code.size(), 5u);
+    EXPECT_EQ(code.find_first_not_of("ABCDEFGHJKLMNPQRSTUVWXYZ"), std::string::npos) << code;
+    codes.insert(code);
+  }
+  EXPECT_EQ(codes.size(), 30u);
+  EXPECT_EQ(s.state->rooms_json().size(), 30u);
+}
+
+TEST(ServerState, ARequestForAMapOrStrategyThatIsNotThereMakesNoRoom) {
+  StateInDir s;
+  RoomRequest request = person_room();
+  request.map = "atlantis";
+  EXPECT_EQ(error_of(*s.state, request, ErrorCode::UnknownMap),
+            "there is no map \"atlantis\" (maps: crossroad, small-dense-room)");
+  request = person_room();
+  request.strategy = "under-the-rug";
+  const std::string m = error_of(*s.state, request, ErrorCode::BadField);
+  EXPECT_TRUE(m.starts_with("field \"strategy\": ")) << m;
+  EXPECT_NE(m.find("under-the-rug"), std::string::npos) << m;
+  EXPECT_TRUE(s.state->rooms_json().empty());
+}
+
+TEST(ServerState, TheRoomListShowsEachRoomAndTheStatsCountThem) {
+  StateInDir s;
+  const auto waiting = made(*s.state, person_room());
+  const auto running = made(*s.state, slow_simulated_room());
+  s.ioc.poll();  // the simulated room's session starts
+  json rooms = s.state->rooms_json();
+  ASSERT_EQ(rooms.size(), 2u);
+  std::map<std::string, json> by_code;
+  for (const auto& r : rooms) by_code[r.at("code")] = r;
+  const json& w = by_code.at(waiting->code());
+  EXPECT_EQ(w.at("map"), kMap);
+  EXPECT_EQ(w.at("method"), "cdp");
+  EXPECT_EQ(w.at("hider"), "person");
+  EXPECT_EQ(w.at("status"), "waiting");
+  EXPECT_EQ(w.at("step"), 0);
+  EXPECT_EQ(w.at("step_limit"), kPaperStepLimit);
+  EXPECT_EQ(w.at("step_period_ms"), 0);  // a person plays in lock-step by default
+  EXPECT_EQ(w.at("hider_connected"), false);
+  EXPECT_EQ(w.at("spectators"), 0);
+  EXPECT_EQ(w.at("inspectors"), 0);
+  EXPECT_FALSE(w.contains("session"));  // not started
+  EXPECT_FALSE(w.contains("outcome"));
+  EXPECT_FALSE(w.contains("strategy"));  // nothing that helps a hider
+  const json& r = by_code.at(running->code());
+  EXPECT_EQ(r.at("status"), "running");
+  EXPECT_EQ(r.at("hider"), "simulated");
+  EXPECT_EQ(r.at("hider_connected"), true);
+  EXPECT_EQ(r.at("step_period_ms"), session::kMaxStepPeriodMs);
+  EXPECT_GE(r.at("session").get<std::int64_t>(), 0);
+
+  s.state->stats().record(12.0, true);
+  const json stats = s.state->stats_json();
+  EXPECT_EQ(stats.at("rooms"), (json{{"running", 1}, {"waiting", 1}}));
+  EXPECT_EQ(stats.at("timed_steps").at("steps"), 1);
+  EXPECT_EQ(stats.at("timed_steps").at("overruns"), 1);
+}
+
+TEST(ServerState, AtShutdownASessionInProgressEndsAbandoned) {
+  StateInDir s;
+  const auto waiting = made(*s.state, person_room());
+  const auto running = made(*s.state, slow_simulated_room());
+  s.ioc.poll();
+  s.state->stop_planners();
+  s.state->end_sessions();
+  EXPECT_EQ(running->summary().status, "ended");
+  EXPECT_EQ(running->summary().outcome, "abandoned");
+  EXPECT_EQ(waiting->summary().status, "waiting");  // no session to end
+  // Within the retention the ended room is still listed, with its outcome.
+  const json rooms = s.state->rooms_json();
+  ASSERT_EQ(rooms.size(), 2u);
+  EXPECT_EQ(s.state->stats_json().at("rooms"), (json{{"ended", 1}, {"waiting", 1}}));
+  SessionLog log(s.dir.path() / "sessions.sqlite");
+  const auto sessions = log.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0].info.room, running->code());
+  EXPECT_EQ(sessions[0].outcome, "abandoned");
+}
+
+TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
+  StateInDir s(
+      [](ServerConfig& c) { c.limits.ended_room_retention = std::chrono::milliseconds(0); });
+  const auto waiting = made(*s.state, person_room());
+  const auto ended = made(*s.state, slow_simulated_room());
+  s.ioc.poll();
+  s.state->stop_planners();
+  s.state->end_sessions();
+  // Swept when the rooms are listed (or a room is made), not before.
+  EXPECT_EQ(s.state->find_room(ended->code()), ended);
+  const json rooms = s.state->rooms_json();
+  ASSERT_EQ(rooms.size(), 1u);
+  EXPECT_EQ(rooms[0].at("code"), waiting->code());
+  EXPECT_EQ(s.state->find_room(ended->code()), nullptr);
+  EXPECT_EQ(s.state->find_room(waiting->code()), waiting);
+  // Its session stays in the log.
+  EXPECT_EQ(SessionLog(s.dir.path() / "sessions.sqlite").sessions().size(), 1u);
+}
+
+TEST(ServerState, SeekerSettingsApplyOverAConfigAndReadBack) {
+  SeekerSettings all;
+  all.horizon = 3;
+  all.lambda_cdp = 0.5;
+  all.lambda_task = 2;
+  all.cdp_radius = 7;
+  all.approach = 2;
+  all.cone_penalty = 9;
+  all.likelihood = "action";
+  all.switching = 0.1;
+  all.belief_floor = 0.01;
+  SeekerConfig config;
+  apply_seeker_settings(all, config);
+  EXPECT_EQ(config.rhp.horizon, 3);
+  EXPECT_EQ(config.rhp.cdp_radius, 7);
+  EXPECT_EQ(config.rhp.approach_distance, 2);
+  EXPECT_EQ(config.belief.likelihood, Likelihood::Action);
+  const SeekerSettings back = seeker_settings_of(config);
+  EXPECT_EQ(to_json(back), to_json(all));
+  // A setting not given keeps the config's; "state" is the paper's likelihood.
+  SeekerSettings some;
+  some.likelihood = "state";
+  apply_seeker_settings(some, config);
+  EXPECT_EQ(config.belief.likelihood, Likelihood::StateVisitation);
+  EXPECT_EQ(config.rhp.horizon, 3);
+  EXPECT_EQ(to_json(seeker_settings_of(SeekerConfig{})).size(), 9u);  // every setting, always
+}
+
+}  // namespace
+}  // namespace cdp::server::test
