@@ -5,9 +5,12 @@
 # the LIBRARYs given for a test that needs more. Each GoogleTest case is its own ctest entry.
 #   model/snapshot_test      model/snapshot: the messages applied, what contradicts the map refused
 #   net/ws_url_test          net/ws_url: --connect's URL
-#   net/connection_test      net/connection: pick_room
+#   net/connection_test      net/connection: pick_room, and the live link against an in-process
+#                            cdp-server (tests/server/test_server.hpp)
 #   replay/replay_test       replay/replay: a logged session rebuilt, plans included
 #   logic/*_test             logic/tree_layout, watch_view, heatmap, first_person, hider_input
+#   panels/panel_test        panels/panel: the colours the panels share (built with imgui, no
+#                            context); the other panels only draw, and are tested under Xvfb
 # client_xvfb_test runs the client itself (app/: main, app, screenshot) under Xvfb with Mesa's
 # software OpenGL against a cdp-server child. test_environment.hpp holds what several share.
 include(GoogleTest)
@@ -25,13 +28,16 @@ endfunction()
 
 cdp_client_test(model/snapshot_test)
 cdp_client_test(net/ws_url_test)
-cdp_client_test(net/connection_test)
+cdp_client_test(net/connection_test cdp_server)
 cdp_client_test(replay/replay_test)
 cdp_client_test(logic/tree_layout_test)
 cdp_client_test(logic/watch_view_test)
 cdp_client_test(logic/heatmap_test)
 cdp_client_test(logic/first_person_test)
 cdp_client_test(logic/hider_input_test)
+# panel.cpp is part of cdp-client, not of cdp_client_core: its test builds it in.
+cdp_client_test(panels/panel_test cdp_imgui)
+target_sources(client_panel_test PRIVATE ${CMAKE_SOURCE_DIR}/client/desktop/src/panels/panel.cpp)
 
 # The client under Xvfb (Mesa's software OpenGL) against a cdp-server child. Without xvfb-run
 # the window tests skip, saying so; the command-line tests run everywhere.
