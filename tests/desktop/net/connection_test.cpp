@@ -129,9 +129,13 @@ TEST(Connection, WithoutARoomItJoinsTheRoomPickRoomPicks) {
   TestServer server;
   const std::string waiting = room_code(server, {{"map", kMap}, {"hider", "person"}});
   const std::string running = room_code(server, slow_simulated_room());
+  // A simulated room starts on its own strand, after the answer that made it: the inspector
+  // looks for it once it runs. And the inspector joins before the hider, since once the hider is
+  // in the waiting room runs too, and the pick would depend on which connection was faster.
+  ASSERT_TRUE(eventually([&] { return listed(server, running).at("status") == "running"; }));
   Connection inspector(options(server.port(), Role::Inspector, std::nullopt, std::string(kToken)));
-  Connection hider(options(server.port(), Role::Hider, std::nullopt));
   const Snapshot in = sync_until(inspector, [](const Snapshot& s) { return s.map.has_value(); });
+  Connection hider(options(server.port(), Role::Hider, std::nullopt));
   const Snapshot h = sync_until(hider, [](const Snapshot& s) { return s.map.has_value(); });
   EXPECT_EQ(in.room, running) << in.connection;
   EXPECT_EQ(h.room, waiting) << h.connection;
