@@ -7,23 +7,15 @@
 
 #include <functional>
 
-#include "cdp/inference/environment.hpp"
-#include "cdp/io/map_file.hpp"
 #include "cdp/planning/rhp_planner.hpp"
+#include "test_environment.hpp"
 
 namespace cdp::session {
 namespace {
 
 using nlohmann::json;
 
-// The engine's environments, built once per test program.
-std::shared_ptr<const Environment> environment(const std::string& map) {
-  static std::map<std::string, std::shared_ptr<const Environment>> cache;
-  auto& env = cache[map];
-  if (!env)
-    env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/" + map + ".yaml"));
-  return env;
-}
+using test::environment;
 
 ErrorCode code_of(std::string_view text) {
   const auto p = parse_client_message(text);

@@ -9,20 +9,13 @@
 #include <memory>
 #include <string>
 
-#include "cdp/inference/environment.hpp"
-#include "cdp/io/map_file.hpp"
 #include "cdp/world/visibility.hpp"
+#include "test_environment.hpp"
 
 namespace cdp::session {
 namespace {
 
-std::shared_ptr<const Environment> environment(const std::string& map) {
-  static std::map<std::string, std::shared_ptr<const Environment>> cache;
-  auto& env = cache[map];
-  if (!env)
-    env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/" + map + ".yaml"));
-  return env;
-}
+using test::environment;
 
 // Two playable poses on the map: one that sees the other's cell, and a seeker behind it.
 struct Poses {

@@ -11,23 +11,16 @@
 #include <sstream>
 #include <string>
 
-#include "cdp/inference/environment.hpp"
-#include "cdp/io/map_file.hpp"
 #include "cdp/planning/rhp_planner.hpp"
 #include "cdp/session/protocol.hpp"
+#include "test_environment.hpp"
 
 namespace cdp::session {
 namespace {
 
 using nlohmann::json;
 
-std::shared_ptr<const Environment> environment(const std::string& map) {
-  static std::map<std::string, std::shared_ptr<const Environment>> cache;
-  auto& env = cache[map];
-  if (!env)
-    env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/" + map + ".yaml"));
-  return env;
-}
+using test::environment;
 
 // Compares `message` with the file tests/session/golden/NAME.json, one JSON document pretty
 // printed; rewrites the file instead when CDP_UPDATE_GOLDEN is set.
