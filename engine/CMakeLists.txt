@@ -18,6 +18,8 @@ add_library(cdp_engine
   src/planning/rhp_watch.cpp
   src/planning/watch_terms.cpp
   src/planning/seekers.cpp
+  src/planning/seeker_settings.cpp
+  src/play/match_runner.cpp
   src/study/episode.cpp
   src/study/experiment.cpp
   src/study/mechanism.cpp

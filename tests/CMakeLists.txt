@@ -34,6 +34,8 @@ cdp_test(cdp_map_test)
 cdp_test(rhp_planner_test)
 cdp_test(watch_seeker_test)
 cdp_test(seekers_test)
+cdp_test(seeker_settings_test)
+cdp_test(match_runner_test)
 cdp_test(ros_map_test)
 
 # The command line, as a user meets it: exit codes and messages of cdp-sim.

@@ -24,12 +24,9 @@ namespace cdp::sim {
 struct MethodOptions {
   SeekerConfig seeker;
   int theta = kPaperTheta;
-  std::string likelihood = "state";
-  std::string explore_ties = "nearest";
 };
+// The flags of seeker_settings.hpp, checked as they are parsed, and --theta.
 void add_method_options(CLI::App& command, MethodOptions& options);
-// Applies the parts that need checking after parsing (the likelihood's name, the ties').
-SeekerConfig seeker_config(const MethodOptions& options);
 
 // The rules and the study's design, shared by play, experiment and sweep: a rule set by name,
 // each of its rules overridable, how starts are drawn, and how the simulated hider departs

@@ -77,7 +77,7 @@ void print_report(const report::OutputReport& outputs, const std::filesystem::pa
 
 // settings.json: what produced this folder's numbers, so that a run can be repeated exactly.
 void write_settings(const ExperimentOptions& o, const std::vector<std::string>& methods) {
-  const SeekerConfig c = seeker_config(o.method_options);
+  const SeekerConfig c = o.method_options.seeker;
   const nlohmann::json settings = {
       {"maps", o.maps},
       {"methods", methods},
@@ -150,7 +150,7 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
   run.jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run.design = episode_design(o.study, o.step_limit);
-  run.config = seeker_config(o.method_options);
+  run.config = o.method_options.seeker;
   std::cerr << "experiment: " << items.size() << " episodes";
   if (shard.count > 1)
     std::cerr << " (shard " << shard.index << "/" << shard.count << " of " << all.size() << ")";

@@ -4,73 +4,35 @@
 #include <stdexcept>
 #include <string>
 
+#include "cdp/planning/seeker_settings.hpp"
 #include "commands.hpp"
 
 namespace cdp::sim {
 
+// Every seeker setting with a flag (cdp/planning/seeker_settings.hpp), read by its codec so that
+// the command line takes what a room request and a log take, and theta, which is the CDP map's.
 void add_method_options(CLI::App& c, MethodOptions& o) {
-  RhpConfig& r = o.seeker.rhp;
-  BeliefConfig& b = o.seeker.belief;
-  c.add_option("--horizon", r.horizon, "RHP horizon D (the paper: 5)")
-      ->check(CLI::Range(1, 12))
-      ->capture_default_str();
-  c.add_option("--lambda-cdp", r.lambda_cdp,
-               "Eq. 2's lambda1, the weight of the hider's distance to a CDP")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  c.add_option("--lambda-task", r.lambda_task, "Eq. 2's lambda2, the weight of C_task")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  c.add_option("--cdp-radius", r.cdp_radius, "CDPs count within this many steps of the hider")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
-  c.add_option("--approach", r.approach_distance,
-               "The hider approaches a CDP within this many steps of it")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
-  c.add_option("--cone-penalty", r.cone_penalty,
-               "C_task's penalty per predicted step in the hider's cone near a CDP")
-      ->check(CLI::Range(0, 1000000))
-      ->capture_default_str();
-  c.add_option("--lambda-watch", r.lambda_watch,
-               "cdp-watch's lambda3, the weight per nat of the belief's entropy left after each "
-               "predicted step")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  c.add_option("--intercept-belief", r.intercept_belief,
-               "cdp-watch plans against a strategy at least this likely by intercepting its way to "
-               "its spot")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  for (const SeekerSetting& s : seeker_settings()) {
+    if (s.flag.empty()) continue;
+    const std::string flag(s.flag);
+    std::string help(s.help);
+    help += " (" + setting_expects(s) + ")";
+    c.add_option_function<std::string>(
+         flag,
+         [&s, &o, flag](const std::string& text) {
+           SettingValue v;
+           if (auto e = setting_from_text(s, text, v)) throw CLI::ValidationError(flag, *e);
+           s.set(o.seeker, v);
+         },
+         help)
+        ->type_name(s.kind == SettingKind::Integer  ? "INT"
+                    : s.kind == SettingKind::Number ? "FLOAT"
+                                                    : "TEXT")
+        ->default_str(setting_text(s.get(o.seeker)));
+  }
   c.add_option("--theta", o.theta, "Eq. 1's divergence threshold (the paper: 4)")
       ->check(CLI::Range(1, kActionCount))
       ->capture_default_str();
-  c.add_option("--likelihood", o.likelihood,
-               "The belief's likelihood: state (P(s|pi), the paper) or action (P(a|s,pi))")
-      ->check(CLI::IsMember({"state", "action"}))
-      ->capture_default_str();
-  c.add_option("--switching", b.switching,
-               "The belief's transition: the probability per step the seeker assumes the hider "
-               "changes strategy "
-               "(0: the paper's identity transition; the simulated hider switches only with "
-               "--hider-switch)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  c.add_option("--belief-floor", b.floor, "The least probability a strategy keeps after an update")
-      ->check(CLI::Range(0.0, 0.1))
-      ->capture_default_str();
-  c.add_option("--explore-ties", o.explore_ties,
-               "Exploration among equally likely spots: nearest (by path), random (seeded), order "
-               "(the map file's)")
-      ->check(CLI::IsMember({"nearest", "random", "order"}))
-      ->capture_default_str();
-}
-
-SeekerConfig seeker_config(const MethodOptions& o) {
-  SeekerConfig c = o.seeker;
-  c.belief.likelihood = o.likelihood == "action" ? Likelihood::Action : Likelihood::StateVisitation;
-  c.explore_ties = parse_explore_ties(o.explore_ties);
-  return c;
 }
 
 void add_study_options(CLI::App& c, StudyOptions& o) {

@@ -80,7 +80,7 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
                "strategy the hider "
                "follows\n\n";
 
-  SeekerConfig config = seeker_config(o.method_options);
+  SeekerConfig config = o.method_options.seeker;
   apply_method(o.method, config);
   const EpisodeObserver frame = [&](const Match& m, const SimulatedHider& hider,
                                     const SeekerController& seeker) {
@@ -103,7 +103,7 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
     }
     std::cout << std::endl;
   };
-  const EpisodeResult r = run_episode(*env, o.method, k, o.seed, seeker_config(o.method_options),
+  const EpisodeResult r = run_episode(*env, o.method, k, o.seed, o.method_options.seeker,
                                       episode_design(o.study, o.step_limit), frame);
   if (r.caught) {
     std::cout << "caught at step " << r.steps;

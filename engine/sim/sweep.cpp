@@ -188,7 +188,7 @@ int sweep(const std::filesystem::path& maps_dir, const SweepOptions& o) {
   SweepSpec spec = spec_from(o);
   SweepSettings base;
   base.rules = study_rules(o.study);
-  base.seeker = seeker_config(o.method_options);
+  base.seeker = o.method_options.seeker;
   base.theta = o.method_options.theta;
   base.design = episode_design(o.study, o.step_limit);
   const std::vector<SweepCell> cells = make_sweep_cells(spec, base);

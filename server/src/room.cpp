@@ -76,12 +76,10 @@ Room::Room(net::io_context& ioc, net::thread_pool& planners, std::shared_ptr<con
       period_ms_(setup_.request.period_ms()),
       timer_(strand_),
       resume_timer_(strand_),
-      rng_(setup_.seed),
-      match_(Match::random_start(env_->world, rng_, setup_.request.step_limit)),
-      seeker_(make_seeker(setup_.request.method, *env_->bank, *env_->cdp, setup_.seeker)) {
+      game_(*env_, setup_.request.method, setup_.seeker, setup_.seed, setup_.request.step_limit) {
   if (setup_.request.hider == HiderKind::Simulated)
     simulated_.emplace(env_->bank->strategy(setup_.strategy));
-  last_belief_ = belief_of(*seeker_);
+  last_belief_ = belief_of(game_.seeker());
   cdp_map_ = shared_text(cdp_map_message(*env_->cdp, *env_->world, setup_.seeker.rhp.cdp_radius));
   summary_.code = setup_.code;
   summary_.map = setup_.request.map;
@@ -113,7 +111,7 @@ void Room::update_summary() {
   std::lock_guard lock(summary_mutex_);
   const bool away = hider_away_ && (status_ == Status::Running || status_ == Status::Paused);
   summary_.status = away ? "hider_away" : std::string(status_name(status_));
-  summary_.step = match_.state().step;
+  summary_.step = game_.match().state().step;
   summary_.hider_connected = simulated_.has_value() || !hider_.expired();
   summary_.spectators = spectators;
   summary_.inspectors = inspectors;
@@ -167,8 +165,8 @@ WelcomeMessage Room::welcome_for(Role role) const {
 }
 
 StateMessage Room::state_message() const {
-  const MatchState& s = match_.state();
-  return session::hider_state(*env_->world, s.hider, s.seeker, s.step, match_.step_limit(),
+  const MatchState& s = game_.match().state();
+  return session::hider_state(*env_->world, s.hider, s.seeker, s.step, game_.match().step_limit(),
                               setup_.request.show_map, std::string(status_name(status_)));
 }
 
@@ -176,12 +174,12 @@ InspectMessage Room::inspect_message(const std::optional<Action>& hider_action,
                                      const std::optional<Action>& seeker_action,
                                      const std::optional<std::string>& hider_input) const {
   InspectMessage m;
-  m.step = match_.state().step;
-  m.step_limit = match_.step_limit();
-  m.hider = match_.state().hider;
-  m.seeker = match_.state().seeker;
-  m.hider_sees_seeker = match_.hider_sees_seeker();
-  m.seeker_sees_hider = match_.seeker_sees_hider();
+  m.step = game_.match().state().step;
+  m.step_limit = game_.match().step_limit();
+  m.hider = game_.match().state().hider;
+  m.seeker = game_.match().state().seeker;
+  m.hider_sees_seeker = game_.match().hider_sees_seeker();
+  m.seeker_sees_hider = game_.match().seeker_sees_hider();
   m.hider_action = hider_action;
   m.seeker_action = seeker_action;
   m.hider_input = hider_input;
@@ -296,12 +294,12 @@ void Room::submit(std::shared_ptr<WebsocketSession> session, ActionInput input,
     if (!same(self->hider_, session))
       return refuse(ErrorCode::OutOfTurn, "only the room's hider sends actions");
     if (self->status_ == Status::Ended) return refuse(ErrorCode::GameOver, "the game has ended");
-    const int step = self->match_.state().step;
+    const int step = self->game_.match().state().step;
     if (input.step != step) {
       return refuse(ErrorCode::OutOfTurn, "the action is for step " + std::to_string(input.step) +
                                               " but the game is at step " + std::to_string(step));
     }
-    const Cell at = self->match_.state().hider.cell;
+    const Cell at = self->game_.match().state().hider.cell;
     if (!self->env_->world->grid().is_legal(at, input.action)) {
       return refuse(ErrorCode::IllegalMove, "the move " + std::string(action_name(input.action)) +
                                                 " is not legal from [" + std::to_string(at.row) +
@@ -348,7 +346,7 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
 void Room::end_at_shutdown() {
   if (status_ == Status::Running || status_ == Status::Paused) {
     spdlog::warn("room {}: the server stops at step {}; the session is abandoned", code(),
-                 match_.state().step);
+                 game_.match().state().step);
     finish("abandoned");
   }
 }
@@ -356,7 +354,7 @@ void Room::end_at_shutdown() {
 void Room::hider_left() {
   hider_away_ = true;
   spdlog::warn("room {}: the hider disconnected at step {}; paused for {} ms for it to rejoin",
-               code(), match_.state().step, setup_.resume_window.count());
+               code(), game_.match().state().step, setup_.resume_window.count());
   resume_timer_.expires_after(setup_.resume_window);
   resume_timer_.async_wait(
       net::bind_executor(strand_, [self = shared_from_this()](boost::system::error_code ec) {
@@ -374,7 +372,7 @@ void Room::rejoin(const std::shared_ptr<WebsocketSession>& session) {
   session->joined(shared_from_this(), Role::Hider);
   session->send(shared_text(to_json(welcome_for(Role::Hider))));
   if (last_state_) session->send(last_state_);
-  spdlog::info("room {}: the hider rejoined at step {}", code(), match_.state().step);
+  spdlog::info("room {}: the hider rejoined at step {}", code(), game_.match().state().step);
   // A timed step starts its period again: the hider has had no time to answer.
   if (period_ms_ > 0) {
     period_over_ = false;
@@ -416,17 +414,15 @@ void Room::begin_cycle() {
   overrun_ = false;
   period_over_ = period_ms_ == 0;
   deciding_ = true;
-  const SeekerObservation obs = match_.seeker_observation();
+  const SeekerObservation obs = game_.match().seeker_observation();
   net::post(planners_, [self = shared_from_this(), obs] {
+    const SeekerDecision made = self->game_.decide(obs);
     Decision d;
-    const auto t0 = std::chrono::steady_clock::now();
-    d.action = self->seeker_->act(obs, self->rng_);
-    d.planning_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    d.mode = std::string(self->seeker_->last_mode());
-    d.belief = belief_of(*self->seeker_);
-    const Plan* plan = self->seeker_->last_plan();
-    if (plan && d.mode == "plan") d.plan = plan_view(*plan, *self->env_->bank);
+    d.action = made.action;
+    d.planning_ms = made.planning_ms;
+    d.mode = std::string(made.mode);
+    d.belief = belief_of(self->game_.seeker());
+    if (made.plan && d.mode == "plan") d.plan = plan_view(*made.plan, *self->env_->bank);
     net::post(self->strand_,
               [self, d = std::move(d)]() mutable { self->on_decision(std::move(d)); });
   });
@@ -451,7 +447,7 @@ void Room::on_decision(Decision d) {
         "room {}: the seeker's decision for step {} came after the {} ms period (planning took "
         "{:.1f} ms); "
         "the step waited for it",
-        code(), match_.state().step + 1, period_ms_, d.planning_ms);
+        code(), game_.match().state().step + 1, period_ms_, d.planning_ms);
   }
   decision_ = std::move(d);
   try_step();
@@ -480,14 +476,14 @@ void Room::play_step() {
   std::optional<std::string> hider_input;
   std::string received_at;
   if (simulated_) {
-    hider_action = simulated_->act(match_.hider_observation());
+    hider_action = simulated_->act(game_.match().hider_observation());
   } else if (input_) {
     hider_action = input_->action;
     hider_input = std::string(action_name(input_->action));
     received_at = input_->received_at;
   }
   try {
-    match_.step(hider_action, d.action);
+    game_.step(hider_action, d.action);
   } catch (const std::exception& e) {
     // Both actions were checked to be legal: this is a bug, and the room cannot go on.
     spdlog::error("room {}: the step failed: {}", code(), e.what());
@@ -503,7 +499,7 @@ void Room::play_step() {
   last_seeker_action_ = d.action;
   last_hider_input_ = hider_input;
 
-  const MatchState& s = match_.state();
+  const MatchState& s = game_.match().state();
   StepRecord rec;
   rec.step = s.step;
   rec.hider_row = s.hider.cell.row;
@@ -512,8 +508,8 @@ void Room::play_step() {
   rec.seeker_row = s.seeker.cell.row;
   rec.seeker_col = s.seeker.cell.col;
   rec.seeker_heading = static_cast<int>(s.seeker.heading);
-  rec.hider_sees_seeker = match_.hider_sees_seeker();
-  rec.seeker_sees_hider = match_.seeker_sees_hider();
+  rec.hider_sees_seeker = game_.match().hider_sees_seeker();
+  rec.seeker_sees_hider = game_.match().seeker_sees_hider();
   rec.hider_action = std::string(action_name(hider_action));
   rec.seeker_action = std::string(action_name(d.action));
   rec.hider_input = hider_input.value_or("");
@@ -530,7 +526,7 @@ void Room::play_step() {
     finish("abandoned");
     return;
   }
-  if (match_.over()) status_ = Status::Ended;
+  if (game_.match().over()) status_ = Status::Ended;
   broadcast_state(shared_text(to_json(state_message())),
                   shared_text(to_json(inspect_message(hider_action, d.action, hider_input))));
   const auto deadline = last_step_time_ + std::chrono::milliseconds(period_ms_);
@@ -539,7 +535,7 @@ void Room::play_step() {
     stats_->record(std::chrono::duration<double, std::milli>(last_step_time_ - deadline).count(),
                    overrun_);
   }
-  if (match_.over()) {
+  if (game_.match().over()) {
     finish(outcome_name(s.outcome));
     return;
   }
@@ -553,7 +549,7 @@ void Room::finish(std::string_view outcome) {
   timer_.cancel();
   resume_timer_.cancel();
   hider_away_ = false;
-  const int steps = match_.state().step;
+  const int steps = game_.match().state().step;
   if (session_ >= 0) {
     try {
       log_->end_session(session_, *outcome_, steps, iso_time(std::chrono::system_clock::now()));

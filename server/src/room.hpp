@@ -36,6 +36,7 @@
 
 #include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
+#include "cdp/play/match_runner.hpp"
 #include "session_names.hpp"
 #include "step_stats.hpp"
 
@@ -151,10 +152,9 @@ class Room : public std::enable_shared_from_this<Room> {
   boost::asio::steady_timer timer_;
   boost::asio::steady_timer resume_timer_;
 
-  // Owned by the strand; the seeker and the rng are lent to the worker while it decides.
-  Rng rng_;
-  Match match_;
-  std::unique_ptr<SeekerController> seeker_;
+  // Owned by the strand; its seeker and generator are lent to the worker while it decides
+  // (MatchRunner::decide), and its match stays the strand's.
+  MatchRunner game_;
   std::optional<SimulatedHider> simulated_;
   Status status_ = Status::Waiting;
   std::int64_t session_ = -1;

@@ -146,34 +146,6 @@ std::shared_ptr<const Environment> ServerState::environment(const std::string& n
   return env;
 }
 
-void apply_seeker_settings(const SeekerSettings& s, SeekerConfig& c) {
-  if (s.horizon) c.rhp.horizon = *s.horizon;
-  if (s.lambda_cdp) c.rhp.lambda_cdp = *s.lambda_cdp;
-  if (s.lambda_task) c.rhp.lambda_task = *s.lambda_task;
-  if (s.cdp_radius) c.rhp.cdp_radius = *s.cdp_radius;
-  if (s.approach) c.rhp.approach_distance = *s.approach;
-  if (s.cone_penalty) c.rhp.cone_penalty = *s.cone_penalty;
-  if (s.likelihood)
-    c.belief.likelihood =
-        *s.likelihood == "action" ? Likelihood::Action : Likelihood::StateVisitation;
-  if (s.switching) c.belief.switching = *s.switching;
-  if (s.belief_floor) c.belief.floor = *s.belief_floor;
-}
-
-SeekerSettings seeker_settings_of(const SeekerConfig& c) {
-  SeekerSettings s;
-  s.horizon = c.rhp.horizon;
-  s.lambda_cdp = c.rhp.lambda_cdp;
-  s.lambda_task = c.rhp.lambda_task;
-  s.cdp_radius = c.rhp.cdp_radius;
-  s.approach = c.rhp.approach_distance;
-  s.cone_penalty = c.rhp.cone_penalty;
-  s.likelihood = std::string(likelihood_name(c.belief.likelihood));
-  s.switching = c.belief.switching;
-  s.belief_floor = c.belief.floor;
-  return s;
-}
-
 std::string ServerState::new_code() {
   // Letters that cannot be misread for one another when said aloud or written down.
   static constexpr std::string_view kLetters = "ABCDEFGHJKLMNPQRSTUVWXYZ";

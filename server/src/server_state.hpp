@@ -29,11 +29,6 @@ class Room;
 // A random token of 32 hex digits from std::random_device: the inspector's, a hider's resume token.
 std::string generate_token();
 
-// A room's seeker settings over the server's; and all of a seeker's settings, for the answer to
-// POST /api/rooms, so that a researcher sees what the room runs with.
-void apply_seeker_settings(const SeekerSettings& settings, SeekerConfig& config);
-SeekerSettings seeker_settings_of(const SeekerConfig& config);
-
 struct Limits {
   std::size_t max_message_bytes = 16 * 1024;  // per WebSocket message
   double messages_per_second = 20;            // the token bucket's rate ...

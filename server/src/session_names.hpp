@@ -9,6 +9,7 @@
 namespace cdp::server {
 
 using session::ActionInput;
+using session::apply_seeker_settings;
 using session::cdp_map_message;
 using session::ClientMessage;
 using session::Control;
@@ -37,6 +38,7 @@ using session::ProtocolError;
 using session::Role;
 using session::role_name;
 using session::RoomRequest;
+using session::seeker_settings_of;
 using session::SeekerSettings;
 using session::SessionInfo;
 using session::SessionLog;

@@ -144,7 +144,7 @@ std::optional<ProtocolError> read_int(const json& obj, const char* key, int& out
 }
 
 std::optional<ProtocolError> check_known_fields(const json& obj,
-                                                std::initializer_list<std::string_view> known,
+                                                const std::vector<std::string_view>& known,
                                                 std::string_view what) {
   for (const auto& [key, value] : obj.items()) {
     bool found = false;
@@ -154,55 +154,21 @@ std::optional<ProtocolError> check_known_fields(const json& obj,
   return std::nullopt;
 }
 
-std::optional<ProtocolError> read_number(const json& obj, const char* key,
-                                         std::optional<double>& out, double lo, double hi) {
-  const auto it = obj.find(key);
-  if (it == obj.end()) return std::nullopt;
-  if (!it->is_number()) return bad_field(std::string("field \"") + key + "\" must be a number");
-  const double v = it->get<double>();
-  if (!(v >= lo && v <= hi)) {  // also refuses NaN
-    return bad_field(std::string("field \"") + key + "\" must be between " + json(lo).dump() +
-                     " and " + json(hi).dump() + ", not " + json(v).dump());
-  }
-  out = v;
-  return std::nullopt;
-}
-
-std::optional<ProtocolError> read_optional_int(const json& obj, const char* key,
-                                               std::optional<int>& out, long long lo,
-                                               long long hi) {
-  if (!obj.contains(key)) return std::nullopt;
-  int v = 0;
-  if (auto e = read_int(obj, key, v, true, lo, hi)) return e;
-  out = v;
-  return std::nullopt;
-}
-
+// The messages name the field inside "seeker", e.g. field "horizon" must be an integer between 1
+// and 12, not 13.
 std::optional<ProtocolError> read_seeker_settings(const json& obj, SeekerSettings& s) {
   if (!obj.is_object())
     return bad_field("field \"seeker\" must be an object of the seeker's settings");
-  if (auto e = check_known_fields(obj,
-                                  {"horizon", "lambda_cdp", "lambda_task", "cdp_radius", "approach",
-                                   "cone_penalty", "likelihood", "switching", "belief_floor"},
-                                  "the seeker's settings")) {
-    return e;
+  std::vector<std::string_view> names;
+  for (const SeekerSetting& setting : seeker_settings())
+    if (!setting.room_name.empty()) names.push_back(setting.room_name);
+  if (auto e = check_known_fields(obj, names, "the seeker's settings")) return e;
+  for (const auto& [name, value] : obj.items()) {
+    SettingValue v;
+    if (auto e = setting_from_json(*seeker_setting_by_room_name(name), value, v))
+      return bad_field("field \"" + name + "\" " + *e);
+    s.given[name] = std::move(v);
   }
-  // The messages name the field inside "seeker", e.g. field "horizon" must be between 1 and 12.
-  if (auto e = read_optional_int(obj, "horizon", s.horizon, 1, 12)) return e;
-  if (auto e = read_number(obj, "lambda_cdp", s.lambda_cdp, 0, 1e6)) return e;
-  if (auto e = read_number(obj, "lambda_task", s.lambda_task, 0, 1e6)) return e;
-  if (auto e = read_optional_int(obj, "cdp_radius", s.cdp_radius, 0, 1000)) return e;
-  if (auto e = read_optional_int(obj, "approach", s.approach, 0, 1000)) return e;
-  if (auto e = read_optional_int(obj, "cone_penalty", s.cone_penalty, 0, 1'000'000)) return e;
-  if (obj.contains("likelihood")) {
-    std::string l;
-    if (auto e = read_string(obj, "likelihood", l, true, 16)) return e;
-    if (l != "state" && l != "action")
-      return bad_field("field \"likelihood\" must be state or action, not \"" + l + "\"");
-    s.likelihood = l;
-  }
-  if (auto e = read_number(obj, "switching", s.switching, 0, 1)) return e;
-  if (auto e = read_number(obj, "belief_floor", s.belief_floor, 0, 0.1)) return e;
   return std::nullopt;
 }
 
@@ -340,16 +306,19 @@ Parsed<RoomRequest> parse_room_request(std::string_view body) noexcept {
 
 json to_json(const SeekerSettings& s) {
   json j = json::object();
-  if (s.horizon) j["horizon"] = *s.horizon;
-  if (s.lambda_cdp) j["lambda_cdp"] = *s.lambda_cdp;
-  if (s.lambda_task) j["lambda_task"] = *s.lambda_task;
-  if (s.cdp_radius) j["cdp_radius"] = *s.cdp_radius;
-  if (s.approach) j["approach"] = *s.approach;
-  if (s.cone_penalty) j["cone_penalty"] = *s.cone_penalty;
-  if (s.likelihood) j["likelihood"] = *s.likelihood;
-  if (s.switching) j["switching"] = *s.switching;
-  if (s.belief_floor) j["belief_floor"] = *s.belief_floor;
+  for (const auto& [name, value] : s.given) j[name] = setting_json(value);
   return j;
+}
+
+void apply_seeker_settings(const SeekerSettings& s, SeekerConfig& config) {
+  for (const auto& [name, value] : s.given) seeker_setting_by_room_name(name)->set(config, value);
+}
+
+SeekerSettings seeker_settings_of(const SeekerConfig& config) {
+  SeekerSettings s;
+  for (const SeekerSetting& setting : seeker_settings())
+    if (!setting.room_name.empty()) s.given[std::string(setting.room_name)] = setting.get(config);
+  return s;
 }
 
 json pose_json(const Pose& p) {

@@ -143,7 +143,7 @@ TEST(ServerState, ARoomIsMadeFromTheRequestOverTheServersSettings) {
   request.method = "distance";
   request.strategy = "1";  // the bank's index
   request.seed = 42;
-  request.seeker.lambda_task = 2.5;
+  request.seeker.given["lambda_task"] = 2.5;
   const auto room = made(*s.state, request);
   EXPECT_EQ(s.state->find_room(room->code()), room);
   const RoomSetup& setup = room->setup();
@@ -263,34 +263,6 @@ TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
   EXPECT_EQ(s.state->find_room(waiting->code()), waiting);
   // Its session stays in the log.
   EXPECT_EQ(SessionLog(s.dir.path() / "sessions.sqlite").sessions().size(), 1u);
-}
-
-TEST(ServerState, SeekerSettingsApplyOverAConfigAndReadBack) {
-  SeekerSettings all;
-  all.horizon = 3;
-  all.lambda_cdp = 0.5;
-  all.lambda_task = 2;
-  all.cdp_radius = 7;
-  all.approach = 2;
-  all.cone_penalty = 9;
-  all.likelihood = "action";
-  all.switching = 0.1;
-  all.belief_floor = 0.01;
-  SeekerConfig config;
-  apply_seeker_settings(all, config);
-  EXPECT_EQ(config.rhp.horizon, 3);
-  EXPECT_EQ(config.rhp.cdp_radius, 7);
-  EXPECT_EQ(config.rhp.approach_distance, 2);
-  EXPECT_EQ(config.belief.likelihood, Likelihood::Action);
-  const SeekerSettings back = seeker_settings_of(config);
-  EXPECT_EQ(to_json(back), to_json(all));
-  // A setting not given keeps the config's; "state" is the paper's likelihood.
-  SeekerSettings some;
-  some.likelihood = "state";
-  apply_seeker_settings(some, config);
-  EXPECT_EQ(config.belief.likelihood, Likelihood::StateVisitation);
-  EXPECT_EQ(config.rhp.horizon, 3);
-  EXPECT_EQ(to_json(seeker_settings_of(SeekerConfig{})).size(), 9u);  // every setting, always
 }
 
 }  // namespace

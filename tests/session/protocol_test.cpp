@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "cdp/planning/rhp_planner.hpp"
+#include "cdp/planning/seekers.hpp"
 #include "test_environment.hpp"
 
 namespace cdp::session {
@@ -98,6 +99,41 @@ TEST(Protocol, RoomRequestDefaultsAndChecks) {
   EXPECT_FALSE(s.value().show_map);
   EXPECT_FALSE(parse_room_request(R"({"map":"m","step_limit":100000})").ok());
   EXPECT_FALSE(parse_room_request(R"({"map":"m","colour":"red"})").ok());
+}
+
+// A room's "seeker" object is read by the settings' codec: the room names, their ranges, and the
+// message naming the field inside "seeker".
+TEST(Protocol, RoomSeekerSettingsApplyOverAConfigAndReadBack) {
+  const auto r = parse_room_request(
+      R"({"map":"m","seeker":{"horizon":3,"lambda_cdp":0.5,"lambda_task":2,"cdp_radius":7,)"
+      R"("approach":2,"cone_penalty":9,"likelihood":"action","switching":0.1,)"
+      R"("belief_floor":0.01}})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const SeekerSettings& all = r.value().seeker;
+  EXPECT_EQ(all.given.size(), 9u);
+  SeekerConfig config;
+  apply_seeker_settings(all, config);
+  EXPECT_EQ(config.rhp.horizon, 3);
+  EXPECT_EQ(config.rhp.cdp_radius, 7);
+  EXPECT_EQ(config.rhp.approach_distance, 2);
+  EXPECT_DOUBLE_EQ(config.rhp.lambda_task, 2.0);
+  EXPECT_EQ(config.belief.likelihood, Likelihood::Action);
+  EXPECT_EQ(seeker_settings_of(config), all);
+  EXPECT_EQ(to_json(all).at("lambda_task"), json(2.0));
+  // A setting not given keeps the config's.
+  const auto some = parse_room_request(R"({"map":"m","seeker":{"likelihood":"state"}})");
+  ASSERT_TRUE(some.ok());
+  apply_seeker_settings(some.value().seeker, config);
+  EXPECT_EQ(config.belief.likelihood, Likelihood::StateVisitation);
+  EXPECT_EQ(config.rhp.horizon, 3);
+  EXPECT_EQ(to_json(seeker_settings_of(SeekerConfig{})).size(), 9u);  // every setting, always
+  const auto bad = parse_room_request(R"({"map":"m","seeker":{"horizon":13}})");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "field \"horizon\" must be an integer between 1 and 12, not 13");
+  const auto unknown = parse_room_request(R"({"map":"m","seeker":{"approach_distance":2}})");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().message,
+            "unknown field \"approach_distance\" in the seeker's settings");
 }
 
 TEST(Protocol, StateShowsTheSeekerOnlyWhenSet) {

@@ -20,6 +20,7 @@ set(cdp_cli_cases
   experiment_shards_merge
   play_paper_rules
   switching_help
+  seeker_flags
 )
 foreach(case IN LISTS cdp_cli_cases)
   add_test(NAME cdp_sim_cli.${case}

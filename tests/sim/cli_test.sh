@@ -481,6 +481,29 @@ case_switching_help() {
   expect_match "$tmp/out" '^ *--hider-switch'
 }
 
+# The seeker's flags come from the settings' codec: their defaults in the help, a value out of its
+# range or not among the choices refused with the flag, the range and the value, and good values
+# taken.
+case_seeker_flags() {
+  run play --help
+  expect_rc 0
+  expect_match "$tmp/out" '^ *--horizon INT=5 '
+  expect_match "$tmp/out" '^ *--likelihood TEXT=state '
+  expect_in "$tmp/out" "(an integer between 1 and 12)"
+  expect_in "$tmp/out" "(state or action)"
+  run play --map small-dense-room --horizon 13
+  [ "$rc" -ne 0 ] || fail "--horizon 13 was taken"
+  expect_in "$tmp/err" "--horizon: must be an integer between 1 and 12, not '13'"
+  run play --map small-dense-room --likelihood both
+  [ "$rc" -ne 0 ] || fail "--likelihood both was taken"
+  expect_in "$tmp/err" "--likelihood: must be state or action, not 'both'"
+  run play --map small-dense-room --belief-floor 0.5
+  [ "$rc" -ne 0 ] || fail "--belief-floor 0.5 was taken"
+  expect_in "$tmp/err" "--belief-floor: must be a number between 0 and 0.1, not '0.5'"
+  run play --map small-dense-room --method cdp --horizon 3 --likelihood action --explore-ties order
+  expect_rc 0
+}
+
 # --tree: the plan behind each planning decision, with Baseline 2's action on the same state; for
 # cdp-watch each step's predicted observation too, and for the seeker that never plans, nothing.
 case_play_tree() {
@@ -534,7 +557,7 @@ cases="validate_shipped validate_bad maps render play_deterministic play_seed_ma
 cases="$cases play_bad_strategy play_bad_map import_ros import_ros_errors"
 cases="$cases sweep_shards_join sweep_merge_wrong_flags sweep_merge_other_seed sweep_bad_axis"
 cases="$cases experiment_rules experiment_shards_merge"
-cases="$cases play_paper_rules switching_help"
+cases="$cases play_paper_rules switching_help seeker_flags"
 if [ "$case_name" = all ]; then
   selected=$cases
 else

@@ -10,6 +10,12 @@ std::string_view likelihood_name(Likelihood l) {
   return l == Likelihood::Action ? "action" : "state";
 }
 
+Likelihood parse_likelihood(std::string_view name) {
+  if (name == "state") return Likelihood::StateVisitation;
+  if (name == "action") return Likelihood::Action;
+  throw std::invalid_argument("no likelihood '" + std::string(name) + "' (choices: state, action)");
+}
+
 Belief::Belief(int strategies, const BeliefConfig& config) : config_(config) {
   if (strategies <= 0) throw std::invalid_argument("Belief: no strategies");
   if (!(config_.floor >= 0 && config_.floor * strategies < 1)) {

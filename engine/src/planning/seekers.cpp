@@ -1,7 +1,6 @@
 #include "cdp/planning/seekers.hpp"
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace cdp {
@@ -29,6 +28,16 @@ std::string_view explore_ties_name(ExploreTies t) {
       return "order";
   }
   return "nearest";
+}
+
+std::string_view search_kind_name(SearchKind k) {
+  return k == SearchKind::Tree ? "tree" : "merged";
+}
+
+SearchKind parse_search_kind(std::string_view name) {
+  if (name == "merged") return SearchKind::Merged;
+  if (name == "tree") return SearchKind::Tree;
+  throw std::invalid_argument("no search '" + std::string(name) + "' (choices: merged, tree)");
 }
 
 ExploreTies parse_explore_ties(std::string_view name) {
@@ -153,29 +162,6 @@ void apply_method(const std::string& method, SeekerConfig& config) {
   }
   config.rhp.influence = method == "cdp" || method == "cdp-watch";
   config.rhp.watch = method == "cdp-watch";
-}
-
-std::string seeker_config_json(const SeekerConfig& c) {
-  const nlohmann::json j = {{"rhp",
-                             {{"horizon", c.rhp.horizon},
-                              {"lambda_cdp", c.rhp.lambda_cdp},
-                              {"lambda_task", c.rhp.lambda_task},
-                              {"cdp_radius", c.rhp.cdp_radius},
-                              {"approach_distance", c.rhp.approach_distance},
-                              {"cone_penalty", c.rhp.cone_penalty},
-                              {"cost_offset", c.rhp.cost_offset},
-                              {"influence", c.rhp.influence},
-                              {"alternatives", c.rhp.alternatives},
-                              {"watch", c.rhp.watch},
-                              {"lambda_watch", c.rhp.lambda_watch},
-                              {"intercept_belief", c.rhp.intercept_belief}}},
-                            {"belief",
-                             {{"likelihood", std::string(likelihood_name(c.belief.likelihood))},
-                              {"floor", c.belief.floor},
-                              {"switching", c.belief.switching}}},
-                            {"search", c.search == SearchKind::Merged ? "merged" : "tree"},
-                            {"explore_ties", std::string(explore_ties_name(c.explore_ties))}};
-  return j.dump();
 }
 
 }  // namespace cdp

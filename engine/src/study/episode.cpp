@@ -1,9 +1,10 @@
 #include "cdp/study/episode.hpp"
 
-#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "cdp/play/match_runner.hpp"
 
 namespace cdp {
 
@@ -92,17 +93,16 @@ bool plans_with_cdp_term(const std::string& method) {
 EpisodeResult run_episode(const Environment& env, const std::string& method, int strategy,
                           std::uint64_t seed, const SeekerConfig& config,
                           const EpisodeDesign& design, const EpisodeObserver& observer) {
-  Rng rng(seed);
-  const Rules& rules = env.rules();
-  Match match = Match::random_start(env.world, rng, design.step_limit, rules, design.start);
-  Rng streams(seed ^ 0x9e3779b97f4a7c15ULL);
+  MatchRunner game(env, method, config, seed, design.step_limit, design.start);
+  Rng streams = MatchRunner::side_generator(seed);
   SimulatedHider hider(env.bank->strategies(), strategy, design.hider, streams.split());
   Rng noise(streams.split());
-  auto seeker = make_seeker(method, *env.bank, *env.cdp, config);
+  const Match& match = game.match();
+  const SeekerController& seeker = game.seeker();
   const auto baseline = baseline_planner(env, method, config);
   const World& world = *env.world;
   EpisodeResult r;
-  if (observer) observer(match, hider, *seeker);
+  if (observer) observer(match, hider, seeker);
   while (!match.over()) {
     SeekerObservation seen = match.seeker_observation();
     HiderObservation hider_seen = match.hider_observation();
@@ -112,25 +112,23 @@ EpisodeResult run_episode(const Environment& env, const std::string& method, int
       hider_seen.seeker = observed_pose(world, p, *hider_seen.seeker, hider_seen.self.cell, noise);
     }
     const Action ha = hider.act(hider_seen);
-    const double entropy_before = seen.hider ? entropy_of(*seeker) : 0.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    const Action sa = seeker->act(seen, rng);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double entropy_before = seen.hider ? entropy_of(seeker) : 0.0;
+    const SeekerDecision d = game.decide(seen);
     if (seen.hider)
-      count_sighting(env, match, seen.hider->cell, entropy_before - entropy_of(*seeker), r);
-    if (const Plan* plan = seeker->last_plan()) {
+      count_sighting(env, match, seen.hider->cell, entropy_before - entropy_of(seeker), r);
+    if (d.plan) {
       ++r.plans;
-      r.planning_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
-      if (baseline && changed_against(*baseline, seen, *seeker, *plan)) ++r.changed_plans;
+      r.planning_ms += d.planning_ms;
+      if (baseline && changed_against(*baseline, seen, seeker, *d.plan)) ++r.changed_plans;
     }
     // The belief after this step's update, against the strategy the hider follows now.
-    if (leads(seeker->belief(), hider.strategy_index())) {
+    if (leads(seeker.belief(), hider.strategy_index())) {
       if (r.identified_step < 0) r.identified_step = match.state().step;
     } else {
       r.identified_step = -1;
     }
-    match.step(ha, sa);
-    if (observer) observer(match, hider, *seeker);
+    game.step(ha, d.action);
+    if (observer) observer(match, hider, seeker);
   }
   r.steps = match.state().step;
   r.caught = match.state().outcome == Outcome::Caught;

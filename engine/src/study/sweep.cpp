@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cdp/planning/seeker_settings.hpp"
 #include "cdp/util/text.hpp"
 
 namespace cdp {
@@ -39,12 +40,22 @@ int integer(const std::string& axis, const std::string& value, int lo, int hi) {
   return static_cast<int>(v);
 }
 
+// A seeker setting, read by its codec (cdp/planning/seeker_settings.hpp), so that a sweep takes
+// what the command line, a room and a log take; the axis is the flag's name without "--".
+void set_seeker(SweepSettings& s, std::string_view flag, const std::string& value) {
+  const SeekerSetting& setting = *seeker_setting_by_flag(flag);
+  SettingValue v;
+  if (setting_from_text(setting, value, v))
+    throw bad_value(std::string(flag.substr(2)), value, setting_expects(setting));
+  setting.set(s.seeker, v);
+}
+
 void apply_lambda(SweepSettings& s, const std::string& value) {
   const std::size_t colon = value.find(':');
   try {
     if (colon == std::string::npos) throw std::invalid_argument("no colon");
-    s.seeker.rhp.lambda_cdp = number("lambda", value.substr(0, colon), 0, 1e6);
-    s.seeker.rhp.lambda_task = number("lambda", value.substr(colon + 1), 0, 1e6);
+    set_seeker(s, "--lambda-cdp", value.substr(0, colon));
+    set_seeker(s, "--lambda-task", value.substr(colon + 1));
   } catch (const std::invalid_argument&) {
     throw bad_value("lambda", value, "lambda1:lambda2, two numbers in [0, 1e6], e.g. 1:0.5");
   }
@@ -72,24 +83,15 @@ const std::vector<std::pair<std::string, Setter>>& setters() {
          s.design.observation_noise = number("noise", v, 0, 1);
        }},
       {"likelihood",
-       [](SweepSettings& s, const std::string& v) {
-         if (v != "state" && v != "action") throw bad_value("likelihood", v, "state or action");
-         s.seeker.belief.likelihood =
-             v == "action" ? Likelihood::Action : Likelihood::StateVisitation;
-       }},
+       [](SweepSettings& s, const std::string& v) { set_seeker(s, "--likelihood", v); }},
       {"lambda", apply_lambda},
       {"theta", [](SweepSettings& s,
                    const std::string& v) { s.theta = integer("theta", v, 1, kActionCount); }},
       {"cone-penalty",
-       [](SweepSettings& s, const std::string& v) {
-         s.seeker.rhp.cone_penalty = integer("cone-penalty", v, 0, 1000000);
-       }},
-      {"horizon",
-       [](SweepSettings& s, const std::string& v) {
-         s.seeker.rhp.horizon = integer("horizon", v, 1, 12);
-       }},
-      {"explore-ties", [](SweepSettings& s,
-                          const std::string& v) { s.seeker.explore_ties = parse_explore_ties(v); }},
+       [](SweepSettings& s, const std::string& v) { set_seeker(s, "--cone-penalty", v); }},
+      {"horizon", [](SweepSettings& s, const std::string& v) { set_seeker(s, "--horizon", v); }},
+      {"explore-ties",
+       [](SweepSettings& s, const std::string& v) { set_seeker(s, "--explore-ties", v); }},
       {"hider-switch",
        [](SweepSettings& s, const std::string& v) {
          s.design.hider.switch_probability = number("hider-switch", v, 0, 1);

@@ -272,10 +272,11 @@ TEST(Replay, ReadsTheWatchSettingsWhenLogged) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error_of("watch", 1), "config_json: \"rhp.watch\" must be true or false");
-  EXPECT_EQ(error_of("lambda_watch", "1"), "config_json: \"rhp.lambda_watch\" must be a number");
+  EXPECT_EQ(error_of("watch", 1), "config_json: \"rhp.watch\" must be true or false, not 1");
+  EXPECT_EQ(error_of("lambda_watch", "1"),
+            "config_json: \"rhp.lambda_watch\" must be a number between 0 and 1000000, not \"1\"");
   EXPECT_EQ(error_of("intercept_belief", nullptr),
-            "config_json: \"rhp.intercept_belief\" must be a number");
+            "config_json: \"rhp.intercept_belief\" must be a number between 0 and 1, not null");
 }
 
 }  // namespace

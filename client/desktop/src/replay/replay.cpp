@@ -6,6 +6,7 @@
 #include "cdp/game/match.hpp"
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
+#include "cdp/play/match_runner.hpp"
 #include "cdp/session/role_views.hpp"
 #include "cdp/session/session_log.hpp"
 
@@ -14,50 +15,6 @@ namespace cdp::client {
 using nlohmann::json;
 
 namespace {
-
-const json& config_field(const json& obj, const std::string& path, const char* key) {
-  if (!obj.is_object()) throw ReplayError("config_json: \"" + path + "\" must be an object");
-  const auto it = obj.find(key);
-  if (it == obj.end()) throw ReplayError("config_json: missing field \"" + path + "." + key + "\"");
-  return *it;
-}
-
-int config_int(const json& obj, const std::string& path, const char* key) {
-  const json& v = config_field(obj, path, key);
-  if (!v.is_number_integer())
-    throw ReplayError("config_json: \"" + path + "." + key + "\" must be an integer");
-  return v.get<int>();
-}
-
-double config_number(const json& obj, const std::string& path, const char* key) {
-  const json& v = config_field(obj, path, key);
-  if (!v.is_number())
-    throw ReplayError("config_json: \"" + path + "." + key + "\" must be a number");
-  return v.get<double>();
-}
-
-bool config_bool(const json& obj, const std::string& path, const char* key) {
-  const json& v = config_field(obj, path, key);
-  if (!v.is_boolean())
-    throw ReplayError("config_json: \"" + path + "." + key + "\" must be true or false");
-  return v.get<bool>();
-}
-
-std::string config_string(const json& obj, const std::string& path, const char* key) {
-  const json& v = config_field(obj, path, key);
-  if (!v.is_string())
-    throw ReplayError("config_json: \"" + path + "." + key + "\" must be a string");
-  return v.get<std::string>();
-}
-
-// The cdp-watch settings came after the first session logs. A log without them was played by a
-// seeker that had none, which RhpConfig's defaults (watch off) replay.
-void read_watch_settings(const json& rhp, RhpConfig& c) {
-  if (rhp.contains("watch")) c.watch = config_bool(rhp, "rhp", "watch");
-  if (rhp.contains("lambda_watch")) c.lambda_watch = config_number(rhp, "rhp", "lambda_watch");
-  if (rhp.contains("intercept_belief"))
-    c.intercept_belief = config_number(rhp, "rhp", "intercept_belief");
-}
 
 Pose logged_pose(int row, int col, int heading, const std::string& what, int step) {
   if (heading < 0 || heading >= kHeadingCount)
@@ -85,53 +42,11 @@ StateMessage hider_view(const World& world, const InspectMessage& step, int step
 }  // namespace
 
 SeekerConfig parse_seeker_config(const std::string& config_json) {
-  const json j = json::parse(config_json, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw ReplayError("config_json is not a JSON object");
-  SeekerConfig c;
-  const json& rhp = config_field(j, "config", "rhp");
-  c.rhp.horizon = config_int(rhp, "rhp", "horizon");
-  c.rhp.lambda_cdp = config_number(rhp, "rhp", "lambda_cdp");
-  c.rhp.lambda_task = config_number(rhp, "rhp", "lambda_task");
-  c.rhp.cdp_radius = config_int(rhp, "rhp", "cdp_radius");
-  c.rhp.approach_distance = config_int(rhp, "rhp", "approach_distance");
-  c.rhp.cone_penalty = config_int(rhp, "rhp", "cone_penalty");
-  c.rhp.cost_offset = config_number(rhp, "rhp", "cost_offset");
-  c.rhp.influence = config_bool(rhp, "rhp", "influence");
-  c.rhp.alternatives = config_int(rhp, "rhp", "alternatives");
-  read_watch_settings(rhp, c.rhp);
-  if (c.rhp.horizon < 1 || c.rhp.horizon > 64)
-    throw ReplayError("config_json: \"rhp.horizon\" must be between 1 and 64");
-  const json& belief = config_field(j, "config", "belief");
-  const std::string likelihood = config_string(belief, "belief", "likelihood");
-  if (likelihood == likelihood_name(Likelihood::StateVisitation)) {
-    c.belief.likelihood = Likelihood::StateVisitation;
-  } else if (likelihood == likelihood_name(Likelihood::Action)) {
-    c.belief.likelihood = Likelihood::Action;
-  } else {
-    throw ReplayError("config_json: \"belief.likelihood\" must be state or action, not \"" +
-                      likelihood + "\"");
+  try {
+    return seeker_config_from_json(config_json);
+  } catch (const std::invalid_argument& e) {
+    throw ReplayError(std::string("config_json: ") + e.what());
   }
-  c.belief.floor = config_number(belief, "belief", "floor");
-  c.belief.switching = config_number(belief, "belief", "switching");
-  const std::string search = config_string(j, "config", "search");
-  if (search == "merged") {
-    c.search = SearchKind::Merged;
-  } else if (search == "tree") {
-    c.search = SearchKind::Tree;
-  } else {
-    throw ReplayError("config_json: \"search\" must be merged or tree, not \"" + search + "\"");
-  }
-  // Logs written before the exploration had a tie-break setting were played with the map's
-  // order, so that is what their replay must use.
-  c.explore_ties = ExploreTies::Order;
-  if (j.contains("explore_ties")) {
-    try {
-      c.explore_ties = parse_explore_ties(config_string(j, "config", "explore_ties"));
-    } catch (const std::invalid_argument& e) {
-      throw ReplayError(std::string("config_json: \"explore_ties\": ") + e.what());
-    }
-  }
-  return c;
 }
 
 int Replay::clamp_frame(int frame, int frame_count) {
@@ -203,10 +118,11 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   if (cdp) base_.cdp = std::get<CdpMapMessage>(cdp.value());
   if (found->outcome) base_.end = EndMessage{*found->outcome, found->steps};
 
-  // The game again: the room's order of draws (start poses, then the seeker's choices).
-  Rng rng(info.seed);
-  Match match = Match::random_start(env->world, rng, info.step_limit);
-  auto seeker = make_seeker(info.method, *env->bank, *env->cdp, config);
+  // The game again, as the room played it: the same runner, so the same draws (the start, then
+  // the seeker's choices).
+  MatchRunner game(*env, info.method, config, info.seed, info.step_limit);
+  const Match& match = game.match();
+  const SeekerController* seeker = &game.seeker();
   const std::size_t n = base_.strategies.size();
   auto belief_of = [&]() {
     std::vector<std::pair<std::string, double>> b;
@@ -282,8 +198,9 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
                           " the seeker, the map says otherwise");
 
     if (!diverged_at_ && !match.over()) {
-      const Action a = seeker->act(match.seeker_observation(), rng);
-      const std::string mode(seeker->last_mode());
+      const SeekerDecision d = game.decide();
+      const Action a = d.action;
+      const std::string mode(d.mode);
       if (seeker_action && a != *seeker_action) {
         diverge(r.step, "the replayed seeker chose " + std::string(action_name(a)) + ", the log " +
                             r.seeker_action);
@@ -293,7 +210,7 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
                  !env->world->grid().is_legal(match.state().hider.cell, *hider_action)) {
         diverge(r.step, "the logged hider action \"" + r.hider_action + "\" is not legal there");
       } else {
-        match.step(*hider_action, a);
+        game.step(*hider_action, a);
         const auto replayed = belief_of();
         double worst = 0;
         for (std::size_t i = 0; i < n && i < replayed.size(); ++i)
@@ -303,8 +220,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
         } else if (worst > 1e-9) {
           diverge(r.step,
                   "the replayed belief differs from the logged one by " + std::to_string(worst));
-        } else if (const Plan* plan = seeker->last_plan(); plan && mode == "plan") {
-          s.plan = session::plan_view(*plan, *env->bank);
+        } else if (d.plan && mode == "plan") {
+          s.plan = session::plan_view(*d.plan, *env->bank);
           s.inspect.plan = s.plan;
         }
       }

@@ -25,6 +25,8 @@ namespace cdp {
 
 enum class Likelihood { StateVisitation, Action };
 std::string_view likelihood_name(Likelihood l);
+// Throws std::invalid_argument naming the value and the choices.
+Likelihood parse_likelihood(std::string_view name);
 
 struct BeliefConfig {
   Likelihood likelihood = Likelihood::StateVisitation;

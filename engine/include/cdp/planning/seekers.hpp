@@ -36,7 +36,12 @@
 
 namespace cdp {
 
+// The RHP search: the merged tree (states merged by what the planner predicts, the default) or
+// the plain tree of every branch (rhp_planner.hpp).
 enum class SearchKind { Merged, Tree };
+std::string_view search_kind_name(SearchKind k);  // "merged", "tree"
+// Throws std::invalid_argument naming the value and the choices.
+SearchKind parse_search_kind(std::string_view name);
 
 // How the default exploration chooses among equally likely hiding spots.
 enum class ExploreTies {
@@ -102,8 +107,12 @@ class RandomSeeker final : public SeekerController {
 };
 
 // Every setting of a seeker as a JSON object (text), for the logs and study folders that must
-// say exactly what produced their numbers.
+// say exactly what produced their numbers: the fields of seeker_settings.hpp under their keys.
 std::string seeker_config_json(const SeekerConfig& config);
+// The settings read back from seeker_config_json's text; a field an older log lacks takes the
+// value the seeker then had (SeekerSetting::before_logged). Throws std::invalid_argument naming
+// the field and what it must be, e.g. "rhp.horizon" must be an integer between 1 and 12, not 13.
+SeekerConfig seeker_config_from_json(const std::string& config_json);
 
 // The method names, as the command line and the server take them.
 inline const std::vector<std::string>& seeker_methods() {

@@ -19,6 +19,7 @@
 // the plan and the CDP map go to the inspector alone (InspectMessage, cdp_map_message).
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -29,6 +30,7 @@
 
 #include "cdp/game/match.hpp"
 #include "cdp/planning/plan.hpp"
+#include "cdp/planning/seeker_settings.hpp"
 #include "cdp/world/map.hpp"
 
 namespace cdp {
@@ -135,22 +137,20 @@ nlohmann::json ping_message();
 enum class HiderKind { Person, Simulated };
 std::string_view hider_kind_name(HiderKind k);
 
-// The seeker's settings for one room (POST /api/rooms, "seeker"), each optional: an absent one
-// keeps the server's (the paper's values unless the server was started otherwise). The ranges are
-// those of cdp-sim's options. Eq. 1's theta is not among them: a map's CDP map is built once and
-// shared by all its rooms.
+// The seeker's settings for one room (POST /api/rooms, "seeker"): the settings of
+// cdp/planning/seeker_settings.hpp that have a room name, each optional: an absent one keeps the
+// server's (the paper's values unless the server was started otherwise). Read by the settings'
+// codec, so a room takes the names and ranges a log and cdp-sim take. Eq. 1's theta is not among
+// them: a map's CDP map is built once and shared by all its rooms.
 struct SeekerSettings {
-  std::optional<int> horizon;             // RHP's D, 1..12
-  std::optional<double> lambda_cdp;       // Eq. 2's lambda1, >= 0
-  std::optional<double> lambda_task;      // Eq. 2's lambda2, >= 0
-  std::optional<int> cdp_radius;          // 0..1000 steps
-  std::optional<int> approach;            // 0..1000 steps
-  std::optional<int> cone_penalty;        // 0..1000000
-  std::optional<std::string> likelihood;  // "state" (the paper) or "action"
-  std::optional<double> switching;        // 0..1
-  std::optional<double> belief_floor;     // 0..0.1
+  std::map<std::string, SettingValue> given;  // by room name
+  friend bool operator==(const SeekerSettings&, const SeekerSettings&) = default;
 };
 nlohmann::json to_json(const SeekerSettings& s);  // only the fields given
+// Sets the given settings in `config`.
+void apply_seeker_settings(const SeekerSettings& settings, SeekerConfig& config);
+// Every setting a room can set, as `config` has it: what a room reports it plays with.
+SeekerSettings seeker_settings_of(const SeekerConfig& config);
 
 // The body of POST /api/rooms. Unknown fields are refused, so that a misspelt field does not
 // silently fall back to its default.
