@@ -116,5 +116,63 @@ TEST(WireGolden, StateWithoutTheLayout) {
   expect_golden("state-no-layout", to_json(m));
 }
 
+TEST(WireGolden, StateWithTheSeekerUnseen) {
+  StateMessage m;
+  m.hider = {{4, 5}, Heading::W};
+  m.view = {{4, 5}, {4, 4}};
+  m.status = "paused";
+  expect_golden("state-seeker-unseen", to_json(m));
+}
+
+// The inspector's first inspect: no step played, so no actions and no plan (null on the wire).
+TEST(WireGolden, InspectAtTheStart) {
+  const auto env = environment("small-dense-room");
+  InspectMessage m;
+  m.hider = {{9, 9}, Heading::S};
+  m.seeker = {{12, 12}, Heading::N};
+  for (int i = 0; i < env->bank->size(); ++i)
+    m.belief.emplace_back(env->bank->strategy(i).name(), 1.0 / env->bank->size());
+  m.mode = "start";
+  m.status = "waiting";
+  expect_golden("inspect-start-small-dense-room", to_json(m));
+}
+
+TEST(WireGolden, CdpMap) {
+  const auto env = environment("small-dense-room");
+  expect_golden("cdp-map-small-dense-room", cdp_map_message(*env->cdp, *env->world, 8));
+}
+
+TEST(WireGolden, EndErrorAndPong) {
+  expect_golden("end-caught", end_message("caught", 37));
+  expect_golden(
+      "error-out-of-turn",
+      error_message(ErrorCode::OutOfTurn, "the action is for step 11 but the game is at step 12"));
+  expect_golden("pong", pong_message());
+}
+
+// What a client sends, as the desktop client writes it; each file is also read back by the
+// server's parser, so that a golden the server would refuse cannot stand.
+void expect_client_golden(const std::string& name, const json& message) {
+  expect_golden(name, message);
+  const auto parsed = parse_client_message(message.dump());
+  EXPECT_TRUE(parsed.ok()) << name << ": " << (parsed.ok() ? "" : parsed.error().message);
+}
+
+TEST(WireGolden, ClientMessages) {
+  Hello inspector;
+  inspector.role = Role::Inspector;
+  inspector.room = "KQWZB";
+  inspector.token = "3f9c2a";
+  expect_client_golden("hello-inspector", to_json(inspector));
+  Hello hider;
+  hider.role = Role::Hider;
+  hider.room = "KQWZB";
+  hider.resume = "0123456789abcdef";
+  expect_client_golden("hello-hider-resume", to_json(hider));
+  expect_client_golden("action", to_json(ActionInput{12, Action::NE}));
+  expect_client_golden("control-pause", to_json(Control{ControlCommand::Pause}));
+  expect_client_golden("ping", ping_message());
+}
+
 }  // namespace
 }  // namespace cdp::session

@@ -18,6 +18,14 @@ const KINDS: { prefix: string; type: string; message?: string }[] = [
   { prefix: "welcome-", type: "ServerMessage", message: "welcome" },
   { prefix: "state-", type: "ServerMessage", message: "state" },
   { prefix: "inspect-", type: "ServerMessage", message: "inspect" },
+  { prefix: "cdp-map-", type: "ServerMessage", message: "cdp_map" },
+  { prefix: "end-", type: "ServerMessage", message: "end" },
+  { prefix: "error-", type: "ServerMessage", message: "error" },
+  { prefix: "pong", type: "ServerMessage", message: "pong" },
+  { prefix: "hello-", type: "ClientMessage", message: "hello" },
+  { prefix: "action", type: "ClientMessage", message: "action" },
+  { prefix: "control-", type: "ClientMessage", message: "control" },
+  { prefix: "ping", type: "ClientMessage", message: "ping" },
 ];
 
 // The types as TypeScript reads them: each entry's type, given a name to look it up by.
@@ -36,8 +44,8 @@ const files = readdirSync(GOLDEN_DIR)
 describe("protocol.ts against the server's golden messages", () => {
   it("finds the golden files, and knows the type of each", () => {
     expect(files.length).toBeGreaterThan(0);
-    const unknown = files.filter((f) => !KINDS.some((k) => f.startsWith(k.prefix)));
-    expect(unknown, "golden files with no type in KINDS").toEqual([]);
+    const unclear = files.filter((f) => KINDS.filter((k) => f.startsWith(k.prefix)).length !== 1);
+    expect(unclear, "golden files without exactly one entry in KINDS").toEqual([]);
   });
 
   for (const kind of KINDS) {
