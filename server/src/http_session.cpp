@@ -203,19 +203,9 @@ void HttpSession::handle(http::request<http::string_body>&& req) {
     if (!room)
       return send(json_response(req, http::status::bad_request, error_message(room.error())));
     const RoomSetup& setup = room.value()->setup();
-    json body = {{"code", setup.code},
-                 {"map", setup.request.map},
-                 {"method", setup.request.method},
-                 {"hider", std::string(hider_kind_name(setup.request.hider))},
-                 {"strategy", setup.strategy_name},
-                 {"participant", setup.request.participant},
-                 {"step_period_ms", setup.request.period_ms()},
-                 {"step_limit", setup.request.step_limit},
-                 {"seed", setup.seed},
-                 {"show_map", setup.request.show_map},
-                 {"seeker", to_json(seeker_settings_of(setup.seeker))},
-                 {"websocket", "/ws"}};
-    return send(json_response(req, http::status::created, body));
+    const RoomInfo info{setup.code, setup.request, setup.strategy_name, setup.seed,
+                        seeker_settings_of(setup.seeker)};
+    return send(json_response(req, http::status::created, to_json(info)));
   }
   if (path.rfind("/api/", 0) == 0 || path == "/ws") {
     return send(error_response(req, http::status::not_found, ErrorCode::NotFound,

@@ -118,7 +118,7 @@ void Room::update_summary() {
   summary_.spectators = spectators;
   summary_.inspectors = inspectors;
   summary_.outcome = outcome_;
-  summary_.session = session_;
+  if (session_ >= 0) summary_.session = session_;
   if (status_ == Status::Ended && !summary_.ended_at)
     summary_.ended_at = std::chrono::steady_clock::now();
 }

@@ -54,22 +54,9 @@ struct RoomSetup {
   std::chrono::milliseconds resume_window{60'000};  // see Limits::resume_window
 };
 
-// What GET /api/rooms shows of a room: nothing that helps a hider.
-struct RoomSummary {
-  std::string code;
-  std::string map;
-  std::string method;
-  std::string hider;   // person, simulated
-  std::string status;  // waiting, running, paused, hider_away, ended
-  int step = 0;
-  int step_limit = 0;
-  int step_period_ms = 0;
-  bool hider_connected = false;
-  int spectators = 0;
-  int inspectors = 0;
-  std::optional<std::string> outcome;
-  std::int64_t session = -1;  // the session log's id, once started
-  std::optional<std::chrono::steady_clock::time_point> ended_at;  // when the game ended
+// What GET /api/rooms shows of a room (nothing that helps a hider), and when its game ended.
+struct RoomSummary : RoomListing {
+  std::optional<std::chrono::steady_clock::time_point> ended_at;
 };
 
 class Room : public std::enable_shared_from_this<Room> {

@@ -69,15 +69,7 @@ bool ServerState::inspector_token_matches(std::string_view token) const {
 json ServerState::maps_json() const {
   std::lock_guard lock(mutex_);
   json out = json::array();
-  for (const auto& [name, entry] : maps_) {
-    json strategies = json::array();
-    for (const auto& spot : entry.map.hiding_spots) strategies.push_back(spot.name);
-    out.push_back({{"name", name},
-                   {"description", entry.map.description},
-                   {"rows", entry.map.grid.rows()},
-                   {"cols", entry.map.grid.cols()},
-                   {"strategies", std::move(strategies)}});
-  }
+  for (const auto& [name, entry] : maps_) out.push_back(map_summary_json(entry.map));
   return out;
 }
 
@@ -98,23 +90,7 @@ json ServerState::rooms_json() {
     for (const auto& [code, room] : rooms_) rooms.push_back(room);
   }
   json out = json::array();
-  for (const auto& room : rooms) {
-    const RoomSummary s = room->summary();
-    json j = {{"code", s.code},
-              {"map", s.map},
-              {"method", s.method},
-              {"hider", s.hider},
-              {"status", s.status},
-              {"step", s.step},
-              {"step_limit", s.step_limit},
-              {"step_period_ms", s.step_period_ms},
-              {"hider_connected", s.hider_connected},
-              {"spectators", s.spectators},
-              {"inspectors", s.inspectors}};
-    if (s.outcome) j["outcome"] = *s.outcome;
-    if (s.session >= 0) j["session"] = s.session;
-    out.push_back(std::move(j));
-  }
+  for (const auto& room : rooms) out.push_back(to_json(RoomListing(room->summary())));
   return out;
 }
 

@@ -352,6 +352,48 @@ json to_json(const SeekerSettings& s) {
   return j;
 }
 
+json map_summary_json(const Map& map) {
+  json strategies = json::array();
+  for (const auto& spot : map.hiding_spots) strategies.push_back(spot.name);
+  return {{"name", map.name},
+          {"description", map.description},
+          {"rows", map.grid.rows()},
+          {"cols", map.grid.cols()},
+          {"strategies", std::move(strategies)}};
+}
+
+json to_json(const RoomInfo& r) {
+  return {{"code", r.code},
+          {"map", r.request.map},
+          {"method", r.request.method},
+          {"hider", std::string(hider_kind_name(r.request.hider))},
+          {"strategy", r.strategy},
+          {"participant", r.request.participant},
+          {"step_period_ms", r.request.period_ms()},
+          {"step_limit", r.request.step_limit},
+          {"seed", r.seed},
+          {"show_map", r.request.show_map},
+          {"seeker", to_json(r.seeker)},
+          {"websocket", "/ws"}};
+}
+
+json to_json(const RoomListing& r) {
+  json j = {{"code", r.code},
+            {"map", r.map},
+            {"method", r.method},
+            {"hider", r.hider},
+            {"status", r.status},
+            {"step", r.step},
+            {"step_limit", r.step_limit},
+            {"step_period_ms", r.step_period_ms},
+            {"hider_connected", r.hider_connected},
+            {"spectators", r.spectators},
+            {"inspectors", r.inspectors}};
+  if (r.outcome) j["outcome"] = *r.outcome;
+  if (r.session) j["session"] = *r.session;
+  return j;
+}
+
 json pose_json(const Pose& p) {
   return {
       {"row", p.cell.row}, {"col", p.cell.col}, {"heading", std::string(heading_name(p.heading))}};

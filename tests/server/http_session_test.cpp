@@ -57,6 +57,7 @@ TEST(HttpSession, RoomsAreMadeAndListed) {
   EXPECT_EQ(rooms[0].at("code"), room.at("code"));
   EXPECT_EQ(rooms[0].at("status"), "waiting");
   EXPECT_FALSE(rooms[0].contains("strategy"));  // nothing that helps a hider
+  EXPECT_FALSE(rooms[0].contains("session"));   // a person's session starts when it joins
 
   // A hider who may not see the map gets its size only, and its view's symbols with each state.
   WsClient hider(server.port());

@@ -177,6 +177,44 @@ inline constexpr int kMaxStepLimit = 10'000;
 // Parses and checks the fields (not whether the map or the strategy exist: the server does that).
 Parsed<RoomRequest> parse_room_request(std::string_view body) noexcept;
 
+// ---- the REST answers (GET /api/maps, POST /api/rooms, GET /api/rooms) -----------------------
+//
+// Written here rather than in the server so that they are held to golden files beside the
+// WebSocket messages, which the web client's mirror of them is held to as well.
+
+// One entry of GET /api/maps: {"name","description","rows","cols","strategies"}, the strategies
+// being the hiding spots' names in the map file's order.
+nlohmann::json map_summary_json(const Map& map);
+
+// The answer to POST /api/rooms: the room as made, with what the request left to the server
+// filled in.
+struct RoomInfo {
+  std::string code;
+  RoomRequest request;     // its period_ms() is the answer's "step_period_ms"
+  std::string strategy;    // the asked strategy's name, "" when none was asked
+  std::uint64_t seed = 0;  // the seed used (drawn when the request had none)
+  SeekerSettings seeker;   // every setting the room's seeker runs with
+};
+nlohmann::json to_json(const RoomInfo& r);
+
+// One entry of GET /api/rooms: nothing that helps a hider (no strategy, no participant).
+struct RoomListing {
+  std::string code;
+  std::string map;
+  std::string method;
+  std::string hider;   // person, simulated
+  std::string status;  // waiting, running, paused, hider_away, ended
+  int step = 0;
+  int step_limit = 0;
+  int step_period_ms = 0;
+  bool hider_connected = false;
+  int spectators = 0;
+  int inspectors = 0;
+  std::optional<std::string> outcome;   // once the game has ended
+  std::optional<std::int64_t> session;  // the session log's id, once the session has started
+};
+nlohmann::json to_json(const RoomListing& r);
+
 // ---- server -> client ------------------------------------------------------------------------
 
 // {"row":3,"col":7,"heading":"NE"}
