@@ -1,7 +1,8 @@
 // The messages on the wire, held to files: a change to the protocol's structs or their JSON that
 // changes a byte of what a client receives fails here, and must then be versioned
 // (kProtocolVersion) and written in docs/protocol.md. After a deliberate change, run the test
-// with CDP_UPDATE_GOLDEN=1 to rewrite the files, and read their diff.
+// with CDP_UPDATE_GOLDEN=1 to rewrite the files, and read their diff. The web client's mirror of
+// the messages (client/web/src/protocol.ts) is held to the same files by its protocol.test.ts.
 
 #include <gtest/gtest.h>
 
@@ -172,6 +173,95 @@ TEST(WireGolden, ClientMessages) {
   expect_client_golden("action", to_json(ActionInput{12, Action::NE}));
   expect_client_golden("control-pause", to_json(Control{ControlCommand::Pause}));
   expect_client_golden("ping", ping_message());
+}
+
+// ---- the REST bodies ----
+
+TEST(WireGolden, Maps) {
+  json maps = json::array();
+  for (const char* name : {"small-dense-room", "crossroad"})
+    maps.push_back(map_summary_json(load_map_file(resolve_map(name, CDP_MAPS_DIR))));
+  expect_golden("maps", maps);
+}
+
+TEST(WireGolden, RoomMade) {
+  RoomInfo r;
+  r.code = "KQWZB";
+  r.request.map = "small-dense-room";
+  r.request.method = "cdp-watch";
+  r.request.participant = "P07";
+  r.strategy = "behind-cabinet";
+  r.seed = 42;
+  r.seeker = {.horizon = 5,
+              .lambda_cdp = 1.0,
+              .lambda_task = 1.0,
+              .cdp_radius = 8,
+              .approach = 2,
+              .cone_penalty = 4,
+              .likelihood = "state",
+              .switching = 0.0,
+              .belief_floor = 0.0001};
+  expect_golden("room-info", to_json(r));
+}
+
+TEST(WireGolden, Rooms) {
+  // A room still waiting for its hider has no session yet; an ended one has its outcome.
+  RoomListing waiting;
+  waiting.code = "KQWZB";
+  waiting.map = "small-dense-room";
+  waiting.method = "cdp";
+  waiting.hider = "person";
+  waiting.status = "waiting";
+  waiting.step_limit = 100;
+  waiting.inspectors = 1;
+  RoomListing ended;
+  ended.code = "MNPRS";
+  ended.map = "crossroad";
+  ended.method = "distance";
+  ended.hider = "simulated";
+  ended.status = "ended";
+  ended.step = 37;
+  ended.step_limit = 100;
+  ended.step_period_ms = 200;
+  ended.hider_connected = true;
+  ended.spectators = 2;
+  ended.outcome = "caught";
+  ended.session = 3;
+  expect_golden("rooms", json::array({to_json(waiting), to_json(ended)}));
+}
+
+// A room request is only ever written by a client (the lobby, a script), so the library has no
+// to_json for it, and its golden files are written by hand; CDP_UPDATE_GOLDEN leaves them alone.
+// They are held to the server's parser instead: each file parses, and the fields it was read
+// into, written back, give the file again (with the defaults of the fields it leaves out), so
+// that no field of the file goes unread or is read as another value.
+json request_json(const RoomRequest& r) {
+  json j = {{"map", r.map},
+            {"method", r.method},
+            {"hider", std::string(hider_kind_name(r.hider))},
+            {"strategy", r.strategy},
+            {"participant", r.participant},
+            {"step_period_ms", r.step_period_ms},
+            {"step_limit", r.step_limit},
+            {"show_map", r.show_map},
+            {"seeker", to_json(r.seeker)}};
+  if (r.seed) j["seed"] = *r.seed;
+  return j;
+}
+
+TEST(WireGolden, RoomRequestsTheServerReads) {
+  for (const std::string name : {"room-request", "room-request-minimal"}) {
+    const std::string file = std::string(CDP_GOLDEN_DIR) + "/" + name + ".json";
+    std::ifstream in(file);
+    ASSERT_TRUE(in) << file << " is missing";
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto parsed = parse_room_request(text.str());
+    ASSERT_TRUE(parsed.ok()) << name << ": " << parsed.error().message;
+    json want = request_json(RoomRequest{});
+    want.update(json::parse(text.str()));
+    EXPECT_EQ(request_json(parsed.value()), want) << name;
+  }
 }
 
 }  // namespace

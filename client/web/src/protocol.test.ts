@@ -26,6 +26,10 @@ const KINDS: { prefix: string; type: string; message?: string }[] = [
   { prefix: "action", type: "ClientMessage", message: "action" },
   { prefix: "control-", type: "ClientMessage", message: "control" },
   { prefix: "ping", type: "ClientMessage", message: "ping" },
+  { prefix: "maps", type: "MapSummary[]" }, // GET /api/maps
+  { prefix: "room-request", type: "RoomRequest" }, // POST /api/rooms
+  { prefix: "room-info", type: "RoomInfo" }, // its answer
+  { prefix: "rooms", type: "RoomListing[]" }, // GET /api/rooms
 ];
 
 // The types as TypeScript reads them: each entry's type, given a name to look it up by.

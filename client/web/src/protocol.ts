@@ -81,7 +81,7 @@ export interface Welcome {
   step_period_ms: number;
   show_map: boolean;
   map: MapInfo;
-  your_strategy?: string; // the hider's and the spectators'
+  your_strategy?: string; // the hider's only: the strategy it is asked to follow
   resume_token?: string; // the hider's only
   method?: string; // the inspector's only, as are the two below
   hider_strategy?: string;
@@ -212,10 +212,14 @@ export type ClientMessage =
   | { type: "control"; command: "pause" | "resume" | "step" }
   | { type: "ping" };
 
+// The seekers a room can have (seeker_methods() on the server): the paper's method, its two
+// baselines, and cdp with the watch terms.
+export type SeekerMethod = "cdp" | "distance" | "random" | "cdp-watch";
+
 // POST /api/rooms and GET /api/maps, GET /api/rooms.
 export interface RoomRequest {
   map: string;
-  method?: "cdp" | "distance" | "random";
+  method?: SeekerMethod;
   hider?: "person" | "simulated";
   strategy?: string;
   participant?: string;
@@ -266,6 +270,6 @@ export interface RoomListing {
   hider_connected: boolean;
   spectators: number;
   inspectors: number;
-  session: number;
-  outcome?: Outcome;
+  session?: number; // the session log's id, once the session has started
+  outcome?: Outcome; // once the game has ended
 }
