@@ -1,5 +1,6 @@
 # The web client's tests, kept beside its code in client/web (they use its npm packages):
-#   web_unit          the client's logic (ray casting, controls, tree layout) in Node, with Vitest
+#   web_unit          the client's logic (ray casting, controls, tree layout) and protocol.ts
+#                     against tests/session/golden, in Node, with Vitest
 #   web_e2e_play      the lobby, a whole game with the keyboard, the hider's information hiding
 #   web_e2e_inspect   the live inspector (belief, tree, pause and step), the token
 # The browser tests drive Debian's Chromium (playwright-core) against this build's cdp-server and
