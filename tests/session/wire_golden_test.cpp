@@ -1,7 +1,8 @@
 // The messages on the wire, held to files: a change to the protocol's structs or their JSON that
 // changes a byte of what a client receives fails here, and must then be versioned
 // (kProtocolVersion) and written in docs/protocol.md. After a deliberate change, run the test
-// with CDP_UPDATE_GOLDEN=1 to rewrite the files, and read their diff.
+// with CDP_UPDATE_GOLDEN=1 to rewrite the files, and read their diff. The web client's mirror of
+// the messages (client/web/src/protocol.ts) is held to the same files by its protocol.test.ts.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "cdp/planning/rhp_planner.hpp"
+#include "cdp/planning/seekers.hpp"
 #include "cdp/session/protocol.hpp"
 #include "test_environment.hpp"
 
@@ -114,6 +116,145 @@ TEST(WireGolden, StateWithoutTheLayout) {
   m.seeker = Pose{{3, 6}, Heading::SW};
   m.status = "running";
   expect_golden("state-no-layout", to_json(m));
+}
+
+TEST(WireGolden, StateWithTheSeekerUnseen) {
+  StateMessage m;
+  m.hider = {{4, 5}, Heading::W};
+  m.view = {{4, 5}, {4, 4}};
+  m.status = "paused";
+  expect_golden("state-seeker-unseen", to_json(m));
+}
+
+// The inspector's first inspect: no step played, so no actions and no plan (null on the wire).
+TEST(WireGolden, InspectAtTheStart) {
+  const auto env = environment("small-dense-room");
+  InspectMessage m;
+  m.hider = {{9, 9}, Heading::S};
+  m.seeker = {{12, 12}, Heading::N};
+  for (int i = 0; i < env->bank->size(); ++i)
+    m.belief.emplace_back(env->bank->strategy(i).name(), 1.0 / env->bank->size());
+  m.mode = "start";
+  m.status = "waiting";
+  expect_golden("inspect-start-small-dense-room", to_json(m));
+}
+
+TEST(WireGolden, CdpMap) {
+  const auto env = environment("small-dense-room");
+  expect_golden("cdp-map-small-dense-room", cdp_map_message(*env->cdp, *env->world, 8));
+}
+
+TEST(WireGolden, EndErrorAndPong) {
+  expect_golden("end-caught", end_message("caught", 37));
+  expect_golden(
+      "error-out-of-turn",
+      error_message(ErrorCode::OutOfTurn, "the action is for step 11 but the game is at step 12"));
+  expect_golden("pong", pong_message());
+}
+
+// What a client sends, as the desktop client writes it; each file is also read back by the
+// server's parser, so that a golden the server would refuse cannot stand.
+void expect_client_golden(const std::string& name, const json& message) {
+  expect_golden(name, message);
+  const auto parsed = parse_client_message(message.dump());
+  EXPECT_TRUE(parsed.ok()) << name << ": " << (parsed.ok() ? "" : parsed.error().message);
+}
+
+TEST(WireGolden, ClientMessages) {
+  Hello inspector;
+  inspector.role = Role::Inspector;
+  inspector.room = "KQWZB";
+  inspector.token = "3f9c2a";
+  expect_client_golden("hello-inspector", to_json(inspector));
+  Hello hider;
+  hider.role = Role::Hider;
+  hider.room = "KQWZB";
+  hider.resume = "0123456789abcdef";
+  expect_client_golden("hello-hider-resume", to_json(hider));
+  expect_client_golden("action", to_json(ActionInput{12, Action::NE}));
+  expect_client_golden("control-pause", to_json(Control{ControlCommand::Pause}));
+  expect_client_golden("ping", ping_message());
+}
+
+// ---- the REST bodies ----
+
+TEST(WireGolden, Maps) {
+  json maps = json::array();
+  for (const char* name : {"small-dense-room", "crossroad"})
+    maps.push_back(map_summary_json(load_map_file(resolve_map(name, CDP_MAPS_DIR))));
+  expect_golden("maps", maps);
+}
+
+TEST(WireGolden, RoomMade) {
+  RoomInfo r;
+  r.code = "KQWZB";
+  r.request.map = "small-dense-room";
+  r.request.method = "cdp-watch";
+  r.request.participant = "P07";
+  r.strategy = "behind-cabinet";
+  r.seed = 42;
+  r.seeker = seeker_settings_of(SeekerConfig{});  // the paper's, every setting
+  expect_golden("room-info", to_json(r));
+}
+
+TEST(WireGolden, Rooms) {
+  // A room still waiting for its hider has no session yet; an ended one has its outcome.
+  RoomListing waiting;
+  waiting.code = "KQWZB";
+  waiting.map = "small-dense-room";
+  waiting.method = "cdp";
+  waiting.hider = "person";
+  waiting.status = "waiting";
+  waiting.step_limit = 100;
+  waiting.inspectors = 1;
+  RoomListing ended;
+  ended.code = "MNPRS";
+  ended.map = "crossroad";
+  ended.method = "distance";
+  ended.hider = "simulated";
+  ended.status = "ended";
+  ended.step = 37;
+  ended.step_limit = 100;
+  ended.step_period_ms = 200;
+  ended.hider_connected = true;
+  ended.spectators = 2;
+  ended.outcome = "caught";
+  ended.session = 3;
+  expect_golden("rooms", json::array({to_json(waiting), to_json(ended)}));
+}
+
+// A room request is only ever written by a client (the lobby, a script), so the library has no
+// to_json for it, and its golden files are written by hand; CDP_UPDATE_GOLDEN leaves them alone.
+// They are held to the server's parser instead: each file parses, and the fields it was read
+// into, written back, give the file again (with the defaults of the fields it leaves out), so
+// that no field of the file goes unread or is read as another value.
+json request_json(const RoomRequest& r) {
+  json j = {{"map", r.map},
+            {"method", r.method},
+            {"hider", std::string(hider_kind_name(r.hider))},
+            {"strategy", r.strategy},
+            {"participant", r.participant},
+            {"step_period_ms", r.step_period_ms},
+            {"step_limit", r.step_limit},
+            {"show_map", r.show_map},
+            {"seeker", to_json(r.seeker)}};
+  if (r.seed) j["seed"] = *r.seed;
+  return j;
+}
+
+TEST(WireGolden, RoomRequestsTheServerReads) {
+  for (const std::string name : {"room-request", "room-request-minimal"}) {
+    const std::string file = std::string(CDP_GOLDEN_DIR) + "/" + name + ".json";
+    std::ifstream in(file);
+    ASSERT_TRUE(in) << file << " is missing";
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto parsed = parse_room_request(text.str());
+    ASSERT_TRUE(parsed.ok()) << name << ": " << parsed.error().message;
+    json want = request_json(RoomRequest{});
+    want.update(json::parse(text.str()));
+    EXPECT_EQ(request_json(parsed.value()), want) << name;
+  }
 }
 
 }  // namespace
