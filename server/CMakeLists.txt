@@ -6,6 +6,8 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 add_library(cdp_server
   src/room.cpp
+  src/room_messages.cpp
+  src/step_pacing.cpp
   src/websocket_session.cpp
   src/http_session.cpp
   src/listener.cpp

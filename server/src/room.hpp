@@ -9,13 +9,18 @@
 //   1. the cycle begins: the seeker starts deciding on the worker (from what it saw after the
 //      last step), and, in timed mode, the step timer starts;
 //   2. the step is played when the seeker's decision is in, AND the period is over (timed mode)
-//      or the person's action has arrived (lock-step; a simulated hider never waits). A decision
+//      or the person's action has arrived (lock-step; a simulated hider never waits): the rule is
+//      ready_to_step (step_pacing.hpp), with the pause and the inspector's one step. A decision
 //      that comes after the period makes the step wait: no step is skipped, the overrun is
 //      logged and flagged to the inspector;
 //   3. the hider's action: the simulated hider's, or the person's latest input for this step
 //      (stay when none came in time);
 //   4. Match::step, then SessionLog::append_step (durable), and only then the broadcast:
 //      `state` to the hider and the spectators, `inspect` to the inspectors; `end` when over.
+//
+// The game is the match runner's (cdp/play/match_runner.hpp): the decision is its first half, the
+// step its second. Who is in the room and what each role is sent is RoomMembers'; the messages
+// themselves are built in room_messages.cpp.
 //
 // The session starts when the room is made (simulated hider) or when the hider joins (person).
 // A person hider who disconnects mid-game pauses the room; it may rejoin with the resume token of
@@ -37,7 +42,9 @@
 #include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/play/match_runner.hpp"
+#include "room_members.hpp"
 #include "session_names.hpp"
+#include "step_pacing.hpp"
 #include "step_stats.hpp"
 
 namespace cdp::server {
@@ -89,21 +96,26 @@ class Room : public std::enable_shared_from_this<Room> {
   RoomSummary summary() const;
 
  private:
-  enum class Status { Waiting, Running, Paused, Ended };
-  static std::string_view status_name(Status s);
-
-  struct Decision {  // the seeker's act(), made on the worker
+  struct Decision {  // the seeker's half of a step (MatchRunner::decide), made on the worker
     Action action = Action::Stay;
     double planning_ms = 0;
-    std::string mode;
-    std::vector<double> belief;
+    std::string mode = "start";    // "start" before the first step
+    std::vector<double> belief;    // after the step's update
     std::optional<PlanView> plan;  // when the seeker planned
   };
   struct Input {  // the person's latest action for the current step
     Action action = Action::Stay;
     std::string received_at;
   };
+  // The latest step, for the inspect message sent again on a pause or to a late joiner.
+  struct LastStep {
+    Decision seeker;
+    std::optional<Action> hider_action;
+    std::optional<Action> seeker_action;
+    std::optional<std::string> hider_input;
+  };
 
+  // The game (room.cpp).
   void begin_session();
   void begin_cycle();
   void arm_timer();
@@ -111,23 +123,19 @@ class Room : public std::enable_shared_from_this<Room> {
   void on_timer();
   void try_step();
   void play_step();
+  bool log_step(Action hider_action, const Decision& d);
   void finish(std::string_view outcome);
   void hider_left();
   void rejoin(const std::shared_ptr<WebsocketSession>& session);
 
+  // What each role is sent (room_messages.cpp).
   WelcomeMessage welcome_for(Role role) const;
   StateMessage state_message() const;
-  InspectMessage inspect_message(const std::optional<Action>& hider_action,
-                                 const std::optional<Action>& seeker_action,
-                                 const std::optional<std::string>& hider_input) const;
-  void broadcast_state(std::shared_ptr<const std::string> state,
-                       std::shared_ptr<const std::string> inspect);
-  void broadcast_all(const std::shared_ptr<const std::string>& message);
-  // The current step's state and inspect again, with a new status (paused, running), so that
-  // every client learns of a pause when it happens rather than at the next step.
-  void broadcast_status();
-  void update_summary();
+  InspectMessage inspect_message() const;
   SessionInfo session_info() const;
+  void broadcast_step();
+  void broadcast_all(const std::shared_ptr<const std::string>& message);
+  void update_summary();
 
   boost::asio::strand<boost::asio::io_context::executor_type> strand_;
   boost::asio::thread_pool& planners_;
@@ -143,30 +151,23 @@ class Room : public std::enable_shared_from_this<Room> {
   // (MatchRunner::decide), and its match stays the strand's.
   MatchRunner game_;
   std::optional<SimulatedHider> simulated_;
-  Status status_ = Status::Waiting;
+  RoomStatus status_ = RoomStatus::Waiting;
   std::int64_t session_ = -1;
   std::optional<std::string> outcome_;
 
-  bool deciding_ = false;  // the worker holds the seeker
+  // The pacing of the current step (step_pacing.hpp).
   std::optional<Decision> decision_;
   bool period_over_ = false;
   bool overrun_ = false;
   bool step_once_ = false;  // the inspector's "step" while paused
   std::optional<Input> input_;
   std::chrono::steady_clock::time_point last_step_time_;
-  std::vector<double> last_belief_;
-  double last_planning_ms_ = 0;
-  std::string last_mode_ = "start";
-  std::optional<PlanView> last_plan_;
-  std::optional<Action> last_hider_action_;  // the latest step's, for broadcast_status
-  std::optional<Action> last_seeker_action_;
-  std::optional<std::string> last_hider_input_;
+  LastStep last_;
 
-  std::weak_ptr<WebsocketSession> hider_;
+  RoomMembers<WebsocketSession> members_;
   std::string resume_token_;  // the person hider's, made when it first joins
   bool hider_away_ = false;   // disconnected mid-game: paused until it rejoins or the window ends
-  std::vector<std::weak_ptr<WebsocketSession>> spectators_;
-  std::vector<std::weak_ptr<WebsocketSession>> inspectors_;
+  // What a late joiner is sent: the latest step's messages, the CDP map, the end.
   std::shared_ptr<const std::string> last_state_;
   std::shared_ptr<const std::string> last_inspect_;
   std::shared_ptr<const std::string> cdp_map_;

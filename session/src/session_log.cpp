@@ -13,6 +13,9 @@
 #include <string_view>
 #include <system_error>
 
+#include "cdp/inference/belief.hpp"
+#include "cdp/planning/seeker_controller.hpp"
+
 namespace cdp::session {
 
 namespace {
@@ -744,6 +747,36 @@ void SessionLog::export_jsonl(std::ostream& out, std::optional<std::int64_t> ses
     write(out, j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n",
           file_);
   }
+}
+
+StepRecord step_record(const Match& after, Action hider_action, Action seeker_action,
+                       std::vector<double> belief, double planning_ms, std::string_view mode) {
+  const MatchState& s = after.state();
+  StepRecord r;
+  r.step = s.step;
+  r.hider_row = s.hider.cell.row;
+  r.hider_col = s.hider.cell.col;
+  r.hider_heading = static_cast<int>(s.hider.heading);
+  r.seeker_row = s.seeker.cell.row;
+  r.seeker_col = s.seeker.cell.col;
+  r.seeker_heading = static_cast<int>(s.seeker.heading);
+  r.hider_sees_seeker = after.hider_sees_seeker();
+  r.seeker_sees_hider = after.seeker_sees_hider();
+  r.hider_action = std::string(action_name(hider_action));
+  r.seeker_action = std::string(action_name(seeker_action));
+  r.belief = std::move(belief);
+  r.planning_ms = planning_ms;
+  r.seeker_mode = std::string(mode);
+  return r;
+}
+
+std::vector<double> belief_values(const SeekerController& seeker) {
+  std::vector<double> out;
+  if (const Belief* b = seeker.belief()) {
+    const Eigen::VectorXd p = b->probabilities();
+    out.assign(p.data(), p.data() + p.size());
+  }
+  return out;
 }
 
 }  // namespace cdp::session

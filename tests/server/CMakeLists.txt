@@ -4,7 +4,8 @@
 # cdp_engine, ...) for a test that needs more. Each GoogleTest case is its own ctest entry.
 # room, websocket_session and http_session are tested through a whole server in-process
 # (test_server.hpp, which also runs server.cpp's start and stop in every one of them); listener,
-# server_state and step_stats on their own; main by cli_test.sh against the built cdp-server.
+# server_state, step_stats, step_pacing and room_members on their own (room_messages.cpp with
+# room.cpp); main by cli_test.sh against the built cdp-server.
 find_package(Threads REQUIRED)
 
 function(cdp_server_test name)
@@ -21,6 +22,8 @@ cdp_server_test(websocket_session_test cdp_server)
 cdp_server_test(room_test cdp_server)
 cdp_server_test(server_state_test cdp_server)
 cdp_server_test(step_stats_test cdp_server)
+cdp_server_test(step_pacing_test cdp_server)
+cdp_server_test(room_members_test cdp_server)
 cdp_server_test(listener_test cdp_server)
 
 # The cdp-server command line: flags and their errors, a real start that serves the web client and

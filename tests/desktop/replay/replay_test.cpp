@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "cdp/hider/strategy.hpp"
+#include "cdp/play/match_runner.hpp"
 #include "cdp/session/session_log.hpp"
 #include "test_environment.hpp"
 
@@ -43,16 +44,15 @@ struct LoggedGame {
   std::vector<std::vector<double>> beliefs;
 };
 
-// Plays one game as a room plays it (the same order of draws from one seeded generator: the
-// start, then the seeker's choices; a simulated hider) and logs it as the room does.
+// Plays one game as a room plays it (through the match runner, with a simulated hider) and logs it
+// as the room does (session::step_record).
 LoggedGame play_and_log(session::SessionLog& log, const std::string& map, const std::string& method,
                         int strategy, std::uint64_t seed, int step_limit) {
   const auto env = environment(map);
   SeekerConfig config;
   config.rhp.influence = method == "cdp";
-  Rng rng(seed);
-  Match match = Match::random_start(env->world, rng, step_limit);
-  auto seeker = make_seeker(method, *env->bank, *env->cdp, config);
+  MatchRunner runner(*env, method, config, seed, step_limit);
+  const Match& match = runner.match();
   SimulatedHider hider(env->bank->strategy(strategy));
   session::SessionInfo info;
   info.room = "TEST1";
@@ -67,25 +67,12 @@ LoggedGame play_and_log(session::SessionLog& log, const std::string& map, const 
   LoggedGame game;
   game.session = log.begin_session(info);
   while (!match.over()) {
-    const Action s = seeker->act(match.seeker_observation(), rng);
+    const SeekerDecision d = runner.decide();
     const Action h = hider.act(match.hider_observation());
-    match.step(h, s);
-    session::StepRecord r;
-    r.step = match.state().step;
-    r.hider_row = match.state().hider.cell.row;
-    r.hider_col = match.state().hider.cell.col;
-    r.hider_heading = static_cast<int>(match.state().hider.heading);
-    r.seeker_row = match.state().seeker.cell.row;
-    r.seeker_col = match.state().seeker.cell.col;
-    r.seeker_heading = static_cast<int>(match.state().seeker.heading);
-    r.hider_sees_seeker = match.hider_sees_seeker();
-    r.seeker_sees_hider = match.seeker_sees_hider();
-    r.hider_action = std::string(action_name(h));
-    r.seeker_action = std::string(action_name(s));
-    const Eigen::VectorXd p = seeker->belief()->probabilities();
-    r.belief.assign(p.data(), p.data() + p.size());
-    r.planning_ms = 1.5;
-    r.seeker_mode = std::string(seeker->last_mode());
+    runner.step(h, d.action);
+    // A fixed planning time, so that the replay's comparison does not hang on the clock.
+    session::StepRecord r = session::step_record(
+        match, h, d.action, session::belief_values(runner.seeker()), 1.5, d.mode);
     game.planned_steps += r.seeker_mode == "plan" ? 1 : 0;
     game.beliefs.push_back(r.belief);
     log.append_step(game.session, r);

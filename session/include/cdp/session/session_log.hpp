@@ -18,10 +18,17 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "cdp/game/match.hpp"
 
 struct sqlite3;
 struct sqlite3_stmt;
+
+namespace cdp {
+class SeekerController;
+}
 
 namespace cdp::session {
 
@@ -54,6 +61,15 @@ struct StepRecord {
   double planning_ms = 0;         // the seeker's decision time for this step
   std::string seeker_mode;        // plan, queue, explore, random
 };
+
+// The record of the step just played, as every writer of a log makes it: the match after the
+// step, both actions, and the seeker's decision (its belief after the step's update, its
+// planning time, how it decided). What the person sent, and when, is the caller's to add.
+StepRecord step_record(const Match& after, Action hider_action, Action seeker_action,
+                       std::vector<double> belief, double planning_ms, std::string_view mode);
+
+// The seeker's belief as one probability per strategy of the bank; empty for a seeker without one.
+std::vector<double> belief_values(const SeekerController& seeker);
 
 class SessionLog {
  public:
