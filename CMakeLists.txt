@@ -14,6 +14,9 @@ endif()
 
 option(CDP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CDP_WERROR "Treat warnings as errors" ON)
+# Timings under the sanitizers mean nothing, and the load generator is the slowest file of the
+# project to compile, so the sanitizer build (scripts/build --sanitize) leaves the benchmarks out.
+option(CDP_BUILD_BENCHMARKS "Build cdp-bench and cdp-server-load" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -38,4 +38,6 @@ find_package(Threads REQUIRED)
 target_link_libraries(cdp_engine PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
 add_subdirectory(sim)
-add_subdirectory(bench)
+if(CDP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

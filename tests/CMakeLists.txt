@@ -1,6 +1,13 @@
 # One test file per engine source, each added with one line (see cdp_test below).
 include(GoogleTest)
 
+# The tests compile at -O1 in a release build: their run time is spent in the libraries they test,
+# which keep -O3, and -O3 on the hundred test files was half of a release build's compile time.
+# (The sanitizer build compiles everything at -O1 already.)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O1)
+endif()
+
 function(cdp_test name)
   add_executable(${name} engine/${name}.cpp)
   target_link_libraries(${name} PRIVATE cdp_engine GTest::gtest_main cdp_warnings)

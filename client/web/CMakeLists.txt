@@ -10,10 +10,12 @@ endif()
 set(WEB_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(WEB_OUT ${CMAKE_BINARY_DIR}/web)
 
-# npm ci again only when the lock file changes.
+# npm ci again only when the lock file changes. node_modules is the source folder's, shared by
+# every build folder (the release and the sanitizer build), so a copy of the lock file it was
+# installed from is kept in it and a second build folder does not install it all again.
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/npm-ci.stamp
-  COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error
+  COMMAND sh -c "cmp -s package-lock.json node_modules/.installed-lock.json || { ${NPM} ci --no-audit --no-fund --loglevel=error && cp package-lock.json node_modules/.installed-lock.json; }"
   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/npm-ci.stamp
   DEPENDS ${WEB_DIR}/package.json ${WEB_DIR}/package-lock.json
   WORKING_DIRECTORY ${WEB_DIR}
