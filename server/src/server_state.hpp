@@ -46,6 +46,13 @@ struct Limits {
   // How long an ended room stays (for a late spectator or inspector to see the outcome, for the
   // lobby's list) before it is removed and its memory freed; its session stays in the log.
   std::chrono::milliseconds ended_room_retention{10 * 60'000};
+  // After a failed accept (most often out of file descriptors, which stays so until a connection
+  // closes) the listener waits before it tries again: the first wait, doubled on every failure in
+  // a row up to the longest. And it logs accept errors at most once per interval, with how many
+  // there were.
+  std::chrono::milliseconds accept_retry_first{10};
+  std::chrono::milliseconds accept_retry_max{1000};
+  std::chrono::milliseconds accept_log_interval{5000};
 };
 
 struct ServerConfig {
