@@ -2,7 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <boost/beast/websocket.hpp>
+#include <chrono>
 #include <nlohmann/json.hpp>
 
 #include "room.hpp"
@@ -92,7 +94,60 @@ bool expected_end(beast::error_code ec) {
          ec == beast::error::timeout || ec == net::error::connection_reset || ec == net::error::eof;
 }
 
+// The answer to a connection over the limit. The request is not read: the answer is the same
+// whatever it asks, and reading it would hold the descriptor for as long as the client takes.
+// After the answer the connection is shut for sending and what the client still sends is read
+// and dropped until it closes too (or the deadline): closing with unread bytes would send a
+// reset, which can make the client lose the answer before it reads it.
+class BusyRefusal : public std::enable_shared_from_this<BusyRefusal> {
+ public:
+  BusyRefusal(net::ip::tcp::socket&& socket, std::size_t max_connections)
+      : stream_(std::move(socket)) {
+    res_.result(http::status::service_unavailable);
+    res_.version(11);
+    res_.set(http::field::server, "cdp-server");
+    res_.set(http::field::content_type, "application/json");
+    res_.set(http::field::cache_control, "no-store");
+    res_.set(http::field::retry_after, "1");
+    res_.keep_alive(false);
+    res_.body() = error_message(ErrorCode::ServerBusy,
+                                "the server has " + std::to_string(max_connections) +
+                                    " connections open, as many as it takes; try again shortly")
+                      .dump();
+    res_.prepare_payload();
+  }
+
+  void run() {
+    // One deadline for the answer and the drain: a client that neither reads nor closes holds
+    // the descriptor no longer than this.
+    stream_.expires_after(std::chrono::seconds(2));
+    http::async_write(stream_, res_,
+                      beast::bind_front_handler(&BusyRefusal::on_write, shared_from_this()));
+  }
+
+ private:
+  void on_write(beast::error_code ec, std::size_t) {
+    if (ec) return;  // the socket closes with this object
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+    drain();
+  }
+  void drain() {
+    stream_.async_read_some(net::buffer(scratch_),
+                            [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                              if (!ec) self->drain();
+                            });
+  }
+
+  beast::tcp_stream stream_;
+  http::response<http::string_body> res_;
+  std::array<char, 4096> scratch_{};
+};
+
 }  // namespace
+
+void refuse_busy(net::ip::tcp::socket&& socket, std::size_t max_connections) {
+  std::make_shared<BusyRefusal>(std::move(socket), max_connections)->run();
+}
 
 std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_view target) {
   const std::string_view path = target.substr(0, target.find_first_of("?#"));
@@ -121,8 +176,9 @@ std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_vi
   return real;
 }
 
-HttpSession::HttpSession(net::ip::tcp::socket&& socket, std::shared_ptr<ServerState> state)
-    : stream_(std::move(socket)), state_(std::move(state)) {}
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, std::shared_ptr<ServerState> state,
+                         ConnectionSlot slot)
+    : stream_(std::move(socket)), state_(std::move(state)), slot_(std::move(slot)) {}
 
 void HttpSession::run() { do_read(); }
 
@@ -157,7 +213,8 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
       return send(error_response(req, http::status::not_found, ErrorCode::NotFound,
                                  "the WebSocket is at /ws"));
     }
-    std::make_shared<WebsocketSession>(stream_.release_socket(), state_)->run(std::move(req));
+    std::make_shared<WebsocketSession>(stream_.release_socket(), state_, std::move(slot_))
+        ->run(std::move(req));
     return;
   }
   handle(parser_->release());

@@ -18,6 +18,8 @@
 #include <optional>
 #include <string_view>
 
+#include "connection_slot.hpp"
+
 namespace cdp::server {
 
 class ServerState;
@@ -29,9 +31,15 @@ class ServerState;
 std::optional<std::filesystem::path> resolve_static_path(const std::filesystem::path& root,
                                                          std::string_view target);
 
+// Answers a connection the server has no room for (Limits::max_connections are open): 503 with
+// the error body "server_busy", written at once without reading the request, then closes it. It
+// holds no ConnectionSlot, and its descriptor for a few seconds at most.
+void refuse_busy(boost::asio::ip::tcp::socket&& socket, std::size_t max_connections);
+
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(boost::asio::ip::tcp::socket&& socket, std::shared_ptr<ServerState> state);
+  HttpSession(boost::asio::ip::tcp::socket&& socket, std::shared_ptr<ServerState> state,
+              ConnectionSlot slot);
   void run();
 
  private:
@@ -47,6 +55,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   std::shared_ptr<ServerState> state_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
   std::shared_ptr<void> response_;  // the response being written, kept alive until written
+  ConnectionSlot slot_;             // handed on to the WebSocket session on an upgrade
 };
 
 }  // namespace cdp::server

@@ -43,7 +43,8 @@ Listener::Listener(net::io_context& ioc, const tcp::endpoint& endpoint,
       state_(std::move(state)),
       retry_timer_(acceptor_.get_executor()),
       error_lines_(state_->limits().accept_log_interval),
-      recovery_lines_(state_->limits().accept_log_interval) {
+      recovery_lines_(state_->limits().accept_log_interval),
+      refusal_lines_(state_->limits().accept_log_interval) {
   beast::error_code ec;
   acceptor_.open(endpoint.protocol(), ec);
   check(ec, "cannot open", endpoint);
@@ -85,7 +86,19 @@ void Listener::on_accept(beast::error_code ec, tcp::socket socket) {
   // again: the next failure starts a stretch of its own, tried again soon, not after the longest
   // wait the last stretch reached.
   retry_delay_ = 0ms;
-  std::make_shared<HttpSession>(std::move(socket), state_)->run();
+  if (auto slot = state_->open_connection()) {
+    std::make_shared<HttpSession>(std::move(socket), state_, std::move(*slot))->run();
+  } else {
+    const std::size_t max = state_->limits().max_connections;
+    if (const auto line = refusal_lines_.event(now)) {
+      if (line->count == 1)
+        spdlog::warn("connections: {} open, the limit; refusing more with 503", max);
+      else
+        spdlog::warn("connections: {} open, the limit; refused {} in the last {:.1f} s", max,
+                     line->count, seconds(line->since_last));
+    }
+    refuse_busy(std::move(socket), max);
+  }
   if (acceptor_.is_open()) do_accept();
 }
 

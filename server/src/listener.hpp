@@ -1,6 +1,7 @@
 #pragma once
 // Accepts TCP connections on one address and port and gives each to an HttpSession on a strand
-// of its own (Beast's chat-multi shape).
+// of its own (Beast's chat-multi shape), as long as the server has fewer than
+// Limits::max_connections open; one more is answered 503 "server_busy" and closed.
 //
 // A failed accept is tried again after a wait that doubles on every failure in a row, and accept
 // errors are logged at most once per Limits::accept_log_interval with their count.
@@ -68,6 +69,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   std::size_t failures_in_a_row_ = 0;
   LogThrottle error_lines_;
   LogThrottle recovery_lines_;
+  LogThrottle refusal_lines_;
 };
 
 }  // namespace cdp::server

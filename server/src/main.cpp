@@ -1,12 +1,13 @@
 // cdp-server: the game server (rooms, HTTP + WebSocket, the session log), and its export command.
 //
 //   cdp-server --port 8080 --bind 127.0.0.1 --maps DIR --db sessions.sqlite --inspector-token TOKEN
-//              [--web-root DIR]
+//              [--web-root DIR] [--max-connections N]
 //   cdp-server export --db FILE [--session N] --format csv|jsonl
 //
 // main only wires: the flags into a ServerConfig, the Server, the export command.
 
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -60,6 +61,10 @@ int main(int argc, char** argv) {
                  "How long an ended room stays listed and joinable before it is removed")
       ->check(CLI::Range(0, 7 * 86400))
       ->capture_default_str();
+  app.add_option("--max-connections", config.limits.max_connections,
+                 "Connections open at once (HTTP and WebSocket); one more is answered 503")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}))
+      ->capture_default_str();
   std::string open_room;
   app.add_option("--open-room", open_room,
                  "Open a room on this map at the start (a person hider, the cdp seeker, lock-step) "
@@ -87,6 +92,21 @@ int main(int argc, char** argv) {
   config.limits.ended_room_retention = std::chrono::seconds(keep_ended_seconds);
   config.maps_dir = maps;
   config.db = db;
+  // Each connection holds a file descriptor, and so do the listener, the session log and a few
+  // more: with fewer allowed, accepts fail (and back off) before the cap is reached.
+  rlimit open_files{};
+  constexpr std::size_t kOtherDescriptors = 32;
+  if (getrlimit(RLIMIT_NOFILE, &open_files) == 0 && open_files.rlim_cur != RLIM_INFINITY &&
+      open_files.rlim_cur < config.limits.max_connections + kOtherDescriptors) {
+    spdlog::warn(
+        "--max-connections {} needs about {} open files, but only {} are allowed (ulimit -n): "
+        "past about {} connections accepts fail until one closes",
+        config.limits.max_connections, config.limits.max_connections + kOtherDescriptors,
+        static_cast<std::size_t>(open_files.rlim_cur),
+        static_cast<std::size_t>(open_files.rlim_cur) > kOtherDescriptors
+            ? static_cast<std::size_t>(open_files.rlim_cur) - kOtherDescriptors
+            : 0);
+  }
   if (!web_root.empty()) {
     // A web root that is not there would answer every page with 404; say so at the start.
     std::error_code ec;

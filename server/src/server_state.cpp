@@ -186,4 +186,12 @@ std::shared_ptr<Room> ServerState::find_room(const std::string& code) const {
   return it == rooms_.end() ? nullptr : it->second;
 }
 
+std::optional<ConnectionSlot> ServerState::open_connection() {
+  std::size_t open = connections_->load();
+  do {
+    if (open >= config_.limits.max_connections) return std::nullopt;
+  } while (!connections_->compare_exchange_weak(open, open + 1));
+  return ConnectionSlot(connections_);
+}
+
 }  // namespace cdp::server

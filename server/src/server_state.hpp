@@ -3,6 +3,7 @@
 // and shared read-only by its rooms), the rooms by code, the session log, the worker pool the
 // seekers plan on, the inspector token and the limits. Thread-safe.
 
+#include <atomic>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/thread_pool.hpp>
 #include <chrono>
@@ -19,6 +20,7 @@
 
 #include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
+#include "connection_slot.hpp"
 #include "session_names.hpp"
 #include "step_stats.hpp"
 
@@ -46,10 +48,13 @@ struct Limits {
   // How long an ended room stays (for a late spectator or inspector to see the outcome, for the
   // lobby's list) before it is removed and its memory freed; its session stays in the log.
   std::chrono::milliseconds ended_room_retention{10 * 60'000};
+  // Connections open at once (HTTP and WebSocket); one more is answered 503 "server_busy" and
+  // closed. Sized for a lab: a few rooms, their spectators and inspectors, and the lobby's pages.
+  std::size_t max_connections = 512;
   // After a failed accept (most often out of file descriptors, which stays so until a connection
   // closes) the listener waits before it tries again: the first wait, doubled on every failure in
-  // a row up to the longest. And it logs accept errors at most once per interval, with how many
-  // there were.
+  // a row up to the longest. And it logs accept errors (and refusals at the cap) at most once per
+  // interval, with how many there were.
   std::chrono::milliseconds accept_retry_first{10};
   std::chrono::milliseconds accept_retry_max{1000};
   std::chrono::milliseconds accept_log_interval{5000};
@@ -92,6 +97,10 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   Parsed<std::shared_ptr<Room>> create_room(const RoomRequest& request);
   std::shared_ptr<Room> find_room(const std::string& code) const;
 
+  // A slot for a new connection, or nullopt when limits().max_connections are open already.
+  std::optional<ConnectionSlot> open_connection();
+  std::size_t open_connections() const { return connections_->load(); }
+
   StepStats& stats() { return *stats_; }
   SessionLog& log() { return *log_; }
   std::shared_ptr<SessionLog> log_ptr() { return log_; }
@@ -123,6 +132,8 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   std::map<std::string, std::shared_ptr<Room>> rooms_;
   std::mutex env_mutex_;
   std::mt19937_64 code_rng_;
+  std::shared_ptr<std::atomic<std::size_t>> connections_ =
+      std::make_shared<std::atomic<std::size_t>>(0);
 };
 
 }  // namespace cdp::server

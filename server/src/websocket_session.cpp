@@ -36,8 +36,8 @@ void fail(beast::error_code ec, const char* what, const std::string& peer) {
 }  // namespace
 
 WebsocketSession::WebsocketSession(net::ip::tcp::socket&& socket,
-                                   std::shared_ptr<ServerState> state)
-    : ws_(std::move(socket)), state_(std::move(state)) {
+                                   std::shared_ptr<ServerState> state, ConnectionSlot slot)
+    : ws_(std::move(socket)), state_(std::move(state)), slot_(std::move(slot)) {
   beast::error_code ec;
   const auto ep = beast::get_lowest_layer(ws_).socket().remote_endpoint(ec);
   peer_ = ec ? std::string("?") : ep.address().to_string() + ":" + std::to_string(ep.port());

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "connection_slot.hpp"
 #include "session_names.hpp"
 
 namespace cdp::server {
@@ -30,7 +31,8 @@ class ServerState;
 
 class WebsocketSession : public std::enable_shared_from_this<WebsocketSession> {
  public:
-  WebsocketSession(boost::asio::ip::tcp::socket&& socket, std::shared_ptr<ServerState> state);
+  WebsocketSession(boost::asio::ip::tcp::socket&& socket, std::shared_ptr<ServerState> state,
+                   ConnectionSlot slot);
 
   // Accepts the upgrade request the HTTP session read.
   void run(boost::beast::http::request<boost::beast::http::string_body> request);
@@ -67,6 +69,7 @@ class WebsocketSession : public std::enable_shared_from_this<WebsocketSession> {
   bool closing_ = false;        // close once the queue has drained
   bool closed_ = false;
   std::string peer_;
+  ConnectionSlot slot_;
 
   // The token bucket, and the drops in the current window.
   double tokens_ = 0;

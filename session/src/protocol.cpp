@@ -73,6 +73,8 @@ std::string_view error_code_name(ErrorCode c) {
       return "not_found";
     case ErrorCode::BadRequest:
       return "bad_request";
+    case ErrorCode::ServerBusy:
+      return "server_busy";
   }
   return "internal";
 }
@@ -644,7 +646,7 @@ json ping_message() { return {{"type", "ping"}}; }
 namespace cdp::session {
 
 std::optional<ErrorCode> parse_error_code(std::string_view name) {
-  for (int i = 0; i <= static_cast<int>(ErrorCode::BadRequest); ++i) {
+  for (int i = 0; i <= static_cast<int>(ErrorCode::ServerBusy); ++i) {
     const auto c = static_cast<ErrorCode>(i);
     if (error_code_name(c) == name) return c;
   }

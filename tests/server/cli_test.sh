@@ -76,6 +76,12 @@ case "$case_name" in
     run --keep-ended-seconds -1
     expect_fail
     expect_in "$tmp/err" "--keep-ended-seconds"
+    run --max-connections 0
+    expect_fail
+    expect_in "$tmp/err" "--max-connections"
+    run --max-connections many
+    expect_fail
+    expect_in "$tmp/err" "--max-connections"
     run --port 0 --maps "$maps" --db "$tmp/a.sqlite" --web-root "$tmp/no-such-folder"
     expect_rc 1
     expect_in "$tmp/err" "--web-root $tmp/no-such-folder is not a folder"

@@ -1,8 +1,10 @@
 // The listener on its own, over a server state without a Server around it: it binds the port
 // asked for (or one the system picks), hands every connection to an HTTP session of its own so
 // that an idle client holds up no other, names the address when it cannot bind, and accepts
-// nothing more once stopped. Out of file descriptors it backs off, logs a bounded number of
-// lines with the count of failures, and serves again once some are free.
+// nothing more once stopped. At the connection cap (through a whole server) it answers 503
+// "server_busy" and takes connections again once one closes; out of file descriptors it backs
+// off, logs a bounded number of lines with the count of failures, and serves again once some
+// are free.
 
 #include "listener.hpp"
 
@@ -338,6 +340,63 @@ TEST(Listener, OutOfDescriptorsItBacksOffLogsLittleAndServesOnceSomeAreFree) {
       << ::testing::PrintToString(log.lines("accept: "));
   scarce.reset();
   listener->stop();
+}
+
+// ---- the connection cap ---------------------------------------------------------------------
+
+Limits capped(std::size_t max_connections) {
+  Limits limits = TestServer::fast_limits();
+  limits.max_connections = max_connections;
+  return limits;
+}
+
+TEST(Listener, AtTheCapANewConnectionIsAnswered503AndOneClosingMakesRoom) {
+  TestServer server(capped(2));
+  net::io_context client;
+  tcp::socket a = connect_idle(client, server.port());
+  tcp::socket b = connect_idle(client, server.port());
+
+  // The third is answered at once, before it asks anything, and closed.
+  beast::tcp_stream third(client);
+  third.connect(loopback(server.port()));
+  beast::flat_buffer buffer;
+  http::response<http::string_body> res;
+  http::read(third, buffer, res);
+  EXPECT_EQ(res.result(), http::status::service_unavailable);
+  EXPECT_EQ(res[http::field::content_type], "application/json");
+  EXPECT_EQ(res[http::field::retry_after], "1");
+  EXPECT_FALSE(res.keep_alive());
+  const json body = json::parse(res.body(), nullptr, false);
+  EXPECT_EQ(body.value("type", ""), "error") << res.body();
+  EXPECT_EQ(body.value("code", ""), "server_busy") << res.body();
+  EXPECT_NE(body.value("message", "").find("2 connections"), std::string::npos) << res.body();
+  beast::error_code ec;
+  http::read(third, buffer, res, ec);
+  EXPECT_EQ(ec, http::error::end_of_stream) << ec.message();
+  // A client that sends its request first gets the same answer, not a reset.
+  EXPECT_EQ(http_request(server.port(), http::verb::get, "/healthz").status, 503);
+  EXPECT_EQ(server.server().state().open_connections(), 2u);  // the refused ones count nothing
+
+  // One closes: a new connection is served, and so is the idle one still open.
+  a.close();
+  EXPECT_EQ(healthz_within(server.port(), 10s), 200);
+  http::request<http::empty_body> req{http::verb::get, "/healthz", 11};
+  req.set(http::field::host, "127.0.0.1");
+  http::write(b, req);
+  http::response<http::string_body> res_b;
+  http::read(b, buffer, res_b);
+  EXPECT_EQ(res_b.result_int(), 200u);
+}
+
+TEST(Listener, AWebSocketKeepsItsConnectionsPlaceUntilItCloses) {
+  TestServer server(capped(2));
+  auto ws = std::make_unique<WsClient>(server.port());
+  net::io_context client;
+  tcp::socket idle = connect_idle(client, server.port());
+  // The upgrade handed the HTTP session's place on to the WebSocket: the cap is reached.
+  EXPECT_EQ(http_request(server.port(), http::verb::get, "/healthz").status, 503);
+  ws.reset();
+  EXPECT_EQ(healthz_within(server.port(), 10s), 200);
 }
 
 }  // namespace

@@ -265,5 +265,28 @@ TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
   EXPECT_EQ(SessionLog(s.dir.path() / "sessions.sqlite").sessions().size(), 1u);
 }
 
+TEST(ServerState, ConnectionSlotsCountUpToTheLimitAndFreeTheirPlaceWhenTheyGo) {
+  StateInDir s([](ServerConfig& c) { c.limits.max_connections = 2; });
+  auto a = s.state->open_connection();
+  auto b = s.state->open_connection();
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(s.state->open_connections(), 2u);
+  EXPECT_FALSE(s.state->open_connection());    // at the limit
+  EXPECT_EQ(s.state->open_connections(), 2u);  // and a refusal counts nothing
+  // Handed on, as an HTTP session hands its slot to the WebSocket it upgrades to: still one.
+  std::optional<ConnectionSlot> moved(std::move(*a));
+  a.reset();
+  EXPECT_EQ(s.state->open_connections(), 2u);
+  moved.reset();
+  EXPECT_EQ(s.state->open_connections(), 1u);
+  auto c = s.state->open_connection();
+  ASSERT_TRUE(c);
+  *b = std::move(*c);  // the slot assigned over goes, the one moved in stays
+  EXPECT_EQ(s.state->open_connections(), 1u);
+  // A slot that outlives the state frees nothing that is gone.
+  s.state.reset();
+  b.reset();
+}
+
 }  // namespace
 }  // namespace cdp::server::test

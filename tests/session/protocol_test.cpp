@@ -500,7 +500,7 @@ TEST(ProtocolServerMessages, CdpMapEndErrorPongRoundTrip) {
   EXPECT_EQ(err.error.message, "wrong step");
   EXPECT_TRUE(parse_server_message(pong_message().dump()).ok());
   EXPECT_TRUE(std::holds_alternative<Pong>(parse_server_message(pong_message().dump()).value()));
-  for (int i = 0; i <= static_cast<int>(ErrorCode::BadRequest); ++i)
+  for (int i = 0; i <= static_cast<int>(ErrorCode::ServerBusy); ++i)
     EXPECT_EQ(parse_error_code(error_code_name(static_cast<ErrorCode>(i))),
               static_cast<ErrorCode>(i));
 }

@@ -68,6 +68,7 @@ enum class ErrorCode {
   Internal,            // "internal": the server failed (e.g. the session log could not be written)
   NotFound,            // "not_found": HTTP only: no such endpoint or file
   BadRequest,  // "bad_request": HTTP only: a method the endpoint does not take, a body too large
+  ServerBusy,  // "server_busy": HTTP only: the server has as many connections open as it takes
 };
 std::string_view error_code_name(ErrorCode c);
 
