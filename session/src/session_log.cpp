@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 
 // PRAGMA user_version of the schema below. A later version of this file raises it and migrates
 // older files in open_schema(); a file from a later version is refused rather than misread.
-constexpr int kSchemaVersion = 1;
+//   1  the first schema
+//   2  the outcome 'interrupted' (a session a crashed server left open, closed at the next start)
+constexpr int kSchemaVersion = 2;
 // PRAGMA application_id ("CDPL"): tells a session log from any other SQLite file.
 constexpr int kApplicationId = 0x4344504C;
 // Another process holding the file (an export, the sqlite3 shell, a checkpoint) makes a call wait
@@ -38,8 +40,10 @@ constexpr int kBusyTimeoutMs = 5000;
 // whose size varies with the map), written with the shortest text that reads back to the same
 // double. ended_at and outcome are NULL until the session ends. The trigger keeps steps from being
 // added to a session that has ended, so that the outcome and step count stay true.
-constexpr const char* kSchema = R"sql(
-CREATE TABLE sessions (
+// The sessions table is written under a given name: the migration from version 1 builds the new
+// table beside the old one before it takes the old one's place.
+std::string sessions_table(std::string_view name) {
+  return "CREATE TABLE " + std::string(name) + R"sql( (
   id             INTEGER PRIMARY KEY AUTOINCREMENT,
   room           TEXT    NOT NULL,
   map            TEXT    NOT NULL,
@@ -53,9 +57,12 @@ CREATE TABLE sessions (
   config_json    TEXT    NOT NULL,
   started_at     TEXT    NOT NULL,
   ended_at       TEXT,
-  outcome        TEXT    CHECK (outcome IN ('caught', 'escaped', 'abandoned')),
+  outcome        TEXT    CHECK (outcome IN ('caught', 'escaped', 'abandoned', 'interrupted')),
   steps          INTEGER NOT NULL DEFAULT 0
 );
+)sql";
+}
+constexpr const char* kStepsTable = R"sql(
 CREATE TABLE steps (
   session_id        INTEGER NOT NULL REFERENCES sessions (id),
   step              INTEGER NOT NULL,
@@ -76,11 +83,40 @@ CREATE TABLE steps (
   seeker_mode       TEXT    NOT NULL,
   PRIMARY KEY (session_id, step)
 );
+)sql";
+constexpr const char* kTrigger = R"sql(
 CREATE TRIGGER steps_only_while_running BEFORE INSERT ON steps
   WHEN (SELECT ended_at FROM sessions WHERE id = NEW.session_id) IS NOT NULL
 BEGIN
   SELECT RAISE(ABORT, 'the session has ended');
 END;
+)sql";
+
+// Version 1 to 2: the outcome's CHECK takes 'interrupted'. SQLite cannot change a CHECK in
+// place, so the sessions table is rebuilt as SQLite documents it (ALTER TABLE, "Making Other
+// Kinds Of Table Schema Changes"): the new table beside the old, every row copied with its id,
+// the old dropped, the new renamed. The trigger names the sessions table in its body, so it goes
+// first and comes back last (a rename checks every trigger against the tables there are). The
+// steps are not touched. AUTOINCREMENT's high-water mark is carried over, so that no id is ever
+// handed out twice. Runs inside open_schema()'s transaction with foreign keys off (dropping the
+// referenced table would otherwise delete through the steps' reference); the caller checks the
+// references before it commits.
+constexpr const char* kMigrate1To2 = R"sql(
+DROP TRIGGER steps_only_while_running;
+INSERT INTO sessions_v2 (id, room, map, method, hider_kind, strategy_asked, participant, seed,
+                         step_limit, step_period_ms, config_json, started_at, ended_at, outcome,
+                         steps)
+  SELECT id, room, map, method, hider_kind, strategy_asked, participant, seed, step_limit,
+         step_period_ms, config_json, started_at, ended_at, outcome, steps
+  FROM sessions ORDER BY id;
+CREATE TEMP TABLE sequence_v1 AS SELECT seq FROM sqlite_sequence WHERE name = 'sessions';
+DROP TABLE sessions;
+ALTER TABLE sessions_v2 RENAME TO sessions;
+INSERT INTO temp.sequence_v1 SELECT seq FROM sqlite_sequence WHERE name = 'sessions';
+DELETE FROM sqlite_sequence WHERE name = 'sessions';
+INSERT INTO sqlite_sequence (name, seq)
+  SELECT 'sessions', max(seq) FROM temp.sequence_v1 HAVING count(*) > 0;
+DROP TABLE temp.sequence_v1;
 )sql";
 
 // The columns as SessionLog reads them, in the order read_session() and read_step() take them.
@@ -104,6 +140,8 @@ constexpr std::array<const char*, 15> kStepHeader{
     "seeker_col",    "seeker_heading", "hider_sees_seeker", "seeker_sees_hider", "hider_action",
     "seeker_action", "hider_input",    "input_received_at", "planning_ms",       "seeker_mode"};
 
+// The outcomes a room ends a session with (end_session). The log's fourth, 'interrupted', is
+// only ever written by close_interrupted(): a room that is running has not been interrupted.
 const std::array<std::string_view, 3> kOutcomes{"caught", "escaped", "abandoned"};
 
 std::string session_text(std::int64_t session) { return "session " + std::to_string(session); }
@@ -466,7 +504,11 @@ void SessionLog::open_schema() {
   if (version != 0) check_existing(version);
   if (version == kSchemaVersion) return;
 
-  // IMMEDIATE: two servers opening a new file at once do not both create the schema.
+  // Off for the migration's rebuild of the sessions table (kMigrate1To2): the pragma does nothing
+  // inside a transaction, so it is set around it, and back on however the transaction ends.
+  exec(db_, file_, "PRAGMA foreign_keys = OFF", "cannot turn off foreign keys to migrate");
+  // IMMEDIATE: two servers opening a new file at once do not both create the schema, nor both
+  // migrate an older one.
   exec(db_, file_, "BEGIN IMMEDIATE", "cannot begin creating the schema");
   try {
     version = pragma_int("PRAGMA user_version");
@@ -476,20 +518,41 @@ void SessionLog::open_schema() {
             file_.string() +
             ": an SQLite file with tables, but not a session log (no schema version)");
       }
-      exec(db_, file_, kSchema, "cannot create the schema");
+      exec(db_, file_, (sessions_table("sessions") + kStepsTable + kTrigger).c_str(),
+           "cannot create the schema");
       exec(db_, file_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
            "cannot set the application id");
       exec(db_, file_, ("PRAGMA user_version = " + std::to_string(kSchemaVersion)).c_str(),
            "cannot set the schema version");
     } else {
       check_existing(version);
-      // Migrations from version v to v + 1 go here when there is a version 2.
     }
+    if (version != 0 && version < kSchemaVersion) {
+      // Migrations from version v to v + 1, in turn.
+      if (version == 1) {
+        const std::string what = "cannot migrate the session log from schema version 1 to 2";
+        exec(db_, file_, sessions_table("sessions_v2").c_str(), what);
+        exec(db_, file_, kMigrate1To2, what);
+        exec(db_, file_, kTrigger, what);
+      }
+      // With foreign keys off nothing checked the steps' references while the tables moved.
+      const auto check = prepare(db_, file_, "PRAGMA foreign_key_check");
+      if (next_row(check.get(), db_, file_, "cannot check the migrated session log")) {
+        throw std::runtime_error(file_.string() + ": migrating from schema version " +
+                                 std::to_string(version) +
+                                 " would leave a step without its session; the file is unchanged");
+      }
+      exec(db_, file_, ("PRAGMA user_version = " + std::to_string(kSchemaVersion)).c_str(),
+           "cannot set the schema version");
+    }
+    // (Another process may have made or migrated the schema meanwhile: then nothing was done.)
     exec(db_, file_, "COMMIT", "cannot commit the schema");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_exec(db_, "PRAGMA foreign_keys = ON", nullptr, nullptr, nullptr);
     throw;
   }
+  exec(db_, file_, "PRAGMA foreign_keys = ON", "cannot turn on foreign keys");
 }
 
 std::int64_t SessionLog::begin_session(const SessionInfo& info) {
@@ -587,6 +650,30 @@ void SessionLog::end_session(std::int64_t session, const std::string& outcome, i
   // Nothing updated: the session does not exist, or has ended already (its outcome stands).
   require_session(db_, file_, session);
   throw std::runtime_error(file_.string() + ": " + what + ": it has already ended");
+}
+
+int SessionLog::close_interrupted() {
+  // ended_at is a time the log itself holds, not the time of this call: the call may come hours
+  // or days after the crash (whenever the server is next started), and "now" would make the
+  // session look as if it had run all that while. The latest input time of its steps is the last
+  // moment the log shows the session alive; a session whose steps hold no time (a simulated
+  // hider, or no input yet) is dated by its start. Both are lower bounds of when it stopped,
+  // never guesses past it. steps counts the rows as they are, so that the export and the replay
+  // agree with the session's row.
+  static constexpr const char* kClose = R"sql(
+UPDATE sessions SET
+  outcome = 'interrupted',
+  steps = (SELECT coalesce(max(t.step), 0) FROM steps t WHERE t.session_id = sessions.id),
+  ended_at = coalesce((SELECT t.input_received_at FROM steps t
+                       WHERE t.session_id = sessions.id AND t.input_received_at <> ''
+                       ORDER BY t.step DESC LIMIT 1),
+                      started_at)
+WHERE ended_at IS NULL
+)sql";
+  std::lock_guard lock(mutex_);
+  // One statement, so one transaction: all the open sessions are closed, or none is.
+  exec(db_, file_, kClose, "cannot close the sessions left open");
+  return static_cast<int>(sqlite3_changes64(db_));
 }
 
 std::vector<SessionLog::Session> SessionLog::sessions() const {

@@ -221,7 +221,7 @@ TEST_F(SessionLogTest, CreatesTheSchema) {
   { SessionLog log(file_); }
   ASSERT_TRUE(fs::exists(file_));
   const Raw raw(file_);
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "1");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
   EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN "
                      "('sessions', 'steps')"),
             "2");
@@ -230,7 +230,7 @@ TEST_F(SessionLogTest, CreatesTheSchema) {
   EXPECT_EQ(raw.text("SELECT type FROM pragma_table_info('sessions') WHERE name = 'seed'"), "TEXT");
   // Opening again keeps the file as it is.
   { SessionLog again(file_); }
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "1");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
 }
 
 TEST_F(SessionLogTest, SessionsAndStepsRoundTripExactly) {
@@ -297,6 +297,204 @@ TEST_F(SessionLogTest, EndSessionSetsTheOutcome) {
   EXPECT_THROW(log.end_session(b, "won", 0, "t"), std::invalid_argument);
   EXPECT_THROW(log.end_session(b, "escaped", -1, "t"), std::invalid_argument);
   EXPECT_THROW(log.end_session(999, "escaped", 0, "t"), std::invalid_argument);
+}
+
+// A step as a person's room logs it: with the time the person's input came.
+StepRecord step_at(int n, const std::string& received_at) {
+  StepRecord s = step(n);
+  s.hider_input = received_at.empty() ? "" : "ArrowUp";
+  s.input_received_at = received_at;
+  return s;
+}
+
+TEST_F(SessionLogTest, CloseInterruptedClosesTheOpenSessionsOnly) {
+  SessionLog log(file_);
+  const auto ended = log.begin_session(info("ended"));
+  for (int n = 1; n <= 2; ++n) log.append_step(ended, step(n));
+  log.end_session(ended, "caught", 2, "2024-05-01T10:05:00Z");
+
+  // Open with steps: the last step without input (the person sent nothing for it), so the latest
+  // time is step 3's.
+  SessionInfo person = info("person");
+  person.started_at = "2024-05-01T11:00:00Z";
+  const auto open_person = log.begin_session(person);
+  log.append_step(open_person, step_at(1, "2024-05-01T11:00:01.250Z"));
+  log.append_step(open_person, step_at(2, "2024-05-01T11:00:02.500Z"));
+  log.append_step(open_person, step_at(3, "2024-05-01T11:00:03.750Z"));
+  log.append_step(open_person, step_at(4, ""));
+  // Open with steps that hold no time (a simulated hider): dated by its start.
+  SessionInfo simulated = info("simulated");
+  simulated.started_at = "2024-05-01T12:00:00Z";
+  const auto open_simulated = log.begin_session(simulated);
+  for (int n = 1; n <= 7; ++n) log.append_step(open_simulated, step_at(n, ""));
+  // Open without a step.
+  SessionInfo empty = info("empty");
+  empty.started_at = "2024-05-01T13:00:00Z";
+  const auto open_empty = log.begin_session(empty);
+
+  EXPECT_EQ(log.close_interrupted(), 3);
+  const auto sessions = log.sessions();
+  ASSERT_EQ(sessions.size(), 4u);
+  EXPECT_EQ(sessions[0].id, ended);
+  EXPECT_EQ(sessions[0].outcome, "caught");
+  EXPECT_EQ(sessions[0].ended_at, "2024-05-01T10:05:00Z");
+  EXPECT_EQ(sessions[0].steps, 2);
+  EXPECT_EQ(sessions[1].id, open_person);
+  EXPECT_EQ(sessions[1].outcome, "interrupted");
+  EXPECT_EQ(sessions[1].steps, 4);
+  EXPECT_EQ(sessions[1].ended_at, "2024-05-01T11:00:03.750Z");
+  EXPECT_EQ(sessions[2].id, open_simulated);
+  EXPECT_EQ(sessions[2].outcome, "interrupted");
+  EXPECT_EQ(sessions[2].steps, 7);
+  EXPECT_EQ(sessions[2].ended_at, "2024-05-01T12:00:00Z");
+  EXPECT_EQ(sessions[3].id, open_empty);
+  EXPECT_EQ(sessions[3].outcome, "interrupted");
+  EXPECT_EQ(sessions[3].steps, 0);
+  EXPECT_EQ(sessions[3].ended_at, "2024-05-01T13:00:00Z");
+  // Nothing of the steps is lost or changed.
+  ASSERT_EQ(log.steps(open_person).size(), 4u);
+  expect_same(log.steps(open_person)[2], step_at(3, "2024-05-01T11:00:03.750Z"));
+  EXPECT_EQ(log.steps(open_simulated).size(), 7u);
+
+  // Closed like any ended session: no steps after it, no second end; a second call closes none.
+  EXPECT_THROW(log.append_step(open_simulated, step(8)), std::runtime_error);
+  EXPECT_THROW(log.end_session(open_empty, "abandoned", 0, "t"), std::runtime_error);
+  EXPECT_EQ(log.close_interrupted(), 0);
+  EXPECT_EQ(log.sessions()[1].ended_at, "2024-05-01T11:00:03.750Z");
+  // The outcome is the log's to write at a start, not a room's.
+  EXPECT_THROW(log.end_session(log.begin_session(info()), "interrupted", 0, "t"),
+               std::invalid_argument);
+}
+
+TEST_F(SessionLogTest, TheExportShowsAnInterruptedSession) {
+  {
+    SessionLog log(file_);
+    const auto id = log.begin_session(info());
+    for (int n = 1; n <= 3; ++n) log.append_step(id, step_at(n, ""));
+  }
+  SessionLog log(file_);
+  ASSERT_EQ(log.close_interrupted(), 1);
+  std::ostringstream csv;
+  log.export_csv(csv);
+  const auto rows = read_csv(csv.str());
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    EXPECT_EQ(rows[r][column(rows[0], "outcome")], "interrupted");
+    EXPECT_EQ(rows[r][column(rows[0], "steps")], "3");
+    EXPECT_EQ(rows[r][column(rows[0], "ended_at")], "2024-05-01T10:00:00Z");
+    EXPECT_EQ(rows[r][column(rows[0], "step")], std::to_string(r));
+  }
+  std::ostringstream jsonl;
+  log.export_jsonl(jsonl);
+  const auto lines = read_jsonl(jsonl.str());
+  ASSERT_EQ(lines.size(), 3u);
+  for (const auto& j : lines) {
+    EXPECT_EQ(j.at("outcome"), "interrupted");
+    EXPECT_EQ(j.at("steps"), 3);
+  }
+}
+
+// The version 1 schema as that version wrote it, to hold the migration to it.
+constexpr const char* kSchemaVersion1 = R"sql(
+CREATE TABLE sessions (
+  id             INTEGER PRIMARY KEY AUTOINCREMENT,
+  room           TEXT    NOT NULL,
+  map            TEXT    NOT NULL,
+  method         TEXT    NOT NULL,
+  hider_kind     TEXT    NOT NULL,
+  strategy_asked TEXT    NOT NULL,
+  participant    TEXT    NOT NULL,
+  seed           TEXT    NOT NULL CHECK (seed <> '' AND seed NOT GLOB '*[^0-9]*'),
+  step_limit     INTEGER NOT NULL,
+  step_period_ms INTEGER NOT NULL,
+  config_json    TEXT    NOT NULL,
+  started_at     TEXT    NOT NULL,
+  ended_at       TEXT,
+  outcome        TEXT    CHECK (outcome IN ('caught', 'escaped', 'abandoned')),
+  steps          INTEGER NOT NULL DEFAULT 0
+);
+CREATE TABLE steps (
+  session_id        INTEGER NOT NULL REFERENCES sessions (id),
+  step              INTEGER NOT NULL,
+  hider_row         INTEGER NOT NULL,
+  hider_col         INTEGER NOT NULL,
+  hider_heading     INTEGER NOT NULL,
+  seeker_row        INTEGER NOT NULL,
+  seeker_col        INTEGER NOT NULL,
+  seeker_heading    INTEGER NOT NULL,
+  hider_sees_seeker INTEGER NOT NULL CHECK (hider_sees_seeker IN (0, 1)),
+  seeker_sees_hider INTEGER NOT NULL CHECK (seeker_sees_hider IN (0, 1)),
+  hider_action      TEXT    NOT NULL,
+  seeker_action     TEXT    NOT NULL,
+  hider_input       TEXT    NOT NULL,
+  input_received_at TEXT    NOT NULL,
+  belief            TEXT    NOT NULL,
+  planning_ms       REAL    NOT NULL,
+  seeker_mode       TEXT    NOT NULL,
+  PRIMARY KEY (session_id, step)
+);
+CREATE TRIGGER steps_only_while_running BEFORE INSERT ON steps
+  WHEN (SELECT ended_at FROM sessions WHERE id = NEW.session_id) IS NOT NULL
+BEGIN
+  SELECT RAISE(ABORT, 'the session has ended');
+END;
+PRAGMA application_id = 1128550476;
+PRAGMA user_version = 1;
+)sql";
+
+TEST_F(SessionLogTest, AVersion1LogIsMigratedWhole) {
+  const std::string columns =
+      "(room, map, method, hider_kind, strategy_asked, participant, seed, step_limit, "
+      "step_period_ms, config_json, started_at";
+  {
+    const Raw raw(file_);
+    raw.exec(kSchemaVersion1);
+    for (int k = 1; k <= 4; ++k) {
+      raw.exec("INSERT INTO sessions " + columns +
+               ") VALUES ('R', 'office', 'cdp', 'person', 's', 'P" + std::to_string(k) +
+               "', '18446744073709551615', 100, 0, '{}', '2024-05-01T10:00:0" + std::to_string(k) +
+               "Z')");
+    }
+    raw.exec(
+        "INSERT INTO steps VALUES (1, 1, 1, 2, 3, 4, 5, 6, 0, 1, 'stay', 'forward', '', '', "
+        "'[0.5,0.5]', 1.5, 'plan')");
+    raw.exec(
+        "UPDATE sessions SET ended_at = '2024-05-01T10:09:00Z', outcome = 'escaped', "
+        "steps = 1 WHERE id = 1");
+    raw.exec("DELETE FROM sessions WHERE id = 4");  // AUTOINCREMENT must not hand out 4 again
+    for (int n = 1; n <= 3; ++n) {
+      raw.exec("INSERT INTO steps VALUES (2, " + std::to_string(n) +
+               ", 1, 2, 3, 4, 5, 6, 0, 1, 'stay', 'forward', 'ArrowUp', '2024-05-01T10:00:1" +
+               std::to_string(n) + "Z', '[0.25,0.75]', 2.5, 'plan')");
+    }
+  }
+  SessionLog log(file_);
+  const Raw raw(file_);
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
+  EXPECT_EQ(raw.text("SELECT count(*) FROM pragma_foreign_key_check"), "0");  // none orphaned
+  EXPECT_EQ(raw.text("SELECT count(*) FROM steps"), "4");
+  EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE name = 'sessions_v2'"), "0");
+  EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'trigger'"), "1");
+  auto sessions = log.sessions();
+  ASSERT_EQ(sessions.size(), 3u);
+  EXPECT_EQ(sessions[0].outcome, "escaped");
+  EXPECT_EQ(sessions[0].ended_at, "2024-05-01T10:09:00Z");
+  EXPECT_EQ(sessions[1].info.participant, "P2");
+  EXPECT_EQ(sessions[1].info.seed, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_FALSE(sessions[1].outcome);
+  EXPECT_EQ(log.steps(2).size(), 3u);
+  EXPECT_EQ(log.steps(2)[2].input_received_at, "2024-05-01T10:00:13Z");
+  // The trigger is back: an ended session takes no step.
+  EXPECT_THROW(log.append_step(1, step(2)), std::runtime_error);
+  // The new outcome is allowed, and the ids go on after the highest ever handed out.
+  EXPECT_EQ(log.close_interrupted(), 2);
+  sessions = log.sessions();
+  EXPECT_EQ(sessions[1].outcome, "interrupted");
+  EXPECT_EQ(sessions[1].steps, 3);
+  EXPECT_EQ(sessions[1].ended_at, "2024-05-01T10:00:13Z");
+  EXPECT_EQ(sessions[2].steps, 0);
+  EXPECT_EQ(sessions[2].ended_at, "2024-05-01T10:00:03Z");
+  EXPECT_EQ(log.begin_session(info()), 5);
 }
 
 TEST_F(SessionLogTest, ADuplicateStepIsRefused) {
@@ -564,10 +762,10 @@ TEST_F(SessionLogTest, OpeningInAMissingFolderNamesThePath) {
 
 TEST_F(SessionLogTest, ANewerSchemaVersionIsRefused) {
   { SessionLog log(file_); }
-  { Raw(file_).exec("PRAGMA user_version = 2"); }
+  { Raw(file_).exec("PRAGMA user_version = 3"); }
   try {
     SessionLog log(file_);
-    FAIL() << "opened a version 2 file";
+    FAIL() << "opened a version 3 file";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(file_.string()), std::string::npos) << what;

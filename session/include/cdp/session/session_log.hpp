@@ -6,9 +6,13 @@
 // in the WAL, so a crash loses at most the step in flight. All calls are thread-safe (one
 // connection behind a mutex): rooms on different strands log concurrently.
 //
-// The file (schema version 1, PRAGMA user_version; see session_log.cpp for the tables):
+// The file (schema version 2, PRAGMA user_version; see session_log.cpp for the tables and the
+// migration from version 1, which only added the outcome 'interrupted'):
 //   sessions  one row per session: the SessionInfo fields, ended_at, outcome, steps
 //   steps     one row per step, PRIMARY KEY (session_id, step); belief as a JSON array
+// A session's outcome is caught, escaped or abandoned, as its room ended it, or interrupted: the
+// server stopped without ending it (killed, crashed, the machine lost power) and a later start
+// closed it (close_interrupted()); NULL while it runs.
 // The seed is stored as decimal TEXT, since SQLite's integers are signed 64-bit.
 // Other processes may read the file while the server writes it (WAL): `cdp-server export` does.
 
@@ -87,16 +91,24 @@ class SessionLog {
   // ended, a belief or planning_ms that is not a finite number.
   void append_step(std::int64_t session, const StepRecord& step);
   // Ends a session: outcome is "caught", "escaped" or "abandoned"; steps is the last step number.
-  // Throws std::invalid_argument for another outcome, a negative steps or an unknown session, and
-  // std::runtime_error for a session that has already ended (its outcome is kept).
+  // Throws std::invalid_argument for another outcome ("interrupted" too: that is
+  // close_interrupted's), a negative steps or an unknown session, and std::runtime_error for a
+  // session that has already ended (its outcome is kept).
   void end_session(std::int64_t session, const std::string& outcome, int steps,
                    const std::string& ended_at);
+  // Closes every session that has not ended, in one transaction, and returns how many: outcome
+  // "interrupted", steps its highest logged step (0 without steps), ended_at the latest time its
+  // steps hold (the input_received_at of its last step with a person's input) or else its
+  // started_at. For a server at its start, before it opens a room: every session still open then
+  // was left open by a run that stopped without ending it. It must not be called while another
+  // process is writing sessions to the file: their running sessions would be closed under them.
+  int close_interrupted();
 
   struct Session {
     std::int64_t id = 0;
     SessionInfo info;
     std::optional<std::string> ended_at;
-    std::optional<std::string> outcome;
+    std::optional<std::string> outcome;  // caught, escaped, abandoned, interrupted
     int steps = 0;
   };
   // All sessions by id; the steps of one in step order (std::invalid_argument if it does not
