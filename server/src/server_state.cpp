@@ -1,8 +1,13 @@
 #include "server_state.hpp"
 
+#include <fcntl.h>
 #include <spdlog/spdlog.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 
 #include "cdp/io/map_file.hpp"
 #include "room.hpp"
@@ -19,6 +24,60 @@ std::string generate_token() {
   for (int i = 0; i < 32; ++i) token += kHex[rd() % 16];
   return token;
 }
+
+// Which server may close the sessions a crash left open. A session still open in the log is
+// either being played by a live server or was left by one that died (kill -9, a crash, a power
+// cut); the log cannot tell which, since it does not record which server writes a session. So
+// every cdp-server holds a lock beside its log, <db>-server-lock, shared, for as long as it runs
+// (several servers may write one log). At its start, before it opens a room, a server asks for
+// the lock exclusive without waiting: it gets it only when no other live server holds the log,
+// and then every open session was left by a run that is gone, and it closes them
+// (SessionLog::close_interrupted). When another server holds the lock nothing is closed; what a
+// dead run left open is closed at the next start that finds no other server. The kernel lets go
+// of a dead process's lock, so a kill -9 leaves no stale lock behind, and the file stays (removing
+// it could let two servers lock two different files of one name).
+//
+// flock(2), not fcntl: a POSIX lock belongs to the process and goes when any descriptor of its
+// file is closed, and flock's locks are held per open file, so two servers in one process (the
+// tests) exclude each other as two processes do. A lock on one machine is enough: SQLite's WAL,
+// which the log uses, works only with every connection on one machine. And a file of its own,
+// not the log: SQLite locks the log's bytes itself.
+//
+// Going from exclusive to shared is not atomic with flock: a server starting in between may get
+// the exclusive lock, but finds nothing to close (this one closed it all), and this one opens no
+// room before its shared lock is granted, which waits until the other's exclusive hold ends.
+class LogHold {
+ public:
+  explicit LogHold(const std::filesystem::path& db)
+      : file_(db.string() + "-server-lock"),
+        fd_(::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) fail("cannot open");
+  }
+  ~LogHold() { ::close(fd_); }  // lets go of the lock
+  LogHold(const LogHold&) = delete;
+  LogHold& operator=(const LogHold&) = delete;
+
+  // True when no other server holds the log; this one then holds it alone.
+  bool try_exclusive() {
+    if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return true;
+    if (errno == EWOULDBLOCK) return false;
+    fail("cannot lock");
+  }
+  // Holds it shared, as every running server does; waits while another is starting up.
+  void share() {
+    while (::flock(fd_, LOCK_SH) != 0) {
+      if (errno != EINTR) fail("cannot lock");
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const char* what) const {
+    throw std::runtime_error(std::string(what) + " " + file_ +
+                             ", the session log's lock: " + std::strerror(errno));
+  }
+  std::string file_;
+  int fd_;
+};
 
 ServerState::ServerState(net::io_context& ioc, ServerConfig config)
     : ioc_(ioc),
@@ -39,6 +98,16 @@ ServerState::ServerState(net::io_context& ioc, ServerConfig config)
   log_ = std::make_shared<SessionLog>(config_.db);
   spdlog::info("{} maps from {}; session log {}", maps_.size(), config_.maps_dir.string(),
                config_.db.string());
+  hold_ = std::make_unique<LogHold>(config_.db);
+  if (hold_->try_exclusive()) {
+    if (const int closed = log_->close_interrupted(); closed > 0)
+      spdlog::warn("session log: closed {} sessions left open by an interrupted run", closed);
+  } else {
+    spdlog::info(
+        "session log: another cdp-server is using {}; the sessions left open in it are not closed",
+        config_.db.string());
+  }
+  hold_->share();
 }
 
 ServerState::~ServerState() { stop_planners(); }

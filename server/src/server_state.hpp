@@ -25,6 +25,7 @@
 namespace cdp::server {
 
 class Room;
+class LogHold;
 
 // A random token of 32 hex digits from std::random_device: the inspector's, a hider's resume token.
 std::string generate_token();
@@ -63,8 +64,10 @@ struct ServerConfig {
 
 class ServerState : public std::enable_shared_from_this<ServerState> {
  public:
-  // Loads the maps (a bad file is logged and skipped) and opens the session log; throws
-  // std::runtime_error when the maps folder holds no map or the log cannot be opened.
+  // Loads the maps (a bad file is logged and skipped), opens the session log and, when no other
+  // cdp-server is using the log, closes the sessions an interrupted run left open (the rule is in
+  // server_state.cpp); throws std::runtime_error when the maps folder holds no map or the log
+  // cannot be opened.
   ServerState(boost::asio::io_context& ioc, ServerConfig config);
   ~ServerState();
   ServerState(const ServerState&) = delete;
@@ -108,6 +111,8 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
 
   boost::asio::io_context& ioc_;
   ServerConfig config_;
+  // Declared before the log, so that it is let go only after this server's log is closed.
+  std::unique_ptr<LogHold> hold_;
   std::shared_ptr<SessionLog> log_;
   std::shared_ptr<StepStats> stats_ = std::make_shared<StepStats>();
   boost::asio::thread_pool planners_;

@@ -27,8 +27,9 @@ cdp_server_test(room_members_test cdp_server)
 cdp_server_test(listener_test cdp_server)
 
 # The cdp-server command line: flags and their errors, a real start that serves the web client and
-# the room --open-room made, export's errors. One ctest entry per case of cli_test.sh.
-foreach(case bad_flags serves_web_client_and_open_room export_errors)
+# the room --open-room made, export's errors, a kill -9 mid-game and the restart that closes its
+# session. One ctest entry per case of cli_test.sh.
+foreach(case bad_flags serves_web_client_and_open_room export_errors closes_interrupted_sessions)
   add_test(NAME cdp_server_cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:cdp-server>
                    ${CDP_MAPS_DIR} ${CMAKE_BINARY_DIR}/web)

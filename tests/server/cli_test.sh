@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Tests of the cdp-server command line as a researcher meets it: exit codes, messages, and a real
-# start on a free port that serves the web client and the room it was asked to open.
+# Tests of the cdp-server command line as a researcher meets it: exit codes, messages, a real
+# start on a free port that serves the web client and the room it was asked to open, and a
+# restart after a kill -9 mid-game.
 #
 #   cli_test.sh CASE CDP_SERVER MAPS_DIR WEB_ROOT
 #
@@ -126,6 +127,47 @@ case "$case_name" in
     expect_in "$tmp/err" "session 42 does not exist"
     run export --db "$tmp/sessions.sqlite" --format csv
     expect_rc 0
+    ;;
+  closes_interrupted_sessions)
+    # A server killed mid-game: at the next start its session is closed as interrupted, with the
+    # steps that were logged before the kill.
+    start
+    [ -n "$url" ] || exit 1
+    status=$(curl -s -o "$tmp/body" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
+      -d '{"map":"small-dense-room","hider":"simulated","strategy":"0","step_period_ms":100,"step_limit":10000,"seed":3}' \
+      "${url%/}/api/rooms")
+    [ "$status" = 201 ] || fail "POST /api/rooms answered $status: $(cat "$tmp/body")"
+    for _ in $(seq 1 200); do
+      [ "$("$server" export --db "$tmp/sessions.sqlite" --format jsonl 2>/dev/null | wc -l)" -ge 3 ] && break
+      sleep 0.05
+    done
+    kill -KILL "$pid"
+    wait "$pid" 2>/dev/null
+    pid=
+    run export --db "$tmp/sessions.sqlite" --format jsonl
+    expect_rc 0
+    logged=$(wc -l <"$tmp/out")
+    [ "$logged" -ge 3 ] || fail "only $logged steps were logged before the kill"
+    open=$(grep -c '"outcome":null' "$tmp/out")
+    [ "$open" = "$logged" ] || fail "the session was not left open by the kill: $(tail -n 1 "$tmp/out")"
+    start
+    [ -n "$url" ] || exit 1
+    expect_in "$tmp/out" "session log: closed 1 sessions left open by an interrupted run"
+    kill -TERM "$pid"
+    wait "$pid"
+    pid=
+    run export --db "$tmp/sessions.sqlite" --format jsonl
+    expect_rc 0
+    [ "$(wc -l <"$tmp/out")" = "$logged" ] || fail "the export has $(wc -l <"$tmp/out") steps, $logged were logged"
+    closed=$(grep -c "\"outcome\":\"interrupted\",\"steps\":$logged," "$tmp/out")
+    [ "$closed" = "$logged" ] || fail "not interrupted with $logged steps: $(tail -n 1 "$tmp/out")"
+    # A third start finds nothing left open.
+    start
+    [ -n "$url" ] || exit 1
+    if grep -q "left open by an interrupted run" "$tmp/out"; then fail "closed again: $(cat "$tmp/out")"; fi
+    kill -TERM "$pid"
+    wait "$pid"
+    pid=
     ;;
   *)
     echo "unknown case $case_name" >&2

@@ -246,6 +246,87 @@ TEST(ServerState, AtShutdownASessionInProgressEndsAbandoned) {
   EXPECT_EQ(sessions[0].outcome, "abandoned");
 }
 
+// A session log as a server killed mid-game leaves it: one session ended, one open with steps.
+void leave_a_log_open(const fs::path& db) {
+  SessionLog log(db);
+  session::SessionInfo info;
+  info.room = "DEADR";
+  info.map = kMap;
+  info.method = "cdp";
+  info.hider_kind = "simulated";
+  info.config_json = "{}";
+  info.started_at = "2026-01-01T00:00:00.000Z";
+  const auto ended = log.begin_session(info);
+  log.end_session(ended, "escaped", 0, "2026-01-01T00:00:30.000Z");
+  const auto open = log.begin_session(info);
+  for (int n = 1; n <= 3; ++n) {
+    session::StepRecord r;
+    r.step = n;
+    r.hider_action = r.seeker_action = "stay";
+    r.seeker_mode = "plan";
+    log.append_step(open, r);
+  }
+}
+
+TEST(ServerState, AtTheStartTheSessionsAnInterruptedRunLeftOpenAreClosed) {
+  StateInDir s([](ServerConfig& c) { leave_a_log_open(c.db); });
+  const auto sessions = s.state->log().sessions();
+  ASSERT_EQ(sessions.size(), 2u);
+  EXPECT_EQ(sessions[0].outcome, "escaped");
+  EXPECT_EQ(sessions[0].ended_at, "2026-01-01T00:00:30.000Z");
+  EXPECT_EQ(sessions[1].outcome, "interrupted");
+  EXPECT_EQ(sessions[1].steps, 3);
+  EXPECT_EQ(sessions[1].ended_at, "2026-01-01T00:00:00.000Z");  // no step holds a time
+  EXPECT_EQ(s.state->log().steps(sessions[1].id).size(), 3u);
+  // A room made now logs a session of its own, which runs.
+  const auto room = made(*s.state, slow_simulated_room());
+  s.ioc.poll();
+  EXPECT_EQ(room->summary().status, "running");
+  ASSERT_EQ(s.state->log().sessions().size(), 3u);
+  EXPECT_FALSE(s.state->log().sessions()[2].outcome);
+}
+
+TEST(ServerState, ASecondServerOnTheLogLeavesTheFirstsSessionsOpen) {
+  StateInDir first;
+  const auto running = made(*first.state, slow_simulated_room());
+  first.ioc.poll();
+  ASSERT_EQ(running->summary().status, "running");
+  const fs::path db = first.state->config().db;
+  {
+    net::io_context ioc;
+    ServerConfig config = first.state->config();
+    const auto second = std::make_shared<ServerState>(ioc, std::move(config));
+    const auto sessions = second->log().sessions();
+    ASSERT_EQ(sessions.size(), 1u);
+    EXPECT_FALSE(sessions[0].outcome)
+        << "the live room's session was closed: " << sessions[0].outcome.value_or("");
+  }
+  // The first server goes on logging its session, and ends it as ever.
+  EXPECT_FALSE(first.state->log().sessions()[0].outcome);
+  first.state->stop_planners();
+  first.state->end_sessions();
+  EXPECT_EQ(first.state->log().sessions()[0].outcome, "abandoned");
+}
+
+TEST(ServerState, ASessionLeftOpenBesideALiveServerIsClosedByTheNextLoneStart) {
+  TempDir dir;
+  copy_maps(dir.path() / "maps");
+  const ServerConfig config = config_in(dir.path());
+  net::io_context ioc;
+  auto live = std::make_shared<ServerState>(ioc, config);
+  leave_a_log_open(config.db);  // as if a second server on the log had been killed meanwhile
+  {
+    net::io_context ioc2;
+    ServerState beside(ioc2, config);  // the first still holds the log: nothing is closed
+    EXPECT_FALSE(beside.log().sessions().at(1).outcome);
+  }
+  live.reset();
+  net::io_context ioc3;
+  ServerState alone(ioc3, config);
+  EXPECT_EQ(alone.log().sessions().at(1).outcome, "interrupted");
+  EXPECT_EQ(alone.log().sessions().at(1).steps, 3);
+}
+
 TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
   StateInDir s(
       [](ServerConfig& c) { c.limits.ended_room_retention = std::chrono::milliseconds(0); });
