@@ -8,6 +8,7 @@
 #include <sqlite3.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "cdp/hider/strategy.hpp"
 #include "cdp/play/match_runner.hpp"
@@ -45,9 +46,11 @@ struct LoggedGame {
 };
 
 // Plays one game as a room plays it (through the match runner, with a simulated hider) and logs it
-// as the room does (session::step_record).
+// as the room does (session::step_record). With cut_after, the game stops after that step and its
+// session is left open, as a server killed mid-game leaves it.
 LoggedGame play_and_log(session::SessionLog& log, const std::string& map, const std::string& method,
-                        int strategy, std::uint64_t seed, int step_limit) {
+                        int strategy, std::uint64_t seed, int step_limit,
+                        std::optional<int> cut_after = std::nullopt) {
   const auto env = environment(map);
   SeekerConfig config;
   config.rhp.influence = method == "cdp";
@@ -76,6 +79,10 @@ LoggedGame play_and_log(session::SessionLog& log, const std::string& map, const 
     game.planned_steps += r.seeker_mode == "plan" ? 1 : 0;
     game.beliefs.push_back(r.belief);
     log.append_step(game.session, r);
+    if (cut_after && r.step == *cut_after) {
+      game.steps = r.step;
+      return game;
+    }
   }
   game.steps = match.state().step;
   log.end_session(game.session, std::string(outcome_name(match.state().outcome)), game.steps,
@@ -190,6 +197,41 @@ TEST(Replay, SaysWhereALogDiffersFromItsReplay) {
   // The logged values are still shown, without plans from the divergence on.
   EXPECT_EQ(r.frame_count(), game.steps + 1);
   for (int f = *r.diverged_at(); f < r.frame_count(); ++f) EXPECT_FALSE(r.step(f).plan);
+}
+
+TEST(Replay, PlaysAnInterruptedSessionToItsLastLoggedStep) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  LoggedGame game;
+  {
+    session::SessionLog log(db);
+    game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100, /*cut_after=*/6);
+  }
+  ASSERT_EQ(game.steps, 6) << "pick a game that lasts more than 6 steps";
+  {
+    // The next server's start closes it.
+    session::SessionLog log(db);
+    ASSERT_EQ(log.close_interrupted(), 1);
+  }
+  const Replay r(db, game.session, CDP_MAPS_DIR);
+  EXPECT_FALSE(r.diverged_at()) << r.divergence();
+  EXPECT_EQ(r.outcome(), "interrupted");
+  EXPECT_NE(r.title().find("interrupted"), std::string::npos) << r.title();
+  ASSERT_EQ(r.frame_count(), game.steps + 1);
+  for (int f = 1; f < r.frame_count(); ++f) {
+    EXPECT_EQ(r.step(f).inspect.step, f);
+    EXPECT_DOUBLE_EQ(r.step(f).inspect.belief[0].second,
+                     game.beliefs[static_cast<std::size_t>(f - 1)][0]);
+  }
+  // The end, at the last logged step only, in both views.
+  EXPECT_FALSE(r.snapshot(game.steps - 1).end);
+  for (const Role role : {Role::Inspector, Role::Hider}) {
+    const Snapshot last = r.snapshot(game.steps, role);
+    ASSERT_TRUE(last.end);
+    EXPECT_EQ(last.end->outcome, "interrupted");
+    EXPECT_EQ(last.end->step, game.steps);
+    EXPECT_EQ(last.status, "ended");
+  }
 }
 
 TEST(Replay, BadInputNamesWhatIsWrong) {
