@@ -291,6 +291,13 @@ bool within(std::chrono::milliseconds timeout, Predicate done) {
 }
 
 TEST(Listener, OutOfDescriptorsItBacksOffLogsLittleAndServesOnceSomeAreFree) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizers' runtime opens a pipe of its own to check that memory is readable (UBSan's
+  // vptr check, on every virtual call it has not seen): with no descriptor left, as this test
+  // arranges, it reports the server's first log line as a call on an invalid object. The build
+  // with the sanitizers (always ASan and UBSan together here) cannot run it.
+  GTEST_SKIP() << "needs file descriptors that the sanitizers' runtime would also need";
+#endif
   Limits limits;
   limits.accept_log_interval = 500ms;  // the defaults' 10 ms to 1 s back-off
   StateInDir s(limits);
