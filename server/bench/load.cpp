@@ -44,6 +44,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using tcp = net::ip::tcp;
 
+// The token the server is started with, which makes rooms.
+constexpr const char* kOperatorToken = "load-operator-token";
+
 // The server as a child process; its first line of output names the port.
 class ServerProcess {
  public:
@@ -56,8 +59,10 @@ class ServerProcess {
     posix_spawn_file_actions_addclose(&actions, out[0]);
     const std::string db_arg = db.string();
     const std::string planners_arg = std::to_string(planners);
-    std::vector<std::string> args = {binary.string(), "--port", "0",          "--db",      db_arg,
-                                     "--log-level",   "warn",   "--planners", planners_arg};
+    std::vector<std::string> args = {
+        binary.string(), "--port",           "0",           "--db",
+        db_arg,          "--log-level",      "warn",        "--planners",
+        planners_arg,    "--operator-token", kOperatorToken};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -120,6 +125,7 @@ json http_json(unsigned short port, http::verb verb, const std::string& target,
   stream.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
   http::request<http::string_body> req{verb, target, 11};
   req.set(http::field::host, "127.0.0.1");
+  req.set(http::field::authorization, std::string("Bearer ") + kOperatorToken);
   req.keep_alive(false);
   req.body() = body;
   req.prepare_payload();

@@ -89,6 +89,44 @@ http::response<http::string_body> error_response(const http::request<http::strin
   return json_response(req, status, error_message(code, std::move(message)));
 }
 
+// The answer to a request that could not be read, or nothing when there is nobody to answer (the
+// client went away, or was silent past the deadline). The parser stops at the first fault, so the
+// rest of the connection cannot be read either: the answer closes it.
+struct ReadRefusal {
+  http::status status;
+  std::string message;
+};
+std::optional<ReadRefusal> read_refusal(beast::error_code ec, const Limits& limits) {
+  if (ec == http::error::body_limit)
+    return ReadRefusal{
+        http::status::payload_too_large,
+        "the request body is over " + std::to_string(limits.max_http_body) + " bytes"};
+  if (ec == http::error::header_limit)
+    return ReadRefusal{http::status::request_header_fields_too_large,
+                       "the request line and headers are over " +
+                           std::to_string(limits.max_http_header) + " bytes"};
+  // Every other fault of Beast's parser is in what the client sent: a bad request line, header,
+  // Content-Length or chunk. The ends of a connection (end_of_stream, partial_message,
+  // short_read) are not faults of the request and get no answer.
+  const bool ended = ec == http::error::end_of_stream || ec == http::error::partial_message ||
+                     ec == http::error::short_read;
+  if (ec.category() == http::make_error_code(http::error::bad_method).category() && !ended)
+    return ReadRefusal{http::status::bad_request, "the request could not be read: " + ec.message()};
+  return std::nullopt;
+}
+
+// Does the request carry the operator token, as "Authorization: Bearer TOKEN"?
+bool operator_authorized(const http::request<http::string_body>& req, const ServerState& state) {
+  const auto it = req.find(http::field::authorization);
+  if (it == req.end()) return false;
+  const std::string_view value(it->value().data(), it->value().size());
+  constexpr std::string_view kScheme = "Bearer ";  // the scheme's name is case-blind (RFC 9110)
+  if (value.size() <= kScheme.size() || value[kScheme.size() - 1] != ' ' ||
+      !beast::iequals(beast::string_view(value.data(), kScheme.size() - 1), "Bearer"))
+    return false;
+  return state.inspector_token_matches(value.substr(kScheme.size()));
+}
+
 bool expected_end(beast::error_code ec) {
   return ec == http::error::end_of_stream || ec == net::error::operation_aborted ||
          ec == beast::error::timeout || ec == net::error::connection_reset || ec == net::error::eof;
@@ -185,6 +223,7 @@ void HttpSession::run() { do_read(); }
 void HttpSession::do_read() {
   parser_.emplace();
   parser_->body_limit(state_->limits().max_http_body);
+  parser_->header_limit(static_cast<std::uint32_t>(state_->limits().max_http_header));
   stream_.expires_after(state_->limits().http_timeout);
   http::async_read(stream_, buffer_, *parser_,
                    beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
@@ -196,12 +235,12 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
     return;
   }
   if (ec) {
-    if (ec == http::error::body_limit) {
+    if (auto refusal = read_refusal(ec, state_->limits())) {
+      spdlog::debug("http: refused: {}", refusal->message);
       http::request<http::string_body> req;
-      req.keep_alive(false);  // the rest of the body is still unread: close after the answer
-      return send(error_response(
-          req, http::status::payload_too_large, ErrorCode::BadRequest,
-          "the request body is over " + std::to_string(state_->limits().max_http_body) + " bytes"));
+      req.keep_alive(false);  // what follows cannot be read: close after the answer
+      return send(
+          error_response(req, refusal->status, ErrorCode::BadRequest, std::move(refusal->message)));
     }
     if (!expected_end(ec)) spdlog::info("http: read: {}", ec.message());
     return;
@@ -253,12 +292,23 @@ void HttpSession::handle(http::request<http::string_body>&& req) {
       return send(error_response(req, http::status::method_not_allowed, ErrorCode::BadRequest,
                                  "use GET or POST"));
     }
+    if (!operator_authorized(req, *state_)) {
+      auto res = error_response(req, http::status::unauthorized, ErrorCode::Unauthorized,
+                                "making a room needs the operator token: send the header "
+                                "\"Authorization: Bearer TOKEN\"");
+      res.set(http::field::www_authenticate, "Bearer");
+      return send(std::move(res));
+    }
     const auto request = parse_room_request(req.body());
     if (!request)
       return send(json_response(req, http::status::bad_request, error_message(request.error())));
     const auto room = state_->create_room(request.value());
-    if (!room)
-      return send(json_response(req, http::status::bad_request, error_message(room.error())));
+    if (!room) {
+      const auto status = room.error().code == ErrorCode::ServerBusy
+                              ? http::status::service_unavailable
+                              : http::status::bad_request;
+      return send(json_response(req, status, error_message(room.error())));
+    }
     const RoomSetup& setup = room.value()->setup();
     const RoomInfo info{setup.code, setup.request, setup.strategy_name, setup.seed,
                         seeker_settings_of(setup.seeker)};
@@ -318,9 +368,22 @@ void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {
   response_.reset();
   if (close) {
     stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
-    return;
+    return drain();
   }
   do_read();
+}
+
+// After the answer that closes a connection, what the client still sends (the rest of a body too
+// large, of a request that could not be read) is read and dropped until it closes too, or the
+// deadline: closing with unread bytes would send a reset, which can make the client lose the
+// answer before it reads it.
+void HttpSession::drain() {
+  stream_.expires_after(std::chrono::seconds(2));
+  buffer_.clear();
+  stream_.async_read_some(buffer_.prepare(4096),
+                          [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                            if (!ec) self->drain();
+                          });
 }
 
 }  // namespace cdp::server

@@ -1,7 +1,7 @@
 // cdp-server: the game server (rooms, HTTP + WebSocket, the session log), and its export command.
 //
-//   cdp-server --port 8080 --bind 127.0.0.1 --maps DIR --db sessions.sqlite --inspector-token TOKEN
-//              [--web-root DIR] [--max-connections N]
+//   cdp-server --port 8080 --bind 127.0.0.1 --maps DIR --db sessions.sqlite --operator-token TOKEN
+//              [--web-root DIR] [--max-connections N] [--max-rooms N]
 //   cdp-server export --db FILE [--session N] --format csv|jsonl
 //
 // main only wires: the flags into a ServerConfig, the Server, the export command.
@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--bind", config.bind, "Address to listen on")->capture_default_str();
   app.add_option("--maps", maps, "Folder of map files")->capture_default_str();
   app.add_option("--db", db, "The session log (SQLite)")->capture_default_str();
-  app.add_option("--inspector-token", config.inspector_token,
-                 "The inspector's token (default: generated, printed)");
+  app.add_option("--operator-token,--inspector-token", config.inspector_token,
+                 "The operator's token, which makes rooms and opens the inspector (default: "
+                 "generated, printed)");
   app.add_option("--web-root", web_root,
                  "Folder of the web client's static files (\"\": none served)")
       ->capture_default_str();
@@ -64,6 +65,15 @@ int main(int argc, char** argv) {
   app.add_option("--max-connections", config.limits.max_connections,
                  "Connections open at once (HTTP and WebSocket); one more is answered 503")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}))
+      ->capture_default_str();
+  app.add_option("--max-rooms", config.limits.max_rooms,
+                 "Rooms held at once; one more is refused 503")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100'000}))
+      ->capture_default_str();
+  int waiting_room_seconds = 3600;
+  app.add_option("--waiting-room-seconds", waiting_room_seconds,
+                 "How long a room waits for its first hider before it is removed")
+      ->check(CLI::Range(1, 30 * 86400))
       ->capture_default_str();
   std::string open_room;
   app.add_option("--open-room", open_room,
@@ -90,6 +100,7 @@ int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::from_str(log_level));
   config.limits.resume_window = std::chrono::seconds(resume_seconds);
   config.limits.ended_room_retention = std::chrono::seconds(keep_ended_seconds);
+  config.limits.waiting_room_expiry = std::chrono::seconds(waiting_room_seconds);
   config.maps_dir = maps;
   config.db = db;
   // Each connection holds a file descriptor, and so do the listener, the session log and a few
@@ -123,7 +134,9 @@ int main(int argc, char** argv) {
     std::cout << "cdp-server: " << url << "  (WebSocket at /ws)\n"
               << (cfg.web_root ? "web client: " + cfg.web_root->string() + "\n"
                                : std::string("web client: none (no --web-root)\n"))
-              << "inspector token: " << server.inspector_token() << "\n";
+              << "operator token: " << server.inspector_token()
+              << "  (makes rooms and opens the inspector)\n"
+              << "lobby:   " << url << "?token=" << server.inspector_token() << "\n";
     if (!open_room.empty()) {
       cdp::session::RoomRequest request;
       request.map = open_room;

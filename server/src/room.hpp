@@ -60,6 +60,7 @@ struct RoomSetup {
   std::uint64_t seed = 0;     // the seed actually used (drawn when the request had none)
   SeekerConfig seeker;
   std::chrono::milliseconds resume_window{60'000};  // see Limits::resume_window
+  std::chrono::steady_clock::time_point created_at = std::chrono::steady_clock::now();
 };
 
 // What GET /api/rooms shows of a room (nothing that helps a hider), and when its game ended.

@@ -142,20 +142,29 @@ json ServerState::maps_json() const {
   return out;
 }
 
-void ServerState::sweep_ended_rooms() {
+void ServerState::sweep_rooms() {
   const auto now = std::chrono::steady_clock::now();
   const auto removed = std::erase_if(rooms_, [&](const auto& entry) {
-    const auto ended = entry.second->summary().ended_at;
-    return ended && now - *ended >= config_.limits.ended_room_retention;
+    const Room& room = *entry.second;
+    const RoomSummary summary = room.summary();
+    if (summary.ended_at) return now - *summary.ended_at >= config_.limits.ended_room_retention;
+    const bool expired = summary.status == room_status_name(RoomStatus::Waiting) &&
+                         now - room.setup().created_at >= config_.limits.waiting_room_expiry;
+    if (expired)
+      spdlog::info(
+          "room {}: no hider joined in {} s; removed", room.code(),
+          std::chrono::duration_cast<std::chrono::seconds>(config_.limits.waiting_room_expiry)
+              .count());
+    return expired;
   });
-  if (removed > 0) spdlog::debug("{} ended rooms removed", removed);
+  if (removed > 0) spdlog::debug("{} rooms removed", removed);
 }
 
 json ServerState::rooms_json() {
   std::vector<std::shared_ptr<Room>> rooms;
   {
     std::lock_guard lock(mutex_);
-    sweep_ended_rooms();
+    sweep_rooms();
     for (const auto& [code, room] : rooms_) rooms.push_back(room);
   }
   json out = json::array();
@@ -232,8 +241,14 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
   std::shared_ptr<Room> room;
   {
     std::lock_guard lock(mutex_);
-    sweep_ended_rooms();
+    sweep_rooms();
+    if (rooms_.size() >= config_.limits.max_rooms) {
+      return ProtocolError{ErrorCode::ServerBusy,
+                           "the server holds " + std::to_string(rooms_.size()) +
+                               " rooms, as many as it takes; try again once one has ended"};
+    }
     setup.code = new_code();
+    setup.created_at = std::chrono::steady_clock::now();
     try {
       room = std::make_shared<Room>(ioc_, planners_, env, log_, stats_, setup);
     } catch (const std::exception& e) {

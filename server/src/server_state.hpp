@@ -40,6 +40,7 @@ struct Limits {
   std::chrono::milliseconds drop_window{5000};
   std::size_t max_queue = 1024;  // queued outgoing messages before a slow client is closed
   std::size_t max_http_body = 64 * 1024;
+  std::size_t max_http_header = 8 * 1024;  // the request line and the headers together
   std::chrono::seconds http_timeout{30};
   std::optional<std::chrono::milliseconds> ws_handshake_timeout;  // default: timeout::suggested
   std::optional<std::chrono::milliseconds> ws_idle_timeout;       // default: timeout::suggested
@@ -49,6 +50,13 @@ struct Limits {
   // How long an ended room stays (for a late spectator or inspector to see the outcome, for the
   // lobby's list) before it is removed and its memory freed; its session stays in the log.
   std::chrono::milliseconds ended_room_retention{10 * 60'000};
+  // How long a room made for a person stays listed and joinable while no hider has joined it.
+  // Long enough for a researcher who makes the room before the participant arrives; rooms that
+  // are never played do not pile up.
+  std::chrono::milliseconds waiting_room_expiry{60 * 60'000};
+  // Rooms held at once (waiting, running, paused and ended ones not yet removed); one more is
+  // refused 503 "server_busy". About 30 KB each while waiting.
+  std::size_t max_rooms = 1000;
   // Connections open at once (HTTP and WebSocket); one more is answered 503 "server_busy" and
   // closed. Sized for a lab: a few rooms, their spectators and inspectors, and the lobby's pages.
   std::size_t max_connections = 512;
@@ -66,7 +74,9 @@ struct ServerConfig {
   unsigned short port = 8080;  // 0: an ephemeral port (see Server::port)
   std::filesystem::path maps_dir;
   std::filesystem::path db = "sessions.sqlite";
-  std::string inspector_token;  // empty: one is generated
+  // The operator's token: it makes rooms (POST /api/rooms) and opens the inspector. Empty: one is
+  // generated.
+  std::string inspector_token;
   std::optional<std::filesystem::path> web_root;
   int io_threads = 2;
   int planner_threads = 2;
@@ -96,7 +106,8 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   nlohmann::json stats_json();
 
   // POST /api/rooms: checks the map and the strategy, builds the map's environment if it is the
-  // first room on it, makes and starts the room.
+  // first room on it, makes and starts the room. At limits().max_rooms it refuses with
+  // ServerBusy. Whether the caller may make rooms (the operator token) is the caller's check.
   Parsed<std::shared_ptr<Room>> create_room(const RoomRequest& request);
   std::shared_ptr<Room> find_room(const std::string& code) const;
 
@@ -121,9 +132,11 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   };
   std::shared_ptr<const Environment> environment(const std::string& name);
   std::string new_code();
-  // Removes the rooms that ended longer ago than the retention; called with mutex_ held, on every
-  // room listing and creation, so that a server that runs for weeks keeps only live rooms.
-  void sweep_ended_rooms();
+  // Removes the rooms that ended longer ago than the retention, and those that waited for their
+  // hider longer than the expiry; called with mutex_ held, on every room listing and creation,
+  // so that a server that runs for weeks keeps only live rooms. Connections already in a removed
+  // room stay in it until they leave; nobody new can join it.
+  void sweep_rooms();
 
   boost::asio::io_context& ioc_;
   ServerConfig config_;

@@ -128,6 +128,7 @@ HttpAnswer http_request(unsigned short port, http::verb verb, const std::string&
   stream.connect(net::ip::tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
   http::request<http::string_body> req{verb, target, 11};
   req.set(http::field::host, "127.0.0.1");
+  req.set(http::field::authorization, std::string("Bearer ") + kToken);
   if (!body.empty()) {
     req.set(http::field::content_type, "application/json");
     req.body() = body;

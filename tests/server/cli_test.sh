@@ -53,7 +53,7 @@ start() {
   url=
   for _ in $(seq 1 200); do
     url=$(grep -o -m1 'http://[^ ]*:[0-9]*/' "$tmp/out" 2>/dev/null || true)
-    if [ -n "$url" ] && grep -q -e '^inspector token:' "$tmp/out"; then break; fi
+    if [ -n "$url" ] && grep -q -e '^lobby:' "$tmp/out"; then break; fi
     url=
     if ! kill -0 "$pid" 2>/dev/null; then break; fi
     sleep 0.05
@@ -94,9 +94,10 @@ case "$case_name" in
     expect_in "$tmp/err" 'there is no map "no-such-map"'
     ;;
   serves_web_client_and_open_room)
-    start --web-root "$web" --inspector-token cli-token --open-room small-dense-room
+    start --web-root "$web" --operator-token cli-token --open-room small-dense-room
     [ -n "$url" ] || exit 1
-    expect_in "$tmp/out" "inspector token: cli-token"
+    expect_in "$tmp/out" "operator token: cli-token"
+    expect_in "$tmp/out" "?token=cli-token"
     code=$(grep -o -m1 'play/?room=[A-Z]*' "$tmp/out" | sed 's/.*=//')
     if [ -z "$code" ]; then fail "no room printed: $(cat "$tmp/out")"; fi
     expect_in "$tmp/out" "inspect/?room=$code&token=cli-token"
@@ -137,9 +138,10 @@ case "$case_name" in
   closes_interrupted_sessions)
     # A server killed mid-game: at the next start its session is closed as interrupted, with the
     # steps that were logged before the kill.
-    start
+    start --operator-token cli-token
     [ -n "$url" ] || exit 1
     status=$(curl -s -o "$tmp/body" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
+      -H 'Authorization: Bearer cli-token' \
       -d '{"map":"small-dense-room","hider":"simulated","strategy":"0","step_period_ms":100,"step_limit":10000,"seed":3}' \
       "${url%/}/api/rooms")
     [ "$status" = 201 ] || fail "POST /api/rooms answered $status: $(cat "$tmp/body")"

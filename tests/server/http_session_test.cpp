@@ -3,6 +3,8 @@
 
 #include "http_session.hpp"
 
+#include <thread>
+
 #include "test_server.hpp"
 
 namespace cdp::server::test {
@@ -112,7 +114,7 @@ TEST(HttpSession, BadRoomRequestsGet400WithAClearError) {
       {R"({"map":"crossroad","seeker":{"theta":3}})", "bad_field", "theta"},
   };
   for (const auto& c : cases) {
-    const auto r = http_request(server.port(), http::verb::post, "/api/rooms", c.body);
+    const auto r = http_request(server.port(), http::verb::post, "/api/rooms", c.body, kToken);
     EXPECT_EQ(r.status, 400) << c.body;
     const json e = r.body_json();
     EXPECT_EQ(e.value("type", ""), "error") << c.body;
@@ -123,6 +125,133 @@ TEST(HttpSession, BadRoomRequestsGet400WithAClearError) {
   EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/rooms").body_json(), json::array());
   EXPECT_EQ(http_request(server.port(), http::verb::delete_, "/api/rooms").status, 405);
   EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/nothing").status, 404);
+}
+
+// The status line and the error body of a raw answer.
+struct RawAnswer {
+  int status = 0;
+  json body;
+};
+RawAnswer parse_raw(const std::string& answer) {
+  RawAnswer r;
+  if (answer.rfind("HTTP/1.1 ", 0) == 0) r.status = std::stoi(answer.substr(9, 3));
+  const auto body = answer.find("\r\n\r\n");
+  if (body != std::string::npos) r.body = json::parse(answer.substr(body + 4), nullptr, false);
+  return r;
+}
+
+TEST(HttpSession, EveryBadRequestIsAnsweredWithItsStatusAndAnErrorBody) {
+  TestServer server;
+  struct Case {
+    std::string name;
+    std::string bytes;
+    int status;
+    std::string mentions;
+  };
+  const std::string get = "GET /healthz HTTP/1.1\r\nHost: x\r\n";
+  const std::vector<Case> cases = {
+      {"a header section over 8 KiB", get + "X-Big: " + std::string(9000, 'a') + "\r\n\r\n", 431,
+       "8192 bytes"},
+      {"a garbage request line", "HELLO THERE\r\n\r\n", 400, "could not be read"},
+      {"a request line with no version", "GET /healthz\r\n\r\n", 400, "could not be read"},
+      {"a NUL in a header", get + "X-Nul: a" + std::string(1, '\0') + "b\r\n\r\n", 400,
+       "could not be read"},
+      {"a negative Content-Length",
+       "POST /api/rooms HTTP/1.1\r\nHost: x\r\nContent-Length: -5\r\n\r\n", 400,
+       "could not be read"},
+      {"two Content-Lengths that disagree",
+       "POST /api/rooms HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\nContent-Length: 3\r\n\r\n{}",
+       400, "could not be read"},
+      {"a bad chunk",
+       "POST /api/rooms HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n", 400,
+       "could not be read"},
+      {"a body over 64 KiB",
+       "POST /api/rooms HTTP/1.1\r\nHost: x\r\nContent-Length: 70000\r\n\r\n" +
+           std::string(70000, ' '),
+       413, "65536 bytes"},
+  };
+  for (const auto& c : cases) {
+    const RawAnswer r = parse_raw(raw_http(server.port(), c.bytes));
+    EXPECT_EQ(r.status, c.status) << c.name;
+    EXPECT_EQ(r.body.value("type", ""), "error") << c.name;
+    EXPECT_EQ(r.body.value("code", ""), "bad_request") << c.name;
+    EXPECT_NE(r.body.value("message", "").find(c.mentions), std::string::npos)
+        << c.name << ": " << r.body.dump();
+  }
+  // A client that goes away mid-request is nobody to answer, and the server carries on.
+  EXPECT_EQ(raw_http(server.port(), "GET /heal"), "");
+  EXPECT_EQ(http_request(server.port(), http::verb::get, "/healthz").status, 200);
+}
+
+TEST(HttpSession, OnlyTheOperatorTokenMakesRooms) {
+  TestServer server;
+  const std::string body = R"({"map":"crossroad"})";
+  auto post = [&](std::optional<std::string> authorization) {
+    std::string bytes = "POST /api/rooms HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n";
+    if (authorization) bytes += "Authorization: " + *authorization + "\r\n";
+    bytes += "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+    return parse_raw(raw_http(server.port(), bytes));
+  };
+  for (const std::optional<std::string>& refused :
+       {std::optional<std::string>{}, std::optional<std::string>{"Bearer wrong"},
+        std::optional<std::string>{std::string("Bearer ") + kToken + "x"},
+        std::optional<std::string>{std::string("Basic ") + kToken},
+        std::optional<std::string>{"Bearer"}, std::optional<std::string>{"Bearer "}}) {
+    const RawAnswer r = post(refused);
+    EXPECT_EQ(r.status, 401) << refused.value_or("(none)");
+    EXPECT_EQ(r.body.value("code", ""), "unauthorized") << refused.value_or("(none)");
+  }
+  EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/rooms").body_json(), json::array());
+  EXPECT_EQ(post(std::string("Bearer ") + kToken).status, 201);
+  EXPECT_EQ(post(std::string("bearer ") + kToken).status, 201);  // the scheme is case-blind
+  EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/rooms").body_json().size(), 2u);
+}
+
+TEST(HttpSession, RoomsPastTheCapAreRefusedBusyUntilOneIsRemoved) {
+  Limits limits = TestServer::fast_limits();
+  limits.max_rooms = 2;
+  limits.ended_room_retention = 0ms;
+  TestServer server(limits);
+  const json person = {{"map", "crossroad"}};
+  create_room(server.port(), person);
+  create_room(server.port(), {{"map", "crossroad"},
+                              {"hider", "simulated"},
+                              {"strategy", "0"},
+                              {"step_limit", 3},
+                              {"seed", 1}});
+  const auto refused =
+      http_request(server.port(), http::verb::post, "/api/rooms", person.dump(), kToken);
+  EXPECT_EQ(refused.status, 503);
+  EXPECT_EQ(refused.body_json().value("code", ""), "server_busy");
+  EXPECT_NE(refused.body_json().value("message", "").find("2 rooms"), std::string::npos);
+  // The simulated game ends within its three steps and, kept for no time, is removed: there is
+  // room again.
+  for (int i = 0; i < 200; ++i) {
+    const auto r =
+        http_request(server.port(), http::verb::post, "/api/rooms", person.dump(), kToken);
+    if (r.status == 201) return;
+    ASSERT_EQ(r.status, 503);
+    std::this_thread::sleep_for(20ms);
+  }
+  FAIL() << "no room was freed";
+}
+
+TEST(HttpSession, ARoomNobodyJoinsExpiresAndCannotBeJoined) {
+  Limits limits = TestServer::fast_limits();
+  limits.waiting_room_expiry = 300ms;
+  TestServer server(limits);
+  const std::string waiting = create_room(server.port(), {{"map", "crossroad"}}).at("code");
+  const std::string played = create_room(server.port(), {{"map", "crossroad"}}).at("code");
+  WsClient hider(server.port());
+  hider.send({{"type", "hello"}, {"version", 1}, {"role", "hider"}, {"room", played}});
+  ASSERT_EQ(hider.read_until("welcome").value("type", ""), "welcome");
+  std::this_thread::sleep_for(400ms);
+  const json rooms = http_request(server.port(), http::verb::get, "/api/rooms").body_json();
+  ASSERT_EQ(rooms.size(), 1u) << rooms.dump();
+  EXPECT_EQ(rooms[0].at("code"), played);  // a room in play does not expire
+  WsClient late(server.port());
+  late.send({{"type", "hello"}, {"version", 1}, {"role", "hider"}, {"room", waiting}});
+  EXPECT_EQ(late.read_until("error").value("code", ""), "unknown_room");
 }
 
 TEST(HttpSession, ARoomRunsWithItsOwnSeekerSettingsAndLogsThem) {

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/write.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
@@ -109,15 +111,18 @@ struct HttpResult {
   json body_json() const { return json::parse(body, nullptr, false); }
 };
 
-// One request on a fresh connection. The target is sent exactly as given.
+// One request on a fresh connection. The target is sent exactly as given; a token goes as
+// "Authorization: Bearer TOKEN".
 inline HttpResult http_request(unsigned short port, http::verb verb, const std::string& target,
-                               const std::string& body = "") {
+                               const std::string& body = "",
+                               std::optional<std::string> token = std::nullopt) {
   net::io_context ioc;
   beast::tcp_stream stream(ioc);
   stream.connect(net::ip::tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
   http::request<http::string_body> req{verb, target, 11};
   req.set(http::field::host, "127.0.0.1");
   req.keep_alive(false);
+  if (token) req.set(http::field::authorization, "Bearer " + *token);
   if (!body.empty()) {
     req.set(http::field::content_type, "application/json");
     req.body() = body;
@@ -133,8 +138,29 @@ inline HttpResult http_request(unsigned short port, http::verb verb, const std::
           std::string(res[http::field::content_type])};
 }
 
+// The bytes as given, on a fresh connection, and the answer as read until the server closes
+// (an empty string when it closed without one).
+inline std::string raw_http(unsigned short port, const std::string& bytes) {
+  net::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  stream.expires_after(10s);
+  stream.connect(net::ip::tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  net::write(stream, net::buffer(bytes));
+  stream.socket().shutdown(net::ip::tcp::socket::shutdown_send);
+  std::string answer;
+  beast::error_code ec;
+  std::array<char, 4096> chunk{};
+  for (;;) {
+    const std::size_t n = stream.read_some(net::buffer(chunk), ec);
+    answer.append(chunk.data(), n);
+    if (ec) break;
+  }
+  return answer;
+}
+
+// POST /api/rooms with the operator token.
 inline json create_room(unsigned short port, const json& request) {
-  const HttpResult r = http_request(port, http::verb::post, "/api/rooms", request.dump());
+  const HttpResult r = http_request(port, http::verb::post, "/api/rooms", request.dump(), kToken);
   if (r.status != 201)
     throw std::runtime_error("POST /api/rooms gave " + std::to_string(r.status) + ": " + r.body);
   return r.body_json();

@@ -68,7 +68,7 @@ export async function launchBrowser() {
 export async function createRoom(url, request) {
   const res = await fetch(new URL("/api/rooms", url), {
     method: "POST",
-    headers: { "Content-Type": "application/json" },
+    headers: { "Content-Type": "application/json", Authorization: `Bearer ${TOKEN}` },
     body: JSON.stringify(request),
   });
   const body = await res.json();

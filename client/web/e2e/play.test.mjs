@@ -39,8 +39,10 @@ test("the lobby makes a room and a whole game is played with the keyboard", asyn
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));
-  await page.goto(server.url);
+  // The operator opens the lobby with the address cdp-server printed, the token in it.
+  await page.goto(`${server.url}?token=${TOKEN}`);
   await page.waitForSelector("#map option", { state: "attached" });
+  assert.equal(new URL(page.url()).search, "", "the token is taken out of the address bar");
   await page.screenshot({ path: join(screenshots, "web-lobby.png") });
 
   await page.selectOption("#map", "small-dense-room");
@@ -82,6 +84,21 @@ test("the lobby makes a room and a whole game is played with the keyboard", asyn
   assert.ok((await stepOf(page)) >= 1);
   await page.screenshot({ path: join(screenshots, "web-play-end.png") });
   assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("the lobby makes no room without the operator token, and says why", async () => {
+  const page = await browser.newPage();
+  await page.goto(server.url);
+  await page.waitForSelector("#map option", { state: "attached" });
+  const before = (await (await fetch(new URL("/api/rooms", server.url))).json()).length;
+  await page.fill("input[name=token]", "not-the-token");
+  await page.click("#room-form button[type=submit]");
+  await page.waitForFunction(() => document.querySelector("#form-error").textContent !== "");
+  assert.match(await page.textContent("#form-error"), /refused the operator token/);
+  assert.equal(await page.isHidden("#created"), true);
+  const after = (await (await fetch(new URL("/api/rooms", server.url))).json()).length;
+  assert.equal(after, before, "no room was made");
   await page.close();
 });
 

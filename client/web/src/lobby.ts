@@ -4,6 +4,7 @@
 import "./style.css";
 import type { MapSummary, RoomInfo, RoomListing, RoomRequest, SeekerSettings } from "./protocol";
 import { instructionsFor } from "./instructions";
+import { storeToken, tokenFromAddress } from "./operator_token";
 
 // The map the lobby offers first: the paper's small dense room, which the real-world
 // demonstration resembles.
@@ -63,14 +64,19 @@ async function createRoom(ev: SubmitEvent): Promise<void> {
   if (likelihood === "state" || likelihood === "action") seeker.likelihood = likelihood;
   if (Object.keys(seeker).length > 0) req.seeker = seeker;
   $("form-error").textContent = "";
+  const token = String(form.get("token") ?? "").trim();
+  storeToken(token);
   const res = await fetch("/api/rooms", {
     method: "POST",
-    headers: { "Content-Type": "application/json" },
+    headers: { "Content-Type": "application/json", Authorization: `Bearer ${token}` },
     body: JSON.stringify(req),
   });
   const body = await res.json();
   if (!res.ok) {
-    $("form-error").textContent = body.message ?? `the server answered ${res.status}`;
+    $("form-error").textContent =
+      res.status === 401
+        ? "The server refused the operator token: it is the one cdp-server printed at its start."
+        : (body.message ?? `the server answered ${res.status}`);
     return;
   }
   const room = body as RoomInfo;
@@ -132,6 +138,7 @@ async function refreshRooms(): Promise<void> {
   }
 }
 
+$<HTMLInputElement>("token").value = tokenFromAddress("");
 $<HTMLSelectElement>("map").addEventListener("change", onMapChange);
 $<HTMLSelectElement>("hider").addEventListener("change", onHiderChange);
 $<HTMLFormElement>("room-form").addEventListener("submit", (ev) => void createRoom(ev));

@@ -1,30 +1,21 @@
-// The inspector token, from ?token= or the form, kept in the tab's session storage; the form
-// again, with the reason, when the server refuses the token or does not know the room.
+// The operator token (operator_token.ts), from ?token= or the form; the form again, with the
+// reason, when the server refuses the token or does not know the room.
 
 import { param } from "../connection";
+import { storeToken, tokenFromAddress } from "../operator_token";
 import { $ } from "./panel";
 
-const TOKEN_KEY = "cdp-inspector-token";
+export { forgetToken } from "../operator_token";
 
 export interface Login {
   room: string;
   token: string;
 }
 
-// The token is moved from the address to the session storage, to keep it out of the address bar
-// (and of screenshots and browser history).
 export function loginFromAddress(): Login {
   const room = (param("room") ?? "").toUpperCase();
-  const token = param("token") ?? sessionStorage.getItem(TOKEN_KEY) ?? "";
-  if (param("token")) {
-    sessionStorage.setItem(TOKEN_KEY, token);
-    window.history.replaceState(null, "", room ? `?room=${room}` : location.pathname);
-  }
+  const token = tokenFromAddress(room ? `?room=${room}` : "");
   return { room, token };
-}
-
-export function forgetToken(): void {
-  sessionStorage.removeItem(TOKEN_KEY);
 }
 
 export function showPanels(): void {
@@ -47,7 +38,7 @@ export function bindLogin(onLogin: (login: Login) => void): void {
     const form = new FormData(ev.target as HTMLFormElement);
     const room = String(form.get("room")).trim().toUpperCase();
     const token = String(form.get("token")).trim();
-    sessionStorage.setItem(TOKEN_KEY, token);
+    storeToken(token);
     window.history.replaceState(null, "", `?room=${room}`);
     onLogin({ room, token });
   });
