@@ -131,7 +131,11 @@ bool WebsocketSession::admit() {
 
 void WebsocketSession::handle(const std::string& text) {
   auto parsed = parse_client_message(text);
-  if (!parsed) return refuse(parsed.error().code, parsed.error().message);
+  if (!parsed) {
+    if (parsed.error().code == ErrorCode::Unauthorized)
+      spdlog::warn("ws {}: an inspector hello with a token that is not a string", peer_);
+    return refuse(parsed.error().code, parsed.error().message);
+  }
   std::visit(
       [this](auto& m) {
         using T = std::decay_t<decltype(m)>;
@@ -157,16 +161,10 @@ void WebsocketSession::handle(const std::string& text) {
 void WebsocketSession::handle_hello(Hello hello) {
   if (room_ || hello_pending_)
     return refuse(ErrorCode::AlreadyJoined, "this connection has already sent hello");
-  if (hello.version != kProtocolVersion) {
-    return refuse_and_close(ErrorCode::UnsupportedVersion, "this server speaks protocol version " +
-                                                               std::to_string(kProtocolVersion) +
-                                                               ", not " +
-                                                               std::to_string(hello.version));
-  }
+  // The version was checked by parse_client_message (unsupported_version, then closed).
   if (hello.role == Role::Inspector && !state_->inspector_token_matches(hello.token.value_or(""))) {
     spdlog::warn("ws {}: an inspector hello with a wrong or missing token", peer_);
-    return refuse_and_close(ErrorCode::Unauthorized,
-                            "the inspector needs the server's inspector token");
+    return refuse(ErrorCode::Unauthorized, "the inspector needs the server's inspector token");
   }
   auto room = state_->find_room(hello.room);
   if (!room)
@@ -191,6 +189,7 @@ void WebsocketSession::reply(const json& message) {
 
 void WebsocketSession::refuse(ErrorCode code, std::string message) {
   reply(error_message(code, std::move(message)));
+  if (error_closes_connection(code)) closing_ = true;
 }
 
 void WebsocketSession::refuse_and_close(ErrorCode code, std::string message) {

@@ -9,8 +9,10 @@
 // pings (timeout::suggested for a server), and a cap on the write queue (a client that does not
 // read is closed).
 //
-// Every input error is answered with an `error` and the connection carries on, except a wrong
-// protocol version and a refused inspector, which are answered and then closed.
+// Every input error is answered with an `error` and the connection carries on, except those of
+// error_closes_connection() (a wrong or missing protocol version, a refused inspector), which are
+// answered and then closed (1008). A text frame that is not UTF-8 never reaches the parser: Beast
+// closes the connection with 1007.
 
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -52,6 +54,7 @@ class WebsocketSession : public std::enable_shared_from_this<WebsocketSession> {
   void handle_hello(Hello hello);
   bool admit();  // the rate limit: may this message be handled?
   void reply(const nlohmann::json& message);
+  // Sends the error; then closes, as refuse_and_close, when error_closes_connection(code).
   void refuse(ErrorCode code, std::string message);
   // Sends `message`, then closes once the write queue has drained.
   void refuse_and_close(ErrorCode code, std::string message);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "cdp/inference/cdp_map.hpp"
 #include "cdp/inference/policy_bank.hpp"
@@ -79,6 +80,10 @@ std::string_view error_code_name(ErrorCode c) {
   return "internal";
 }
 
+bool error_closes_connection(ErrorCode c) {
+  return c == ErrorCode::UnsupportedVersion || c == ErrorCode::Unauthorized;
+}
+
 std::string_view control_name(ControlCommand c) {
   switch (c) {
     case ControlCommand::Pause:
@@ -134,6 +139,12 @@ std::optional<ProtocolError> read_int(const json& obj, const char* key, int& out
     v = static_cast<long long>(u);
   } else if (it->is_number_integer()) {
     v = it->get<std::int64_t>();
+  } else if (it->is_number()) {
+    // 1.5, and also 1.0, 1e0 and -0 (parse_object reads -0 as -0.0): see parse_object.
+    return bad_field(std::string("field \"") + key +
+                     "\" must be an integer, written without a fraction, an exponent or a sign "
+                     "on 0, not " +
+                     it->dump());
   } else {
     return bad_field(std::string("field \"") + key + "\" must be an integer");
   }
@@ -143,6 +154,69 @@ std::optional<ProtocolError> read_int(const json& obj, const char* key, int& out
   }
   out = static_cast<int>(v);
   return std::nullopt;
+}
+
+// The one reader of every text the server takes from a client: each WebSocket message and the
+// body of POST /api/rooms. The text must be JSON (and so UTF-8) holding an object, and two rules
+// are applied while it is read, as nlohmann::json would otherwise hide what was sent:
+//  - a key given twice in one object is refused (bad_field naming it by its path, e.g.
+//    "seeker.horizon"): nlohmann::json keeps the last one silently, and a client that repeats a
+//    key cannot know which one counts;
+//  - JSON's -0 is read as the float -0.0. nlohmann::json reads it as the integer 0, so that a step
+//    -0 would silently be step 0; -0 is what a float's negative zero prints as (printf "%.0f"),
+//    never an integer as a client writes one, so an integer field refuses it like 1.0.
+// `what` names the text in the errors ("the message", "the request body").
+Parsed<json> parse_object(std::string_view text, std::string_view what) {
+  struct Level {
+    bool object = false;
+    std::set<std::string> keys;
+    std::string key;  // the latest key read in this object
+  };
+  std::vector<Level> levels;
+  std::optional<std::string> repeated;  // the first key given twice, by its path
+  auto reading = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        levels.push_back({event == json::parse_event_t::object_start, {}, {}});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!levels.empty()) levels.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        if (levels.empty()) break;
+        Level& level = levels.back();
+        level.key = parsed.get<std::string>();
+        if (!level.keys.insert(level.key).second && !repeated) {
+          std::string path;
+          for (const Level& l : levels) {
+            if (!l.object) continue;
+            if (!path.empty()) path += '.';
+            path += l.key;
+          }
+          repeated = path;
+        }
+        break;
+      }
+      case json::parse_event_t::value:
+        // Parsed, a non-negative integer is unsigned: a signed 0 was written -0.
+        if (parsed.is_number_integer() && !parsed.is_number_unsigned() &&
+            parsed.get<std::int64_t>() == 0)
+          parsed = -0.0;
+        break;
+    }
+    return true;
+  };
+  json obj = json::parse(text, reading, /*allow_exceptions=*/false);
+  if (obj.is_discarded())
+    return ProtocolError{ErrorCode::BadJson, std::string(what) + " is not valid JSON"};
+  if (!obj.is_object())
+    return ProtocolError{ErrorCode::BadJson, std::string(what) + " must be a JSON object"};
+  if (repeated)
+    return bad_field("field \"" + repeated->substr(0, 64) + "\" is given twice in " +
+                     std::string(what));
+  return obj;
 }
 
 std::optional<ProtocolError> check_known_fields(const json& obj,
@@ -174,20 +248,54 @@ std::optional<ProtocolError> read_seeker_settings(const json& obj, SeekerSetting
   return std::nullopt;
 }
 
+// The version is read before anything else: a client of another protocol, whose hello may have
+// other fields, is told unsupported_version rather than what this protocol finds wrong with it.
+// A version that is missing or not the integer kProtocolVersion (2, "1", 1.5, 1.0) is
+// unsupported_version alike: that client does not speak this protocol.
+std::optional<ProtocolError> check_hello_version(const json& obj) {
+  const std::string speaks =
+      "this server speaks protocol version " + std::to_string(kProtocolVersion);
+  const auto it = obj.find("version");
+  if (it == obj.end())
+    return ProtocolError{ErrorCode::UnsupportedVersion, "hello has no \"version\": " + speaks +
+                                                            ", given as the integer " +
+                                                            std::to_string(kProtocolVersion)};
+  int version = 0;
+  if (read_int(obj, "version", version, true, std::numeric_limits<int>::min(),
+               std::numeric_limits<int>::max()) ||
+      version != kProtocolVersion) {
+    return ProtocolError{ErrorCode::UnsupportedVersion, speaks + ", given as the integer " +
+                                                            std::to_string(kProtocolVersion) +
+                                                            ", not " + it->dump().substr(0, 32)};
+  }
+  return std::nullopt;
+}
+
 Parsed<ClientMessage> parse_hello(const json& obj) {
-  Hello h;
-  if (auto e = read_int(obj, "version", h.version, true, 0, std::numeric_limits<int>::max()))
+  if (auto e = check_hello_version(obj)) return *e;
+  if (auto e =
+          check_known_fields(obj, {"type", "version", "role", "room", "token", "resume"}, "hello"))
     return *e;
+  Hello h;
+  h.version = kProtocolVersion;
   std::string role;
   if (auto e = read_string(obj, "role", role, true)) return *e;
   const auto r = parse_role(role);
   if (!r)
-    return bad_field("field \"role\" must be hider, inspector or spectator, not \"" + role + "\"");
+    return bad_field("field \"role\" must be hider, inspector or spectator, not \"" +
+                     role.substr(0, 32) + "\"");
   h.role = *r;
   if (auto e = read_string(obj, "room", h.room, true, 64)) return *e;
   std::string s;
   if (obj.contains("token")) {
-    if (auto e = read_string(obj, "token", s, true)) return *e;
+    if (auto e = read_string(obj, "token", s, true)) {
+      // For an inspector a token that is not a string is a wrong token, and is answered as one:
+      // unauthorized, then closed. For the other roles, which need none, it is a bad field.
+      if (h.role == Role::Inspector)
+        return ProtocolError{ErrorCode::Unauthorized,
+                             "the inspector needs the server's inspector token, a string"};
+      return *e;
+    }
     h.token = s;
   }
   if (obj.contains("resume")) {
@@ -197,7 +305,10 @@ Parsed<ClientMessage> parse_hello(const json& obj) {
   return ClientMessage{std::move(h)};
 }
 
+// A step is never negative: -1 (or -0, 2.5) is not a step of any state, so it is bad_field, and
+// out_of_turn (the server's, once the message is read) is for a step that is not the game's.
 Parsed<ClientMessage> parse_action_input(const json& obj) {
+  if (auto e = check_known_fields(obj, {"type", "step", "action"}, "an action")) return *e;
   ActionInput a;
   if (auto e = read_int(obj, "step", a.step, true, 0, std::numeric_limits<int>::max())) return *e;
   std::string name;
@@ -211,6 +322,7 @@ Parsed<ClientMessage> parse_action_input(const json& obj) {
 }
 
 Parsed<ClientMessage> parse_control(const json& obj) {
+  if (auto e = check_known_fields(obj, {"type", "command"}, "a control")) return *e;
   std::string name;
   if (auto e = read_string(obj, "command", name, true, 16)) return *e;
   for (ControlCommand c : {ControlCommand::Pause, ControlCommand::Resume, ControlCommand::Step}) {
@@ -219,15 +331,18 @@ Parsed<ClientMessage> parse_control(const json& obj) {
   return bad_field("field \"command\" must be pause, resume or step, not \"" + name + "\"");
 }
 
+Parsed<ClientMessage> parse_ping(const json& obj) {
+  if (auto e = check_known_fields(obj, {"type"}, "a ping")) return *e;
+  return ClientMessage{Ping{}};
+}
+
 }  // namespace
 
 Parsed<ClientMessage> parse_client_message(std::string_view text) noexcept {
   try {
-    const json obj = json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (obj.is_discarded())
-      return ProtocolError{ErrorCode::BadJson, "the message is not valid JSON"};
-    if (!obj.is_object())
-      return ProtocolError{ErrorCode::BadJson, "the message must be a JSON object"};
+    const auto parsed = parse_object(text, "the message");
+    if (!parsed) return parsed.error();
+    const json& obj = parsed.value();
     const auto type = obj.find("type");
     if (type == obj.end()) return bad_field("missing field \"type\"");
     if (!type->is_string()) return bad_field("field \"type\" must be a string");
@@ -235,7 +350,7 @@ Parsed<ClientMessage> parse_client_message(std::string_view text) noexcept {
     if (t == "hello") return parse_hello(obj);
     if (t == "action") return parse_action_input(obj);
     if (t == "control") return parse_control(obj);
-    if (t == "ping") return ClientMessage{Ping{}};
+    if (t == "ping") return parse_ping(obj);
     std::string shown = t.substr(0, 64);
     return ProtocolError{
         ErrorCode::UnknownType,
@@ -249,11 +364,9 @@ Parsed<ClientMessage> parse_client_message(std::string_view text) noexcept {
 
 Parsed<RoomRequest> parse_room_request(std::string_view body) noexcept {
   try {
-    const json obj = json::parse(body, nullptr, false);
-    if (obj.is_discarded())
-      return ProtocolError{ErrorCode::BadJson, "the request body is not valid JSON"};
-    if (!obj.is_object())
-      return ProtocolError{ErrorCode::BadJson, "the request body must be a JSON object"};
+    const auto parsed = parse_object(body, "the request body");
+    if (!parsed) return parsed.error();
+    const json& obj = parsed.value();
     if (auto e = check_known_fields(obj,
                                     {"map", "method", "hider", "strategy", "participant",
                                      "step_period_ms", "step_limit", "seed", "show_map", "seeker"},

@@ -61,9 +61,9 @@ TEST(Protocol, BadInputIsAnErrorWithACodeNeverAThrow) {
   EXPECT_EQ(code_of(R"({"kind":"ping"})"), ErrorCode::BadField);
   EXPECT_EQ(code_of(R"({"type":"PING"})"), ErrorCode::UnknownType);
   EXPECT_EQ(code_of(R"({"type":"hello","version":1.5,"role":"hider","room":"A"})"),
-            ErrorCode::BadField);
+            ErrorCode::UnsupportedVersion);
   EXPECT_EQ(code_of(R"({"type":"hello","version":99999999999999999999,"role":"hider","room":"A"})"),
-            ErrorCode::BadField);
+            ErrorCode::UnsupportedVersion);
   EXPECT_EQ(code_of(R"({"type":"hello","version":1,"role":"hider","room":5})"),
             ErrorCode::BadField);
   EXPECT_EQ(code_of(R"({"type":"hello","version":1,"role":"hider","room":"A","token":5})"),
@@ -80,6 +80,167 @@ TEST(Protocol, BadInputIsAnErrorWithACodeNeverAThrow) {
             ErrorCode::BadField);
   const auto p = parse_client_message(R"({"type":"frobnicate"})");
   EXPECT_NE(p.error().message.find("frobnicate"), std::string::npos);
+}
+
+// ---- Strictness (docs/protocol.md): one rule for every message the server reads ----------------
+
+ProtocolError error_of(std::string_view text) {
+  const auto p = parse_client_message(text);
+  EXPECT_FALSE(p.ok()) << text;
+  return p.ok() ? ProtocolError{ErrorCode::Internal, ""} : p.error();
+}
+
+ProtocolError room_error_of(std::string_view body) {
+  const auto p = parse_room_request(body);
+  EXPECT_FALSE(p.ok()) << body;
+  return p.ok() ? ProtocolError{ErrorCode::Internal, ""} : p.error();
+}
+
+bool names(const ProtocolError& e, const std::string& field) {
+  return e.message.find("\"" + field + "\"") != std::string::npos;
+}
+
+TEST(ProtocolStrictness, UnknownFieldsAreRefusedInEveryMessageNamingTheField) {
+  for (const char* text :
+       {R"({"type":"hello","version":1,"role":"hider","room":"A","colour":"red"})",
+        R"({"type":"action","step":0,"action":"N","colour":"red"})",
+        R"({"type":"control","command":"pause","colour":"red"})",
+        R"({"type":"ping","colour":1})"}) {
+    const ProtocolError e = error_of(text);
+    EXPECT_EQ(e.code, ErrorCode::BadField) << text;
+    EXPECT_TRUE(names(e, "colour")) << text << " -> " << e.message;
+  }
+  // An action naming a room is not taken as one for the sender's own room.
+  const ProtocolError e = error_of(R"({"type":"action","step":0,"action":"N","room":"OTHER"})");
+  EXPECT_EQ(e.code, ErrorCode::BadField);
+  EXPECT_EQ(e.message, "unknown field \"room\" in an action");
+  // The same rule in the room request, and inside its "seeker".
+  EXPECT_EQ(room_error_of(R"({"map":"m","colour":"red"})").message,
+            "unknown field \"colour\" in the room request");
+  EXPECT_EQ(room_error_of(R"({"map":"m","seeker":{"colour":1}})").code, ErrorCode::BadField);
+  // Every documented field is still taken.
+  EXPECT_TRUE(
+      parse_client_message(
+          R"({"type":"hello","version":1,"role":"hider","room":"A","token":"t","resume":"r"})")
+          .ok());
+}
+
+TEST(ProtocolStrictness, IntegersAreWrittenAsIntegersAndMinusZeroIsNotZero) {
+  for (const char* step : {"1.0", "1e0", "1.5", "-0", "-0.0", "0.0", "\"1\"", "true", "null"}) {
+    const std::string text =
+        std::string(R"({"type":"action","step":)") + step + R"(,"action":"N"})";
+    const ProtocolError e = error_of(text);
+    EXPECT_EQ(e.code, ErrorCode::BadField) << text;
+    EXPECT_TRUE(names(e, "step")) << text << " -> " << e.message;
+  }
+  // A step is never negative: -1 is a bad field, not a step out of turn.
+  const ProtocolError minus_one = error_of(R"({"type":"action","step":-1,"action":"N"})");
+  EXPECT_EQ(minus_one.code, ErrorCode::BadField);
+  EXPECT_EQ(minus_one.message, "field \"step\" must be between 0 and 2147483647, not -1");
+  const auto zero = parse_client_message(R"({"type":"action","step":0,"action":"N"})");
+  ASSERT_TRUE(zero.ok());
+  EXPECT_EQ(std::get<ActionInput>(zero.value()).step, 0);
+  // The room request's integers, the seed and the seeker's integer settings alike.
+  EXPECT_TRUE(names(room_error_of(R"({"map":"m","step_limit":100.0})"), "step_limit"));
+  EXPECT_TRUE(names(room_error_of(R"({"map":"m","step_period_ms":-0})"), "step_period_ms"));
+  EXPECT_TRUE(names(room_error_of(R"({"map":"m","seed":-0})"), "seed"));
+  EXPECT_TRUE(names(room_error_of(R"({"map":"m","seed":1.0})"), "seed"));
+  EXPECT_TRUE(names(room_error_of(R"({"map":"m","seeker":{"cdp_radius":-0}})"), "cdp_radius"));
+  EXPECT_TRUE(names(room_error_of(R"({"map":"m","seeker":{"horizon":5.0}})"), "horizon"));
+  const auto zeros = parse_room_request(R"({"map":"m","step_period_ms":0,"seed":0})");
+  ASSERT_TRUE(zeros.ok()) << zeros.error().message;
+  EXPECT_EQ(zeros.value().step_period_ms, 0);
+  EXPECT_EQ(zeros.value().seed, 0u);
+  // A number field takes -0 as the number it is.
+  const auto lambda = parse_room_request(R"({"map":"m","seeker":{"lambda_cdp":-0}})");
+  ASSERT_TRUE(lambda.ok()) << lambda.error().message;
+  SeekerConfig config;
+  apply_seeker_settings(lambda.value().seeker, config);
+  EXPECT_EQ(config.rhp.lambda_cdp, 0.0);
+}
+
+TEST(ProtocolStrictness, AKeyGivenTwiceIsRefusedNamingIt) {
+  ProtocolError e = error_of(R"({"type":"action","step":1,"step":2,"action":"N"})");
+  EXPECT_EQ(e.code, ErrorCode::BadField);
+  EXPECT_EQ(e.message, "field \"step\" is given twice in the message");
+  e = error_of(R"({"type":"ping","type":"hello","version":1,"role":"hider","room":"A"})");
+  EXPECT_EQ(e.code, ErrorCode::BadField);
+  EXPECT_TRUE(names(e, "type")) << e.message;
+  // Twice with the same value is refused too: the rule is about the text, not the values.
+  EXPECT_EQ(error_of(R"({"type":"ping","type":"ping"})").code, ErrorCode::BadField);
+  // Before the version is looked at: the hello is not one reading.
+  EXPECT_EQ(error_of(R"({"type":"hello","version":1,"version":2,"role":"hider","room":"A"})").code,
+            ErrorCode::BadField);
+  e = room_error_of(R"({"map":"a","map":"b"})");
+  EXPECT_EQ(e.code, ErrorCode::BadField);
+  EXPECT_EQ(e.message, "field \"map\" is given twice in the request body");
+  // Inside "seeker", named by its path; a key after a nested object is still checked against
+  // its own object's keys, and the same key in two objects is no repeat.
+  EXPECT_TRUE(
+      names(room_error_of(R"({"map":"m","seeker":{"horizon":3,"horizon":4}})"), "seeker.horizon"));
+  EXPECT_TRUE(names(room_error_of(R"({"seeker":{"horizon":3},"map":"m","seeker":{}})"), "seeker"));
+  EXPECT_TRUE(parse_room_request(R"({"map":"m","seeker":{"horizon":3},"step_limit":5})").ok());
+}
+
+TEST(ProtocolStrictness, AHelloVersionThatIsMissingOrNotTheIntegerOneIsUnsupported) {
+  for (const char* version : {"", R"("version":"1",)", R"("version":1.5,)", R"("version":1.0,)",
+                              R"("version":-0,)", R"("version":2,)", R"("version":0,)",
+                              R"("version":-1,)", R"("version":null,)", R"("version":[1],)"}) {
+    const std::string text =
+        std::string(R"({"type":"hello",)") + version + R"("role":"hider","room":"A"})";
+    EXPECT_EQ(error_of(text).code, ErrorCode::UnsupportedVersion) << text;
+  }
+  // The version is read first: another protocol's hello, with fields this one does not know or
+  // does not take, is told its version is not spoken here.
+  EXPECT_EQ(error_of(R"({"type":"hello","version":2,"role":"king","features":[]})").code,
+            ErrorCode::UnsupportedVersion);
+  EXPECT_EQ(error_of(R"({"type":"hello","version":1,"role":"king","room":"A"})").code,
+            ErrorCode::BadField);
+  EXPECT_NE(error_of(R"({"type":"hello","version":"1","role":"hider","room":"A"})")
+                .message.find("version 1"),
+            std::string::npos);
+}
+
+TEST(ProtocolStrictness, AnInspectorTokenThatIsNotAStringIsUnauthorized) {
+  for (const char* token : {"5", "null", "true", "[]", "{}"}) {
+    const std::string inspector =
+        std::string(R"({"type":"hello","version":1,"role":"inspector","room":"A","token":)") +
+        token + "}";
+    EXPECT_EQ(error_of(inspector).code, ErrorCode::Unauthorized) << inspector;
+    // A hider or a spectator needs no token: the wrong kind of one is a bad field.
+    for (const char* role : {"hider", "spectator"}) {
+      const std::string other = std::string(R"({"type":"hello","version":1,"role":")") + role +
+                                R"(","room":"A","token":)" + token + "}";
+      EXPECT_EQ(error_of(other).code, ErrorCode::BadField) << other;
+    }
+  }
+}
+
+TEST(ProtocolStrictness, OnlyAWrongVersionAndAnUnauthorizedInspectorCloseTheConnection) {
+  for (int i = 0; i <= static_cast<int>(ErrorCode::ServerBusy); ++i) {
+    const auto c = static_cast<ErrorCode>(i);
+    EXPECT_EQ(error_closes_connection(c),
+              c == ErrorCode::UnsupportedVersion || c == ErrorCode::Unauthorized)
+        << error_code_name(c);
+  }
+}
+
+TEST(ProtocolStrictness, InvalidUtf8IsNotJson) {
+  // Over the WebSocket Beast closes such a text frame (1007) before the parser sees it; the
+  // parsers themselves, and so the REST body, refuse it as bad_json.
+  EXPECT_EQ(
+      error_of("{\"type\":\"hello\",\"version\":1,\"role\":\"hider\",\"room\":\"\xff\"}").code,
+      ErrorCode::BadJson);
+  EXPECT_EQ(room_error_of("{\"map\":\"\xc3\x28\"}").code, ErrorCode::BadJson);
+}
+
+TEST(ProtocolStrictness, AWelcomeWithoutAStrategyHasNoYourStrategyField) {
+  WelcomeMessage w;
+  w.role = Role::Hider;
+  w.status = "waiting";
+  EXPECT_FALSE(to_json(w).contains("your_strategy"));  // absent: not null, not ""
+  w.your_strategy = "behind-desk";
+  EXPECT_EQ(to_json(w).at("your_strategy"), "behind-desk");
 }
 
 TEST(Protocol, RoomRequestDefaultsAndChecks) {

@@ -71,6 +71,10 @@ enum class ErrorCode {
   ServerBusy,  // "server_busy": HTTP only: the server has as many connections open as it takes
 };
 std::string_view error_code_name(ErrorCode c);
+// The errors after which the server closes the WebSocket (close code 1008, policy): the client
+// does not speak this protocol (unsupported_version) or failed the inspector's token
+// (unauthorized). After every other error the connection carries on.
+bool error_closes_connection(ErrorCode c);
 
 struct ProtocolError {
   ErrorCode code = ErrorCode::BadJson;
@@ -124,6 +128,12 @@ struct Ping {};
 
 using ClientMessage = std::variant<Hello, ActionInput, Control, Ping>;
 
+// Strict, as is parse_room_request (docs/protocol.md, "Strictness"): the text must be one JSON
+// object with no key given twice (bad_json, bad_field); an unknown field is bad_field naming it;
+// an integer field takes an integer written as one (1.0, 1e0 and -0 are bad_field). A hello's
+// version is read first: missing, not an integer or not kProtocolVersion is unsupported_version;
+// an inspector's token that is not a string is unauthorized. A parsed Hello's version is
+// kProtocolVersion.
 Parsed<ClientMessage> parse_client_message(std::string_view text) noexcept;
 
 // The client's messages as a client sends them (the desktop client, the tests);
@@ -175,7 +185,8 @@ struct RoomRequest {
 inline constexpr int kMaxStepPeriodMs = 60'000;
 inline constexpr int kMaxStepLimit = 10'000;
 
-// Parses and checks the fields (not whether the map or the strategy exist: the server does that).
+// Parses and checks the fields (not whether the map or the strategy exist: the server does that),
+// by the rules of parse_client_message: no key twice, no unknown field, integers as integers.
 Parsed<RoomRequest> parse_room_request(std::string_view body) noexcept;
 
 // ---- the REST answers (GET /api/maps, POST /api/rooms, GET /api/rooms) -----------------------
