@@ -229,12 +229,11 @@ TEST(WebsocketSession, ActionsWithUnknownOrRepeatedFieldsOrBadStepsAreRefusedNot
   const json state = hider.read();
   EXPECT_EQ(state.at("type"), "state") << state.dump();
   EXPECT_EQ(state.at("step"), 1);
-  // Nothing happened in the other room: it still waits for its hider.
+  // Nothing happened in the other room: it still waits for its hider. (This room's listing is
+  // updated after its broadcast, so the state above, not the listing, shows its step.)
   for (const json& r : server.server().state().rooms_json()) {
     if (r.at("code") == other_code) {
       EXPECT_EQ(r.at("status"), "waiting") << r.dump();
-    } else {
-      EXPECT_EQ(r.at("step"), 1) << r.dump();
     }
   }
 }
