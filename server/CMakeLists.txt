@@ -8,6 +8,7 @@ add_library(cdp_server
   src/room.cpp
   src/room_messages.cpp
   src/step_pacing.cpp
+  src/rate_limits.cpp
   src/websocket_session.cpp
   src/http_session.cpp
   src/listener.cpp

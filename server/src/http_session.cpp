@@ -139,8 +139,7 @@ bool expected_end(beast::error_code ec) {
 // reset, which can make the client lose the answer before it reads it.
 class BusyRefusal : public std::enable_shared_from_this<BusyRefusal> {
  public:
-  BusyRefusal(net::ip::tcp::socket&& socket, std::size_t max_connections)
-      : stream_(std::move(socket)) {
+  BusyRefusal(net::ip::tcp::socket&& socket, std::string message) : stream_(std::move(socket)) {
     res_.result(http::status::service_unavailable);
     res_.version(11);
     res_.set(http::field::server, "cdp-server");
@@ -148,10 +147,7 @@ class BusyRefusal : public std::enable_shared_from_this<BusyRefusal> {
     res_.set(http::field::cache_control, "no-store");
     res_.set(http::field::retry_after, "1");
     res_.keep_alive(false);
-    res_.body() = error_message(ErrorCode::ServerBusy,
-                                "the server has " + std::to_string(max_connections) +
-                                    " connections open, as many as it takes; try again shortly")
-                      .dump();
+    res_.body() = error_message(ErrorCode::ServerBusy, std::move(message)).dump();
     res_.prepare_payload();
   }
 
@@ -183,8 +179,8 @@ class BusyRefusal : public std::enable_shared_from_this<BusyRefusal> {
 
 }  // namespace
 
-void refuse_busy(net::ip::tcp::socket&& socket, std::size_t max_connections) {
-  std::make_shared<BusyRefusal>(std::move(socket), max_connections)->run();
+void refuse_busy(net::ip::tcp::socket&& socket, std::string message) {
+  std::make_shared<BusyRefusal>(std::move(socket), std::move(message))->run();
 }
 
 std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_view target) {
@@ -244,6 +240,14 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
     }
     if (!expected_end(ec)) spdlog::info("http: read: {}", ec.message());
     return;
+  }
+  // Every request, a WebSocket upgrade too, draws on the address's bucket.
+  if (!slot_.take_request()) {
+    auto res =
+        error_response(parser_->get(), http::status::too_many_requests, ErrorCode::RateLimited,
+                       "too many requests from your address; try again in a second");
+    res.set(http::field::retry_after, "1");
+    return send(std::move(res));
   }
   if (websocket::is_upgrade(parser_->get())) {
     auto req = parser_->release();

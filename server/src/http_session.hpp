@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "connection_slot.hpp"
@@ -31,10 +32,11 @@ class ServerState;
 std::optional<std::filesystem::path> resolve_static_path(const std::filesystem::path& root,
                                                          std::string_view target);
 
-// Answers a connection the server has no room for (Limits::max_connections are open): 503 with
-// the error body "server_busy", written at once without reading the request, then closes it. It
-// holds no ConnectionSlot, and its descriptor for a few seconds at most.
-void refuse_busy(boost::asio::ip::tcp::socket&& socket, std::size_t max_connections);
+// Answers a connection the server has no room for (Limits::max_connections are open, or as many
+// as one address may): 503 with the error body "server_busy" and `message`, written at once
+// without reading the request, then closes it. It holds no ConnectionSlot, and its descriptor
+// for a few seconds at most.
+void refuse_busy(boost::asio::ip::tcp::socket&& socket, std::string message);
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:

@@ -86,18 +86,20 @@ void Listener::on_accept(beast::error_code ec, tcp::socket socket) {
   // again: the next failure starts a stretch of its own, tried again soon, not after the longest
   // wait the last stretch reached.
   retry_delay_ = 0ms;
-  if (auto slot = state_->open_connection()) {
-    std::make_shared<HttpSession>(std::move(socket), state_, std::move(*slot))->run();
+  beast::error_code peer_ec;
+  const auto peer = socket.remote_endpoint(peer_ec);  // fails only for a peer gone already
+  auto slot = state_->open_connection(peer_ec ? net::ip::address() : peer.address());
+  if (slot) {
+    std::make_shared<HttpSession>(std::move(socket), state_, std::move(slot.value()))->run();
   } else {
-    const std::size_t max = state_->limits().max_connections;
     if (const auto line = refusal_lines_.event(now)) {
       if (line->count == 1)
-        spdlog::warn("connections: {} open, the limit; refusing more with 503", max);
+        spdlog::warn("connections: refusing with 503: {}", slot.error().message);
       else
-        spdlog::warn("connections: {} open, the limit; refused {} in the last {:.1f} s", max,
-                     line->count, seconds(line->since_last));
+        spdlog::warn("connections: refused {} with 503 in the last {:.1f} s; the latest: {}",
+                     line->count, seconds(line->since_last), slot.error().message);
     }
-    refuse_busy(std::move(socket), max);
+    refuse_busy(std::move(socket), slot.error().message);
   }
   if (acceptor_.is_open()) do_accept();
 }

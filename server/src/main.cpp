@@ -66,6 +66,16 @@ int main(int argc, char** argv) {
                  "Connections open at once (HTTP and WebSocket); one more is answered 503")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}))
       ->capture_default_str();
+  app.add_option("--max-connections-per-address", config.limits.per_address.max_connections,
+                 "Connections open at once from one address; one more is answered 503")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}))
+      ->capture_default_str();
+  double requests_per_address = config.limits.per_address.requests_per_second;
+  app.add_option("--requests-per-address", requests_per_address,
+                 "HTTP requests and WebSocket messages a second from one address, in bursts of "
+                 "twice as many; over it: 429 or rate_limited")
+      ->check(CLI::Range(1.0, 1e9))
+      ->capture_default_str();
   app.add_option("--max-rooms", config.limits.max_rooms,
                  "Rooms held at once; one more is refused 503")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100'000}))
@@ -101,6 +111,8 @@ int main(int argc, char** argv) {
   config.limits.resume_window = std::chrono::seconds(resume_seconds);
   config.limits.ended_room_retention = std::chrono::seconds(keep_ended_seconds);
   config.limits.waiting_room_expiry = std::chrono::seconds(waiting_room_seconds);
+  config.limits.per_address.requests_per_second = requests_per_address;
+  config.limits.per_address.burst = 2 * requests_per_address;
   config.maps_dir = maps;
   config.db = db;
   // Each connection holds a file descriptor, and so do the listener, the session log and a few

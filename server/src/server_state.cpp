@@ -270,12 +270,24 @@ std::shared_ptr<Room> ServerState::find_room(const std::string& code) const {
   return it == rooms_.end() ? nullptr : it->second;
 }
 
-std::optional<ConnectionSlot> ServerState::open_connection() {
+Parsed<ConnectionSlot> ServerState::open_connection(const boost::asio::ip::address& address) {
   std::size_t open = connections_->load();
   do {
-    if (open >= config_.limits.max_connections) return std::nullopt;
+    if (open >= config_.limits.max_connections) {
+      return ProtocolError{ErrorCode::ServerBusy,
+                           "the server has " + std::to_string(config_.limits.max_connections) +
+                               " connections open, as many as it takes; try again shortly"};
+    }
   } while (!connections_->compare_exchange_weak(open, open + 1));
-  return ConnectionSlot(connections_);
+  auto per_address = addresses_.open(address);
+  if (!per_address) {
+    connections_->fetch_sub(1);
+    return ProtocolError{ErrorCode::ServerBusy,
+                         "your address has " +
+                             std::to_string(config_.limits.per_address.max_connections) +
+                             " connections open, as many as one address may; close one"};
+  }
+  return ConnectionSlot(connections_, std::move(*per_address));
 }
 
 }  // namespace cdp::server

@@ -60,6 +60,12 @@ struct Limits {
   // Connections open at once (HTTP and WebSocket); one more is answered 503 "server_busy" and
   // closed. Sized for a lab: a few rooms, their spectators and inspectors, and the lobby's pages.
   std::size_t max_connections = 512;
+  // What one address may open and ask (rate_limits.hpp): connections at once, and a bucket of
+  // HTTP requests and WebSocket messages together, shared by all its connections and kept while
+  // it refills, so that a client that reconnects gets no fresh burst. Over them: 503 server_busy
+  // for a connection, 429 or `rate_limited` for a request. Sized for a lab where a few people
+  // may share one address behind a router.
+  AddressLimits per_address;
   // After a failed accept (most often out of file descriptors, which stays so until a connection
   // closes) the listener waits before it tries again: the first wait, doubled on every failure in
   // a row up to the longest. And it logs accept errors (and refusals at the cap) at most once per
@@ -111,8 +117,9 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   Parsed<std::shared_ptr<Room>> create_room(const RoomRequest& request);
   std::shared_ptr<Room> find_room(const std::string& code) const;
 
-  // A slot for a new connection, or nullopt when limits().max_connections are open already.
-  std::optional<ConnectionSlot> open_connection();
+  // A slot for a new connection from `address`, or ServerBusy saying why not: limits()
+  // .max_connections are open already, or per_address.max_connections from that address.
+  Parsed<ConnectionSlot> open_connection(const boost::asio::ip::address& address);
   std::size_t open_connections() const { return connections_->load(); }
 
   StepStats& stats() { return *stats_; }
@@ -152,6 +159,7 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   std::mt19937_64 code_rng_;
   std::shared_ptr<std::atomic<std::size_t>> connections_ =
       std::make_shared<std::atomic<std::size_t>>(0);
+  AddressBook addresses_{config_.limits.per_address};
 };
 
 }  // namespace cdp::server

@@ -41,8 +41,9 @@ WebsocketSession::WebsocketSession(net::ip::tcp::socket&& socket,
   beast::error_code ec;
   const auto ep = beast::get_lowest_layer(ws_).socket().remote_endpoint(ec);
   peer_ = ec ? std::string("?") : ep.address().to_string() + ":" + std::to_string(ep.port());
-  tokens_ = state_->limits().burst;
-  refilled_ = window_start_ = std::chrono::steady_clock::now();
+  const Limits& limits = state_->limits();
+  window_start_ = RateClock::now();
+  bucket_ = TokenBucket(limits.messages_per_second, limits.burst, window_start_);
 }
 
 void WebsocketSession::run(http::request<http::string_body> request) {
@@ -101,15 +102,10 @@ void WebsocketSession::on_read(beast::error_code ec, std::size_t) {
 
 bool WebsocketSession::admit() {
   const Limits& limits = state_->limits();
-  const auto now = std::chrono::steady_clock::now();
-  tokens_ =
-      std::min(limits.burst, tokens_ + limits.messages_per_second *
-                                           std::chrono::duration<double>(now - refilled_).count());
-  refilled_ = now;
-  if (tokens_ >= 1.0) {
-    tokens_ -= 1.0;
-    return true;
-  }
+  const auto now = RateClock::now();
+  // The connection's own bucket first: a message it refuses costs its address nothing.
+  const bool own = bucket_.take(now);
+  if (own && slot_.take_request(now)) return true;
   if (now - window_start_ > limits.drop_window) {
     window_start_ = now;
     window_drops_ = 0;
@@ -123,9 +119,15 @@ bool WebsocketSession::admit() {
     }
     return false;
   }
-  refuse(ErrorCode::RateLimited, "more than " +
-                                     std::to_string(static_cast<int>(limits.messages_per_second)) +
-                                     " messages a second: this message was dropped");
+  if (!own) {
+    refuse(ErrorCode::RateLimited,
+           "more than " + std::to_string(static_cast<int>(limits.messages_per_second)) +
+               " messages a second: this message was dropped");
+  } else {
+    refuse(ErrorCode::RateLimited,
+           "more than " + std::to_string(static_cast<int>(limits.per_address.requests_per_second)) +
+               " requests a second from your address: this message was dropped");
+  }
   return false;
 }
 

@@ -74,9 +74,9 @@ class WebsocketSession : public std::enable_shared_from_this<WebsocketSession> {
   std::string peer_;
   ConnectionSlot slot_;
 
-  // The token bucket, and the drops in the current window.
-  double tokens_ = 0;
-  std::chrono::steady_clock::time_point refilled_;
+  // The connection's token bucket (its address's is the slot's), and the drops in the current
+  // window.
+  TokenBucket bucket_{0, 0, {}};
   std::chrono::steady_clock::time_point window_start_;
   int window_drops_ = 0;
 };

@@ -346,13 +346,27 @@ TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
   EXPECT_EQ(SessionLog(s.dir.path() / "sessions.sqlite").sessions().size(), 1u);
 }
 
+// A slot from the state, or none when it refuses (and then why, in `refusal`).
+std::optional<ConnectionSlot> open_from(ServerState& state, const std::string& address,
+                                        std::string* refusal = nullptr) {
+  auto slot = state.open_connection(net::ip::make_address(address));
+  if (!slot) {
+    EXPECT_EQ(slot.error().code, ErrorCode::ServerBusy);
+    if (refusal) *refusal = slot.error().message;
+    return std::nullopt;
+  }
+  return std::move(slot.value());
+}
+
 TEST(ServerState, ConnectionSlotsCountUpToTheLimitAndFreeTheirPlaceWhenTheyGo) {
   StateInDir s([](ServerConfig& c) { c.limits.max_connections = 2; });
-  auto a = s.state->open_connection();
-  auto b = s.state->open_connection();
+  auto a = open_from(*s.state, "10.0.0.1");
+  auto b = open_from(*s.state, "10.0.0.2");
   ASSERT_TRUE(a && b);
   EXPECT_EQ(s.state->open_connections(), 2u);
-  EXPECT_FALSE(s.state->open_connection());    // at the limit
+  std::string why;
+  EXPECT_FALSE(open_from(*s.state, "10.0.0.3", &why));  // at the limit
+  EXPECT_NE(why.find("the server has 2 connections open"), std::string::npos) << why;
   EXPECT_EQ(s.state->open_connections(), 2u);  // and a refusal counts nothing
   // Handed on, as an HTTP session hands its slot to the WebSocket it upgrades to: still one.
   std::optional<ConnectionSlot> moved(std::move(*a));
@@ -360,13 +374,28 @@ TEST(ServerState, ConnectionSlotsCountUpToTheLimitAndFreeTheirPlaceWhenTheyGo) {
   EXPECT_EQ(s.state->open_connections(), 2u);
   moved.reset();
   EXPECT_EQ(s.state->open_connections(), 1u);
-  auto c = s.state->open_connection();
+  auto c = open_from(*s.state, "10.0.0.1");
   ASSERT_TRUE(c);
   *b = std::move(*c);  // the slot assigned over goes, the one moved in stays
   EXPECT_EQ(s.state->open_connections(), 1u);
   // A slot that outlives the state frees nothing that is gone.
   s.state.reset();
   b.reset();
+}
+
+TEST(ServerState, OneAddressOpensNoMoreThanItsShareAndTheOthersAreNotHeldUp) {
+  StateInDir s([](ServerConfig& c) { c.limits.per_address.max_connections = 2; });
+  auto a = open_from(*s.state, "10.0.0.1");
+  auto b = open_from(*s.state, "10.0.0.1");
+  ASSERT_TRUE(a && b);
+  std::string why;
+  EXPECT_FALSE(open_from(*s.state, "10.0.0.1", &why));
+  EXPECT_NE(why.find("your address has 2 connections open"), std::string::npos) << why;
+  EXPECT_EQ(s.state->open_connections(), 2u);  // the refusal gave its server-wide place back
+  EXPECT_TRUE(open_from(*s.state, "10.0.0.2"));
+  EXPECT_TRUE(open_from(*s.state, "::1"));
+  a.reset();
+  EXPECT_TRUE(open_from(*s.state, "10.0.0.1"));  // a place of its own again
 }
 
 }  // namespace

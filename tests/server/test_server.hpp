@@ -71,6 +71,10 @@ class TestServer {
     Limits l;
     l.messages_per_second = 10000;
     l.burst = 10000;
+    // Every test client is on 127.0.0.1: one address.
+    l.per_address.max_connections = 100'000;
+    l.per_address.requests_per_second = 1e6;
+    l.per_address.burst = 1e6;
     return l;
   }
   explicit TestServer(Limits limits = fast_limits(), SeekerConfig seeker = {}) {
