@@ -1,12 +1,11 @@
 # One test file per engine source, each added with one line (see cdp_test below).
 include(GoogleTest)
 
-# The tests compile at -O1 in a release build: their run time is spent in the libraries they test,
-# which keep -O3, and -O3 on the hundred test files was half of a release build's compile time.
-# (The sanitizer build compiles everything at -O1 already.)
-if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  add_compile_options(-O1)
-endif()
+# The test files compile at -O0 in every build: their run time is spent in the libraries they
+# test, which keep their optimisation (-O3, or -O1 under the sanitizers), while optimising the
+# test files themselves (GoogleTest's and Beast's templates, instantiated in each) was half of a
+# build's compile time: a server test takes 27 s at -O0 against 63 s at -O1 under the sanitizers.
+add_compile_options(-O0)
 
 function(cdp_test name)
   add_executable(${name} engine/${name}.cpp)

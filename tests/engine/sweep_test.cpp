@@ -247,7 +247,10 @@ TEST(SweepAxes, BadValuesNameTheAxisAndTheValue) {
   for (const auto& [axis, value] : bad) {
     SCOPED_TRACE(axis + "=" + value);
     SweepSettings s = paper_base();
-    const std::string m = invalid_argument_of([&] { apply_axis(s, axis, value); });
+    // Named copies: a lambda may not capture structured bindings in C++20 (clang refuses).
+    const std::string& a = axis;
+    const std::string& v = value;
+    const std::string m = invalid_argument_of([&] { apply_axis(s, a, v); });
     EXPECT_NE(m.find(axis), std::string::npos) << m;
     EXPECT_NE(m.find("'" + value + "'"), std::string::npos) << m;
   }

@@ -27,14 +27,13 @@ void TimingsPanel::draw(Frame& frame, const PanelPlace& place) {
     ImGui::End();
     return;
   }
-  double worst = 0, total = 0;
+  double worst = 0;
   int planned = 0, overruns = 0;
   std::map<std::string, int> modes;
   std::vector<double> plan_ms;
   for (const StepHistory& h : s.history) {
     if (h.step == 0) continue;  // the start: nothing decided yet
     worst = std::max(worst, h.planning_ms);
-    total += h.planning_ms;
     ++modes[h.mode];
     overruns += h.overrun ? 1 : 0;
     if (h.mode == "plan") {

@@ -82,7 +82,11 @@ FieldOfView view_under(const Rules& rules, const FieldOfView& map_view);
 // cells (the match) or on node numbers (the planner's inner loops): the one catch rule for both.
 template <typename Place>
 constexpr bool is_catch(CatchRule rule, Place s0, Place s1, Place h0, Place h1) {
-  return (s1 == h1) | ((rule == CatchRule::SameCellOrSwap) & (s1 == h0) & (h1 == s0));
+  // Bitwise on ints, on purpose: no branch in the planner's inner loops.
+  const int same_cell = s1 == h1;
+  const int swap_rule = rule == CatchRule::SameCellOrSwap;
+  const int swapped = static_cast<int>(s1 == h0) & static_cast<int>(h1 == s0);
+  return (same_cell | (swap_rule & swapped)) != 0;
 }
 
 // Does a hider that sees the seeker (or still stands in the cone where it last saw it) evade,
