@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
@@ -201,6 +202,74 @@ TEST(RosMapImage, MissingOrUnreadableImagesAreNamed) {
   EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(f); }), "folder.pgm' is not a file"));
   EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(dir.path() / "absent.yaml"); }),
                        "cannot open the file"));
+}
+
+TEST(RosMapImage, AGiantSizeInTheHeaderIsRefusedBeforeDecoding) {
+  TempDir dir;
+  // 100000 x 100000 8-bit pixels would be 10 GB: refused from the header, with no pixel read.
+  dir.write("big.pgm", "P5\n# a comment\n100000 100000\n255\n\x01\x02");
+  const fs::path y = dir.write("big.yaml", yaml_text("big.pgm"));
+  EXPECT_EQ(error_of([&] { load_ros_occupancy(y); }),
+            y.string() + ":1:8: image '" + (dir.path() / "big.pgm").string() +
+                "' is too large: 100000 x 100000 pixels, more than the 67108864 the importer "
+                "reads");
+  // A PNG's IHDR claims 2^32 - 1 pixels a side: the product must not overflow on the way.
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += std::string("\0\0\0\x0dIHDR\xff\xff\xff\xff\xff\xff\xff\xff\x08\0\0\0\0", 21);
+  dir.write("big.png", png);
+  EXPECT_TRUE(
+      contains(error_of([&] { load_ros_occupancy(dir.write("p.yaml", yaml_text("big.png"))); }),
+               "is too large: 4294967295 x 4294967295 pixels"));
+  // The limit can be lowered for a caller that reads untrusted images in memory.
+  const RosMapInfo info = read_ros_map_info(y);
+  const std::string ten = "P5\n10 10\n255\n" + std::string(100, '\xfe');
+  EXPECT_TRUE(contains(error_of([&] { decode_ros_occupancy(info, ten, 99); }),
+                       "is too large: 10 x 10 pixels, more than the 99"));
+  EXPECT_EQ(decode_ros_occupancy(info, ten, 100).data.size(), 100u);
+}
+
+TEST(RosMapImage, OnlyPgmAndPngImagesAreRead) {
+  TempDir dir;
+  // OpenCV decodes BMP (and JPEG, TIFF, ...) too, but the importer reads the size of PGM and PNG
+  // headers only, so it takes no format whose header it cannot check.
+  cv::Mat img(2, 2, CV_8UC1, cv::Scalar(254));
+  ASSERT_TRUE(cv::imwrite((dir.path() / "m.bmp").string(), img));
+  EXPECT_TRUE(
+      contains(error_of([&] { load_ros_occupancy(dir.write("b.yaml", yaml_text("m.bmp"))); }),
+               "m.bmp' cannot be read (not a PGM or PNG image)"));
+  // A header cut short, and a PGM without its pixels.
+  dir.write("cut.pgm", "P5\n10");
+  EXPECT_TRUE(
+      contains(error_of([&] { load_ros_occupancy(dir.write("c.yaml", yaml_text("cut.pgm"))); }),
+               "cut.pgm' cannot be read (not a PGM or PNG image)"));
+  dir.write("empty.pgm", "P5\n10 10\n255\n");
+  EXPECT_TRUE(
+      contains(error_of([&] { load_ros_occupancy(dir.write("e.yaml", yaml_text("empty.pgm"))); }),
+               "empty.pgm' cannot be read (a broken PGM or PNG image)"));
+}
+
+TEST(RosMapImage, AnImageInMemoryReadsAndImportsLikeItsFile) {
+  TempDir dir;
+  std::vector<std::uint8_t> pixels;
+  for (int r = 0; r < 30; ++r) {
+    for (int c = 0; c < 40; ++c) {
+      const bool wall = r == 0 || r == 29 || c == 0 || c == 39 || (c == 20 && r < 20);
+      pixels.push_back(wall ? 0 : 254);
+    }
+  }
+  const fs::path pgm = write_pgm(dir, "room.pgm", 40, 30, pixels);
+  const fs::path y = dir.write("room.yaml", yaml_text("room.pgm"));
+  std::ifstream in(pgm, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const RosOccupancy from_file = load_ros_occupancy(y);
+  const RosOccupancy in_memory = decode_ros_occupancy(read_ros_map_info(y), bytes);
+  EXPECT_EQ(in_memory.width, 40);
+  EXPECT_EQ(in_memory.height, 30);
+  EXPECT_EQ(in_memory.data, from_file.data);
+  RosImportOptions o;
+  o.cell_m = 0.15;
+  o.spot_count = 3;
+  EXPECT_EQ(import_ros_occupancy(in_memory, o).yaml, import_ros_map(y, o).yaml);
 }
 
 // ---------------------------------------------------------------------------------------------

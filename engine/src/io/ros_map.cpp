@@ -8,8 +8,10 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cdp/io/map_file.hpp"
@@ -83,6 +85,8 @@ class InfoReader {
     const YAML::Node image = required("image");
     if (!image.IsScalar() || image.Scalar().empty())
       fail_at(yaml_, image, "image must name the map's image file");
+    info.image_line = image.Mark().line + 1;
+    info.image_column = image.Mark().column + 1;
     // Relative to the yaml's folder, as map_server resolves it (not to the working directory).
     const std::filesystem::path image_path(image.Scalar());
     info.image = image_path.is_absolute() ? image_path : yaml_.parent_path() / image_path;
@@ -175,32 +179,57 @@ std::string read_text(const std::filesystem::path& file) {
   return buf.str();
 }
 
-// The largest value a sample of the image can take. OpenCV returns a PGM's samples as stored,
-// whatever its header's maxval, while map_server (ImageMagick) scales them by it; so for Netpbm
-// files the header is read here (magic, width, height, maxval, '#' comments between them).
-int sample_max(const std::filesystem::path& image, int depth) {
-  const int by_depth = depth == CV_16U ? 65535 : 255;
-  std::ifstream in(image, std::ios::binary);
-  char p = 0, kind = 0;
-  if (!in.get(p) || !in.get(kind) || p != 'P' || kind < '1' || kind > '6') return by_depth;
-  if (kind == '1' || kind == '4') return 1;  // bitmaps
-  std::array<long, 3> fields{};
-  for (long& f : fields) {
-    int ch = in.get();
+// What an image's header says, read before OpenCV decodes it: its size, so that a header
+// naming a giant image is refused before anything is allocated for it, and a Netpbm image's
+// maxval. OpenCV returns a PGM's samples as stored, whatever its header's maxval, while map_server
+// (ImageMagick) scales them by it.
+struct ImageHeader {
+  long long width = 0;
+  long long height = 0;
+  int maxval = 0;  // Netpbm: the largest sample (1 for bitmaps); 0: by the samples' depth
+};
+
+// A Netpbm header (P1 to P6: magic, width, height, maxval, '#' comments between them), or a PNG's
+// IHDR; none for anything else, or a header cut short.
+std::optional<ImageHeader> read_image_header(std::string_view bytes) {
+  static constexpr std::string_view kPng = "\x89PNG\r\n\x1a\n";
+  if (bytes.substr(0, kPng.size()) == kPng) {
+    // The signature, then the IHDR chunk: length (4 bytes), "IHDR", width and height (4 bytes
+    // each, big-endian).
+    if (bytes.size() < 24 || bytes.substr(12, 4) != "IHDR") return std::nullopt;
+    const auto be32 = [&](std::size_t at) {
+      long long v = 0;
+      for (std::size_t k = 0; k < 4; ++k) v = v * 256 + static_cast<unsigned char>(bytes[at + k]);
+      return v;
+    };
+    return ImageHeader{be32(16), be32(20), 0};
+  }
+  if (bytes.size() < 2 || bytes[0] != 'P' || bytes[1] < '1' || bytes[1] > '6') return std::nullopt;
+  const char kind = bytes[1];
+  const bool bitmap = kind == '1' || kind == '4';
+  std::array<long long, 3> fields{};
+  std::size_t at = 2;
+  const auto next = [&]() -> int {
+    return at < bytes.size() ? static_cast<unsigned char>(bytes[at++]) : EOF;
+  };
+  for (std::size_t k = 0; k < (bitmap ? 2u : 3u); ++k) {
+    int ch = next();
     for (;;) {
-      while (ch != EOF && std::isspace(ch)) ch = in.get();
+      while (ch != EOF && std::isspace(ch)) ch = next();
       if (ch != '#') break;
-      while (ch != EOF && ch != '\n' && ch != '\r') ch = in.get();
+      while (ch != EOF && ch != '\n' && ch != '\r') ch = next();
     }
-    if (ch == EOF || !std::isdigit(ch))
-      return by_depth;  // not a header we understand: OpenCV's reading stands
-    f = 0;
+    if (ch == EOF || !std::isdigit(ch)) return std::nullopt;
+    long long& f = fields[k];
     while (ch != EOF && std::isdigit(ch)) {
-      f = f * 10 + (ch - '0');
-      ch = in.get();
+      f = std::min(f * 10 + (ch - '0'), 1LL << 40);  // larger is refused anyway
+      ch = next();
     }
   }
-  return fields[2] > 0 && fields[2] <= 65535 ? static_cast<int>(fields[2]) : by_depth;
+  const int maxval = bitmap                                ? 1
+                     : fields[2] > 0 && fields[2] <= 65535 ? static_cast<int>(fields[2])
+                                                           : 0;
+  return ImageHeader{fields[0], fields[1], maxval};
 }
 
 // One pixel as nav2_map_server's loadMapFromFile turns it into an occupancy value. `sum` is the
@@ -256,34 +285,53 @@ RosMapInfo read_ros_map_info(const std::filesystem::path& yaml) {
 }
 
 RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml) {
-  const std::string text = read_text(yaml);
-  RosOccupancy out;
-  out.info = parse_ros_map_info(text, yaml);
-  const RosMapInfo& info = out.info;
-  // The image's place in the yaml, for the messages about it.
-  int line = 0, column = 0;
-  {
-    const YAML::Node image = YAML::Load(text)["image"];
-    line = image.Mark().line + 1;
-    column = image.Mark().column + 1;
-  }
+  const RosMapInfo info = parse_ros_map_info(read_text(yaml), yaml);
   const auto image_error = [&](const std::string& what) {
-    return MapError(yaml.string(), line, column,
+    return MapError(yaml.string(), info.image_line, info.image_column,
                     "image " + quote(info.image.string()) + " " + what);
   };
   std::error_code ec;
   if (!std::filesystem::is_regular_file(info.image, ec)) {
     throw image_error(std::filesystem::exists(info.image, ec) ? "is not a file" : "does not exist");
   }
-  if (!std::ifstream(info.image, std::ios::binary)) throw image_error("cannot be opened");
+  std::ifstream in(info.image, std::ios::binary);
+  if (!in) throw image_error("cannot be opened");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return decode_ros_occupancy(info, bytes.str());
+}
+
+RosOccupancy decode_ros_occupancy(const RosMapInfo& info, std::string_view image,
+                                  long long max_pixels) {
+  const auto image_error = [&](const std::string& what) {
+    return MapError(info.yaml.string(), info.image_line, info.image_column,
+                    "image " + quote(info.image.string()) + " " + what);
+  };
+  // Only the formats whose size is read here first: OpenCV's other decoders would allocate
+  // whatever their headers say.
+  const auto header = read_image_header(image);
+  if (!header) throw image_error("cannot be read (not a PGM or PNG image)");
+  if (image.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw image_error("is too large: more than 2 GB");
+  // Each side first, so that the product cannot overflow.
+  if (header->width > max_pixels || header->height > max_pixels ||
+      header->width * header->height > max_pixels) {
+    throw image_error("is too large: " + std::to_string(header->width) + " x " +
+                      std::to_string(header->height) + " pixels, more than the " +
+                      std::to_string(max_pixels) + " the importer reads");
+  }
+  RosOccupancy out;
+  out.info = info;
   cv::Mat img;
   try {
-    img = cv::imread(info.image.string(), cv::IMREAD_UNCHANGED);
+    // imdecode takes a Mat of the bytes; it only reads them.
+    const cv::Mat raw(1, static_cast<int>(image.size()), CV_8U,
+                      const_cast<char*>(image.data()));  // NOLINT: not written
+    img = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw image_error(std::string("cannot be read: ") + e.what());
   }
-  if (img.empty())
-    throw image_error("cannot be read (not a PGM, PNG or other image OpenCV decodes)");
+  if (img.empty()) throw image_error("cannot be read (a broken PGM or PNG image)");
   if (img.depth() != CV_8U && img.depth() != CV_16U)
     throw image_error("has samples of an unsupported depth (8 or 16 bits are read)");
   const int channels = img.channels();
@@ -291,7 +339,7 @@ RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml) {
     throw image_error("has " + std::to_string(channels) + " channels (1 to 4 are read)");
   out.width = img.cols;
   out.height = img.rows;
-  const long max = sample_max(info.image, img.depth());
+  const long max = header->maxval > 0 ? header->maxval : img.depth() == CV_16U ? 65535 : 255;
   out.data.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height));
   // OpenCV orders colours B, G, R (the average does not care) and puts alpha last.
   const bool has_alpha = channels == 2 || channels == 4;
@@ -459,6 +507,11 @@ std::string compass(Cell c, int rows, int cols) {
 }  // namespace
 
 RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptions& options) {
+  return import_ros_occupancy(load_ros_occupancy(yaml), options);
+}
+
+RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& options) {
+  const std::filesystem::path yaml = occupancy.info.yaml;
   const std::string file = yaml.string();
   // Everything but the map, which is parsed from the finished text at the end.
   struct Draft {
@@ -467,7 +520,7 @@ RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptio
     int region_cells = 0, other_regions = 0, dropped_cells = 0, pixels_per_cell_side = 0;
     std::vector<int> spot_scores;
   } out;
-  out.occupancy = load_ros_occupancy(yaml);
+  out.occupancy = std::move(occupancy);
   const RosOccupancy& occ = out.occupancy;
   const RosMapInfo& info = occ.info;
   const std::string name = options.name.empty() ? ros_map_default_name(yaml) : options.name;

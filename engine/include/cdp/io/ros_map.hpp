@@ -35,6 +35,8 @@ struct RosMapInfo {
   double occupied_thresh = 0;
   double free_thresh = 0;
   RosMapMode mode = RosMapMode::Trinary;
+  int image_line = 0;  // where `image` is in the yaml (from 1), for the messages about the image
+  int image_column = 0;
 };
 
 // The occupancy values of nav_msgs/OccupancyGrid.
@@ -63,8 +65,18 @@ bool is_ros_map_yaml(std::string_view text);
 RosMapInfo read_ros_map_info(const std::filesystem::path& yaml);
 RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path& yaml);
 
+// The largest image read: 8192 x 8192 pixels (a 410 m square at map_saver's 5 cm), far above
+// any room the game is played in. A larger size in an image's header is refused before the image
+// is decoded, so that a header cannot make the reader allocate gigabytes.
+inline constexpr long long kRosMaxImagePixels = 8192LL * 8192LL;
+
 // Reads the yaml and its image and interprets every pixel as nav2_map_server does.
 RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml);
+// The same for an image held in memory: `image` is the image file's bytes (a PGM, or another
+// Netpbm image, or a PNG) for the yaml read as `info`. Errors are MapError naming info.yaml at its
+// `image` field; an image whose header gives more than `max_pixels` pixels is refused unread.
+RosOccupancy decode_ros_occupancy(const RosMapInfo& info, std::string_view image,
+                                  long long max_pixels = kRosMaxImagePixels);
 
 // How an occupancy value counts for the game. Occupied only at 100 and free below it, as nav2's
 // costmap static layer reads a map by default (lethal_threshold 100, trinary_costmap): the
@@ -97,6 +109,9 @@ struct RosImport {
 // Imports `yaml` with `options`. Errors (bad yaml, unreadable image, no playable area, a
 // --keep-around point outside the free space) are MapError naming the file and what is wrong.
 RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptions& options);
+// The same for a map already read (load_ros_occupancy, decode_ros_occupancy): the errors and the
+// default name come from its info.yaml.
+RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& options);
 
 // The name a map imported from `yaml` gets by default: the file's stem in lowercase, other
 // characters than letters and digits turned into '-'.
