@@ -54,5 +54,10 @@ add_subdirectory(session)
 add_subdirectory(server)
 add_subdirectory(desktop)
 
+# libFuzzer targets, in the sanitizer build made with clang (see tests/fuzz/CMakeLists.txt).
+if(CDP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_subdirectory(fuzz)
+endif()
+
 # The web client: unit tests and browser tests (see tests/web/CMakeLists.txt).
 add_subdirectory(web)
