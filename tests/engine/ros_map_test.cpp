@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -521,6 +522,58 @@ TEST(RosMapImport, KeepsTheLargestRegionOrTheOneAroundAPoint) {
                        "along the axes of the map's origin (rotated by its yaw)"));
   o.keep_around = {{1.0 + 4.0, 2.0 + 2.0}};  // the unturned point is outside the turned map
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(t, o); }), "is outside the map"));
+}
+
+// Found by the fuzz target ros_import (tests/fuzz/regressions/ros_import/): a point far away
+// was converted to an int cell before it was compared with the map, which is undefined.
+TEST(RosMapImport, AFarOrUndefinedKeepAroundPointIsOutsideTheMap) {
+  TempDir dir;
+  const fs::path y = two_rooms(dir);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  for (const auto& point : {std::pair{1e300, 0.0}, std::pair{0.0, -1e300},
+                            std::pair{std::nan(""), 4.0}, std::pair{HUGE_VAL, 4.0}}) {
+    o.keep_around = point;
+    EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "is outside the map"))
+        << point.first << ", " << point.second;
+  }
+}
+
+// Found while writing the fuzz target ros_import: with a resolution of 1e-12 m the down-sampling
+// counted a 0.3 m cell's pixels one by one, past the range of an int. The yaml's numbers must be
+// finite, and a game cell at most kRosMaxPixelsPerCellSide pixels a side.
+TEST(RosMapImport, ACellOfTooManyPixelsAndNonFiniteNumbersAreRefused) {
+  TempDir dir;
+  write_ascii_pgm(dir, "m.pgm", {"....", "....", "....", "...."});
+  const auto yaml = [&](const std::string& resolution, const std::string& origin) {
+    return dir.write("m.yaml", "image: m.pgm\nresolution: " + resolution + "\norigin: " + origin +
+                                   "\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  };
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(yaml("1e-12", "[0, 0, 0]"), {}); }),
+                       "m.yaml: the game cell (0.3 m) is more than 1000 pixels of the map's "
+                       "resolution (1e-12 m) a side"));
+  RosImportOptions o;
+  o.cell_m = HUGE_VAL;
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(yaml("0.05", "[0, 0, 0]"), o); }),
+                       "the game cell (inf m) is more than 1000 pixels"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(yaml(".inf", "[0, 0, 0]")); }),
+                       "m.yaml:2:13: resolution must be a positive number"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(yaml("0.05", "[.nan, 0, 0]")); }),
+                       "m.yaml:3:9: origin must be [x, y, yaw] of finite numbers"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(yaml("0.05", "[0, 0, -.inf]")); }),
+                       "origin must be [x, y, yaw] of finite numbers"));
+}
+
+TEST(RosMapImport, ARegionOfTooManyCellsIsRefusedBeforeItsWorldIsBuilt) {
+  TempDir dir;
+  // 150 x 150 free pixels of 0.1 m in 0.1 m cells: 22500 cells, whose World would take 1.5 GB.
+  write_pgm(dir, "wide.pgm", 150, 150, std::vector<std::uint8_t>(150 * 150, 254));
+  const fs::path y = dir.write("wide.yaml", yaml_text("wide.pgm", "", 0.196, 0.65, 0, 0.1));
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }),
+                       "the playable region has 22500 game cells, more than the 20000 a map may "
+                       "have"));
 }
 
 TEST(RosMapImport, WritesAValidMapWithSpawnAreasAndNamedSpots) {

@@ -92,7 +92,7 @@ class InfoReader {
     info.image = image_path.is_absolute() ? image_path : yaml_.parent_path() / image_path;
 
     info.resolution = number("resolution");
-    if (!(info.resolution > 0))
+    if (!(info.resolution > 0 && std::isfinite(info.resolution)))
       fail_at(yaml_, root_["resolution"],
               "resolution must be a positive number of metres per pixel");
 
@@ -104,6 +104,10 @@ class InfoReader {
     info.origin_x = element(origin, 0, "origin x");
     info.origin_y = element(origin, 1, "origin y");
     info.origin_yaw = element(origin, 2, "origin yaw");
+    if (!std::isfinite(info.origin_x) || !std::isfinite(info.origin_y) ||
+        !std::isfinite(info.origin_yaw)) {
+      fail_at(yaml_, origin, "origin must be [x, y, yaw] of finite numbers");
+    }
 
     const YAML::Node negate = required("negate");
     // map_server reads an int, then a bool; we take 0, 1, true or false and refuse other numbers
@@ -530,6 +534,16 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
                        " m) must be at least the map's resolution (" +
                        number_text(info.resolution) + " m)");
   }
+  // Each game cell's side counts the pixels its centre lattice holds, one by one: a cell of
+  // millions of pixels a side (a resolution of 1e-12 m, say) would count for ever, and past the
+  // range of an int.
+  if (!(options.cell_m <= info.resolution * kRosMaxPixelsPerCellSide)) {
+    throw MapError(file, 0, 0,
+                   "the game cell (" + number_text(options.cell_m) + " m) is more than " +
+                       std::to_string(kRosMaxPixelsPerCellSide) +
+                       " pixels of the map's resolution (" + number_text(info.resolution) +
+                       " m) a side");
+  }
   if (options.spot_count < 1 || options.spot_count > 26)
     throw MapError(file, 0, 0, "the number of hiding spots must be 1 to 26");
   const double cell = options.cell_m;
@@ -551,11 +565,12 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
   if (options.keep_around) {
     const auto [x, y] = *options.keep_around;
     const auto [u, v] = to_image_axes(info, x, y);
-    const int col = static_cast<int>(std::floor(u / cell));
-    const int from_bottom = static_cast<int>(std::floor(v / cell));
-    const Cell at{raster.rows - 1 - from_bottom, col};
+    // In cells before any conversion to int: a point far away (or not a number) is outside.
+    const double col = std::floor(u / cell), from_bottom = std::floor(v / cell);
     const std::string point = "the point (" + number_text(x) + ", " + number_text(y) + ")";
-    if (!full.in_bounds(at)) throw MapError(file, 0, 0, point + " is outside the map");
+    if (!(col >= 0 && col < raster.cols && from_bottom >= 0 && from_bottom < raster.rows))
+      throw MapError(file, 0, 0, point + " is outside the map");
+    const Cell at{raster.rows - 1 - static_cast<int>(from_bottom), static_cast<int>(col)};
     if (full.blocked(at)) {
       throw MapError(
           file, 0, 0,
@@ -571,6 +586,14 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
   out.dropped_cells = 0;
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     if (static_cast<int>(k) != keep) out.dropped_cells += sizes[k];
+  }
+
+  if (out.region_cells > kRosMaxGameCells) {
+    throw MapError(file, 0, 0,
+                   "the playable region has " + std::to_string(out.region_cells) +
+                       " game cells, more than the " + std::to_string(kRosMaxGameCells) +
+                       " a map may have (the seeker's tables grow with their square); use larger "
+                       "cells");
   }
 
   // Crop to the region, with one cell of wall around it.

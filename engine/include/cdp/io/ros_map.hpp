@@ -106,6 +106,13 @@ struct RosImport {
   std::vector<int> spot_scores;  // each hiding spot's visibility score, in spot order
 };
 
+// The import's bounds, each refused with an error that names it: a game cell at most this many
+// pixels a side (map_saver's 5 cm pixels and the default 0.3 m cells make 6), and at most this
+// many game cells in the region kept (the shipped maps have up to 815; the World's distance and
+// visibility tables take 3 bytes per pair of cells, 1.2 GB at the limit).
+inline constexpr int kRosMaxPixelsPerCellSide = 1000;
+inline constexpr int kRosMaxGameCells = 20'000;
+
 // Imports `yaml` with `options`. Errors (bad yaml, unreadable image, no playable area, a
 // --keep-around point outside the free space) are MapError naming the file and what is wrong.
 RosImport import_ros_map(const std::filesystem::path& yaml, const RosImportOptions& options);
