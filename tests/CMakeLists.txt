@@ -55,7 +55,8 @@ add_subdirectory(server)
 add_subdirectory(desktop)
 
 # libFuzzer targets, in the sanitizer build made with clang (see tests/fuzz/CMakeLists.txt).
-if(CDP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+option(CDP_FUZZ "Build the fuzz targets (a sanitizer build with clang only)" ON)
+if(CDP_FUZZ AND CDP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_subdirectory(fuzz)
 endif()
 

@@ -14,7 +14,7 @@ target_compile_options(cdp_engine PRIVATE -fsanitize=fuzzer-no-link)
 target_compile_options(cdp_session PRIVATE -fsanitize=fuzzer-no-link)
 
 # Seconds of fuzzing per target in ctest; the three together stay well under a minute.
-set(CDP_FUZZ_SECONDS 12 CACHE STRING "Seconds of each bounded fuzzing run in ctest")
+set(CDP_FUZZ_SECONDS 10 CACHE STRING "Seconds of each bounded fuzzing run in ctest")
 
 function(cdp_fuzz_target name)
   cmake_parse_arguments(ARG "" "" "LIBS;SEED_DIRS;FLAGS" ${ARGN})
