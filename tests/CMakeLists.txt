@@ -53,5 +53,11 @@ add_subdirectory(session)
 add_subdirectory(server)
 add_subdirectory(desktop)
 
+# libFuzzer targets, in the sanitizer build made with clang (see tests/fuzz/CMakeLists.txt).
+option(CDP_FUZZ "Build the fuzz targets (a sanitizer build with clang only)" ON)
+if(CDP_FUZZ AND CDP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_subdirectory(fuzz)
+endif()
+
 # The web client: unit tests and browser tests (see tests/web/CMakeLists.txt).
 add_subdirectory(web)
