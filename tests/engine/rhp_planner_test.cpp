@@ -14,6 +14,7 @@
 
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
+#include "sanitizers.hpp"
 #include "tiny_map.hpp"
 
 namespace cdp {
@@ -27,7 +28,7 @@ namespace {
 
 using testing::tiny_world;
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(CDP_UNDER_SANITIZERS)
 constexpr int kScale = 10;  // the sanitizer build runs the random checks on a tenth
 #else
 constexpr int kScale = 1;

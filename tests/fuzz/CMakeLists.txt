@@ -33,9 +33,11 @@ function(cdp_fuzz_target name)
     add_test(NAME fuzz_${name}_regressions
              COMMAND ${name}_fuzz ${ARG_FLAGS} -artifact_prefix=${work}/artifacts/ ${regressions})
   endif()
-  # The first corpus folder takes the new inputs: the build tree's; the seeds are read only.
+  # The first corpus folder takes the new inputs: the build tree's; the seeds are read only. A
+  # fixed seed: the test suite's run goes the same way each time, so a find is not a matter of
+  # luck there; scripts/fuzz explores at random.
   add_test(NAME fuzz_${name}_run
-           COMMAND ${name}_fuzz ${ARG_FLAGS} -max_total_time=${CDP_FUZZ_SECONDS} -timeout=20
+           COMMAND ${name}_fuzz ${ARG_FLAGS} -seed=1 -max_total_time=${CDP_FUZZ_SECONDS} -timeout=20
                    -artifact_prefix=${work}/artifacts/ -print_final_stats=1 ${work}/corpus
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${ARG_SEED_DIRS})
   set_tests_properties(fuzz_${name}_run PROPERTIES TIMEOUT 120)

@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "sanitizers.hpp"
 #include "server_state.hpp"
 #include "test_server.hpp"
 
@@ -291,7 +292,7 @@ bool within(std::chrono::milliseconds timeout, Predicate done) {
 }
 
 TEST(Listener, OutOfDescriptorsItBacksOffLogsLittleAndServesOnceSomeAreFree) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(CDP_UNDER_SANITIZERS)
   // The sanitizers' runtime opens a pipe of its own to check that memory is readable (UBSan's
   // vptr check, on every virtual call it has not seen): with no descriptor left, as this test
   // arranges, it reports the server's first log line as a call on an invalid object. The build
