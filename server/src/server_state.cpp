@@ -142,20 +142,27 @@ json ServerState::maps_json() const {
   return out;
 }
 
+ServerState::Keeping ServerState::keeping(const Room& room,
+                                          std::chrono::steady_clock::time_point now) const {
+  const RoomSummary summary = room.summary();
+  if (summary.ended_at)
+    return now - *summary.ended_at >= config_.limits.ended_room_retention ? Keeping::EndedLongAgo
+                                                                          : Keeping::Kept;
+  const bool expired = summary.status == room_status_name(RoomStatus::Waiting) &&
+                       now - room.setup().created_at >= config_.limits.waiting_room_expiry;
+  return expired ? Keeping::NobodyJoined : Keeping::Kept;
+}
+
 void ServerState::sweep_rooms() {
   const auto now = std::chrono::steady_clock::now();
   const auto removed = std::erase_if(rooms_, [&](const auto& entry) {
-    const Room& room = *entry.second;
-    const RoomSummary summary = room.summary();
-    if (summary.ended_at) return now - *summary.ended_at >= config_.limits.ended_room_retention;
-    const bool expired = summary.status == room_status_name(RoomStatus::Waiting) &&
-                         now - room.setup().created_at >= config_.limits.waiting_room_expiry;
-    if (expired)
+    const Keeping k = keeping(*entry.second, now);
+    if (k == Keeping::NobodyJoined)
       spdlog::info(
-          "room {}: no hider joined in {} s; removed", room.code(),
+          "room {}: no hider joined in {} s; removed", entry.first,
           std::chrono::duration_cast<std::chrono::seconds>(config_.limits.waiting_room_expiry)
               .count());
-    return expired;
+    return k != Keeping::Kept;
   });
   if (removed > 0) spdlog::debug("{} rooms removed", removed);
 }
@@ -267,7 +274,10 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
 std::shared_ptr<Room> ServerState::find_room(const std::string& code) const {
   std::lock_guard lock(mutex_);
   const auto it = rooms_.find(code);
-  return it == rooms_.end() ? nullptr : it->second;
+  // A room past its keeping is gone, though no listing or creation has swept it yet.
+  if (it == rooms_.end() || keeping(*it->second, std::chrono::steady_clock::now()) != Keeping::Kept)
+    return nullptr;
+  return it->second;
 }
 
 Parsed<ConnectionSlot> ServerState::open_connection(const boost::asio::ip::address& address) {

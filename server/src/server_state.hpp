@@ -144,6 +144,10 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   // so that a server that runs for weeks keeps only live rooms. Connections already in a removed
   // room stay in it until they leave; nobody new can join it.
   void sweep_rooms();
+  // Whether a room is still kept: not ended longer ago than the retention, nor waiting for its
+  // first hider longer than the expiry.
+  enum class Keeping { Kept, EndedLongAgo, NobodyJoined };
+  Keeping keeping(const Room& room, std::chrono::steady_clock::time_point now) const;
 
   boost::asio::io_context& ioc_;
   ServerConfig config_;

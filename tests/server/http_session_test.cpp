@@ -246,6 +246,10 @@ TEST(HttpSession, ARoomNobodyJoinsExpiresAndCannotBeJoined) {
   hider.send({{"type", "hello"}, {"version", 1}, {"role", "hider"}, {"room", played}});
   ASSERT_EQ(hider.read_until("welcome").value("type", ""), "welcome");
   std::this_thread::sleep_for(400ms);
+  // Gone at once, before any listing sweeps it.
+  WsClient early(server.port());
+  early.send({{"type", "hello"}, {"version", 1}, {"role", "spectator"}, {"room", waiting}});
+  EXPECT_EQ(early.read_until("error").value("code", ""), "unknown_room");
   const json rooms = http_request(server.port(), http::verb::get, "/api/rooms").body_json();
   ASSERT_EQ(rooms.size(), 1u) << rooms.dump();
   EXPECT_EQ(rooms[0].at("code"), played);  // a room in play does not expire

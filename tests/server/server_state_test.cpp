@@ -335,8 +335,9 @@ TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
   s.ioc.poll();
   s.state->stop_planners();
   s.state->end_sessions();
-  // Swept when the rooms are listed (or a room is made), not before.
-  EXPECT_EQ(s.state->find_room(ended->code()), ended);
+  // Past its retention (none here) it can no longer be joined at once, and it is swept from the
+  // list when the rooms are listed (or a room is made).
+  EXPECT_EQ(s.state->find_room(ended->code()), nullptr);
   const json rooms = s.state->rooms_json();
   ASSERT_EQ(rooms.size(), 1u);
   EXPECT_EQ(rooms[0].at("code"), waiting->code());
