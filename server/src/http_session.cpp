@@ -119,12 +119,12 @@ std::optional<ReadRefusal> read_refusal(beast::error_code ec, const Limits& limi
 bool operator_authorized(const http::request<http::string_body>& req, const ServerState& state) {
   const auto it = req.find(http::field::authorization);
   if (it == req.end()) return false;
-  const std::string_view value(it->value().data(), it->value().size());
-  constexpr std::string_view kScheme = "Bearer ";  // the scheme's name is case-blind (RFC 9110)
-  if (value.size() <= kScheme.size() || value[kScheme.size() - 1] != ' ' ||
-      !beast::iequals(beast::string_view(value.data(), kScheme.size() - 1), "Bearer"))
+  const beast::string_view value = it->value();
+  constexpr beast::string_view kScheme = "Bearer ";  // the scheme's name is case-blind (RFC 9110)
+  if (value.size() <= kScheme.size() || !beast::iequals(value.substr(0, kScheme.size()), kScheme))
     return false;
-  return state.inspector_token_matches(value.substr(kScheme.size()));
+  const beast::string_view token = value.substr(kScheme.size());
+  return state.inspector_token_matches(std::string_view(token.data(), token.size()));
 }
 
 bool expected_end(beast::error_code ec) {
@@ -132,11 +132,22 @@ bool expected_end(beast::error_code ec) {
          ec == beast::error::timeout || ec == net::error::connection_reset || ec == net::error::eof;
 }
 
+// After an answer that closes a connection, shut for sending: what the client still sends is read
+// and dropped until it closes too, or the stream's deadline. Closing with unread bytes would send
+// a reset, which can make the client lose the answer before it reads it. `owner` owns `stream`.
+void read_and_drop(
+    beast::tcp_stream& stream, std::shared_ptr<void> owner,
+    std::shared_ptr<std::array<char, 4096>> scratch = std::make_shared<std::array<char, 4096>>()) {
+  auto& buffer = *scratch;
+  stream.async_read_some(net::buffer(buffer),
+                         [&stream, owner = std::move(owner), scratch = std::move(scratch)](
+                             beast::error_code ec, std::size_t) mutable {
+                           if (!ec) read_and_drop(stream, std::move(owner), std::move(scratch));
+                         });
+}
+
 // The answer to a connection over the limit. The request is not read: the answer is the same
 // whatever it asks, and reading it would hold the descriptor for as long as the client takes.
-// After the answer the connection is shut for sending and what the client still sends is read
-// and dropped until it closes too (or the deadline): closing with unread bytes would send a
-// reset, which can make the client lose the answer before it reads it.
 class BusyRefusal : public std::enable_shared_from_this<BusyRefusal> {
  public:
   BusyRefusal(net::ip::tcp::socket&& socket, std::string message) : stream_(std::move(socket)) {
@@ -163,18 +174,11 @@ class BusyRefusal : public std::enable_shared_from_this<BusyRefusal> {
   void on_write(beast::error_code ec, std::size_t) {
     if (ec) return;  // the socket closes with this object
     stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
-    drain();
-  }
-  void drain() {
-    stream_.async_read_some(net::buffer(scratch_),
-                            [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                              if (!ec) self->drain();
-                            });
+    read_and_drop(stream_, shared_from_this());
   }
 
   beast::tcp_stream stream_;
   http::response<http::string_body> res_;
-  std::array<char, 4096> scratch_{};
 };
 
 }  // namespace
@@ -372,22 +376,10 @@ void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {
   response_.reset();
   if (close) {
     stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
-    return drain();
+    stream_.expires_after(std::chrono::seconds(2));  // the drain's deadline
+    return read_and_drop(stream_, shared_from_this());
   }
   do_read();
-}
-
-// After the answer that closes a connection, what the client still sends (the rest of a body too
-// large, of a request that could not be read) is read and dropped until it closes too, or the
-// deadline: closing with unread bytes would send a reset, which can make the client lose the
-// answer before it reads it.
-void HttpSession::drain() {
-  stream_.expires_after(std::chrono::seconds(2));
-  buffer_.clear();
-  stream_.async_read_some(buffer_.prepare(4096),
-                          [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                            if (!ec) self->drain();
-                          });
 }
 
 }  // namespace cdp::server

@@ -51,7 +51,6 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   template <typename Body>
   void send(boost::beast::http::response<Body>&& res);
   void on_write(bool close, boost::beast::error_code ec, std::size_t bytes);
-  void drain();
 
   boost::beast::tcp_stream stream_;
   boost::beast::flat_buffer buffer_;
