@@ -63,7 +63,8 @@ class ServerProcess {
         binary.string(), "--port", "0", "--db", db_arg, "--log-level", "warn", "--planners",
         planners_arg, "--operator-token", kOperatorToken,
         // All the load's clients are on 127.0.0.1, one address.
-        "--max-connections-per-address", "1000000", "--requests-per-address", "1000000000"};
+        "--max-connections-per-address", "1000000", "--requests-per-address", "1000000000",
+        "--max-rooms", "100000", "--max-connections", "1000000"};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

@@ -39,7 +39,7 @@ std::shared_ptr<const std::string> shared_text(const json& j) {
 }  // namespace
 
 Room::Room(net::io_context& ioc, net::thread_pool& planners, std::shared_ptr<const Environment> env,
-           std::shared_ptr<SessionLog> log, std::shared_ptr<StepStats> stats, RoomSetup setup)
+           std::shared_ptr<LogWriter> log, std::shared_ptr<StepStats> stats, RoomSetup setup)
     : strand_(net::make_strand(ioc)),
       planners_(planners),
       env_(std::move(env)),
@@ -49,7 +49,8 @@ Room::Room(net::io_context& ioc, net::thread_pool& planners, std::shared_ptr<con
       period_ms_(setup_.request.period_ms()),
       timer_(strand_),
       resume_timer_(strand_),
-      game_(*env_, setup_.request.method, setup_.seeker, setup_.seed, setup_.request.step_limit) {
+      game_(*env_, setup_.request.method, setup_.seeker, setup_.seed, setup_.request.step_limit),
+      schedule_(std::chrono::milliseconds(period_ms_)) {
   if (setup_.request.hider == HiderKind::Simulated)
     simulated_.emplace(env_->bank->strategy(setup_.strategy));
   last_.seeker.belief = session::belief_values(game_.seeker());
@@ -74,9 +75,41 @@ RoomSummary Room::summary() const {
   return summary_;
 }
 
+template <typename Work>
+void Room::when_logged(Work&& work) {
+  net::post(strand_, [self = shared_from_this(), work = std::forward<Work>(work)]() mutable {
+    if (self->writing_) {
+      self->waiting_.emplace_back(std::move(work));
+    } else {
+      work();
+    }
+  });
+}
+
+void Room::log_then(LogWriter::Write write, std::function<void(const std::string&)> then) {
+  writing_ = true;
+  log_->submit(std::move(write), [self = shared_from_this(),
+                                  then = std::move(then)](const std::string& error) mutable {
+    net::post(self->strand_, [self, then = std::move(then), error] {
+      self->writing_ = false;
+      then(error);
+      self->run_waiting();
+    });
+  });
+}
+
+// What waited for a write, in the order it came, until one of them starts another write.
+void Room::run_waiting() {
+  std::size_t done = 0;
+  while (!writing_ && done < waiting_.size()) {
+    auto work = std::move(waiting_[done++]);
+    work();
+  }
+  waiting_.erase(waiting_.begin(), waiting_.begin() + static_cast<std::ptrdiff_t>(done));
+}
+
 void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
-  net::post(strand_, [self = shared_from_this(), session = std::move(session),
-                      hello = std::move(hello)] {
+  when_logged([self = shared_from_this(), session = std::move(session), hello = std::move(hello)] {
     auto refuse = [&](ErrorCode code, std::string text) {
       session->join_refused(code, std::move(text));
     };
@@ -113,9 +146,8 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
     if (hello.role == Role::Inspector) session->send(self->cdp_map_);
     if (hello.role == Role::Hider && self->status_ == RoomStatus::Waiting) {
       self->begin_session();  // broadcasts the first state to everyone, the hider included
-    } else {
-      const auto& latest = hello.role == Role::Inspector ? self->last_inspect_ : self->last_state_;
-      if (latest) session->send(latest);
+    } else if (self->status_ != RoomStatus::Waiting) {
+      session->send(hello.role == Role::Inspector ? self->latest_inspect() : self->latest_state());
       if (self->end_) session->send(self->end_);
     }
     self->update_summary();
@@ -123,7 +155,7 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
 }
 
 void Room::leave(std::shared_ptr<WebsocketSession> session) {
-  net::post(strand_, [self = shared_from_this(), session = std::move(session)] {
+  when_logged([self = shared_from_this(), session = std::move(session)] {
     if (self->members_.remove(session) && !self->simulated_) {
       if (self->status_ == RoomStatus::Running || self->status_ == RoomStatus::Paused)
         self->hider_left();
@@ -134,7 +166,7 @@ void Room::leave(std::shared_ptr<WebsocketSession> session) {
 
 void Room::submit(std::shared_ptr<WebsocketSession> session, ActionInput input,
                   std::chrono::system_clock::time_point received) {
-  net::post(strand_, [self = shared_from_this(), session = std::move(session), input, received] {
+  when_logged([self = shared_from_this(), session = std::move(session), input, received] {
     auto refuse = [&](ErrorCode code, std::string text) {
       session->send(shared_text(error_message(code, std::move(text))));
     };
@@ -159,7 +191,7 @@ void Room::submit(std::shared_ptr<WebsocketSession> session, ActionInput input,
 }
 
 void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
-  net::post(strand_, [self = shared_from_this(), session = std::move(session), command] {
+  when_logged([self = shared_from_this(), session = std::move(session), command] {
     if (self->status_ == RoomStatus::Ended) {
       session->send(shared_text(error_message(ErrorCode::GameOver, "the game has ended")));
       return;
@@ -174,6 +206,8 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
       case ControlCommand::Resume:
         if (self->status_ == RoomStatus::Paused) {
           self->status_ = RoomStatus::Running;
+          // A step that fell due during the pause is due now: the schedule starts again here.
+          self->schedule_.resume(std::chrono::steady_clock::now());
           self->broadcast_step();
           self->try_step();
         }
@@ -192,7 +226,10 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
 }
 
 void Room::end_at_shutdown() {
-  if (status_ == RoomStatus::Running || status_ == RoomStatus::Paused) {
+  // A session whose start is still being written is ended too: its end follows its start in the
+  // writer's queue.
+  const bool starting = status_ == RoomStatus::Waiting && writing_;
+  if (status_ == RoomStatus::Running || status_ == RoomStatus::Paused || starting) {
     spdlog::warn("room {}: the server stops at step {}; the session is abandoned", code(),
                  game_.match().state().step);
     finish("abandoned");
@@ -219,22 +256,31 @@ void Room::rejoin(const std::shared_ptr<WebsocketSession>& session) {
   members_.set_hider(session);
   session->joined(shared_from_this(), Role::Hider);
   session->send(shared_text(to_json(welcome_for(Role::Hider))));
-  if (last_state_) session->send(last_state_);
+  session->send(latest_state());
   spdlog::info("room {}: the hider rejoined at step {}", code(), game_.match().state().step);
   // A timed step starts its period again: the hider has had no time to answer.
   if (period_ms_ > 0) {
     period_over_ = false;
-    last_step_time_ = std::chrono::steady_clock::now();
+    schedule_.begin(std::chrono::steady_clock::now());
     arm_timer();
   }
   update_summary();
 }
 
 void Room::begin_session() {
-  try {
-    session_ = log_->begin_session(session_info());
-  } catch (const std::exception& e) {
-    spdlog::error("room {}: the session log failed: {}", code(), e.what());
+  log_then([logged = logged_, info = session_info()](
+               SessionLog::Batch& batch) { logged->id = batch.begin_session(info); },
+           [this, logged = logged_](const std::string& error) {
+             // The id is read here, on the strand, after the writer's post: no race.
+             if (error.empty()) session_ = logged->id;
+             session_logged(error);
+           });
+}
+
+// The session's start is committed (or could not be): the game begins.
+void Room::session_logged(const std::string& error) {
+  if (!error.empty()) {
+    spdlog::error("room {}: the session log failed: {}", code(), error);
     status_ = RoomStatus::Ended;
     outcome_ = "error";
     broadcast_all(
@@ -249,8 +295,8 @@ void Room::begin_session() {
       setup_.strategy >= 0 ? " asked to follow " : "",
       setup_.strategy >= 0 ? env_->bank->strategy(setup_.strategy).name() : "", setup_.seed,
       period_ms_ > 0 ? std::to_string(period_ms_) + " ms a step" : std::string("lock-step"));
-  last_step_time_ = std::chrono::steady_clock::now();
   broadcast_step();
+  schedule_.begin(std::chrono::steady_clock::now());
   update_summary();
   begin_cycle();
 }
@@ -276,7 +322,7 @@ void Room::begin_cycle() {
 }
 
 void Room::arm_timer() {
-  timer_.expires_at(last_step_time_ + std::chrono::milliseconds(period_ms_));
+  timer_.expires_at(schedule_.due());
   timer_.async_wait(
       net::bind_executor(strand_, [self = shared_from_this()](boost::system::error_code ec) {
         if (ec) return;  // cancelled: re-armed, or the room ended
@@ -339,19 +385,35 @@ void Room::play_step() {
     finish("abandoned");
     return;
   }
-  if (!log_step(hider_action, d)) return;
+  StepRecord rec =
+      session::step_record(game_.match(), hider_action, d.action, d.belief, d.planning_ms, d.mode);
+  if (input_ && !simulated_) {
+    rec.hider_input = std::string(action_name(input_->action));
+    rec.input_received_at = input_->received_at;
+  }
   step.hider_action = hider_action;
   step.seeker_action = d.action;
   step.seeker = std::move(d);
+  step.overrun = overrun_;
+  // The step goes out only once it is in the log.
+  const int at = rec.step;
+  log_then([logged = logged_,
+            rec = std::move(rec)](SessionLog::Batch& batch) { batch.append_step(logged->id, rec); },
+           [this, step = std::move(step), at](const std::string& error) mutable {
+             if (!error.empty()) {
+               spdlog::error("room {}: the session log failed at step {}: {}", code(), at, error);
+               return fail_log();
+             }
+             step_logged(std::move(step));
+           });
+}
+
+// The step just played is committed: everyone hears of it, and the next one begins.
+void Room::step_logged(LastStep step) {
   last_ = std::move(step);
   if (game_.match().over()) status_ = RoomStatus::Ended;
   broadcast_step();
-  const auto deadline = last_step_time_ + std::chrono::milliseconds(period_ms_);
-  last_step_time_ = std::chrono::steady_clock::now();
-  if (period_ms_ > 0 && status_ != RoomStatus::Paused) {  // a paused step has no deadline
-    stats_->record(std::chrono::duration<double, std::milli>(last_step_time_ - deadline).count(),
-                   overrun_);
-  }
+  record_lateness();
   if (game_.match().over()) {
     finish(outcome_name(game_.match().state().outcome));
     return;
@@ -360,25 +422,20 @@ void Room::play_step() {
   begin_cycle();
 }
 
-// The step just played, durable in the log before anyone hears of it. False (and the room
-// abandoned) when the log cannot take it.
-bool Room::log_step(Action hider_action, const Decision& d) {
-  StepRecord rec =
-      session::step_record(game_.match(), hider_action, d.action, d.belief, d.planning_ms, d.mode);
-  if (input_ && !simulated_) {
-    rec.hider_input = std::string(action_name(input_->action));
-    rec.input_received_at = input_->received_at;
-  }
-  try {
-    log_->append_step(session_, rec);
-  } catch (const std::exception& e) {
-    spdlog::error("room {}: the session log failed at step {}: {}", code(), rec.step, e.what());
-    broadcast_all(
-        shared_text(error_message(ErrorCode::Internal, "the session log could not be written")));
-    finish("abandoned");
-    return false;
-  }
-  return true;
+// A timed step's lateness against the schedule; a step played while paused has no deadline,
+// and the schedule begins again from it.
+void Room::record_lateness() {
+  if (period_ms_ == 0) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (status_ == RoomStatus::Paused) return schedule_.begin(now);
+  stats_->record(schedule_.stepped(now), last_.overrun, period_ms_);
+}
+
+// The log could not take a write: the room cannot go on without losing what it would show.
+void Room::fail_log() {
+  broadcast_all(
+      shared_text(error_message(ErrorCode::Internal, "the session log could not be written")));
+  finish("abandoned");
 }
 
 void Room::finish(std::string_view outcome) {
@@ -388,18 +445,22 @@ void Room::finish(std::string_view outcome) {
   resume_timer_.cancel();
   hider_away_ = false;
   const int steps = game_.match().state().step;
-  if (session_ >= 0) {
-    try {
-      log_->end_session(session_, *outcome_, steps, iso_time(std::chrono::system_clock::now()));
-    } catch (const std::exception& e) {
-      spdlog::error("room {}: the session log could not end session {}: {}", code(), session_,
-                    e.what());
-    }
-  }
   spdlog::info("room {}: session {} ended: {} after {} steps", code(), session_, outcome, steps);
   end_ = shared_text(end_message(outcome, steps));
-  broadcast_all(end_);
   update_summary();
+  // The end is queued after the session's start and its steps, and told once it is in the log.
+  // The game is over either way: an end the log could not take leaves the session open, and the
+  // server's next start closes it as interrupted.
+  log_then(
+      [logged = logged_, outcome = *outcome_, steps,
+       at = iso_time(std::chrono::system_clock::now())](SessionLog::Batch& batch) {
+        if (logged->id >= 0) batch.end_session(logged->id, outcome, steps, at);
+      },
+      [this](const std::string& error) {
+        if (!error.empty())
+          spdlog::error("room {}: the session log could not end it: {}", code(), error);
+        broadcast_all(end_);
+      });
 }
 
 }  // namespace cdp::server

@@ -15,8 +15,18 @@
 //      logged and flagged to the inspector;
 //   3. the hider's action: the simulated hider's, or the person's latest input for this step
 //      (stay when none came in time);
-//   4. Match::step, then SessionLog::append_step (durable), and only then the broadcast:
-//      `state` to the hider and the spectators, `inspect` to the inspectors; `end` when over.
+//   4. Match::step, then the step is queued to the log's writer (log_writer.hpp), which commits
+//      it with the other rooms' steps of the moment in one transaction; only once it is
+//      committed, the broadcast: `state` to the hider and the spectators, `inspect` to the
+//      inspectors (each message made only when someone connected is to get it); `end` when over.
+//      While a write is in flight the room's other work (joins, inputs, controls) waits for it,
+//      so that nobody sees a step, or a state built from it, before it is in the log.
+//
+// A timed room steps on a fixed schedule: step k of the session is due `period` after step
+// k - 1 was due, counted from the session's start, not from when the previous step went out, so
+// a late step does not push the later ones back (the game is not stretched) and its lateness
+// is measured against the schedule (StepStats). The schedule starts again after a pause and when
+// a person hider rejoins.
 //
 // The game is the match runner's (cdp/play/match_runner.hpp): the decision is its first half, the
 // step its second. Who is in the room and what each role is sent is RoomMembers'; the messages
@@ -32,6 +42,7 @@
 #include <boost/asio/thread_pool.hpp>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -42,6 +53,7 @@
 #include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/play/match_runner.hpp"
+#include "log_writer.hpp"
 #include "room_members.hpp"
 #include "session_names.hpp"
 #include "step_pacing.hpp"
@@ -71,7 +83,7 @@ struct RoomSummary : RoomListing {
 class Room : public std::enable_shared_from_this<Room> {
  public:
   Room(boost::asio::io_context& ioc, boost::asio::thread_pool& planners,
-       std::shared_ptr<const Environment> env, std::shared_ptr<SessionLog> log,
+       std::shared_ptr<const Environment> env, std::shared_ptr<LogWriter> log,
        std::shared_ptr<StepStats> stats, RoomSetup setup);
   Room(const Room&) = delete;
   Room& operator=(const Room&) = delete;
@@ -111,6 +123,7 @@ class Room : public std::enable_shared_from_this<Room> {
   // The latest step, for the inspect message sent again on a pause or to a late joiner.
   struct LastStep {
     Decision seeker;
+    bool overrun = false;  // its decision came after its period
     std::optional<Action> hider_action;
     std::optional<Action> seeker_action;
     std::optional<std::string> hider_input;
@@ -118,14 +131,23 @@ class Room : public std::enable_shared_from_this<Room> {
 
   // The game (room.cpp).
   void begin_session();
+  void session_logged(const std::string& error);
   void begin_cycle();
   void arm_timer();
   void on_decision(Decision d);
   void on_timer();
   void try_step();
   void play_step();
-  bool log_step(Action hider_action, const Decision& d);
+  void step_logged(LastStep step);
+  void record_lateness();
   void finish(std::string_view outcome);
+  void fail_log();
+  // Work that arrives from outside the room (a join, an input, a control) runs on the strand once
+  // no write is in flight; log_then queues a write and goes on with `then` once it is committed.
+  template <typename Work>
+  void when_logged(Work&& work);
+  void log_then(LogWriter::Write write, std::function<void(const std::string&)> then);
+  void run_waiting();
   void hider_left();
   void rejoin(const std::shared_ptr<WebsocketSession>& session);
 
@@ -134,6 +156,9 @@ class Room : public std::enable_shared_from_this<Room> {
   StateMessage state_message() const;
   InspectMessage inspect_message() const;
   SessionInfo session_info() const;
+  // The latest step's messages, made on first need (a late joiner) when nobody got them.
+  const std::shared_ptr<const std::string>& latest_state();
+  const std::shared_ptr<const std::string>& latest_inspect();
   void broadcast_step();
   void broadcast_all(const std::shared_ptr<const std::string>& message);
   void update_summary();
@@ -141,7 +166,7 @@ class Room : public std::enable_shared_from_this<Room> {
   boost::asio::strand<boost::asio::io_context::executor_type> strand_;
   boost::asio::thread_pool& planners_;
   std::shared_ptr<const Environment> env_;
-  std::shared_ptr<SessionLog> log_;
+  std::shared_ptr<LogWriter> log_;
   std::shared_ptr<StepStats> stats_;
   const RoomSetup setup_;
   const int period_ms_;
@@ -153,7 +178,16 @@ class Room : public std::enable_shared_from_this<Room> {
   MatchRunner game_;
   std::optional<SimulatedHider> simulated_;
   RoomStatus status_ = RoomStatus::Waiting;
-  std::int64_t session_ = -1;
+  std::int64_t session_ = -1;  // the log's id, once the session's start is committed
+  // The id as the log's writer knows it: set and read only on the writer's thread, so that the
+  // room's later writes (its steps, its end at shutdown) name the session even when the room has
+  // not yet heard that its start was committed.
+  struct LoggedSession {
+    std::int64_t id = -1;
+  };
+  std::shared_ptr<LoggedSession> logged_ = std::make_shared<LoggedSession>();
+  bool writing_ = false;                        // a write to the log is in flight
+  std::vector<std::function<void()>> waiting_;  // what arrived meanwhile, in order
   std::optional<std::string> outcome_;
 
   // The pacing of the current step (step_pacing.hpp).
@@ -162,7 +196,7 @@ class Room : public std::enable_shared_from_this<Room> {
   bool overrun_ = false;
   bool step_once_ = false;  // the inspector's "step" while paused
   std::optional<Input> input_;
-  std::chrono::steady_clock::time_point last_step_time_;
+  StepSchedule schedule_;  // when the steps are due (timed rooms)
   LastStep last_;
 
   RoomMembers<WebsocketSession> members_;

@@ -83,16 +83,31 @@ InspectMessage Room::inspect_message() const {
     m.belief.emplace_back(env_->bank->strategy(static_cast<int>(i)).name(), belief[i]);
   m.mode = last_.seeker.mode;
   m.planning_ms = last_.seeker.planning_ms;
-  m.overrun = overrun_;
+  m.overrun = last_.overrun;
   m.plan = last_.seeker.plan;
   m.status = std::string(room_status_name(status_));
   return m;
 }
 
+// Each message is made once per step, and only when someone connected is to get it; a late
+// joiner has it made then (latest_state, latest_inspect), from the same step: nothing moves the
+// game between a step's broadcast and the next one's (room.hpp).
 void Room::broadcast_step() {
-  last_state_ = shared_text(to_json(state_message()));
-  last_inspect_ = shared_text(to_json(inspect_message()));
+  last_state_.reset();
+  last_inspect_.reset();
+  if (members_.hider_connected() || members_.spectators() > 0) latest_state();
+  if (members_.inspectors() > 0) latest_inspect();
   members_.send_step(last_state_, last_inspect_);
+}
+
+const std::shared_ptr<const std::string>& Room::latest_state() {
+  if (!last_state_) last_state_ = shared_text(to_json(state_message()));
+  return last_state_;
+}
+
+const std::shared_ptr<const std::string>& Room::latest_inspect() {
+  if (!last_inspect_) last_inspect_ = shared_text(to_json(inspect_message()));
+  return last_inspect_;
 }
 
 void Room::broadcast_all(const std::shared_ptr<const std::string>& message) {

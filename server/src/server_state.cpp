@@ -108,6 +108,7 @@ ServerState::ServerState(net::io_context& ioc, ServerConfig config)
         config_.db.string());
   }
   hold_->share();
+  writer_ = std::make_shared<LogWriter>(log_);
 }
 
 ServerState::~ServerState() { stop_planners(); }
@@ -124,6 +125,7 @@ void ServerState::end_sessions() {
     for (const auto& [code, room] : rooms_) rooms.push_back(room);
   }
   for (const auto& room : rooms) room->end_at_shutdown();
+  writer_->stop();
 }
 
 bool ServerState::inspector_token_matches(std::string_view token) const {
@@ -180,11 +182,13 @@ json ServerState::rooms_json() {
 }
 
 json ServerState::stats_json() {
-  json by_status = json::object();
-  for (const auto& r : rooms_json())
-    by_status[r.at("status").get<std::string>()] =
-        by_status.value(r.at("status").get<std::string>(), 0) + 1;
-  return {{"timed_steps", stats_->summary()}, {"rooms", std::move(by_status)}};
+  std::map<std::string, int> by_status;
+  {
+    std::lock_guard lock(mutex_);
+    sweep_rooms();
+    for (const auto& [code, room] : rooms_) ++by_status[room->summary().status];
+  }
+  return {{"timed_steps", stats_->summary()}, {"rooms", by_status}, {"log", writer_->stats()}};
 }
 
 std::shared_ptr<const Environment> ServerState::environment(const std::string& name) {
@@ -257,7 +261,7 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
     setup.code = new_code();
     setup.created_at = std::chrono::steady_clock::now();
     try {
-      room = std::make_shared<Room>(ioc_, planners_, env, log_, stats_, setup);
+      room = std::make_shared<Room>(ioc_, planners_, env, writer_, stats_, setup);
     } catch (const std::exception& e) {
       return ProtocolError{ErrorCode::BadField,
                            std::string("the room could not be made: ") + e.what()};

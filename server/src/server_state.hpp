@@ -21,6 +21,7 @@
 #include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "connection_slot.hpp"
+#include "log_writer.hpp"
 #include "session_names.hpp"
 #include "step_stats.hpp"
 
@@ -128,7 +129,8 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   boost::asio::thread_pool& planners() { return planners_; }
   // Waits for the planners' work in flight; call after the io_context stopped.
   void stop_planners();
-  // Ends every session in progress as abandoned; call after stop_planners().
+  // Ends every session in progress as abandoned and writes everything queued for the log; call
+  // after stop_planners().
   void end_sessions();
 
  private:
@@ -154,6 +156,7 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   // Declared before the log, so that it is let go only after this server's log is closed.
   std::unique_ptr<LogHold> hold_;
   std::shared_ptr<SessionLog> log_;
+  std::shared_ptr<LogWriter> writer_;  // every room's writes to log_
   std::shared_ptr<StepStats> stats_ = std::make_shared<StepStats>();
   boost::asio::thread_pool planners_;
   mutable std::mutex mutex_;

@@ -556,9 +556,24 @@ void SessionLog::open_schema() {
 }
 
 std::int64_t SessionLog::begin_session(const SessionInfo& info) {
+  std::lock_guard lock(mutex_);
+  return begin_session_locked(info);
+}
+
+void SessionLog::append_step(std::int64_t session, const StepRecord& step) {
+  std::lock_guard lock(mutex_);
+  append_step_locked(session, step);  // autocommit: durable, with synchronous = FULL, on return
+}
+
+void SessionLog::end_session(std::int64_t session, const std::string& outcome, int steps,
+                             const std::string& ended_at) {
+  std::lock_guard lock(mutex_);
+  end_session_locked(session, outcome, steps, ended_at);
+}
+
+std::int64_t SessionLog::begin_session_locked(const SessionInfo& info) {
   const std::string seed = std::to_string(info.seed);
   const std::string what = "cannot begin a session in room " + info.room;
-  std::lock_guard lock(mutex_);
   const Use use(insert_session_);
   Binder(insert_session_, db_, file_, what)
       .text(info.room)
@@ -576,7 +591,7 @@ std::int64_t SessionLog::begin_session(const SessionInfo& info) {
   return sqlite3_last_insert_rowid(db_);
 }
 
-void SessionLog::append_step(std::int64_t session, const StepRecord& step) {
+void SessionLog::append_step_locked(std::int64_t session, const StepRecord& step) {
   // NaN would be stored as NULL, infinity would not read back from the JSON: refused here, where
   // the message can say what was wrong.
   for (std::size_t k = 0; k < step.belief.size(); ++k) {
@@ -591,8 +606,6 @@ void SessionLog::append_step(std::int64_t session, const StepRecord& step) {
   }
   const std::string belief = belief_json(step.belief);
   const std::string what = "cannot append " + step_text(session, step.step);
-
-  std::lock_guard lock(mutex_);
   const Use use(insert_step_);
   Binder(insert_step_, db_, file_, what)
       .integer(session)
@@ -612,7 +625,6 @@ void SessionLog::append_step(std::int64_t session, const StepRecord& step) {
       .text(belief)
       .real(step.planning_ms)
       .text(step.seeker_mode);
-  // Autocommit: the row is committed, and with synchronous = FULL synced, when the step is done.
   if (sqlite3_step(insert_step_) == SQLITE_DONE) return;
   switch (sqlite3_extended_errcode(db_)) {
     case SQLITE_CONSTRAINT_PRIMARYKEY:
@@ -625,8 +637,8 @@ void SessionLog::append_step(std::int64_t session, const StepRecord& step) {
   }
 }
 
-void SessionLog::end_session(std::int64_t session, const std::string& outcome, int steps,
-                             const std::string& ended_at) {
+void SessionLog::end_session_locked(std::int64_t session, const std::string& outcome, int steps,
+                                    const std::string& ended_at) {
   if (std::find(kOutcomes.begin(), kOutcomes.end(), outcome) == kOutcomes.end()) {
     throw std::invalid_argument("ending " + session_text(session) + ": outcome '" + outcome +
                                 "' is not caught, escaped or abandoned");
@@ -636,7 +648,6 @@ void SessionLog::end_session(std::int64_t session, const std::string& outcome, i
                                 std::to_string(steps));
   }
   const std::string what = "cannot end " + session_text(session);
-  std::lock_guard lock(mutex_);
   {
     const Use use(end_session_);
     Binder(end_session_, db_, file_, what)
@@ -650,6 +661,46 @@ void SessionLog::end_session(std::int64_t session, const std::string& outcome, i
   // Nothing updated: the session does not exist, or has ended already (its outcome stands).
   require_session(db_, file_, session);
   throw std::runtime_error(file_.string() + ": " + what + ": it has already ended");
+}
+
+// A batch's statements share one transaction. A statement that fails on a constraint (the
+// duplicate step, the ended session) undoes only itself (SQLite's ON CONFLICT ABORT) and the
+// batch goes on; an error that makes SQLite roll the whole transaction back (a full disk, an I/O
+// error) breaks the batch: every later call and the commit throw, so that nothing is taken for
+// committed that was not.
+SessionLog::Batch::Batch(SessionLog& log) : log_(log), lock_(log.mutex_) {
+  exec(log_.db_, log_.file_, "BEGIN IMMEDIATE", "cannot begin a batch of writes");
+}
+
+SessionLog::Batch::~Batch() {
+  if (!sqlite3_get_autocommit(log_.db_))
+    sqlite3_exec(log_.db_, "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+template <typename Write>
+auto SessionLog::Batch::guarded(Write&& write) {
+  if (sqlite3_get_autocommit(log_.db_)) {
+    throw std::runtime_error(log_.file_.string() +
+                             ": the batch's transaction was rolled back by an earlier error");
+  }
+  return write();
+}
+
+std::int64_t SessionLog::Batch::begin_session(const SessionInfo& info) {
+  return guarded([&] { return log_.begin_session_locked(info); });
+}
+
+void SessionLog::Batch::append_step(std::int64_t session, const StepRecord& step) {
+  guarded([&] { log_.append_step_locked(session, step); });
+}
+
+void SessionLog::Batch::end_session(std::int64_t session, const std::string& outcome, int steps,
+                                    const std::string& ended_at) {
+  guarded([&] { log_.end_session_locked(session, outcome, steps, ended_at); });
+}
+
+void SessionLog::Batch::commit() {
+  guarded([&] { exec(log_.db_, log_.file_, "COMMIT", "cannot commit a batch of writes"); });
 }
 
 int SessionLog::close_interrupted() {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <thread>
 
 #include "room.hpp"
 #include "test_server.hpp"
@@ -73,6 +74,17 @@ std::shared_ptr<Room> made(ServerState& state, const RoomRequest& request) {
   auto room = state.create_room(request);
   if (!room) throw std::runtime_error(room.error().message);
   return room.value();
+}
+
+// Runs the io_context's ready work until the room's session has started: its start is written by
+// the log's writer on its own thread, which then posts the rest to the room.
+void poll_until_running(net::io_context& ioc, const Room& room) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (room.summary().status == "waiting" && std::chrono::steady_clock::now() < give_up) {
+    ioc.poll();
+    ioc.restart();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 std::string error_of(ServerState& state, const RoomRequest& request, ErrorCode code) {
@@ -192,7 +204,7 @@ TEST(ServerState, TheRoomListShowsEachRoomAndTheStatsCountThem) {
   StateInDir s;
   const auto waiting = made(*s.state, person_room());
   const auto running = made(*s.state, slow_simulated_room());
-  s.ioc.poll();  // the simulated room's session starts
+  poll_until_running(s.ioc, *running);  // the simulated room's session starts
   json rooms = s.state->rooms_json();
   ASSERT_EQ(rooms.size(), 2u);
   std::map<std::string, json> by_code;
@@ -218,18 +230,22 @@ TEST(ServerState, TheRoomListShowsEachRoomAndTheStatsCountThem) {
   EXPECT_EQ(r.at("step_period_ms"), session::kMaxStepPeriodMs);
   EXPECT_GE(r.at("session").get<std::int64_t>(), 0);
 
-  s.state->stats().record(12.0, true);
+  s.state->stats().record(30.0, true, 200);  // late: over a tenth of the period
   const json stats = s.state->stats_json();
   EXPECT_EQ(stats.at("rooms"), (json{{"running", 1}, {"waiting", 1}}));
   EXPECT_EQ(stats.at("timed_steps").at("steps"), 1);
   EXPECT_EQ(stats.at("timed_steps").at("overruns"), 1);
+  EXPECT_EQ(stats.at("timed_steps").at("late"), 1);
+  // The running room's start went through the log's writer.
+  EXPECT_GE(stats.at("log").at("commits").get<int>(), 1);
+  EXPECT_GE(stats.at("log").at("writes").get<int>(), 1);
 }
 
 TEST(ServerState, AtShutdownASessionInProgressEndsAbandoned) {
   StateInDir s;
   const auto waiting = made(*s.state, person_room());
   const auto running = made(*s.state, slow_simulated_room());
-  s.ioc.poll();
+  poll_until_running(s.ioc, *running);
   s.state->stop_planners();
   s.state->end_sessions();
   EXPECT_EQ(running->summary().status, "ended");
@@ -243,6 +259,22 @@ TEST(ServerState, AtShutdownASessionInProgressEndsAbandoned) {
   const auto sessions = log.sessions();
   ASSERT_EQ(sessions.size(), 1u);
   EXPECT_EQ(sessions[0].info.room, running->code());
+  EXPECT_EQ(sessions[0].outcome, "abandoned");
+}
+
+// A room whose session's start the log's writer has taken but the room has not yet heard back
+// from: at shutdown its session is ended as well, after its start.
+TEST(ServerState, AtShutdownASessionWhoseStartIsBeingWrittenEndsAbandoned) {
+  StateInDir s;
+  const auto starting = made(*s.state, slow_simulated_room());
+  s.ioc.poll_one();  // the room hands its start to the writer; the writer's answer is not run
+  s.state->stop_planners();
+  s.state->end_sessions();
+  EXPECT_EQ(starting->summary().status, "ended");
+  SessionLog log(s.dir.path() / "sessions.sqlite");
+  const auto sessions = log.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0].info.room, starting->code());
   EXPECT_EQ(sessions[0].outcome, "abandoned");
 }
 
@@ -280,7 +312,7 @@ TEST(ServerState, AtTheStartTheSessionsAnInterruptedRunLeftOpenAreClosed) {
   EXPECT_EQ(s.state->log().steps(sessions[1].id).size(), 3u);
   // A room made now logs a session of its own, which runs.
   const auto room = made(*s.state, slow_simulated_room());
-  s.ioc.poll();
+  poll_until_running(s.ioc, *room);
   EXPECT_EQ(room->summary().status, "running");
   ASSERT_EQ(s.state->log().sessions().size(), 3u);
   EXPECT_FALSE(s.state->log().sessions()[2].outcome);
@@ -289,7 +321,7 @@ TEST(ServerState, AtTheStartTheSessionsAnInterruptedRunLeftOpenAreClosed) {
 TEST(ServerState, ASecondServerOnTheLogLeavesTheFirstsSessionsOpen) {
   StateInDir first;
   const auto running = made(*first.state, slow_simulated_room());
-  first.ioc.poll();
+  poll_until_running(first.ioc, *running);
   ASSERT_EQ(running->summary().status, "running");
   const fs::path db = first.state->config().db;
   {
@@ -332,7 +364,7 @@ TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
       [](ServerConfig& c) { c.limits.ended_room_retention = std::chrono::milliseconds(0); });
   const auto waiting = made(*s.state, person_room());
   const auto ended = made(*s.state, slow_simulated_room());
-  s.ioc.poll();
+  poll_until_running(s.ioc, *ended);
   s.state->stop_planners();
   s.state->end_sessions();
   // Past its retention (none here) it can no longer be joined at once, and it is swept from the

@@ -559,6 +559,51 @@ TEST_F(SessionLogTest, ASecondConnectionSeesCommittedSteps) {
   expect_same(reader.sessions()[0].info, info());
 }
 
+// A batch: several sessions' writes in one transaction, seen by another connection only once
+// committed; a write refused in it leaves the others standing.
+TEST_F(SessionLogTest, ABatchCommitsItsWritesTogether) {
+  SessionLog log(file_);
+  const auto first = log.begin_session(info("P-01"));
+  log.append_step(first, step(1));
+  std::int64_t second = -1;
+  {
+    SessionLog::Batch batch(log);
+    second = batch.begin_session(info("P-02"));
+    batch.append_step(first, step(2));
+    batch.append_step(second, step(1));
+    EXPECT_THROW(batch.append_step(first, step(1)), std::runtime_error);  // already logged
+    batch.end_session(first, "caught", 2, "2026-01-01T00:00:10.000Z");
+    {
+      const SessionLog reader(file_);
+      EXPECT_EQ(reader.sessions().size(), 1u);  // nothing of the batch yet
+      EXPECT_EQ(reader.steps(first).size(), 1u);
+    }
+    batch.commit();
+  }
+  const SessionLog reader(file_);
+  const auto sessions = reader.sessions();
+  ASSERT_EQ(sessions.size(), 2u);
+  EXPECT_EQ(sessions[0].outcome, "caught");
+  EXPECT_EQ(reader.steps(first).size(), 2u);
+  ASSERT_EQ(reader.steps(second).size(), 1u);
+  expect_same(reader.steps(second)[0], step(1));
+}
+
+TEST_F(SessionLogTest, ABatchNotCommittedIsRolledBack) {
+  SessionLog log(file_);
+  const auto id = log.begin_session(info());
+  {
+    SessionLog::Batch batch(log);
+    batch.append_step(id, step(1));
+    batch.end_session(id, "escaped", 1, "2026-01-01T00:00:10.000Z");
+  }
+  EXPECT_TRUE(log.steps(id).empty());
+  EXPECT_FALSE(log.sessions()[0].outcome);
+  // The log goes on as before.
+  log.append_step(id, step(1));
+  EXPECT_EQ(log.steps(id).size(), 1u);
+}
+
 TEST_F(SessionLogTest, ThreadsAppendingToDifferentSessionsLoseNothing) {
   SessionLog log(file_);
   constexpr int kThreads = 4;

@@ -104,6 +104,33 @@ class SessionLog {
   // process is writing sessions to the file: their running sessions would be closed under them.
   int close_interrupted();
 
+  // Writes in one transaction: one commit, so one fsync, for all of them. A server whose rooms
+  // step together logs their steps in one batch (group commit) rather than one commit each.
+  // The calls are those above and throw as they do; a call that throws leaves the batch's other
+  // writes standing, unless its error rolled back the whole transaction, after which every call
+  // and commit() throw. Nothing is durable before commit() returns; a batch destroyed without
+  // it is rolled back. The batch holds the log: other calls on it, from any thread, wait for it.
+  class Batch {
+   public:
+    explicit Batch(SessionLog& log);  // BEGIN IMMEDIATE; throws when it cannot
+    ~Batch();
+    Batch(const Batch&) = delete;
+    Batch& operator=(const Batch&) = delete;
+
+    std::int64_t begin_session(const SessionInfo& info);
+    void append_step(std::int64_t session, const StepRecord& step);
+    void end_session(std::int64_t session, const std::string& outcome, int steps,
+                     const std::string& ended_at);
+    void commit();
+
+   private:
+    template <typename Write>
+    auto guarded(Write&& write);
+
+    SessionLog& log_;
+    std::unique_lock<std::mutex> lock_;
+  };
+
   struct Session {
     std::int64_t id = 0;
     SessionInfo info;
@@ -131,6 +158,11 @@ class SessionLog {
  private:
   void close() noexcept;
   void open_schema();
+  // The writes, with mutex_ held by the caller (a single call, or a Batch).
+  std::int64_t begin_session_locked(const SessionInfo& info);
+  void append_step_locked(std::int64_t session, const StepRecord& step);
+  void end_session_locked(std::int64_t session, const std::string& outcome, int steps,
+                          const std::string& ended_at);
 
   mutable std::mutex mutex_;
   sqlite3* db_ = nullptr;
