@@ -34,7 +34,7 @@ target_compile_definitions(cdp-server PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
 if(CDP_BUILD_BENCHMARKS)
   # The load generator: N rooms with simulated hiders plus M spectators against a child cdp-server.
   add_executable(cdp-server-load bench/load.cpp)
-  target_link_libraries(cdp-server-load PRIVATE Boost::headers nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
+  target_link_libraries(cdp-server-load PRIVATE cdp_session Boost::headers nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
                                                 cdp_warnings)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(cdp-server-load PRIVATE -Wno-maybe-uninitialized)

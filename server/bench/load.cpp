@@ -1,14 +1,21 @@
 // cdp-server-load: runs N rooms with simulated hiders at a step period, plus M spectators, against
 // a cdp-server started as a child process, and reports how promptly the steps were broadcast
-// (the server's GET /api/stats: from each step's deadline to its broadcast, after the log's
-// commit), the planner overruns, the messages the spectators got, and the server's CPU use.
+// (the server's GET /api/stats: from each step's time on its room's schedule to its broadcast,
+// after the log's commit), the steps late by more than a tenth of the period, the planner
+// overruns, how much longer than scheduled the games took as their spectators saw them, the
+// log's steps per commit, and the CPU of the server and of this generator.
 //
-//   cdp-server-load --rooms 100 --spectators 100 --period-ms 200 --steps 100
+//   cdp-server-load --rooms 1000 --spectators 1000 --period-ms 200 --steps 100
+//   cdp-server-load --rooms 1000 --spectators 1000 --kill-after 12   # kill -9, then check the log
+//
+// The rooms are made by several threads at once, each room's spectators connect as soon as it is
+// made, and the end is read from the server's counts (GET /api/stats), not from its room list.
 //
 // One line of results per run, as a Markdown table row, for docs/performance.md.
 
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,12 +32,16 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "cdp/session/session_log.hpp"
 
 extern char** environ;
 
@@ -50,7 +61,7 @@ constexpr const char* kOperatorToken = "load-operator-token";
 // The server as a child process; its first line of output names the port.
 class ServerProcess {
  public:
-  ServerProcess(const fs::path& binary, const fs::path& db, int planners) {
+  ServerProcess(const fs::path& binary, const fs::path& db, int planners, int threads) {
     int out[2];
     if (pipe(out) != 0) throw std::runtime_error("pipe failed");
     posix_spawn_file_actions_t actions;
@@ -59,9 +70,10 @@ class ServerProcess {
     posix_spawn_file_actions_addclose(&actions, out[0]);
     const std::string db_arg = db.string();
     const std::string planners_arg = std::to_string(planners);
+    const std::string threads_arg = std::to_string(threads);
     std::vector<std::string> args = {
         binary.string(), "--port", "0", "--db", db_arg, "--log-level", "warn", "--planners",
-        planners_arg, "--operator-token", kOperatorToken,
+        planners_arg, "--threads", threads_arg, "--operator-token", kOperatorToken,
         // All the load's clients are on 127.0.0.1, one address.
         "--max-connections-per-address", "1000000", "--requests-per-address", "1000000000",
         "--max-rooms", "100000", "--max-connections", "1000000"};
@@ -92,10 +104,15 @@ class ServerProcess {
       std::fclose(f);
     });
   }
-  ~ServerProcess() {
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
+  ~ServerProcess() { stop(SIGTERM); }
+  // Stops the server with the signal (SIGKILL: as a crash would) and waits for it.
+  void stop(int signal) {
+    if (pid_ > 0) {
+      kill(pid_, signal);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+      pid_ = 0;
+    }
     if (drain_.joinable()) drain_.join();
   }
   unsigned short port() const { return port_; }
@@ -138,19 +155,36 @@ json http_json(unsigned short port, http::verb verb, const std::string& target,
   return json::parse(res.body());
 }
 
-// One spectator: hello, then reads until `end`.
+// What the spectators saw, per room: the highest step shown, when the first and the last state
+// came, and the end's step. Shared by all spectators (one client thread).
+struct Seen {
+  int joined_step = -1;  // the state it was sent when it joined
+  int first_step = -1;   // the first step after that, at `first`: sent as it was played
+  int highest_step = -1;
+  std::chrono::steady_clock::time_point first{};
+  std::chrono::steady_clock::time_point ended{};
+  int end_step = -1;
+};
+
+// One spectator: hello, then reads until `end` (or until the server is gone).
 class Spectator : public std::enable_shared_from_this<Spectator> {
  public:
-  Spectator(net::io_context& ioc, std::string room, std::atomic<long>& messages,
+  // What it sees goes to `seen`, or is kept to itself when that is null.
+  Spectator(net::io_context& ioc, std::string room, Seen* seen, std::atomic<long>& messages,
             std::atomic<int>& done)
-      : ws_(net::make_strand(ioc)), room_(std::move(room)), messages_(messages), done_(done) {}
+      : ws_(net::make_strand(ioc)),
+        room_(std::move(room)),
+        seen_(seen ? *seen : own_),
+        messages_(messages),
+        done_(done) {}
 
+  // Blocking connect and hello, then reads on the client's io_context.
   void start(unsigned short port) {
     beast::get_lowest_layer(ws_).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
     ws_.handshake("127.0.0.1:" + std::to_string(port), "/ws");
     ws_.write(net::buffer(
         json{{"type", "hello"}, {"version", 1}, {"role", "spectator"}, {"room", room_}}.dump()));
-    read();
+    net::post(ws_.get_executor(), [self = shared_from_this()] { self->read(); });
   }
 
  private:
@@ -161,8 +195,7 @@ class Spectator : public std::enable_shared_from_this<Spectator> {
         return;
       }
       ++self->messages_;
-      const bool end = beast::buffers_to_string(self->buffer_.data()).find("\"type\":\"end\"") !=
-                       std::string::npos;
+      const bool end = self->take(beast::buffers_to_string(self->buffer_.data()));
       self->buffer_.consume(self->buffer_.size());
       if (end) {
         ++self->done_;
@@ -172,106 +205,290 @@ class Spectator : public std::enable_shared_from_this<Spectator> {
     });
   }
 
+  // True at the end.
+  bool take(const std::string& text) {
+    const json m = json::parse(text, nullptr, false);
+    if (m.is_discarded() || !m.is_object()) return false;
+    const auto now = std::chrono::steady_clock::now();
+    const std::string type = m.value("type", "");
+    if (type == "state") {
+      const int step = m.value("step", -1);
+      if (seen_.joined_step < 0) {
+        seen_.joined_step = step;
+      } else if (seen_.first_step < 0 && step > seen_.joined_step) {
+        seen_.first_step = step;
+        seen_.first = now;
+      }
+      seen_.highest_step = std::max(seen_.highest_step, step);
+    } else if (type == "end") {
+      seen_.ended = now;
+      seen_.end_step = m.value("step", -1);
+      return true;
+    }
+    return false;
+  }
+
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer buffer_;
   std::string room_;
+  Seen own_;
+  Seen& seen_;
   std::atomic<long>& messages_;
   std::atomic<int>& done_;
 };
+
+// This process's CPU time so far, in seconds.
+double own_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1e6;
+  };
+  return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
+
+// The rooms, made concurrently by `makers` threads; each room's spectators connect as soon as it
+// is made, so that they see its first state.
+struct Rooms {
+  std::vector<std::string> codes;
+  std::vector<Seen> seen;  // one per room, for its first spectator
+};
+
+struct Options {
+  int rooms = 10;
+  int spectators = 10;
+  int period_ms = 200;
+  int steps = 100;
+  int planners = 2;
+  int threads = 1;  // the server's default
+  int makers = 8;
+  double kill_after = 0;  // seconds; 0: let every game end
+  std::string map = "small-dense-room";
+  std::string method = "cdp";
+  std::string server;
+  std::string log_dir;
+};
+
+void make_rooms(const Options& o, unsigned short port, int strategies, net::io_context& ioc,
+                Rooms& rooms, std::atomic<long>& messages, std::atomic<int>& done) {
+  rooms.codes.resize(static_cast<std::size_t>(o.rooms));
+  rooms.seen.resize(static_cast<std::size_t>(o.rooms));
+  std::vector<std::thread> makers;
+  std::atomic<int> next{0};
+  std::mutex error_mutex;
+  std::string error;
+  for (int t = 0; t < o.makers; ++t) {
+    makers.emplace_back([&] {
+      for (int i = next++; i < o.rooms; i = next++) {
+        try {
+          const json r = http_json(port, http::verb::post, "/api/rooms",
+                                   json{{"map", o.map},
+                                        {"method", o.method},
+                                        {"hider", "simulated"},
+                                        {"strategy", std::to_string(i % strategies)},
+                                        {"step_period_ms", o.period_ms},
+                                        {"step_limit", o.steps},
+                                        {"seed", 1000 + i}}
+                                       .dump());
+          const auto at = static_cast<std::size_t>(i);
+          rooms.codes[at] = r.at("code");
+          // Spectators k, k + rooms, ... watch room k; the first of them keeps what it saw.
+          for (int k = i; k < o.spectators; k += o.rooms) {
+            std::make_shared<Spectator>(ioc, rooms.codes[at], k == i ? &rooms.seen[at] : nullptr,
+                                        messages, done)
+                ->start(port);
+          }
+        } catch (const std::exception& e) {
+          std::lock_guard lock(error_mutex);
+          error = "room " + std::to_string(i) + ": " + e.what();
+        }
+      }
+    });
+  }
+  for (auto& t : makers) t.join();
+  if (!error.empty()) throw std::runtime_error(error);
+}
+
+// Waits until every room has ended, from the server's counts (GET /api/stats, which counts the
+// rooms without listing them, but sorts its latency samples: asked every 2 s).
+void wait_for_the_games(unsigned short port, int rooms) {
+  for (;;) {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    const json counts = http_json(port, http::verb::get, "/api/stats").at("rooms");
+    if (counts.value("ended", 0) >= rooms) return;
+  }
+}
+
+// How much longer than its schedule each game took, as its spectator saw it: from the first step
+// it was sent as it was played (a spectator that joins is sent the latest state at once, which
+// does not count) to the end, against a period per step. {median, largest} in ms.
+std::pair<double, double> stretch_ms(const Rooms& rooms, int period_ms) {
+  std::vector<double> over;
+  for (const Seen& s : rooms.seen) {
+    if (s.end_step < 0 || s.first_step < 0 || s.end_step <= s.first_step) continue;
+    const double took = std::chrono::duration<double, std::milli>(s.ended - s.first).count();
+    over.push_back(took - static_cast<double>(s.end_step - s.first_step) * period_ms);
+  }
+  if (over.empty()) return {0, 0};
+  std::sort(over.begin(), over.end());
+  return {over[over.size() / 2], over.back()};
+}
+
+// After a kill -9: every step a spectator was shown is in the log. Prints what it found; false
+// when a shown step is missing.
+bool check_the_log_after_a_kill(const fs::path& db, const Rooms& rooms) {
+  cdp::session::SessionLog log(db);
+  std::map<std::string, std::int64_t> session_of;
+  for (const auto& s : log.sessions()) session_of[s.info.room] = s.id;
+  long shown = 0;
+  long logged = 0;
+  int watched = 0;
+  std::vector<std::string> missing;
+  for (std::size_t i = 0; i < rooms.codes.size(); ++i) {
+    const int seen = rooms.seen[i].highest_step;
+    const auto it = session_of.find(rooms.codes[i]);
+    const int in_log = it == session_of.end()          ? -1
+                       : log.steps(it->second).empty() ? 0
+                                                       : log.steps(it->second).back().step;
+    if (seen >= 0) {
+      ++watched;
+      shown += seen;
+    }
+    logged += std::max(0, in_log);
+    if (seen > in_log) {
+      missing.push_back(rooms.codes[i] + " (shown step " + std::to_string(seen) + ", logged " +
+                        std::to_string(in_log) + ")");
+    }
+  }
+  std::printf(
+      "kill -9: %d rooms watched, %ld steps shown to their spectators, %ld steps in the log",
+      watched, shown, logged);
+  if (missing.empty()) {
+    std::printf("; every step shown is in the log\n");
+    return true;
+  }
+  std::printf("; %zu rooms showed steps the log lacks, e.g. %s\n", missing.size(),
+              missing.front().c_str());
+  return false;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "cdp-server-load: N rooms with simulated hiders plus M spectators against a cdp-server"};
-  int rooms = 10;
-  int spectators = 10;
-  int period_ms = 200;
-  int steps = 100;
-  int planners = 2;
-  std::string map = "small-dense-room";
-  std::string method = "cdp";
-  std::string server = (fs::read_symlink("/proc/self/exe").parent_path() / "cdp-server").string();
-  app.add_option("--rooms", rooms, "Rooms, each with a simulated hider")
-      ->check(CLI::Range(1, 10000))
+  Options o;
+  o.server = (fs::read_symlink("/proc/self/exe").parent_path() / "cdp-server").string();
+  app.add_option("--rooms", o.rooms, "Rooms, each with a simulated hider")
+      ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  app.add_option("--spectators", spectators, "Spectators, spread over the rooms")
+  app.add_option("--spectators", o.spectators, "Spectators, spread over the rooms")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
-  app.add_option("--period-ms", period_ms, "Step period")
+  app.add_option("--period-ms", o.period_ms, "Step period")
       ->check(CLI::Range(1, 60000))
       ->capture_default_str();
-  app.add_option("--steps", steps, "Step limit of each game")
+  app.add_option("--steps", o.steps, "Step limit of each game")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
-  app.add_option("--planners", planners, "The server's planning threads")
+  app.add_option("--planners", o.planners, "The server's planning threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  app.add_option("--map", map, "The map of every room")->capture_default_str();
-  app.add_option("--method", method, "The seeker: cdp, distance, random")->capture_default_str();
-  app.add_option("--server", server, "The cdp-server binary")->capture_default_str();
+  app.add_option("--threads", o.threads, "The server's network threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--makers", o.makers, "Threads making the rooms at once")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_option("--map", o.map, "The map of every room")->capture_default_str();
+  app.add_option("--method", o.method, "The seeker: cdp, distance, random")->capture_default_str();
+  app.add_option("--server", o.server, "The cdp-server binary")->capture_default_str();
+  app.add_option("--log-dir", o.log_dir,
+                 "Folder for the session log (default: the temporary folder); a disk or a tmpfs")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--kill-after", o.kill_after,
+                 "Kill the server with SIGKILL this many seconds after the start, then check that "
+                 "every step the spectators were shown is in the log")
+      ->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const fs::path dir = fs::temp_directory_path() / ("cdp-load-" + std::to_string(getpid()));
+    const fs::path base = o.log_dir.empty() ? fs::temp_directory_path() : fs::path(o.log_dir);
+    const fs::path dir = base / ("cdp-load-" + std::to_string(getpid()));
     fs::create_directories(dir);
-    ServerProcess proc(server, dir / "sessions.sqlite", planners);
+    const fs::path db = dir / "sessions.sqlite";
+    ServerProcess proc(o.server, db, o.planners, o.threads);
     const unsigned short port = proc.port();
-    const json maps = http_json(port, http::verb::get, "/api/maps");
     int strategies = 1;
-    for (const auto& m : maps) {
-      if (m.at("name") == map) strategies = static_cast<int>(m.at("strategies").size());
+    for (const auto& m : http_json(port, http::verb::get, "/api/maps")) {
+      if (m.at("name") == o.map) strategies = static_cast<int>(m.at("strategies").size());
     }
 
     const double cpu0 = proc.cpu_seconds();
+    const double own0 = own_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<std::string> codes;
-    for (int i = 0; i < rooms; ++i) {
-      const json r = http_json(port, http::verb::post, "/api/rooms",
-                               json{{"map", map},
-                                    {"method", method},
-                                    {"hider", "simulated"},
-                                    {"strategy", std::to_string(i % strategies)},
-                                    {"step_period_ms", period_ms},
-                                    {"step_limit", steps},
-                                    {"seed", 1000 + i}}
-                                   .dump());
-      codes.push_back(r.at("code"));
-    }
     net::io_context ioc;
+    auto work = net::make_work_guard(ioc);
+    std::thread client([&] { ioc.run(); });
     std::atomic<long> messages{0};
     std::atomic<int> done{0};
-    for (int i = 0; i < spectators; ++i) {
-      std::make_shared<Spectator>(ioc, codes[static_cast<std::size_t>(i) % codes.size()], messages,
-                                  done)
-          ->start(port);
-    }
-    std::thread client([&] { ioc.run(); });
-    // Wait for every room to end.
-    for (;;) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(250));
-      const json r = http_json(port, http::verb::get, "/api/rooms");
-      int ended = 0;
-      for (const auto& room : r) ended += room.at("status") == "ended";
-      if (ended == rooms) break;
+    Rooms rooms;
+    make_rooms(o, port, strategies, ioc, rooms, messages, done);
+    const double made_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    json stats;
+    if (o.kill_after > 0) {
+      std::this_thread::sleep_until(t0 + std::chrono::duration<double>(o.kill_after));
+      proc.stop(SIGKILL);
+    } else if (o.spectators >= o.rooms) {
+      // Every room is watched: its spectator's end says it is over.
+      while (done.load() < o.spectators)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      stats = http_json(port, http::verb::get, "/api/stats");
+    } else {
+      wait_for_the_games(port, o.rooms);
+      stats = http_json(port, http::verb::get, "/api/stats");
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = proc.cpu_seconds() - cpu0;
-    const json stats = http_json(port, http::verb::get, "/api/stats").at("timed_steps");
+    const double cpu = o.kill_after > 0 ? 0 : proc.cpu_seconds() - cpu0;
+    const double own = own_cpu_seconds() - own0;
+    // Every spectator has its end (or lost its server).
+    for (int waited = 0; done.load() < o.spectators && waited < 300; ++waited)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    work.reset();
+    ioc.stop();
     client.join();
+    if (o.kill_after > 0) {
+      const bool whole = check_the_log_after_a_kill(db, rooms);
+      std::printf("(%d rooms made in %.1f s; killed at %.1f s)\n", o.rooms, made_s, wall);
+      fs::remove_all(dir);
+      return whole ? 0 : 1;
+    }
+    const json& t = stats.at("timed_steps");
+    const json& log = stats.at("log");
+    const auto [stretch_median, stretch_max] = stretch_ms(rooms, o.period_ms);
     std::printf(
-        "| rooms | spectators | period | steps broadcast | p50 | p90 | p99 | max | overruns | "
-        "server CPU |\n");
-    std::printf("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+        "| rooms | spectators | period | steps | p50 | p99 | max | late > 10%% | overruns | game "
+        "stretch (median, max) | steps per commit | server CPU | load CPU |\n");
     std::printf(
-        "| %d | %d | %d ms | %lld | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %lld | %.0f%% of one "
-        "core |\n",
-        rooms, spectators, period_ms, stats.at("steps").get<long long>(),
-        stats.at("p50_ms").get<double>(), stats.at("p90_ms").get<double>(),
-        stats.at("p99_ms").get<double>(), stats.at("max_ms").get<double>(),
-        stats.at("overruns").get<long long>(), 100.0 * cpu / wall);
-    std::printf("(%ld messages to the spectators; %.1f s)\n", messages.load(), wall);
+        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+        "---: "
+        "|\n");
+    std::printf(
+        "| %d | %d | %d ms | %lld | %.2f ms | %.2f ms | %.2f ms | %lld | %lld | %.0f ms, %.0f ms | "
+        "%.1f | %.0f%% | %.0f%% |\n",
+        o.rooms, o.spectators, o.period_ms, t.at("steps").get<long long>(),
+        t.at("p50_ms").get<double>(), t.at("p99_ms").get<double>(), t.at("max_ms").get<double>(),
+        t.at("late").get<long long>(), t.at("overruns").get<long long>(), stretch_median,
+        stretch_max, log.at("writes_per_commit").get<double>(), 100.0 * cpu / wall,
+        100.0 * own / wall);
+    std::printf(
+        "(%ld messages to the spectators; %d rooms made in %.1f s; %.1f s in all; %lld commits, "
+        "the largest of %lld writes, median %.2f ms)\n",
+        messages.load(), o.rooms, made_s, wall, log.at("commits").get<long long>(),
+        log.at("max_batch").get<long long>(), log.at("commit_p50_ms").get<double>());
+    std::printf("GET /api/stats: %s\n", stats.dump().c_str());
     fs::remove_all(dir);
   } catch (const std::exception& e) {
     std::cerr << "cdp-server-load: " << e.what() << "\n";

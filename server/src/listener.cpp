@@ -68,8 +68,9 @@ void Listener::stop() {
 }
 
 void Listener::do_accept() {
-  // Each connection on its own strand: its handlers never run concurrently.
-  acceptor_.async_accept(net::make_strand(ioc_),
+  // Each connection on its own strand (its handlers never run concurrently), on the next of the
+  // server's contexts.
+  acceptor_.async_accept(net::make_strand(state_->next_context()),
                          beast::bind_front_handler(&Listener::on_accept, shared_from_this()));
 }
 

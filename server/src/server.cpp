@@ -18,14 +18,21 @@ ServerConfig with_token(ServerConfig config) {
 }
 }  // namespace
 
-Server::Server(ServerConfig config) : ioc_(std::max(1, config.io_threads)) {
+Server::Server(ServerConfig config) {
   config = with_token(std::move(config));
+  std::vector<net::io_context*> contexts;
+  for (int i = 0; i < std::max(1, config.io_threads); ++i) {
+    contexts_.push_back(std::make_unique<net::io_context>(1));  // one thread runs each
+    idle_guards_.push_back(net::make_work_guard(*contexts_.back()));
+    contexts.push_back(contexts_.back().get());
+  }
   boost::system::error_code ec;
   const auto address = net::ip::make_address(config.bind, ec);
   if (ec) throw std::runtime_error("--bind: \"" + config.bind + "\" is not an IP address");
   const unsigned short port = config.port;
-  state_ = std::make_shared<ServerState>(ioc_, std::move(config));
-  listener_ = std::make_shared<Listener>(ioc_, net::ip::tcp::endpoint{address, port}, state_);
+  state_ = std::make_shared<ServerState>(std::move(contexts), std::move(config));
+  listener_ =
+      std::make_shared<Listener>(*contexts_[0], net::ip::tcp::endpoint{address, port}, state_);
   listener_->run();
 }
 
@@ -34,31 +41,34 @@ Server::~Server() { stop(); }
 unsigned short Server::port() const { return listener_->port(); }
 
 void Server::start() {
-  const int n = std::max(1, state_->config().io_threads);
-  for (int i = 0; i < n; ++i) threads_.emplace_back([this] { ioc_.run(); });
+  for (auto& c : contexts_) threads_.emplace_back([&ioc = *c] { ioc.run(); });
+}
+
+void Server::stop_contexts() {
+  for (auto& c : contexts_) c->stop();
 }
 
 void Server::run(bool handle_signals) {
-  net::signal_set signals(ioc_);
+  net::signal_set signals(*contexts_[0]);
   if (handle_signals) {
     signals.add(SIGINT);
     signals.add(SIGTERM);
     signals.async_wait([this](boost::system::error_code ec, int sig) {
       if (ec) return;
       spdlog::info("signal {}: stopping", sig);
-      ioc_.stop();
+      stop_contexts();
     });
   }
-  const int n = std::max(1, state_->config().io_threads);
-  for (int i = 1; i < n; ++i) threads_.emplace_back([this] { ioc_.run(); });
-  ioc_.run();
+  for (std::size_t i = 1; i < contexts_.size(); ++i)
+    threads_.emplace_back([&ioc = *contexts_[i]] { ioc.run(); });
+  contexts_[0]->run();
   stop();
 }
 
 void Server::stop() {
   if (stopped_) return;
   stopped_ = true;
-  ioc_.stop();
+  stop_contexts();
   for (auto& t : threads_) {
     if (t.joinable()) t.join();
   }

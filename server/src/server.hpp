@@ -1,8 +1,10 @@
 #pragma once
-// The whole server in one object: the io_context and its threads, the shared state (maps, rooms,
-// session log, planners) and the listener. cdp-server's main() makes one and runs it; the tests
-// make one in-process on an ephemeral port.
+// The whole server in one object: its io_contexts, one per network thread (rooms and connections
+// are spread over them; the listener and the signals are on the first), the shared state (maps,
+// rooms, session log, planners) and the listener. cdp-server's main() makes one and runs it; the
+// tests make one in-process on an ephemeral port.
 
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <memory>
 #include <thread>
@@ -36,7 +38,11 @@ class Server {
   void stop();
 
  private:
-  boost::asio::io_context ioc_;
+  void stop_contexts();
+
+  using WorkGuard = boost::asio::executor_work_guard<boost::asio::io_context::executor_type>;
+  std::vector<std::unique_ptr<boost::asio::io_context>> contexts_;
+  std::vector<WorkGuard> idle_guards_;  // a context with no work yet keeps running
   std::shared_ptr<ServerState> state_;
   std::shared_ptr<Listener> listener_;
   std::vector<std::thread> threads_;

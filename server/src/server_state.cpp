@@ -79,8 +79,8 @@ class LogHold {
   int fd_;
 };
 
-ServerState::ServerState(net::io_context& ioc, ServerConfig config)
-    : ioc_(ioc),
+ServerState::ServerState(std::vector<net::io_context*> contexts, ServerConfig config)
+    : contexts_(std::move(contexts)),
       config_(std::move(config)),
       planners_(static_cast<std::size_t>(std::max(1, config_.planner_threads))),
       code_rng_(std::random_device{}()) {
@@ -261,7 +261,7 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
     setup.code = new_code();
     setup.created_at = std::chrono::steady_clock::now();
     try {
-      room = std::make_shared<Room>(ioc_, planners_, env, writer_, stats_, setup);
+      room = std::make_shared<Room>(next_context(), planners_, env, writer_, stats_, setup);
     } catch (const std::exception& e) {
       return ProtocolError{ErrorCode::BadField,
                            std::string("the room could not be made: ") + e.what()};
@@ -273,6 +273,10 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
                request.seed ? "" : " (drawn)");
   room->start();
   return room;
+}
+
+net::io_context& ServerState::next_context() {
+  return *contexts_[next_context_.fetch_add(1, std::memory_order_relaxed) % contexts_.size()];
 }
 
 std::shared_ptr<Room> ServerState::find_room(const std::string& code) const {

@@ -85,7 +85,10 @@ struct ServerConfig {
   // generated.
   std::string inspector_token;
   std::optional<std::filesystem::path> web_root;
-  int io_threads = 2;
+  // Network threads, each with its own io_context. One by default: on the project's 2-core
+  // machines a second one measured worse tails at 1000-3000 rooms (docs/performance.md), for the
+  // planners and the log's writer use the other core; more cores, more threads.
+  int io_threads = 1;
   int planner_threads = 2;
   Limits limits;
   SeekerConfig seeker;  // the seeker's settings in every room (method aside)
@@ -97,7 +100,12 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   // cdp-server is using the log, closes the sessions an interrupted run left open (the rule is in
   // server_state.cpp); throws std::runtime_error when the maps folder holds no map or the log
   // cannot be opened.
-  ServerState(boost::asio::io_context& ioc, ServerConfig config);
+  // The rooms and the connections are spread over `contexts`, one per network thread (each new
+  // one on the next context in turn, where it stays): a room and its connections never share a
+  // scheduler's lock with the other thread's. One context serves everything on it.
+  ServerState(std::vector<boost::asio::io_context*> contexts, ServerConfig config);
+  ServerState(boost::asio::io_context& ioc, ServerConfig config)
+      : ServerState(std::vector<boost::asio::io_context*>{&ioc}, std::move(config)) {}
   ~ServerState();
   ServerState(const ServerState&) = delete;
   ServerState& operator=(const ServerState&) = delete;
@@ -117,6 +125,8 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   // ServerBusy. Whether the caller may make rooms (the operator token) is the caller's check.
   Parsed<std::shared_ptr<Room>> create_room(const RoomRequest& request);
   std::shared_ptr<Room> find_room(const std::string& code) const;
+  // The context for a new room or connection: the next in turn (any thread).
+  boost::asio::io_context& next_context();
 
   // A slot for a new connection from `address`, or ServerBusy saying why not: limits()
   // .max_connections are open already, or per_address.max_connections from that address.
@@ -151,7 +161,8 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   enum class Keeping { Kept, EndedLongAgo, NobodyJoined };
   Keeping keeping(const Room& room, std::chrono::steady_clock::time_point now) const;
 
-  boost::asio::io_context& ioc_;
+  std::vector<boost::asio::io_context*> contexts_;
+  std::atomic<std::size_t> next_context_{0};
   ServerConfig config_;
   // Declared before the log, so that it is let go only after this server's log is closed.
   std::unique_ptr<LogHold> hold_;

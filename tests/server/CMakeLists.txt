@@ -37,3 +37,12 @@ foreach(case bad_flags serves_web_client_and_open_room export_errors closes_inte
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:cdp-server>
                    ${CDP_MAPS_DIR} ${CMAKE_BINARY_DIR}/web)
 endforeach()
+
+# A kill -9 under load (cdp-server-load, built with the benchmarks): 200 rooms stepping every
+# 50 ms with a spectator each, the server killed after 4 s; every step a spectator was shown must
+# be in the log, though the log's writer commits the rooms' steps in groups.
+if(TARGET cdp-server-load)
+  add_test(NAME cdp_server_load.kill_9_keeps_every_step_shown
+           COMMAND cdp-server-load --rooms 200 --spectators 200 --period-ms 50 --steps 1000
+                   --map large-sparse-room --kill-after 4)
+endif()
