@@ -54,7 +54,6 @@ Room::Room(net::io_context& ioc, net::thread_pool& planners, std::shared_ptr<con
   if (setup_.request.hider == HiderKind::Simulated)
     simulated_.emplace(env_->bank->strategy(setup_.strategy));
   last_.seeker.belief = session::belief_values(game_.seeker());
-  cdp_map_ = shared_text(cdp_map_message(*env_->cdp, *env_->world, setup_.seeker.rhp.cdp_radius));
   summary_.code = setup_.code;
   summary_.map = setup_.request.map;
   summary_.method = setup_.request.method;
@@ -143,7 +142,14 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
     session->joined(self, hello.role);
     session->send(shared_text(to_json(self->welcome_for(hello.role))));
     spdlog::info("room {}: a {} joined", self->code(), role_name(hello.role));
-    if (hello.role == Role::Inspector) session->send(self->cdp_map_);
+    if (hello.role == Role::Inspector) {
+      // Made for the room's first inspector: most rooms never have one.
+      if (!self->cdp_map_) {
+        self->cdp_map_ = shared_text(cdp_map_message(*self->env_->cdp, *self->env_->world,
+                                                     self->setup_.seeker.rhp.cdp_radius));
+      }
+      session->send(self->cdp_map_);
+    }
     if (hello.role == Role::Hider && self->status_ == RoomStatus::Waiting) {
       self->begin_session();  // broadcasts the first state to everyone, the hider included
     } else if (self->status_ != RoomStatus::Waiting) {
