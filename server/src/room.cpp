@@ -117,8 +117,16 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
         return refuse(ErrorCode::RoleTaken, "room " + self->code() + " has a simulated hider");
       if (self->status_ == RoomStatus::Ended)
         return refuse(ErrorCode::GameOver, "the game in room " + self->code() + " has ended");
-      if (self->members_.hider_connected())
-        return refuse(ErrorCode::RoleTaken, "room " + self->code() + " already has its hider");
+      if (self->members_.hider_connected()) {
+        // The token proves the same person, back on a new connection (a reload, a network that
+        // dropped) before the old one was seen to be gone: the new one takes the role over.
+        const bool playing =
+            self->status_ == RoomStatus::Running || self->status_ == RoomStatus::Paused;
+        if (!hello.resume || *hello.resume != self->resume_token_ || !playing)
+          return refuse(ErrorCode::RoleTaken, "room " + self->code() + " already has its hider");
+        self->members_.hider()->replaced("the hider joined again on another connection");
+        return self->rejoin(session);
+      }
       if (self->hider_away_) {
         if (!hello.resume) {
           return refuse(
@@ -232,6 +240,9 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
 }
 
 void Room::end_at_shutdown() {
+  // The answer of a write in flight was posted to the stopped io_context and will never run: what
+  // waited for it never will either, and each waiting piece of work holds the room.
+  waiting_.clear();
   // A session whose start is still being written is ended too: its end follows its start in the
   // writer's queue.
   const bool starting = status_ == RoomStatus::Waiting && writing_;

@@ -278,6 +278,29 @@ TEST(ServerState, AtShutdownASessionWhoseStartIsBeingWrittenEndsAbandoned) {
   EXPECT_EQ(sessions[0].outcome, "abandoned");
 }
 
+// Work that came to a room while its write was in flight waits for the write's answer, which a
+// stopped server never delivers: at shutdown that work is dropped, and with it its hold on the
+// room, which is freed with the server.
+TEST(ServerState, AtShutdownWorkWaitingOnAWriteDoesNotKeepTheRoom) {
+  std::weak_ptr<Room> weak;
+  {
+    StateInDir s;
+    {
+      session::SessionLog::Batch hold(s.state->log());  // the log's writer waits for the log
+      const auto room = made(*s.state, slow_simulated_room());
+      weak = room;
+      s.ioc.poll();  // the room hands its start to the writer
+      room->leave(nullptr);
+      s.ioc.restart();  // poll() stopped the context when it ran out of work
+      s.ioc.poll();     // the leave finds the write in flight and waits for it
+    }                   // the log is free: the writer writes the start; its answer is never run
+    s.state->stop_planners();
+    s.state->end_sessions();
+    EXPECT_EQ(SessionLog(s.dir.path() / "sessions.sqlite").sessions().at(0).outcome, "abandoned");
+  }
+  EXPECT_TRUE(weak.expired()) << "the room outlived its server";
+}
+
 // A session log as a server killed mid-game leaves it: one session ended, one open with steps.
 void leave_a_log_open(const fs::path& db) {
   SessionLog log(db);
