@@ -22,6 +22,7 @@ class RoomMembers {
   using Message = std::shared_ptr<const std::string>;
 
   bool hider_connected() const { return !hider_.expired(); }
+  std::shared_ptr<Connection> hider() const { return hider_.lock(); }
   bool is_hider(const std::shared_ptr<Connection>& c) const { return same(hider_, c); }
   void set_hider(const std::shared_ptr<Connection>& c) { hider_ = c; }
   // A spectator or an inspector (a hider is set_hider's).

@@ -206,6 +206,13 @@ void WebsocketSession::send(std::shared_ptr<const std::string> message) {
             });
 }
 
+void WebsocketSession::replaced(std::string message) {
+  net::post(ws_.get_executor(),
+            [self = shared_from_this(), message = std::move(message)]() mutable {
+              self->refuse_and_close(ErrorCode::RoleTaken, std::move(message));
+            });
+}
+
 void WebsocketSession::join_refused(ErrorCode code, std::string message) {
   net::post(ws_.get_executor(),
             [self = shared_from_this(), code, message = std::move(message)]() mutable {

@@ -45,6 +45,9 @@ class WebsocketSession : public std::enable_shared_from_this<WebsocketSession> {
   void joined(std::shared_ptr<Room> room, Role role);
   // Any thread: the room refused this connection's hello; the client may send another.
   void join_refused(ErrorCode code, std::string message);
+  // Any thread: the hider came back on another connection with its resume token before this one
+  // was seen to be gone; this one is told so and closed.
+  void replaced(std::string message);
 
  private:
   void on_accept(boost::beast::error_code ec);

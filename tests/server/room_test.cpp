@@ -585,5 +585,33 @@ TEST(Room, AHiderRejoinsWithItsResumeToken) {
   }
 }
 
+// A hider back with its resume token on a new connection before the server has seen the old one
+// go (a reload): the new connection takes the role over at the same step, and the old one is
+// told so and closed.
+TEST(Room, AHiderBackWithItsTokenBeforeItsOldConnectionIsSeenToGoTakesOver) {
+  TestServer server;
+  const std::string code = create_room(server.port(), {{"map", kMap}, {"seed", 3}}).at("code");
+  WsClient old(server.port());
+  const json welcome = old.hello("hider", code);
+  const std::string token = welcome.at("resume_token");
+  const json state = old.read_until("state");
+  WsClient intruder(server.port());  // no token: refused as ever
+  EXPECT_EQ(intruder.hello("hider", code).at("code"), "role_taken");
+  WsClient back(server.port());
+  back.send({{"type", "hello"},
+             {"version", kProtocolVersion},
+             {"role", "hider"},
+             {"room", code},
+             {"resume", token}});
+  ASSERT_EQ(back.read().at("type"), "welcome");
+  EXPECT_EQ(back.read_until("state").at("step"), state.at("step"));
+  const json told = old.read_until("error");
+  EXPECT_EQ(told.at("code"), "role_taken");
+  EXPECT_TRUE(old.closes());
+  // The new connection plays on.
+  back.send({{"type", "action"}, {"step", state.at("step")}, {"action", "stay"}});
+  EXPECT_EQ(back.read_until("state").at("step"), state.at("step").get<int>() + 1);
+}
+
 }  // namespace
 }  // namespace cdp::server::test

@@ -190,3 +190,78 @@ test("the hider's page shows the seeker exactly while it is in the hider's view"
   await page.close();
   await inspector.close();
 });
+
+// A person's key presses as they come: a tap of 20 or 150 ms is one step, a key held for 400 ms
+// is two (the press, then one repeat after 300 ms: controls.ts), and a relative key held across
+// the turn its first step makes keeps the direction it meant when pressed.
+test("one tap is one step; a held key repeats at its pace and keeps its direction", async () => {
+  const room = await createRoom(server.url, {
+    map: "small-dense-room",
+    method: "random",
+    hider: "person",
+    step_period_ms: 0,
+    step_limit: 100,
+    seed: 5,
+    show_map: true,
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const actions = []; // what the page sent
+  const received = []; // what it was sent
+  page.on("websocket", (ws) => {
+    ws.on("framesent", ({ payload }) => {
+      const m = JSON.parse(payload);
+      if (m.type === "action") actions.push(m.action);
+    });
+    ws.on("framereceived", ({ payload }) => received.push(JSON.parse(payload)));
+  });
+  await page.goto(`${server.url}play/?room=${room.code}`);
+  await page.waitForSelector('#view[data-step="0"]');
+  const welcome = received.find((m) => m.type === "welcome");
+  const lastState = () => received.filter((m) => m.type === "state").at(-1);
+
+  // The game's rule (docs/game.md): onto floor, and no cutting corners.
+  const free = (r, c) => welcome.map.grid[r]?.[c] === ".";
+  const offsets = { E: [0, 1], NE: [-1, 1], N: [-1, 0], NW: [-1, -1], W: [0, -1], SW: [1, -1], S: [1, 0], SE: [1, 1] };
+  const legal = (r, c, d) => {
+    const [dr, dc] = offsets[d];
+    return free(r + dr, c + dc) && (dr === 0 || dc === 0 || (free(r + dr, c) && free(r, c + dc)));
+  };
+  const order = ["E", "NE", "N", "NW", "W", "SW", "S", "SE"];
+  const turnsOf = { KeyW: 0, KeyQ: 1, KeyA: 2, KeyZ: 3, KeyS: 4, KeyC: -3, KeyD: -2, KeyE: -1 };
+  // A relative key whose move is legal `steps` times in a row from where the hider stands,
+  // sideways or back first, so that the first step turns the hider.
+  const pickKey = (steps) => {
+    const { row, col, heading } = lastState().hider;
+    for (const key of ["KeyD", "KeyA", "KeyS", "KeyE", "KeyQ", "KeyZ", "KeyC", "KeyW"]) {
+      const d = order[(((order.indexOf(heading) + turnsOf[key]) % 8) + 8) % 8];
+      let [r, c] = [row, col];
+      let ok = true;
+      for (let k = 0; k < steps && ok; k++) {
+        ok = legal(r, c, d);
+        [r, c] = [r + offsets[d][0], c + offsets[d][1]];
+      }
+      if (ok) return { key, direction: d };
+    }
+    return null;
+  };
+
+  for (const [ms, steps] of [
+    [20, 1],
+    [150, 1],
+    [400, 2],
+  ]) {
+    const pick = pickKey(steps);
+    assert.ok(pick, `a key with ${steps} legal steps from ${JSON.stringify(lastState().hider)}`);
+    const sentBefore = actions.length;
+    const stepBefore = lastState().step;
+    await page.keyboard.down(pick.key);
+    await page.waitForTimeout(ms);
+    await page.keyboard.up(pick.key);
+    await page.waitForTimeout(800); // longer than a repeat: nothing more may come
+    const sent = actions.slice(sentBefore);
+    assert.equal(sent.length, steps, `a ${ms} ms hold of ${pick.key} sent ${JSON.stringify(sent)}`);
+    assert.deepEqual(sent, Array(steps).fill(pick.direction), `${pick.key} held keeps its direction`);
+    assert.equal(lastState().step, stepBefore + steps, `a ${ms} ms hold played ${steps} step(s)`);
+  }
+  await page.close();
+});

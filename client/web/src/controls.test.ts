@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { actionForKey, actionForStick } from "./controls";
+import { HeldMove, KEY_REPEAT_DELAY_MS, KEY_REPEAT_INTERVAL_MS, actionForKey, actionForStick } from "./controls";
 import { headingOffset, rotateHeading } from "./protocol";
 
 describe("keys relative to the view", () => {
@@ -49,5 +49,42 @@ describe("headings", () => {
     expect(headingOffset("N")).toEqual([-1, 0]);
     expect(headingOffset("SW")).toEqual([1, -1]);
     expect(headingOffset("E")).toEqual([0, 1]);
+  });
+});
+
+describe("a held key or stick", () => {
+  it("plays one step for a tap of any length under the repeat delay", () => {
+    const held = new HeldMove();
+    expect(held.press("KeyW", "N", 1000)).toBe("N");
+    expect(held.due(1020)).toBeNull(); // a 20 ms tap
+    expect(held.due(1150)).toBeNull(); // a 150 ms one
+    held.release("KeyW");
+    expect(held.due(1000 + KEY_REPEAT_DELAY_MS)).toBeNull();
+  });
+  it("repeats after the delay, then once an interval, at the move of the press", () => {
+    const held = new HeldMove();
+    held.press("KeyD", "E", 0); // D while facing north: east
+    expect(held.due(KEY_REPEAT_DELAY_MS - 1)).toBeNull();
+    expect(held.due(KEY_REPEAT_DELAY_MS)).toBe("E"); // still east though the hider now faces east
+    held.repeated(KEY_REPEAT_DELAY_MS);
+    expect(held.due(KEY_REPEAT_DELAY_MS + KEY_REPEAT_INTERVAL_MS - 1)).toBeNull();
+    expect(held.due(KEY_REPEAT_DELAY_MS + KEY_REPEAT_INTERVAL_MS)).toBe("E");
+  });
+  it("waits while a repeat is not taken (the step has not moved on)", () => {
+    const held = new HeldMove();
+    held.press("KeyW", "N", 0);
+    expect(held.due(400)).toBe("N");
+    expect(held.due(900)).toBe("N"); // not sent yet: still due
+  });
+  it("lets go only of the key that is held; a new press replaces the old", () => {
+    const held = new HeldMove();
+    held.press("KeyW", "N", 0);
+    held.press("KeyA", "W", 100);
+    held.release("KeyW");
+    expect(held.held()).toBe("KeyA");
+    expect(held.due(100 + KEY_REPEAT_DELAY_MS)).toBe("W");
+    held.release();
+    expect(held.held()).toBeNull();
+    expect(held.due(10000)).toBeNull();
   });
 });

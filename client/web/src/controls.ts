@@ -75,3 +75,46 @@ export function readGamepad(heading: Heading, compass: boolean): PadReading {
   }
   return { action: null };
 }
+
+// How a held key or stick repeats. The press plays one step at once; held past the delay it plays
+// another, then one each interval: 5 steps a second at most, the pace of the fastest timed room,
+// and never more than one a step (the page sends one action per step). A tap of any length under
+// the delay is one step. The move is fixed at the press: a relative key held across a turn keeps
+// the direction it meant when it went down (holding D walks east, not round a square), and the
+// operating system's own key repeat is ignored.
+export const KEY_REPEAT_DELAY_MS = 300;
+export const KEY_REPEAT_INTERVAL_MS = 200;
+
+export class HeldMove {
+  private source: string | null = null;
+  private action: Action | null = null;
+  private nextAt = 0;
+
+  // A key goes down, or the stick leaves its rest or changes direction: the action to send now.
+  press(source: string, action: Action, now: number): Action {
+    this.source = source;
+    this.action = action;
+    this.nextAt = now + KEY_REPEAT_DELAY_MS;
+    return action;
+  }
+
+  // The key (or, without a source, whatever is held) comes up.
+  release(source?: string): void {
+    if (source !== undefined && source !== this.source) return;
+    this.source = null;
+    this.action = null;
+  }
+
+  held(): string | null {
+    return this.source;
+  }
+
+  // The repeat due at `now`, if any; call repeated() once it has been sent.
+  due(now: number): Action | null {
+    return this.action && now >= this.nextAt ? this.action : null;
+  }
+
+  repeated(now: number): void {
+    this.nextAt = now + KEY_REPEAT_INTERVAL_MS;
+  }
+}

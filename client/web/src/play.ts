@@ -8,7 +8,7 @@ import { Connection, param } from "./connection";
 import { GridModel, FLOOR } from "./grid";
 import { renderFirstPerson } from "./first_person";
 import { drawMap } from "./map_view";
-import { actionForKey, readGamepad } from "./controls";
+import { HeldMove, actionForKey, readGamepad } from "./controls";
 import { instructionsFor } from "./instructions";
 import type { Action, CellRC, End, Role, ServerMessage, State, Welcome } from "./protocol";
 
@@ -93,8 +93,6 @@ function onState(s: State): void {
   else if (s.status === "hider_away") say("The hider's connection dropped; the game waits for them.");
   else say("");
   draw();
-  // A held key or stick keeps moving: one action per step.
-  if (heldAction) send(heldAction());
 }
 
 function onEnd(e: End): void {
@@ -131,48 +129,54 @@ function draw(): void {
   }
 }
 
-function send(action: Action | null): void {
-  if (!action || !state || !welcome || ended || role !== "hider") return;
-  if (state.status !== "running") return;
+// True when the action was sent.
+function send(action: Action | null): boolean {
+  if (!action || !state || !welcome || ended || role !== "hider") return false;
+  if (state.status !== "running") return false;
   const lockStep = welcome.step_period_ms <= 0;
   // Lock-step: the first action for a step is the one played. Timed: the latest one counts, so a
   // change of mind within the period is sent.
-  if (lockStep && sentForStep === state.step) return;
-  if (!lockStep && sentForStep === state.step && lastSent === action) return;
+  if (lockStep && sentForStep === state.step) return false;
+  if (!lockStep && sentForStep === state.step && lastSent === action) return false;
   conn.send({ type: "action", step: state.step, action });
   sentForStep = state.step;
   lastSent = action;
+  view.dataset.actionsSent = String(Number(view.dataset.actionsSent ?? 0) + 1);
+  return true;
 }
 
 const compass = $<HTMLInputElement>("compass");
-let heldKey: string | null = null;
-let heldAction: (() => Action | null) | null = null;
+// The key or stick held, and its repeats (controls.ts: one tap one step).
+const held = new HeldMove();
+let padDirection: Action | null = null; // the stick's own direction, as if the hider faced north
 
 window.addEventListener("keydown", (ev) => {
   if (!state) return;
   const action = actionForKey(ev.code, state.hider.heading, compass.checked);
   if (!action) return;
   ev.preventDefault();
-  heldKey = ev.code;
-  heldAction = () => (state ? actionForKey(ev.code, state.hider.heading, compass.checked) : null);
-  send(action);
+  if (ev.repeat) return; // the system's key repeat: HeldMove repeats at its own pace
+  send(held.press(ev.code, action, performance.now()));
 });
-window.addEventListener("keyup", (ev) => {
-  if (ev.code === heldKey) {
-    heldKey = null;
-    heldAction = null;
-  }
-});
-window.addEventListener("blur", () => {
-  heldKey = null;
-  heldAction = null;
-});
+window.addEventListener("keyup", (ev) => held.release(ev.code));
+window.addEventListener("blur", () => held.release());
 
-// The gamepad is polled once a frame; the step timer is drawn there too.
+// The gamepad is polled once a frame, and a held key's or stick's repeats sent; the step timer is
+// drawn there too.
 function frame(): void {
   if (state && !ended) {
-    const pad = readGamepad(state.hider.heading, compass.checked);
-    if (pad.action) send(pad.action);
+    const now = performance.now();
+    // The stick moving to a new direction is a press, back to its rest a release; a turn of the
+    // hider while it is held is not (the move stays the one it meant when pressed).
+    const direction = readGamepad("N", compass.checked).action;
+    if (direction !== padDirection) {
+      padDirection = direction;
+      const action = readGamepad(state.hider.heading, compass.checked).action;
+      if (action) send(held.press("pad", action, now));
+      else held.release("pad");
+    }
+    const repeat = held.due(now);
+    if (repeat && send(repeat)) held.repeated(now);
     if (welcome && welcome.step_period_ms > 0 && state.status === "running") {
       const f = Math.min(1, (performance.now() - stateArrived) / welcome.step_period_ms);
       $("timer-fill").style.width = `${(100 * f).toFixed(1)}%`;
