@@ -347,9 +347,11 @@ bool check_the_log_after_a_kill(const fs::path& db, const Rooms& rooms) {
   for (std::size_t i = 0; i < rooms.codes.size(); ++i) {
     const int seen = rooms.seen[i].highest_step;
     const auto it = session_of.find(rooms.codes[i]);
-    const int in_log = it == session_of.end()          ? -1
-                       : log.steps(it->second).empty() ? 0
-                                                       : log.steps(it->second).back().step;
+    int in_log = -1;
+    if (it != session_of.end()) {
+      const auto steps = log.steps(it->second);  // read once
+      in_log = steps.empty() ? 0 : steps.back().step;
+    }
     if (seen >= 0) {
       ++watched;
       shown += seen;

@@ -556,21 +556,10 @@ TEST(Room, AHiderRejoinsWithItsResumeToken) {
   EXPECT_EQ(server.server().state().rooms_json().at(0).at("status"), "hider_away");
   WsClient intruder(server.port());
   EXPECT_EQ(intruder.hello("hider", code).at("code"), "role_taken");
-  json wrong = {{"type", "hello"},
-                {"version", kProtocolVersion},
-                {"role", "hider"},
-                {"room", code},
-                {"resume", "x"}};
-  intruder.send(wrong);
-  EXPECT_EQ(intruder.read().at("code"), "bad_resume");
+  EXPECT_EQ(intruder.resume(code, "x").at("code"), "bad_resume");
 
   WsClient back(server.port());
-  back.send({{"type", "hello"},
-             {"version", kProtocolVersion},
-             {"role", "hider"},
-             {"room", code},
-             {"resume", token}});
-  const json welcome = back.read();
+  const json welcome = back.resume(code, token);
   ASSERT_EQ(welcome.at("type"), "welcome") << welcome.dump();
   const json again = back.read();
   ASSERT_EQ(again.at("type"), "state");
@@ -598,12 +587,7 @@ TEST(Room, AHiderBackWithItsTokenBeforeItsOldConnectionIsSeenToGoTakesOver) {
   WsClient intruder(server.port());  // no token: refused as ever
   EXPECT_EQ(intruder.hello("hider", code).at("code"), "role_taken");
   WsClient back(server.port());
-  back.send({{"type", "hello"},
-             {"version", kProtocolVersion},
-             {"role", "hider"},
-             {"room", code},
-             {"resume", token}});
-  ASSERT_EQ(back.read().at("type"), "welcome");
+  ASSERT_EQ(back.resume(code, token).at("type"), "welcome");
   EXPECT_EQ(back.read_until("state").at("step"), state.at("step"));
   const json told = old.read_until("error");
   EXPECT_EQ(told.at("code"), "role_taken");

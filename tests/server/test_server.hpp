@@ -256,6 +256,15 @@ class WsClient {
     send(h);
     return read();
   }
+  // A hider's hello with its resume token; the first answer.
+  json resume(const std::string& room, const std::string& resume_token) {
+    send({{"type", "hello"},
+          {"version", kProtocolVersion},
+          {"role", "hider"},
+          {"room", room},
+          {"resume", resume_token}});
+    return read();
+  }
 
   websocket::close_reason close_reason() const { return ws_.reason(); }
   bool is_closed() const { return closed_; }
