@@ -16,6 +16,7 @@ add_library(cdp_server
   src/server.cpp
   src/step_stats.cpp
   src/log_writer.cpp
+  src/study_runner.cpp
 )
 target_include_directories(cdp_server PUBLIC src)
 target_link_libraries(cdp_server PUBLIC cdp_session cdp_engine Boost::headers nlohmann_json::nlohmann_json

@@ -9,7 +9,9 @@ add_library(cdp_session
   src/session_log.cpp
   src/export_command.cpp
   src/role_views.cpp
+  src/study_plan.cpp
+  src/study_log.cpp
 )
 target_include_directories(cdp_session PUBLIC include)
 target_link_libraries(cdp_session PUBLIC cdp_engine nlohmann_json::nlohmann_json SQLite::SQLite3
-                                  PRIVATE cdp_warnings)
+                                  PRIVATE yaml-cpp cdp_warnings)

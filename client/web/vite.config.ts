@@ -1,5 +1,6 @@
-// Three pages, served by cdp-server from the build's output folder: the lobby (/), the hider's
-// play page (/play/) and the inspector (/inspect/). CDP_WEB_OUT_DIR is set by the CMake build.
+// Four pages, served by cdp-server from the build's output folder: the lobby (/), the hider's
+// play page (/play/), the inspector (/inspect/) and a study's participant page (/study/).
+// CDP_WEB_OUT_DIR is set by the CMake build.
 import { defineConfig } from "vitest/config";
 import { resolve } from "node:path";
 
@@ -14,6 +15,7 @@ export default defineConfig({
         lobby: resolve(__dirname, "index.html"),
         play: resolve(__dirname, "play/index.html"),
         inspect: resolve(__dirname, "inspect/index.html"),
+        study: resolve(__dirname, "study/index.html"),
       },
     },
   },

@@ -9,6 +9,7 @@
 
 #include "room.hpp"
 #include "server_state.hpp"
+#include "study_runner.hpp"
 #include "session_names.hpp"
 #include "websocket_session.hpp"
 
@@ -294,8 +295,10 @@ void HttpSession::handle(http::request<http::string_body>&& req) {
     return send(json_response(req, http::status::ok, state_->stats_json()));
   }
   if (path == "/api/rooms") {
-    if (method == http::verb::get)
-      return send(json_response(req, http::status::ok, state_->rooms_json()));
+    if (method == http::verb::get) {
+      const bool with_methods = operator_authorized(req, *state_);
+      return send(json_response(req, http::status::ok, state_->rooms_json(with_methods)));
+    }
     if (method != http::verb::post) {
       return send(error_response(req, http::status::method_not_allowed, ErrorCode::BadRequest,
                                  "use GET or POST"));
@@ -322,6 +325,7 @@ void HttpSession::handle(http::request<http::string_body>&& req) {
                         seeker_settings_of(setup.seeker)};
     return send(json_response(req, http::status::created, to_json(info)));
   }
+  if (path == "/api/study" || path.rfind("/api/study/", 0) == 0) return answer_study(req, path);
   if (path.rfind("/api/", 0) == 0 || path == "/ws") {
     return send(error_response(req, http::status::not_found, ErrorCode::NotFound,
                                "no such endpoint: " + path));
@@ -357,6 +361,21 @@ void HttpSession::handle(http::request<http::string_body>&& req) {
   res.content_length(size);
   res.keep_alive(req.keep_alive());
   return send(std::move(res));
+}
+
+void HttpSession::answer_study(const http::request<http::string_body>& req,
+                               const std::string& path) {
+  StudyRunner* study = state_->study();
+  if (!study)
+    return send(error_response(req, http::status::not_found, ErrorCode::NotFound,
+                               "this server runs no study (start it with --study FILE)"));
+  const auto decoded = percent_decode(path);
+  if (!decoded)
+    return send(error_response(req, http::status::bad_request, ErrorCode::BadRequest,
+                               "the address has a bad percent escape"));
+  const auto answer = study->handle(std::string(req.method_string()), *decoded, req.body(),
+                                    operator_authorized(req, *state_));
+  return send(json_response(req, static_cast<http::status>(answer.status), answer.body));
 }
 
 template <typename Body>

@@ -8,6 +8,7 @@
 //   GET  /api/rooms    the rooms and their status
 //   POST /api/rooms    make a room (RoomRequest as JSON); 201 with the room, 400 with an error
 //   GET  /api/stats    how promptly the timed steps were broadcast (StepStats), rooms by status
+//   GET|POST /api/study/...  the study's participants' flow and status (docs/study.md)
 //   GET  /ws           the WebSocket (docs/protocol.md)
 //   GET  anything else a file under the web root (index.html for a folder), else 404
 
@@ -48,6 +49,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void do_read();
   void on_read(boost::beast::error_code ec, std::size_t bytes);
   void handle(boost::beast::http::request<boost::beast::http::string_body>&& req);
+  // /api/study...: the study's answers (study_runner.hpp), 404 when the server runs none.
+  void answer_study(const boost::beast::http::request<boost::beast::http::string_body>& req,
+                    const std::string& path);
   template <typename Body>
   void send(boost::beast::http::response<Body>&& res);
   void on_write(bool close, boost::beast::error_code ec, std::size_t bytes);

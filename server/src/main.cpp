@@ -2,7 +2,9 @@
 //
 //   cdp-server --port 8080 --bind 127.0.0.1 --maps DIR --db sessions.sqlite --operator-token TOKEN
 //              [--web-root DIR] [--max-connections N] [--max-rooms N]
+//              [--study study.yaml]
 //   cdp-server export --db FILE [--session N] --format csv|jsonl
+//   cdp-server export --db FILE --study NAME --table trials|steps --format csv|jsonl
 //
 // main only wires: the flags into a ServerConfig, the Server, the export command.
 
@@ -19,6 +21,7 @@
 #include "room.hpp"
 #include "server.hpp"
 #include "session_names.hpp"
+#include "study_runner.hpp"
 
 #ifndef CDP_MAPS_DIR
 #define CDP_MAPS_DIR "maps"
@@ -101,9 +104,21 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--db", export_db, "The session log (SQLite)")->required();
   export_cmd->add_option("--session", export_session, "Only this session's steps");
   export_cmd->add_option("--format", export_format, "csv or jsonl")->capture_default_str();
+  std::string export_study;
+  std::string export_table = "trials";
+  export_cmd->add_option("--study", export_study, "A study's data instead (docs/study.md)")
+      ->excludes("--session");
+  export_cmd->add_option("--table", export_table, "With --study: trials or steps")
+      ->capture_default_str();
+  std::string study;
+  app.add_option("--study", study, "Run this human-subject study (a YAML file, docs/study.md)")
+      ->check(CLI::ExistingFile);
 
   CLI11_PARSE(app, argc, argv);
 
+  if (export_cmd->parsed() && !export_study.empty())
+    return cdp::session::study_export_command(export_db, export_study, export_table, export_format,
+                                              std::cout);
   if (export_cmd->parsed())
     return cdp::session::export_command(export_db, export_session, export_format, std::cout);
 
@@ -115,6 +130,7 @@ int main(int argc, char** argv) {
   config.limits.per_address.burst = 2 * requests_per_address;
   config.maps_dir = maps;
   config.db = db;
+  if (!study.empty()) config.study = study;
   // Each connection holds a file descriptor, and so do the listener, the session log and a few
   // more: with fewer allowed, accepts fail (and back off) before the cap is reached.
   rlimit open_files{};
@@ -149,6 +165,10 @@ int main(int argc, char** argv) {
               << "operator token: " << server.inspector_token()
               << "  (makes rooms and opens the inspector)\n"
               << "lobby:   " << url << "?token=" << server.inspector_token() << "\n";
+    if (const auto* runner = server.state().study()) {
+      std::cout << "study " << runner->plan().name << ": participants open " << url
+                << "study/?" << runner->plan().participant_param << "=ID\n";
+    }
     if (!open_room.empty()) {
       cdp::session::RoomRequest request;
       request.map = open_room;

@@ -73,6 +73,8 @@ struct RoomSetup {
   SeekerConfig seeker;
   std::chrono::milliseconds resume_window{60'000};  // see Limits::resume_window
   std::chrono::steady_clock::time_point created_at = std::chrono::steady_clock::now();
+  std::string study;         // a study's trial room: the study's name ...
+  std::optional<int> trial;  // ... and the trial's number, for its sessions in the log
 };
 
 // What GET /api/rooms shows of a room (nothing that helps a hider), and when its game ended.

@@ -31,6 +31,8 @@ SessionInfo Room::session_info() const {
   info.step_period_ms = period_ms_;
   info.config_json = seeker_config_json(setup_.seeker);
   info.started_at = iso_time(std::chrono::system_clock::now());
+  info.study = setup_.study;
+  info.trial = setup_.trial;
   return info;
 }
 

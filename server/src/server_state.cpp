@@ -11,6 +11,7 @@
 
 #include "cdp/io/map_file.hpp"
 #include "room.hpp"
+#include "study_runner.hpp"
 
 namespace cdp::server {
 
@@ -109,6 +110,17 @@ ServerState::ServerState(std::vector<net::io_context*> contexts, ServerConfig co
   }
   hold_->share();
   writer_ = std::make_shared<LogWriter>(log_);
+  if (config_.study) {
+    auto plan = session::load_study_plan(*config_.study);
+    session::check_study_maps(
+        plan, [this](const std::string& m) { return map_strategies(m); }, config_.study->string());
+    study_ = std::make_unique<StudyRunner>(std::move(plan), *this, config_.db);
+    spdlog::info("study {}: {} conditions, {} trials each, from {}", study_->plan().name,
+                 study_->plan().conditions.size(),
+                 study_->plan().conditions.size() *
+                     static_cast<std::size_t>(study_->plan().trials_per_condition),
+                 config_.study->string());
+  }
 }
 
 ServerState::~ServerState() { stop_planners(); }
@@ -169,7 +181,14 @@ void ServerState::sweep_rooms() {
   if (removed > 0) spdlog::debug("{} rooms removed", removed);
 }
 
-json ServerState::rooms_json() {
+std::optional<std::vector<std::string>> ServerState::map_strategies(const std::string& name) const {
+  std::lock_guard lock(mutex_);
+  const auto it = maps_.find(name);
+  if (it == maps_.end()) return std::nullopt;
+  return map_summary_json(it->second.map).at("strategies").get<std::vector<std::string>>();
+}
+
+json ServerState::rooms_json(bool with_methods) {
   std::vector<std::shared_ptr<Room>> rooms;
   {
     std::lock_guard lock(mutex_);
@@ -177,7 +196,11 @@ json ServerState::rooms_json() {
     for (const auto& [code, room] : rooms_) rooms.push_back(room);
   }
   json out = json::array();
-  for (const auto& room : rooms) out.push_back(to_json(RoomListing(room->summary())));
+  for (const auto& room : rooms) {
+    json listing = to_json(RoomListing(room->summary()));
+    if (!with_methods) listing.erase("method");
+    out.push_back(std::move(listing));
+  }
   return out;
 }
 
@@ -221,7 +244,9 @@ std::string ServerState::new_code() {
   }
 }
 
-Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& request) {
+Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& request,
+                                                       const std::string& study,
+                                                       std::optional<int> trial) {
   {
     std::lock_guard lock(mutex_);
     if (!maps_.contains(request.map)) {
@@ -249,6 +274,8 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
   apply_seeker_settings(request.seeker, setup.seeker);
   apply_method(request.method, setup.seeker);  // the protocol accepted only known methods
   setup.resume_window = config_.limits.resume_window;
+  setup.study = study;
+  setup.trial = trial;
   std::shared_ptr<Room> room;
   {
     std::lock_guard lock(mutex_);

@@ -29,6 +29,7 @@ namespace cdp::server {
 
 class Room;
 class LogHold;
+class StudyRunner;
 
 // A random token of 32 hex digits from std::random_device: the inspector's, a hider's resume token.
 std::string generate_token();
@@ -92,6 +93,8 @@ struct ServerConfig {
   int planner_threads = 2;
   Limits limits;
   SeekerConfig seeker;  // the seeker's settings in every room (method aside)
+  // A human-subject study to run (docs/study.md), checked against the maps at the start.
+  std::optional<std::filesystem::path> study;
 };
 
 class ServerState : public std::enable_shared_from_this<ServerState> {
@@ -117,13 +120,22 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
 
   // GET /api/maps, GET /api/rooms and GET /api/stats.
   nlohmann::json maps_json() const;
-  nlohmann::json rooms_json();  // also sweeps the ended rooms past their retention
+  // Also sweeps the ended rooms past their retention. The seekers' methods only for the
+  // operator: a participant who opens the list must not learn their condition.
+  nlohmann::json rooms_json(bool with_methods);
   nlohmann::json stats_json();
 
   // POST /api/rooms: checks the map and the strategy, builds the map's environment if it is the
   // first room on it, makes and starts the room. At limits().max_rooms it refuses with
   // ServerBusy. Whether the caller may make rooms (the operator token) is the caller's check.
-  Parsed<std::shared_ptr<Room>> create_room(const RoomRequest& request);
+  // A study's trial room logs its sessions with the study's name and the trial's number.
+  Parsed<std::shared_ptr<Room>> create_room(const RoomRequest& request,
+                                            const std::string& study = "",
+                                            std::optional<int> trial = std::nullopt);
+  // The hiding spots' names of a map (its strategies, in the belief's order), none without it.
+  std::optional<std::vector<std::string>> map_strategies(const std::string& name) const;
+  // The study this server runs, or null.
+  StudyRunner* study() { return study_.get(); }
   std::shared_ptr<Room> find_room(const std::string& code) const;
   // The context for a new room or connection: the next in turn (any thread).
   boost::asio::io_context& next_context();
@@ -178,6 +190,7 @@ class ServerState : public std::enable_shared_from_this<ServerState> {
   std::shared_ptr<std::atomic<std::size_t>> connections_ =
       std::make_shared<std::atomic<std::size_t>>(0);
   AddressBook addresses_{config_.limits.per_address};
+  std::unique_ptr<StudyRunner> study_;  // after everything it uses
 };
 
 }  // namespace cdp::server

@@ -7,6 +7,8 @@
 #include <system_error>
 
 #include "cdp/session/session_log.hpp"
+#include "cdp/session/study_log.hpp"
+#include "cdp/util/text.hpp"
 
 namespace cdp::session {
 
@@ -36,7 +38,52 @@ std::string probe(const std::filesystem::path& db) {
   return problem;
 }
 
+// The checks both exports make before they open the file: "" when it is a session log.
+std::string check_file(const std::filesystem::path& db) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(db, ec);
+  if (status.type() == std::filesystem::file_type::not_found) return "no such database file";
+  if (ec) return ec.message();
+  if (!std::filesystem::is_regular_file(status)) return "not a database file";
+  return probe(db);
+}
+
 }  // namespace
+
+int study_export_command(const std::filesystem::path& db, const std::string& study,
+                         const std::string& table, const std::string& format, std::ostream& out) {
+  if (table != "trials" && table != "steps") {
+    std::cerr << kPrefix << "unknown table '" << table << "' (the tables are trials and steps)\n";
+    return 1;
+  }
+  if (format != "csv" && format != "jsonl") {
+    std::cerr << kPrefix << "unknown format '" << format << "' (the formats are csv and jsonl)\n";
+    return 1;
+  }
+  if (const std::string problem = check_file(db); !problem.empty()) {
+    std::cerr << kPrefix << db.string() << ": " << problem << "\n";
+    return 1;
+  }
+  try {
+    { const SessionLog log(db); }  // brings an older file's schema up to date
+    const StudyLog log(db);
+    if (log.participants(study).empty()) {
+      const auto names = log.studies();
+      std::cerr << kPrefix << db.string() << ": no participant of a study named '" << study
+                << "' (" << (names.empty() ? "it holds no study" : "its studies: " + join(names, ", "))
+                << ")\n";
+      return 1;
+    }
+    if (table == "trials") log.export_trials(out, study, format);
+    else log.export_steps(out, study, format);
+    out.flush();
+    if (!out) throw std::runtime_error(db.string() + ": the export could not be written");
+  } catch (const std::exception& e) {
+    std::cerr << kPrefix << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
 
 int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session,
                    const std::string& format, std::ostream& out) {

@@ -10,6 +10,7 @@
 #include "cdp/inference/policy_bank.hpp"
 #include "cdp/planning/rhp_planner.hpp"
 #include "cdp/planning/seekers.hpp"
+#include "cdp/util/text.hpp"
 
 namespace cdp::session {
 
@@ -379,8 +380,8 @@ Parsed<RoomRequest> parse_room_request(std::string_view body) noexcept {
     bool known_method = false;
     for (const auto& m : seeker_methods()) known_method = known_method || m == r.method;
     if (!known_method)
-      return bad_field("field \"method\" must be cdp, distance or random, not \"" + r.method +
-                       "\"");
+      return bad_field("field \"method\" must be one of " + join(seeker_methods(), ", ") +
+                       ", not \"" + r.method + "\"");
     std::string hider = "person";
     if (auto e = read_string(obj, "hider", hider, false, 32)) return *e;
     if (hider == "person") {
@@ -444,6 +445,20 @@ json map_summary_json(const Map& map) {
           {"rows", map.grid.rows()},
           {"cols", map.grid.cols()},
           {"strategies", std::move(strategies)}};
+}
+
+json to_json(const RoomRequest& r) {
+  json j = {{"map", r.map},
+            {"method", r.method},
+            {"hider", std::string(hider_kind_name(r.hider))},
+            {"participant", r.participant},
+            {"step_period_ms", r.period_ms()},
+            {"step_limit", r.step_limit},
+            {"show_map", r.show_map},
+            {"seeker", to_json(r.seeker)}};
+  if (!r.strategy.empty()) j["strategy"] = r.strategy;
+  if (r.seed) j["seed"] = *r.seed;
+  return j;
 }
 
 json to_json(const RoomInfo& r) {

@@ -26,7 +26,8 @@ namespace fs = std::filesystem;
 // older files in open_schema(); a file from a later version is refused rather than misread.
 //   1  the first schema
 //   2  the outcome 'interrupted' (a session a crashed server left open, closed at the next start)
-constexpr int kSchemaVersion = 2;
+//   3  the sessions' study and trial, and the study tables (kStudyTables)
+constexpr int kSchemaVersion = 3;
 // PRAGMA application_id ("CDPL"): tells a session log from any other SQLite file.
 constexpr int kApplicationId = 0x4344504C;
 // Another process holding the file (an export, the sqlite3 shell, a checkpoint) makes a call wait
@@ -58,10 +59,70 @@ std::string sessions_table(std::string_view name) {
   started_at     TEXT    NOT NULL,
   ended_at       TEXT,
   outcome        TEXT    CHECK (outcome IN ('caught', 'escaped', 'abandoned', 'interrupted')),
-  steps          INTEGER NOT NULL DEFAULT 0
+  steps          INTEGER NOT NULL DEFAULT 0,
+  study          TEXT    NOT NULL DEFAULT '',
+  trial          INTEGER
 );
 )sql";
 }
+// Version 2 to 3: the two study columns, added in place (their defaults fill the old rows).
+constexpr const char* kMigrate2To3 = R"sql(
+ALTER TABLE sessions ADD COLUMN study TEXT NOT NULL DEFAULT '';
+ALTER TABLE sessions ADD COLUMN trial INTEGER;
+)sql";
+// The human-subject studies (docs/study.md), written by StudyLog. A participant's trials are
+// stored as assigned, at their first visit, so that the data say what each was meant to play
+// even for trials never reached; the sessions played for a trial carry its study and number.
+// Answers and events are kept in the order they came, value and detail as JSON text.
+constexpr const char* kStudyTables = R"sql(
+CREATE TABLE study_participants (
+  study           TEXT    NOT NULL,
+  participant     TEXT    NOT NULL,
+  number          INTEGER NOT NULL,
+  condition_order TEXT    NOT NULL,
+  stage           TEXT    NOT NULL,
+  trial           INTEGER NOT NULL DEFAULT 0,
+  created_at      TEXT    NOT NULL,
+  updated_at      TEXT    NOT NULL,
+  PRIMARY KEY (study, participant),
+  UNIQUE (study, number)
+);
+CREATE TABLE study_trials (
+  study        TEXT    NOT NULL,
+  participant  TEXT    NOT NULL,
+  trial        INTEGER NOT NULL,
+  practice     INTEGER NOT NULL CHECK (practice IN (0, 1)),
+  condition    TEXT    NOT NULL,
+  method       TEXT    NOT NULL,
+  map          TEXT    NOT NULL,
+  strategy     TEXT    NOT NULL,
+  seed         TEXT    NOT NULL,
+  room_request TEXT    NOT NULL,
+  strategies   TEXT    NOT NULL,
+  PRIMARY KEY (study, participant, trial),
+  FOREIGN KEY (study, participant) REFERENCES study_participants (study, participant)
+);
+CREATE TABLE study_responses (
+  id          INTEGER PRIMARY KEY AUTOINCREMENT,
+  study       TEXT NOT NULL,
+  participant TEXT NOT NULL,
+  kind        TEXT NOT NULL CHECK (kind IN ('consent', 'check', 'questionnaire')),
+  item        TEXT NOT NULL,
+  value       TEXT NOT NULL,
+  answered_at TEXT NOT NULL,
+  FOREIGN KEY (study, participant) REFERENCES study_participants (study, participant)
+);
+CREATE TABLE study_events (
+  id          INTEGER PRIMARY KEY AUTOINCREMENT,
+  study       TEXT NOT NULL,
+  participant TEXT NOT NULL,
+  at          TEXT NOT NULL,
+  kind        TEXT NOT NULL,
+  detail      TEXT NOT NULL,
+  FOREIGN KEY (study, participant) REFERENCES study_participants (study, participant)
+);
+CREATE INDEX sessions_by_trial ON sessions (study, participant, trial);
+)sql";
 constexpr const char* kStepsTable = R"sql(
 CREATE TABLE steps (
   session_id        INTEGER NOT NULL REFERENCES sessions (id),
@@ -123,7 +184,8 @@ DROP TABLE temp.sequence_v1;
 constexpr const char* kSessionColumns =
     "s.id, s.room, s.map, s.method, s.hider_kind, s.strategy_asked, s.participant, s.seed, "
     "s.step_limit, "
-    "s.step_period_ms, s.config_json, s.started_at, s.ended_at, s.outcome, s.steps";
+    "s.step_period_ms, s.config_json, s.started_at, s.ended_at, s.outcome, s.steps, s.study, "
+    "s.trial";
 constexpr const char* kStepColumns =
     "t.step, t.hider_row, t.hider_col, t.hider_heading, t.seeker_row, t.seeker_col, "
     "t.seeker_heading, "
@@ -210,6 +272,9 @@ class Binder {
   }
   Binder& integer(std::int64_t v) { return check(sqlite3_bind_int64(s_, ++index_, v)); }
   Binder& real(double v) { return check(sqlite3_bind_double(s_, ++index_, v)); }
+  Binder& optional_integer(std::optional<int> v) {
+    return v ? integer(*v) : check(sqlite3_bind_null(s_, ++index_));
+  }
 
  private:
   Binder& check(int rc) {
@@ -243,6 +308,13 @@ class Row {
     return text();
   }
   std::int64_t int64() { return sqlite3_column_int64(s_, column(SQLITE_INTEGER)); }
+  std::optional<int> optional_integer() {
+    if (sqlite3_column_type(s_, col_) == SQLITE_NULL) {
+      ++col_;
+      return std::nullopt;
+    }
+    return integer();
+  }
   int integer() {
     const std::int64_t v = int64();
     if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
@@ -314,6 +386,8 @@ SessionLog::Session read_session(Row& r) {
   s.ended_at = r.optional_text();
   s.outcome = r.optional_text();
   s.steps = r.integer();
+  s.info.study = r.text();
+  s.info.trial = r.optional_integer();
   return s;
 }
 
@@ -447,8 +521,8 @@ SessionLog::SessionLog(const std::filesystem::path& file) : file_(file) {
     insert_session_ = prepare_raw(
         db_, file_,
         "INSERT INTO sessions (room, map, method, hider_kind, strategy_asked, participant, "
-        "seed, step_limit, step_period_ms, config_json, started_at) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        "seed, step_limit, step_period_ms, config_json, started_at, study, trial) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
         SQLITE_PREPARE_PERSISTENT);
     insert_step_ = prepare_raw(
         db_, file_,
@@ -518,7 +592,8 @@ void SessionLog::open_schema() {
             file_.string() +
             ": an SQLite file with tables, but not a session log (no schema version)");
       }
-      exec(db_, file_, (sessions_table("sessions") + kStepsTable + kTrigger).c_str(),
+      exec(db_, file_,
+           (sessions_table("sessions") + kStepsTable + kTrigger + kStudyTables).c_str(),
            "cannot create the schema");
       exec(db_, file_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
            "cannot set the application id");
@@ -535,6 +610,9 @@ void SessionLog::open_schema() {
         exec(db_, file_, kMigrate1To2, what);
         exec(db_, file_, kTrigger, what);
       }
+      // (From version 1 the rebuilt table has the study columns already.)
+      if (version == 2) exec(db_, file_, kMigrate2To3, "cannot migrate the session log from schema version 2 to 3");
+      exec(db_, file_, kStudyTables, "cannot add the study tables to the session log");
       // With foreign keys off nothing checked the steps' references while the tables moved.
       const auto check = prepare(db_, file_, "PRAGMA foreign_key_check");
       if (next_row(check.get(), db_, file_, "cannot check the migrated session log")) {
@@ -586,7 +664,9 @@ std::int64_t SessionLog::begin_session_locked(const SessionInfo& info) {
       .integer(info.step_limit)
       .integer(info.step_period_ms)
       .text(info.config_json)
-      .text(info.started_at);
+      .text(info.started_at)
+      .text(info.study)
+      .optional_integer(info.trial);
   if (sqlite3_step(insert_session_) != SQLITE_DONE) fail(db_, file_, what);
   return sqlite3_last_insert_rowid(db_);
 }

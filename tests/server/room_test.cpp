@@ -170,7 +170,7 @@ PlayedGame play_person_game(TestServer& server, const std::string& method, int s
   }
   spectator.read_until("end");
   g.spectator = spectator.received();
-  for (const auto& r : server.server().state().rooms_json()) {
+  for (const auto& r : server.server().state().rooms_json(true)) {
     if (r.at("code") == code) g.session = r.at("session");
   }
   return g;
@@ -423,7 +423,7 @@ TEST(Room, InspectorPausesStepsAndResumes) {
   ASSERT_GE(step, 0);
   EXPECT_EQ(last.at("status"), "paused");
   EXPECT_EQ(static_cast<int>(last.at("belief").size()), env->bank->size());
-  EXPECT_EQ(server.server().state().rooms_json().at(0).at("status"), "paused");
+  EXPECT_EQ(server.server().state().rooms_json(true).at(0).at("status"), "paused");
   inspector.send({{"type", "control"}, {"command", "step"}});
   const json one = inspector.read_until("inspect", 2s);
   EXPECT_EQ(one.at("step"), step + 1);
@@ -452,10 +452,10 @@ TEST(Room, AnEndedRoomIsRemovedAfterItsRetentionAndItsSessionStaysLogged) {
   ASSERT_EQ(welcome.at("type"), "welcome");
   watcher.read_until("end");
   // Within the retention the ended room is listed and can still be joined to see the outcome.
-  ASSERT_EQ(server.server().state().rooms_json().size(), 1u);
-  EXPECT_EQ(server.server().state().rooms_json().at(0).at("status"), "ended");
+  ASSERT_EQ(server.server().state().rooms_json(true).size(), 1u);
+  EXPECT_EQ(server.server().state().rooms_json(true).at(0).at("status"), "ended");
   std::this_thread::sleep_for(300ms);
-  EXPECT_TRUE(server.server().state().rooms_json().empty());
+  EXPECT_TRUE(server.server().state().rooms_json(true).empty());
   WsClient late(server.port());
   EXPECT_EQ(late.hello("spectator", room.at("code")).at("code"), "unknown_room");
   // The session itself is in the log, whole.
@@ -553,7 +553,7 @@ TEST(Room, AHiderRejoinsWithItsResumeToken) {
   }
   // While the hider is away the room waits; its place is kept for the token.
   std::this_thread::sleep_for(50ms);
-  EXPECT_EQ(server.server().state().rooms_json().at(0).at("status"), "hider_away");
+  EXPECT_EQ(server.server().state().rooms_json(true).at(0).at("status"), "hider_away");
   WsClient intruder(server.port());
   EXPECT_EQ(intruder.hello("hider", code).at("code"), "role_taken");
   EXPECT_EQ(intruder.resume(code, "x").at("code"), "bad_resume");

@@ -183,7 +183,7 @@ TEST(ServerState, RoomCodesAreFiveUnambiguousLettersAndUnique) {
     codes.insert(code);
   }
   EXPECT_EQ(codes.size(), 30u);
-  EXPECT_EQ(s.state->rooms_json().size(), 30u);
+  EXPECT_EQ(s.state->rooms_json(true).size(), 30u);
 }
 
 TEST(ServerState, ARequestForAMapOrStrategyThatIsNotThereMakesNoRoom) {
@@ -197,7 +197,7 @@ TEST(ServerState, ARequestForAMapOrStrategyThatIsNotThereMakesNoRoom) {
   const std::string m = error_of(*s.state, request, ErrorCode::BadField);
   EXPECT_TRUE(m.starts_with("field \"strategy\": ")) << m;
   EXPECT_NE(m.find("under-the-rug"), std::string::npos) << m;
-  EXPECT_TRUE(s.state->rooms_json().empty());
+  EXPECT_TRUE(s.state->rooms_json(true).empty());
 }
 
 TEST(ServerState, TheRoomListShowsEachRoomAndTheStatsCountThem) {
@@ -205,7 +205,7 @@ TEST(ServerState, TheRoomListShowsEachRoomAndTheStatsCountThem) {
   const auto waiting = made(*s.state, person_room());
   const auto running = made(*s.state, slow_simulated_room());
   poll_until_running(s.ioc, *running);  // the simulated room's session starts
-  json rooms = s.state->rooms_json();
+  json rooms = s.state->rooms_json(true);
   ASSERT_EQ(rooms.size(), 2u);
   std::map<std::string, json> by_code;
   for (const auto& r : rooms) by_code[r.at("code")] = r;
@@ -252,7 +252,7 @@ TEST(ServerState, AtShutdownASessionInProgressEndsAbandoned) {
   EXPECT_EQ(running->summary().outcome, "abandoned");
   EXPECT_EQ(waiting->summary().status, "waiting");  // no session to end
   // Within the retention the ended room is still listed, with its outcome.
-  const json rooms = s.state->rooms_json();
+  const json rooms = s.state->rooms_json(true);
   ASSERT_EQ(rooms.size(), 2u);
   EXPECT_EQ(s.state->stats_json().at("rooms"), (json{{"ended", 1}, {"waiting", 1}}));
   SessionLog log(s.dir.path() / "sessions.sqlite");
@@ -393,7 +393,7 @@ TEST(ServerState, AnEndedRoomIsSweptFromTheListAfterItsRetention) {
   // Past its retention (none here) it can no longer be joined at once, and it is swept from the
   // list when the rooms are listed (or a room is made).
   EXPECT_EQ(s.state->find_room(ended->code()), nullptr);
-  const json rooms = s.state->rooms_json();
+  const json rooms = s.state->rooms_json(true);
   ASSERT_EQ(rooms.size(), 1u);
   EXPECT_EQ(rooms[0].at("code"), waiting->code());
   EXPECT_EQ(s.state->find_room(ended->code()), nullptr);

@@ -231,7 +231,7 @@ TEST(WebsocketSession, ActionsWithUnknownOrRepeatedFieldsOrBadStepsAreRefusedNot
   EXPECT_EQ(state.at("step"), 1);
   // Nothing happened in the other room: it still waits for its hider. (This room's listing is
   // updated after its broadcast, so the state above, not the listing, shows its step.)
-  for (const json& r : server.server().state().rooms_json()) {
+  for (const json& r : server.server().state().rooms_json(true)) {
     if (r.at("code") == other_code) {
       EXPECT_EQ(r.at("status"), "waiting") << r.dump();
     }

@@ -115,6 +115,8 @@ void expect_same(const SessionInfo& a, const SessionInfo& b) {
   EXPECT_EQ(a.step_period_ms, b.step_period_ms);
   EXPECT_EQ(a.config_json, b.config_json);
   EXPECT_EQ(a.started_at, b.started_at);
+  EXPECT_EQ(a.study, b.study);
+  EXPECT_EQ(a.trial, b.trial);
 }
 
 // A second connection of our own, to look at the file as SQLite sees it.
@@ -221,7 +223,10 @@ TEST_F(SessionLogTest, CreatesTheSchema) {
   { SessionLog log(file_); }
   ASSERT_TRUE(fs::exists(file_));
   const Raw raw(file_);
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "3");
+  EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name LIKE "
+                     "'study_%'"),
+            "4");
   EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN "
                      "('sessions', 'steps')"),
             "2");
@@ -230,7 +235,7 @@ TEST_F(SessionLogTest, CreatesTheSchema) {
   EXPECT_EQ(raw.text("SELECT type FROM pragma_table_info('sessions') WHERE name = 'seed'"), "TEXT");
   // Opening again keeps the file as it is.
   { SessionLog again(file_); }
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "3");
 }
 
 TEST_F(SessionLogTest, SessionsAndStepsRoundTripExactly) {
@@ -239,6 +244,8 @@ TEST_F(SessionLogTest, SessionsAndStepsRoundTripExactly) {
   a.seed = std::numeric_limits<std::uint64_t>::max();
   const char participant[] = "nul\0inside, \"quoted\"\nand \xC3\xA9";  // a NUL, a line break, UTF-8
   a.participant = std::string(participant, sizeof participant - 1);
+  a.study = "pilot";
+  a.trial = 3;
   const auto id = log.begin_session(a);
   std::vector<StepRecord> written;
   for (int n = 1; n <= 5; ++n) written.push_back(step(n));
@@ -470,8 +477,9 @@ TEST_F(SessionLogTest, AVersion1LogIsMigratedWhole) {
   }
   SessionLog log(file_);
   const Raw raw(file_);
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "2");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "3");
   EXPECT_EQ(raw.text("SELECT count(*) FROM pragma_foreign_key_check"), "0");  // none orphaned
+  EXPECT_EQ(raw.text("SELECT count(*) FROM sessions WHERE study = '' AND trial IS NULL"), "3");
   EXPECT_EQ(raw.text("SELECT count(*) FROM steps"), "4");
   EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE name = 'sessions_v2'"), "0");
   EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE type = 'trigger'"), "1");
@@ -805,12 +813,37 @@ TEST_F(SessionLogTest, OpeningInAMissingFolderNamesThePath) {
   EXPECT_FALSE(fs::exists(bad.parent_path()));
 }
 
+// A version 2 file (a v1 file migrated once, by the previous program): the sessions table
+// without the study columns, no study tables. It is made from the version 1 schema with the
+// version 2 table's CHECK, which is what version 2 wrote.
+TEST_F(SessionLogTest, AVersion2LogGainsTheStudyColumnsAndTables) {
+  {
+    const Raw raw(file_);
+    raw.exec(kSchemaVersion1);
+    raw.exec("INSERT INTO sessions (room, map, method, hider_kind, strategy_asked, participant, "
+             "seed, step_limit, step_period_ms, config_json, started_at) VALUES ('R', 'office', "
+             "'cdp', 'person', 's', 'P1', '7', 100, 0, '{}', '2024-05-01T10:00:00Z')");
+    raw.exec("PRAGMA user_version = 2");
+  }
+  SessionLog log(file_);
+  const Raw raw(file_);
+  EXPECT_EQ(raw.text("PRAGMA user_version"), "3");
+  EXPECT_EQ(raw.text("SELECT study || '|' || ifnull(trial, 'none') FROM sessions"), "|none");
+  EXPECT_EQ(raw.text("SELECT count(*) FROM sqlite_master WHERE name LIKE 'study_%'"), "4");
+  SessionInfo in_study = info();
+  in_study.study = "pilot";
+  in_study.trial = 0;
+  const auto id = log.begin_session(in_study);
+  EXPECT_EQ(log.sessions().back().id, id);
+  EXPECT_EQ(log.sessions().back().info.trial, 0);
+}
+
 TEST_F(SessionLogTest, ANewerSchemaVersionIsRefused) {
   { SessionLog log(file_); }
-  { Raw(file_).exec("PRAGMA user_version = 3"); }
+  { Raw(file_).exec("PRAGMA user_version = 4"); }
   try {
     SessionLog log(file_);
-    FAIL() << "opened a version 3 file";
+    FAIL() << "opened a version 4 file";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(file_.string()), std::string::npos) << what;

@@ -4,7 +4,7 @@
 import "./style.css";
 import type { MapSummary, RoomInfo, RoomListing, RoomRequest, SeekerSettings } from "./protocol";
 import { instructionsFor } from "./instructions";
-import { storeToken, tokenFromAddress } from "./operator_token";
+import { storeToken, storedToken, tokenFromAddress } from "./operator_token";
 
 // The map the lobby offers first: the paper's small dense room, which the real-world
 // demonstration resembles.
@@ -105,9 +105,18 @@ function joinRoom(ev: SubmitEvent): void {
   location.href = role === "inspector" ? `/inspect/?room=${code}` : `/play/?room=${code}&role=${role}`;
 }
 
+// The server lists a room's method only to the operator (a study's participant must not learn
+// which seeker they face), so the list is asked for with the token when there is one, and a row
+// without a method leaves its column blank.
+type ListedRoom = Omit<RoomListing, "method"> & { method?: string };
+
 async function refreshRooms(): Promise<void> {
   try {
-    const rooms = (await (await fetch("/api/rooms")).json()) as RoomListing[];
+    const token = storedToken();
+    let res = await fetch("/api/rooms", token ? { headers: { Authorization: `Bearer ${token}` } } : {});
+    // A stale token (the server restarted with a new one) still gets the list, without methods.
+    if (!res.ok && token) res = await fetch("/api/rooms");
+    const rooms = (await res.json()) as ListedRoom[];
     const body = document.querySelector("#rooms tbody")!;
     body.replaceChildren(
       ...rooms
@@ -116,7 +125,7 @@ async function refreshRooms(): Promise<void> {
         .map((r) => {
           const tr = document.createElement("tr");
           const status = r.status === "ended" ? `ended (${r.outcome ?? ""})` : r.status;
-          for (const text of [r.code, r.map, r.method, r.hider, status, `${r.step}/${r.step_limit}`]) {
+          for (const text of [r.code, r.map, r.method ?? "", r.hider, status, `${r.step}/${r.step_limit}`]) {
             const td = document.createElement("td");
             td.textContent = text;
             tr.append(td);

@@ -10,6 +10,7 @@ import { renderFirstPerson } from "./first_person";
 import { drawMap } from "./map_view";
 import { HeldMove, actionForKey, readGamepad } from "./controls";
 import { instructionsFor } from "./instructions";
+import { playStudyMode } from "./study_flow";
 import type { Action, CellRC, End, Role, ServerMessage, State, Welcome } from "./protocol";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -18,6 +19,15 @@ const plan = $<HTMLCanvasElement>("plan");
 
 const room = (param("room") ?? "").toUpperCase();
 const role: Role = param("role") === "spectator" ? "spectator" : "hider";
+// A study's trial (?study=1, from the study page's gate): the way out is back to the study page,
+// and the lobby, the researcher's page, is not offered.
+const study = playStudyMode(new URLSearchParams(location.search));
+if (study) {
+  $("home-link").hidden = true;
+  const back = $<HTMLAnchorElement>("end-link");
+  back.href = study.continueUrl;
+  back.textContent = "Continue";
+}
 
 let welcome: Welcome | null = null;
 let grid: GridModel | null = null;
@@ -56,6 +66,9 @@ function handle(msg: ServerMessage): void {
       say(msg.code === "illegal_move" ? "You cannot move there." : msg.message);
       if (msg.code === "unknown_room" || msg.code === "role_taken" || msg.code === "game_over")
         view.dataset.status = msg.code;
+      // In a study the game may be gone (the server restarted, the trial was ended): the way on
+      // is the study page, which starts the trial again or goes to the next one.
+      if (study && (msg.code === "unknown_room" || msg.code === "game_over")) showGone();
       break;
     default:
       break;
@@ -111,6 +124,14 @@ function onEnd(e: End): void {
         : "The hider left and did not come back in time.";
   view.dataset.status = "ended";
   view.dataset.outcome = e.outcome;
+  $("timer").hidden = true;
+}
+
+function showGone(): void {
+  ended = true;
+  $("end").hidden = false;
+  $("end-title").textContent = "This game is no longer running";
+  $("end-text").textContent = "Press Continue to go on with the study.";
   $("timer").hidden = true;
 }
 

@@ -73,7 +73,7 @@ std::string room_code(TestServer& server, const json& request) {
 
 // The room as GET /api/rooms lists it.
 json listed(TestServer& server, const std::string& code) {
-  for (const json& r : server.server().state().rooms_json()) {
+  for (const json& r : server.server().state().rooms_json(true)) {
     if (r.at("code") == code) return r;
   }
   throw std::runtime_error("room " + code + " is not listed");

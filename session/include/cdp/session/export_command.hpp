@@ -1,6 +1,6 @@
 #pragma once
 // `cdp-server export --db FILE [--session N] --format csv|jsonl`: the session log's data for
-// analysis, written to out. The command line (CLI11) is cdp-server's; this is what it runs.
+// analysis, written to out; with --study, a human-subject study's tables. The command line (CLI11) is cdp-server's; this is what it runs.
 
 #include <cstdint>
 #include <filesystem>
@@ -17,5 +17,11 @@ namespace cdp::session {
 // path must not leave an empty database behind and "succeed" with a header and no rows.
 int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session,
                    const std::string& format, std::ostream& out);
+
+// `cdp-server export --db FILE --study NAME --table trials|steps --format csv|jsonl`: a study's
+// data (StudyLog::export_trials, export_steps), with the same checks and exit codes, and 1 for a
+// study with no participant in the file (the message lists the studies it holds).
+int study_export_command(const std::filesystem::path& db, const std::string& study,
+                         const std::string& table, const std::string& format, std::ostream& out);
 
 }  // namespace cdp::session

@@ -188,6 +188,9 @@ inline constexpr int kMaxStepLimit = 10'000;
 // Parses and checks the fields (not whether the map or the strategy exist: the server does that),
 // by the rules of parse_client_message: no key twice, no unknown field, integers as integers.
 Parsed<RoomRequest> parse_room_request(std::string_view body) noexcept;
+// A request as the body parse_room_request reads back to the same request (the period as given
+// or its default filled in).
+nlohmann::json to_json(const RoomRequest& r);
 
 // ---- the REST answers (GET /api/maps, POST /api/rooms, GET /api/rooms) -----------------------
 //

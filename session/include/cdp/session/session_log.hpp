@@ -6,10 +6,12 @@
 // in the WAL, so a crash loses at most the step in flight. All calls are thread-safe (one
 // connection behind a mutex): rooms on different strands log concurrently.
 //
-// The file (schema version 2, PRAGMA user_version; see session_log.cpp for the tables and the
-// migration from version 1, which only added the outcome 'interrupted'):
+// The file (schema version 3, PRAGMA user_version; see session_log.cpp for the tables and the
+// migrations: version 2 added the outcome 'interrupted', version 3 the study columns and tables):
 //   sessions  one row per session: the SessionInfo fields, ended_at, outcome, steps
 //   steps     one row per step, PRIMARY KEY (session_id, step); belief as a JSON array
+//   study_*   the participants of human-subject studies, their trials, answers and events,
+//             written by StudyLog (study_log.hpp) over its own connection
 // A session's outcome is caught, escaped or abandoned, as its room ended it, or interrupted: the
 // server stopped without ending it (killed, crashed, the machine lost power) and a later start
 // closed it (close_interrupted()); NULL while it runs.
@@ -48,6 +50,10 @@ struct SessionInfo {
   int step_period_ms = 0;   // 0: lock-step
   std::string config_json;  // the seeker's settings, as JSON, for exact replay
   std::string started_at;   // ISO 8601 UTC
+  // A trial of a human-subject study (docs/study.md): the study's name and the trial's number in
+  // the participant's list; "" and none for a room made by hand.
+  std::string study;
+  std::optional<int> trial;
 };
 
 struct StepRecord {
