@@ -9,8 +9,8 @@
 
 #include "room.hpp"
 #include "server_state.hpp"
-#include "study_runner.hpp"
 #include "session_names.hpp"
+#include "study_runner.hpp"
 #include "websocket_session.hpp"
 
 namespace cdp::server {

@@ -166,8 +166,8 @@ int main(int argc, char** argv) {
               << "  (makes rooms and opens the inspector)\n"
               << "lobby:   " << url << "?token=" << server.inspector_token() << "\n";
     if (const auto* runner = server.state().study()) {
-      std::cout << "study " << runner->plan().name << ": participants open " << url
-                << "study/?" << runner->plan().participant_param << "=ID\n";
+      std::cout << "study " << runner->plan().name << ": participants open " << url << "study/?"
+                << runner->plan().participant_param << "=ID\n";
     }
     if (!open_room.empty()) {
       cdp::session::RoomRequest request;

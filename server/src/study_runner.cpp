@@ -194,8 +194,8 @@ StudyAnswer StudyRunner::handle(std::string_view method, std::string_view path,
     std::string rest(path.substr(kPrefix.size()));
     const auto slash = rest.rfind('/');
     std::string pid = rest, action;
-    static const std::vector<std::string> kActions{"consent", "instructions", "check", "trial",
-                                                   "questionnaire", "debrief"};
+    static const std::vector<std::string> kActions{"consent", "instructions",  "check",
+                                                   "trial",   "questionnaire", "debrief"};
     if (slash != std::string::npos &&
         std::find(kActions.begin(), kActions.end(), rest.substr(slash + 1)) != kActions.end()) {
       pid = rest.substr(0, slash);
@@ -227,15 +227,19 @@ StudyAnswer StudyRunner::act(const std::string& pid, const std::string& action, 
   // Each action belongs to one stage; a repeated one (a double click, a resent request) is
   // refused without changing anything.
   const std::map<std::string, std::vector<std::string>> kStages{
-      {"consent", {"consent"}},  {"instructions", {"instructions"}},
-      {"check", {"check"}},      {"trial", {"practice", "trial"}},
-      {"questionnaire", {"questionnaire"}}, {"debrief", {"debrief"}}};
+      {"consent", {"consent"}},
+      {"instructions", {"instructions"}},
+      {"check", {"check"}},
+      {"trial", {"practice", "trial"}},
+      {"questionnaire", {"questionnaire"}},
+      {"debrief", {"debrief"}}};
   const auto& stages = kStages.at(action);
   if (std::find(stages.begin(), stages.end(), p.stage) == stages.end())
     return bad("wrong stage: the participant is at \"" + p.stage + "\", not at " + action);
   if (action == "consent") {
     const auto agree = body.find("agree");
-    if (agree == body.end() || !agree->is_boolean()) return bad("field \"agree\" must be true or false");
+    if (agree == body.end() || !agree->is_boolean())
+      return bad("field \"agree\" must be true or false");
     log_.add_response(plan_.name, pid, "consent", "agree", agree->dump(), now());
     set_stage(p, agree->get<bool>() ? "instructions" : "declined", p.trial);
   } else if (action == "instructions") {
@@ -256,8 +260,8 @@ StudyAnswer StudyRunner::check(StudyParticipant p, const json& body) {
   const auto answers = body.find("answers");
   if (answers == body.end() || !answers->is_array() ||
       answers->size() != plan_.comprehension.size())
-    return bad("field \"answers\" must be a list of " +
-               std::to_string(plan_.comprehension.size()) + " choice numbers");
+    return bad("field \"answers\" must be a list of " + std::to_string(plan_.comprehension.size()) +
+               " choice numbers");
   bool passed = true;
   for (std::size_t i = 0; i < plan_.comprehension.size(); ++i) {
     const auto& a = (*answers)[i];
@@ -301,8 +305,8 @@ StudyAnswer StudyRunner::questionnaire(StudyParticipant p, const json& body) {
 StudyAnswer StudyRunner::start_trial(StudyParticipant p) {
   if (!live_room(p.participant).empty()) return {200, progress_json(p)};
   const auto trials = log_.trials(plan_.name, p.participant);
-  const auto it = std::find_if(trials.begin(), trials.end(),
-                               [&](const auto& t) { return t.trial == p.trial; });
+  const auto it =
+      std::find_if(trials.begin(), trials.end(), [&](const auto& t) { return t.trial == p.trial; });
   if (it == trials.end()) return bad("the participant has no trial " + std::to_string(p.trial));
   const auto request = parse_room_request(it->room_request);
   if (!request) return bad("the trial's room: " + request.error().message);
@@ -331,11 +335,13 @@ StudyAnswer StudyRunner::status() {
       if (t.trial == p.trial) condition = t.condition;
       if (t.trial < p.trial && !t.practice) {
         ++done;
-        if (counts.contains(t.condition)) counts[t.condition]["trials_done"] = counts[t.condition]["trials_done"].get<int>() + 1;
+        if (counts.contains(t.condition))
+          counts[t.condition]["trials_done"] = counts[t.condition]["trials_done"].get<int>() + 1;
       }
     }
     if (!p.condition_order.empty() && counts.contains(p.condition_order.front()))
-      counts[p.condition_order.front()]["first"] = counts[p.condition_order.front()]["first"].get<int>() + 1;
+      counts[p.condition_order.front()]["first"] =
+          counts[p.condition_order.front()]["first"].get<int>() + 1;
     const std::string room = live_room(p.participant);
     participants.push_back({{"participant", p.participant},
                             {"number", p.number},

@@ -69,13 +69,15 @@ int study_export_command(const std::filesystem::path& db, const std::string& stu
     const StudyLog log(db);
     if (log.participants(study).empty()) {
       const auto names = log.studies();
-      std::cerr << kPrefix << db.string() << ": no participant of a study named '" << study
-                << "' (" << (names.empty() ? "it holds no study" : "its studies: " + join(names, ", "))
+      std::cerr << kPrefix << db.string() << ": no participant of a study named '" << study << "' ("
+                << (names.empty() ? "it holds no study" : "its studies: " + join(names, ", "))
                 << ")\n";
       return 1;
     }
-    if (table == "trials") log.export_trials(out, study, format);
-    else log.export_steps(out, study, format);
+    if (table == "trials")
+      log.export_trials(out, study, format);
+    else
+      log.export_steps(out, study, format);
     out.flush();
     if (!out) throw std::runtime_error(db.string() + ": the export could not be written");
   } catch (const std::exception& e) {

@@ -592,8 +592,7 @@ void SessionLog::open_schema() {
             file_.string() +
             ": an SQLite file with tables, but not a session log (no schema version)");
       }
-      exec(db_, file_,
-           (sessions_table("sessions") + kStepsTable + kTrigger + kStudyTables).c_str(),
+      exec(db_, file_, (sessions_table("sessions") + kStepsTable + kTrigger + kStudyTables).c_str(),
            "cannot create the schema");
       exec(db_, file_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
            "cannot set the application id");
@@ -611,7 +610,8 @@ void SessionLog::open_schema() {
         exec(db_, file_, kTrigger, what);
       }
       // (From version 1 the rebuilt table has the study columns already.)
-      if (version == 2) exec(db_, file_, kMigrate2To3, "cannot migrate the session log from schema version 2 to 3");
+      if (version == 2)
+        exec(db_, file_, kMigrate2To3, "cannot migrate the session log from schema version 2 to 3");
       exec(db_, file_, kStudyTables, "cannot add the study tables to the session log");
       // With foreign keys off nothing checked the steps' references while the tables moved.
       const auto check = prepare(db_, file_, "PRAGMA foreign_key_check");

@@ -37,7 +37,8 @@ class Query {
     s_.reset(s);
   }
   Query& text(const std::string& v) {
-    check(sqlite3_bind_text64(s_.get(), ++bound_, v.data(), v.size(), SQLITE_TRANSIENT, SQLITE_UTF8));
+    check(
+        sqlite3_bind_text64(s_.get(), ++bound_, v.data(), v.size(), SQLITE_TRANSIENT, SQLITE_UTF8));
     return *this;
   }
   Query& integer(std::int64_t v) {
@@ -110,7 +111,8 @@ class TableWriter {
   TableWriter(std::ostream& out, const std::string& format, const fs::path& file)
       : out_(out), csv_(format == "csv"), file_(file) {
     if (format != "csv" && format != "jsonl")
-      throw std::invalid_argument("unknown format '" + format + "' (the formats are csv and jsonl)");
+      throw std::invalid_argument("unknown format '" + format +
+                                  "' (the formats are csv and jsonl)");
   }
   // CSV needs its columns before the first row: the caller names them (the belief's vary).
   void header(const std::vector<std::string>& columns) {
@@ -130,8 +132,10 @@ class TableWriter {
       if (i) line += ',';
       const auto it = r.find(columns_[i]);
       if (it == r.end() || it->is_null()) continue;
-      if (it->is_string()) append_text(line, it->get<std::string>());
-      else line += it->dump();
+      if (it->is_string())
+        append_text(line, it->get<std::string>());
+      else
+        line += it->dump();
     }
     write(line + "\r\n");
   }
@@ -185,8 +189,9 @@ StudyLog::StudyLog(const fs::path& file) : file_(file) {
     Query q(db_, file_, "SELECT count(*) FROM sqlite_master WHERE name = 'study_participants'",
             "cannot read the schema");
     if (!q.next() || q.col_int() != 1)
-      throw std::runtime_error(file.string() + ": the session log has no study tables; open it "
-                                               "with this version's cdp-server first");
+      throw std::runtime_error(file.string() +
+                               ": the session log has no study tables; open it "
+                               "with this version's cdp-server first");
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -362,8 +367,8 @@ void StudyLog::export_trials(std::ostream& out, const std::string& study,
                              const std::string& format) const {
   TableWriter table(out, format, file_);
   table.header({"study", "participant", "participant_number", "trial", "practice", "condition",
-                "method", "map", "strategy", "seed", "attempts", "session_id", "outcome",
-                "caught", "steps", "started_at", "ended_at"});
+                "method", "map", "strategy", "seed", "attempts", "session_id", "outcome", "caught",
+                "steps", "started_at", "ended_at"});
   for (const auto& p : participants(study)) {
     for (const auto& t : trials(study, p.participant)) {
       const auto attempts = trial_sessions(study, p.participant, t.trial);
@@ -410,14 +415,31 @@ void StudyLog::export_steps(std::ostream& out, const std::string& study,
           strategies.push_back(name);
     }
   }
-  std::vector<std::string> columns{
-      "study",          "participant",       "participant_number", "trial",
-      "practice",       "condition",         "method",             "map",
-      "strategy",       "session_id",        "step",               "hider_row",
-      "hider_col",      "hider_heading",     "seeker_row",         "seeker_col",
-      "seeker_heading", "hider_sees_seeker", "seeker_sees_hider",  "hider_action",
-      "seeker_action",  "hider_input",       "input_received_at",  "planning_ms",
-      "seeker_mode"};
+  std::vector<std::string> columns{"study",
+                                   "participant",
+                                   "participant_number",
+                                   "trial",
+                                   "practice",
+                                   "condition",
+                                   "method",
+                                   "map",
+                                   "strategy",
+                                   "session_id",
+                                   "step",
+                                   "hider_row",
+                                   "hider_col",
+                                   "hider_heading",
+                                   "seeker_row",
+                                   "seeker_col",
+                                   "seeker_heading",
+                                   "hider_sees_seeker",
+                                   "seeker_sees_hider",
+                                   "hider_action",
+                                   "seeker_action",
+                                   "hider_input",
+                                   "input_received_at",
+                                   "planning_ms",
+                                   "seeker_mode"};
   for (const auto& s : strategies) columns.push_back("belief_" + s);
   table.header(columns);
   std::lock_guard lock(mutex_);

@@ -25,7 +25,8 @@ class Fields {
  public:
   Fields(const YAML::Node& node, std::string where, const std::string& source)
       : node_(node), where_(std::move(where)), source_(source) {
-    if (!node_.IsMap()) fail(where_.empty() ? "the file must be a mapping of fields" : "must be a mapping");
+    if (!node_.IsMap())
+      fail(where_.empty() ? "the file must be a mapping of fields" : "must be a mapping");
   }
 
   [[noreturn]] void fail(const std::string& what) const { fail_at(where_, what); }
@@ -62,7 +63,8 @@ class Fields {
     const YAML::Node n = get(key, false);
     if (!n) return fallback;
     bool v = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail_at(at(key), "must be true or false");
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+      fail_at(at(key), "must be true or false");
     return v;
   }
   std::vector<std::string> texts(const std::string& key, bool required, std::size_t min_size) {
@@ -118,7 +120,8 @@ RoomRequest read_seeker(Fields& f, const std::string& fallback_method) {
     if (!s.IsMap()) f.fail_at(f.at("seeker"), "must be a mapping of settings");
     json settings = json::object();
     for (const auto& kv : s) {
-      if (!kv.second.IsScalar()) f.fail_at(f.at("seeker." + kv.first.as<std::string>()), "must be a value");
+      if (!kv.second.IsScalar())
+        f.fail_at(f.at("seeker." + kv.first.as<std::string>()), "must be a value");
       settings[kv.first.as<std::string>()] = scalar_json(kv.second);
     }
     request["seeker"] = settings;
@@ -130,13 +133,15 @@ RoomRequest read_seeker(Fields& f, const std::string& fallback_method) {
 
 void read_conditions(Fields& top, StudyPlan& plan) {
   const YAML::Node list = top.get("conditions", true);
-  if (!list.IsSequence() || list.size() == 0) top.fail_at("conditions", "must be a list of at least one condition");
+  if (!list.IsSequence() || list.size() == 0)
+    top.fail_at("conditions", "must be a list of at least one condition");
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     Fields f(list[i], "conditions[" + std::to_string(i) + "]", top.source());
     StudyCondition c;
     c.name = f.text("name", true);
-    if (c.name.empty() || c.name == "practice") f.fail_at(f.at("name"), "must be a name other than \"practice\"");
+    if (c.name.empty() || c.name == "practice")
+      f.fail_at(f.at("name"), "must be a name other than \"practice\"");
     if (!names.insert(c.name).second) f.fail_at(f.at("name"), "\"" + c.name + "\" is given twice");
     c.seeker = read_seeker(f, "");
     f.done();
@@ -176,7 +181,8 @@ void read_comprehension(Fields& top, StudyPlan& plan) {
     CheckQuestion q;
     q.question = f.text("question", true);
     q.choices = f.texts("choices", true, 2);
-    q.answer = static_cast<int>(f.integer("answer", true, 0, 0, static_cast<long long>(q.choices.size()) - 1));
+    q.answer = static_cast<int>(
+        f.integer("answer", true, 0, 0, static_cast<long long>(q.choices.size()) - 1));
     f.done();
     plan.comprehension.push_back(std::move(q));
   }
@@ -241,21 +247,28 @@ void read_plan(Fields& f, StudyPlan& plan) {
   plan.name = f.text("name", true);
   if (!is_name(plan.name)) f.fail_at("name", "must be 1 to 64 letters, digits, - or _");
   plan.title = f.text("title", false, plan.name);
-  plan.seed = static_cast<std::uint64_t>(f.integer("seed", false, 0, 0, std::numeric_limits<long long>::max()));
+  plan.seed = static_cast<std::uint64_t>(
+      f.integer("seed", false, 0, 0, std::numeric_limits<long long>::max()));
   plan.participant_param = f.text("participant_param", false, "participant");
-  if (!is_name(plan.participant_param)) f.fail_at("participant_param", "must be 1 to 64 letters, digits, - or _");
+  if (!is_name(plan.participant_param))
+    f.fail_at("participant_param", "must be 1 to 64 letters, digits, - or _");
   read_conditions(f, plan);
   plan.maps = f.texts("maps", true, 1);
   plan.strategies = f.texts("strategies", false, 0);
   plan.trials_per_condition = static_cast<int>(f.integer("trials_per_condition", true, 1, 1, 100));
   const std::string cb = f.text("counterbalance", false, "latin_square");
-  if (cb == "latin_square") plan.counterbalance = Counterbalance::LatinSquare;
-  else if (cb == "balanced_random") plan.counterbalance = Counterbalance::BalancedRandom;
-  else f.fail_at("counterbalance", "must be latin_square or balanced_random, not \"" + cb + "\"");
+  if (cb == "latin_square")
+    plan.counterbalance = Counterbalance::LatinSquare;
+  else if (cb == "balanced_random")
+    plan.counterbalance = Counterbalance::BalancedRandom;
+  else
+    f.fail_at("counterbalance", "must be latin_square or balanced_random, not \"" + cb + "\"");
   plan.blocked = f.flag("blocked", true);
   read_practice(f, plan);
-  plan.step_limit = static_cast<int>(f.integer("step_limit", false, kPaperStepLimit, 1, kMaxStepLimit));
-  plan.step_period_ms = static_cast<int>(f.integer("step_period_ms", false, 0, 0, kMaxStepPeriodMs));
+  plan.step_limit =
+      static_cast<int>(f.integer("step_limit", false, kPaperStepLimit, 1, kMaxStepLimit));
+  plan.step_period_ms =
+      static_cast<int>(f.integer("step_period_ms", false, 0, 0, kMaxStepPeriodMs));
   plan.show_map = f.flag("show_map", true);
   read_texts(f, plan);
   read_comprehension(f, plan);
@@ -273,16 +286,20 @@ Rng rng_for(const StudyPlan& plan, int number, std::uint64_t purpose) {
 template <typename T>
 void shuffle(std::vector<T>& v, Rng& rng) {
   for (std::size_t i = v.size(); i > 1; --i)
-    std::swap(v[i - 1], v[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(i) - 1))]);
+    std::swap(v[i - 1],
+              v[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(i) - 1))]);
 }
 
 }  // namespace
 
 std::string_view item_kind_name(ItemKind kind) {
   switch (kind) {
-    case ItemKind::Likert: return "likert";
-    case ItemKind::Choice: return "choice";
-    case ItemKind::Text: return "text";
+    case ItemKind::Likert:
+      return "likert";
+    case ItemKind::Choice:
+      return "choice";
+    case ItemKind::Text:
+      return "text";
   }
   return "text";
 }
@@ -408,7 +425,8 @@ std::vector<PlannedTrial> plan_trials(const StudyPlan& plan, const MapStrategies
     const std::string strategy =
         plan.practice->strategy.empty() && !spots.empty() ? spots.front() : plan.practice->strategy;
     for (int k = 0; k < plan.practice->trials; ++k)
-      trials.push_back({0, true, "practice", room_for(plan.practice->seeker, plan.practice->map, strategy)});
+      trials.push_back(
+          {0, true, "practice", room_for(plan.practice->seeker, plan.practice->map, strategy)});
   }
   // The (map, strategy) of each of a condition's trials: the same list for every condition, the
   // strategies of each map in one shuffled order per participant.
@@ -416,7 +434,8 @@ std::vector<PlannedTrial> plan_trials(const StudyPlan& plan, const MapStrategies
   Rng strategy_rng = rng_for(plan, number, 1);
   for (const auto& map : plan.maps) {
     if (shuffled.count(map)) continue;
-    auto s = plan.strategies.empty() ? strategies_of(map).value_or(std::vector<std::string>{}) : plan.strategies;
+    auto s = plan.strategies.empty() ? strategies_of(map).value_or(std::vector<std::string>{})
+                                     : plan.strategies;
     shuffle(s, strategy_rng);
     shuffled[map] = std::move(s);
   }

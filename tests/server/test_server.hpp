@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -77,7 +78,11 @@ class TestServer {
     l.per_address.burst = 1e6;
     return l;
   }
-  explicit TestServer(Limits limits = fast_limits(), SeekerConfig seeker = {}) {
+  // `configure` may change the config before the server starts (a study file, a log in a given
+  // place, for a test that restarts the server on the same log).
+  explicit TestServer(
+      Limits limits = fast_limits(), SeekerConfig seeker = {},
+      const std::function<void(ServerConfig&, const fs::path& dir)>& configure = {}) {
     ServerConfig config;
     config.seeker = seeker;
     config.port = 0;
@@ -91,6 +96,7 @@ class TestServer {
     write_file(dir_.path() / "web" / "sub" / "index.html", "<html>sub</html>");
     write_file(dir_.path() / "secret.txt", "SECRET outside the web root");
     fs::create_symlink(dir_.path() / "secret.txt", dir_.path() / "web" / "link.txt");
+    if (configure) configure(config, dir_.path());
     db_ = config.db;
     server_ = std::make_unique<Server>(std::move(config));
     server_->start();

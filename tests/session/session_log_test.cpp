@@ -820,9 +820,10 @@ TEST_F(SessionLogTest, AVersion2LogGainsTheStudyColumnsAndTables) {
   {
     const Raw raw(file_);
     raw.exec(kSchemaVersion1);
-    raw.exec("INSERT INTO sessions (room, map, method, hider_kind, strategy_asked, participant, "
-             "seed, step_limit, step_period_ms, config_json, started_at) VALUES ('R', 'office', "
-             "'cdp', 'person', 's', 'P1', '7', 100, 0, '{}', '2024-05-01T10:00:00Z')");
+    raw.exec(
+        "INSERT INTO sessions (room, map, method, hider_kind, strategy_asked, participant, "
+        "seed, step_limit, step_period_ms, config_json, started_at) VALUES ('R', 'office', "
+        "'cdp', 'person', 's', 'P1', '7', 100, 0, '{}', '2024-05-01T10:00:00Z')");
     raw.exec("PRAGMA user_version = 2");
   }
   SessionLog log(file_);

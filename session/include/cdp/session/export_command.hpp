@@ -1,6 +1,7 @@
 #pragma once
 // `cdp-server export --db FILE [--session N] --format csv|jsonl`: the session log's data for
-// analysis, written to out; with --study, a human-subject study's tables. The command line (CLI11) is cdp-server's; this is what it runs.
+// analysis, written to out; with --study, a human-subject study's tables. The command line (CLI11)
+// is cdp-server's; this is what it runs.
 
 #include <cstdint>
 #include <filesystem>

@@ -34,7 +34,7 @@ struct StudyTrial {
   bool practice = false;
   std::string condition, method, map, strategy;
   std::uint64_t seed = 0;
-  std::string room_request;  // the RoomRequest as JSON, to make the room from
+  std::string room_request;             // the RoomRequest as JSON, to make the room from
   std::vector<std::string> strategies;  // the map's strategies in the belief's order
 };
 
@@ -77,12 +77,12 @@ class StudyLog {
   void add_response(const std::string& study, const std::string& participant,
                     const std::string& kind, const std::string& item, const std::string& value,
                     const std::string& now);
-  void add_event(const std::string& study, const std::string& participant,
-                 const std::string& kind, const std::string& detail, const std::string& now);
+  void add_event(const std::string& study, const std::string& participant, const std::string& kind,
+                 const std::string& detail, const std::string& now);
 
   // The sessions of one trial, in the order played.
-  std::vector<TrialSession> trial_sessions(const std::string& study,
-                                           const std::string& participant, int trial) const;
+  std::vector<TrialSession> trial_sessions(const std::string& study, const std::string& participant,
+                                           int trial) const;
 
   // The data of a study, format "csv" or "jsonl" (CSV by RFC 4180, as SessionLog's export):
   //   trials: one row per assigned trial, with its condition and the attempt that counts (the

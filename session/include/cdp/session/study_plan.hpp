@@ -43,9 +43,9 @@ struct QuestionnaireItem {
   std::string id;
   ItemKind kind = ItemKind::Text;
   std::string text;
-  int scale = 7;                      // likert: 5 or 7
-  std::vector<std::string> labels;    // likert: the two ends
-  std::vector<std::string> choices;   // choice
+  int scale = 7;                     // likert: 5 or 7
+  std::vector<std::string> labels;   // likert: the two ends
+  std::vector<std::string> choices;  // choice
   bool required = true;
 };
 
@@ -107,10 +107,10 @@ std::vector<int> condition_order(const StudyPlan& plan, int number,
                                  const std::vector<std::vector<int>>& earlier);
 
 struct PlannedTrial {
-  int number = 0;          // 0, 1, ... over the participant's practice and study trials
+  int number = 0;  // 0, 1, ... over the participant's practice and study trials
   bool practice = false;
-  std::string condition;   // the condition's name ("practice" for a practice trial)
-  RoomRequest room;        // the room to make: map, method, strategy, seed, limits, settings
+  std::string condition;  // the condition's name ("practice" for a practice trial)
+  RoomRequest room;       // the room to make: map, method, strategy, seed, limits, settings
 };
 
 // A participant's trials in the order played: the practice ones, then the study's, made from the
