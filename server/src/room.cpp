@@ -85,6 +85,23 @@ void Room::when_logged(Work&& work) {
   });
 }
 
+void Room::log_event(std::string_view kind, nlohmann::json detail) {
+  // A person's session only: the events are the study's record of what the person did and saw;
+  // a simulated hider's steps say everything about it.
+  if (simulated_) return;
+  session::SessionEvent event{iso_time(std::chrono::system_clock::now()), std::string(kind),
+                              game_.match().state().step, detail.dump()};
+  // Queued behind the session's start, so its id is known when the event is written; not waited
+  // for: nobody is shown anything that depends on it.
+  log_->submit(
+      [logged = logged_, event = std::move(event)](SessionLog::Batch& batch) {
+        if (logged->id >= 0) batch.append_event(logged->id, event);
+      },
+      [code = code()](const std::string& error) {
+        if (!error.empty()) spdlog::warn("room {}: an event could not be logged: {}", code, error);
+      });
+}
+
 void Room::log_then(LogWriter::Write write, std::function<void(const std::string&)> then) {
   writing_ = true;
   log_->submit(std::move(write), [self = shared_from_this(),
@@ -125,6 +142,7 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
         if (!hello.resume || *hello.resume != self->resume_token_ || !playing)
           return refuse(ErrorCode::RoleTaken, "room " + self->code() + " already has its hider");
         self->members_.hider()->replaced("the hider joined again on another connection");
+        self->log_event("replaced", json::object());
         return self->rejoin(session);
       }
       if (self->hider_away_) {
@@ -160,6 +178,7 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
     }
     if (hello.role == Role::Hider && self->status_ == RoomStatus::Waiting) {
       self->begin_session();  // broadcasts the first state to everyone, the hider included
+      self->log_event("joined", json::object());
     } else if (self->status_ != RoomStatus::Waiting) {
       session->send(hello.role == Role::Inspector ? self->latest_inspect() : self->latest_state());
       if (self->end_) session->send(self->end_);
@@ -182,6 +201,10 @@ void Room::submit(std::shared_ptr<WebsocketSession> session, ActionInput input,
                   std::chrono::system_clock::time_point received) {
   when_logged([self = shared_from_this(), session = std::move(session), input, received] {
     auto refuse = [&](ErrorCode code, std::string text) {
+      if (self->members_.is_hider(session))
+        self->log_event("refused", {{"action", std::string(action_name(input.action))},
+                                    {"for_step", input.step},
+                                    {"code", std::string(error_code_name(code))}});
       session->send(shared_text(error_message(code, std::move(text))));
     };
     if (!self->members_.is_hider(session))
@@ -200,6 +223,10 @@ void Room::submit(std::shared_ptr<WebsocketSession> session, ActionInput input,
                                                 "," + std::to_string(at.col) + "]");
     }
     self->input_ = Input{input.action, iso_time(received)};
+    json detail = {{"action", std::string(action_name(input.action))}};
+    if (input.shown_ms) detail["shown_ms"] = *input.shown_ms;
+    if (input.pressed_ms) detail["pressed_ms"] = *input.pressed_ms;
+    self->log_event("input", std::move(detail));
     self->try_step();
   });
 }
@@ -214,12 +241,14 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
       case ControlCommand::Pause:
         if (self->status_ == RoomStatus::Running) {
           self->status_ = RoomStatus::Paused;
+          self->log_event("paused", json::object());
           self->broadcast_step();
         }
         break;
       case ControlCommand::Resume:
         if (self->status_ == RoomStatus::Paused) {
           self->status_ = RoomStatus::Running;
+          self->log_event("unpaused", json::object());
           // A step that fell due during the pause is due now: the schedule starts again here.
           self->schedule_.resume(std::chrono::steady_clock::now());
           self->broadcast_step();
@@ -228,6 +257,7 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
         break;
       case ControlCommand::Step:
         if (self->status_ == RoomStatus::Paused) {
+          self->log_event("stepped", json::object());
           self->step_once_ = true;
           self->try_step();
         }
@@ -255,6 +285,7 @@ void Room::end_at_shutdown() {
 
 void Room::hider_left() {
   hider_away_ = true;
+  log_event("left", json::object());
   spdlog::warn("room {}: the hider disconnected at step {}; paused for {} ms for it to rejoin",
                code(), game_.match().state().step, setup_.resume_window.count());
   resume_timer_.expires_after(setup_.resume_window);
@@ -269,6 +300,7 @@ void Room::hider_left() {
 
 void Room::rejoin(const std::shared_ptr<WebsocketSession>& session) {
   hider_away_ = false;
+  log_event("resumed", json::object());
   resume_timer_.cancel();
   members_.set_hider(session);
   session->joined(shared_from_this(), Role::Hider);

@@ -149,6 +149,8 @@ class Room : public std::enable_shared_from_this<Room> {
   template <typename Work>
   void when_logged(Work&& work);
   void log_then(LogWriter::Write write, std::function<void(const std::string&)> then);
+  // An event of a person's session (SessionEvent), queued without waiting for it.
+  void log_event(std::string_view kind, nlohmann::json detail);
   void run_waiting();
   void hider_left();
   void rejoin(const std::shared_ptr<WebsocketSession>& session);

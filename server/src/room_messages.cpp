@@ -100,6 +100,10 @@ void Room::broadcast_step() {
   if (members_.hider_connected() || members_.spectators() > 0) latest_state();
   if (members_.inspectors() > 0) latest_inspect();
   members_.send_step(last_state_, last_inspect_);
+  // When the hider was sent this state: with the client's shown_ms of its next input, the time
+  // the person had it (docs/study.md).
+  if (members_.hider_connected())
+    log_event("sent", {{"status", std::string(room_status_name(status_))}});
 }
 
 const std::shared_ptr<const std::string>& Room::latest_state() {

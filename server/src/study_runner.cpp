@@ -46,6 +46,14 @@ std::string StudyRunner::stage_for_trial(int trial, bool check_passed) const {
 }
 
 bool StudyRunner::trial_done(const std::string& pid, int trial) const {
+  // The room ends its game before the end is in the log (the end message goes out after it is):
+  // a page that asks meanwhile must not be offered the trial again.
+  if (const auto it = rooms_.find(pid); it != rooms_.end()) {
+    const auto room = state_.find_room(it->second);
+    const auto outcome = room ? room->summary().outcome : std::nullopt;
+    if (room && room->setup().trial == trial && (outcome == "caught" || outcome == "escaped"))
+      return true;
+  }
   for (const auto& s : log_.trial_sessions(plan_.name, pid, trial))
     if (s.outcome == "caught" || s.outcome == "escaped") return true;
   return false;
@@ -123,7 +131,12 @@ json StudyRunner::progress_json(const StudyParticipant& p) const {
     j["texts"] = {{"title", title}, {"body", body}};
   };
   if (p.stage == "consent") texts(plan_.title, plan_.consent);
-  if (p.stage == "instructions") texts("Instructions", plan_.instructions);
+  if (p.stage == "instructions") {
+    texts("Instructions", plan_.instructions);
+    // Back here from a check they did not pass (a check answered and not passed is the only way
+    // back once past the practice): the page says so again after a reload.
+    if (log_.responses(plan_.name, p.participant, "check") > 0) j["check"] = {{"passed", false}};
+  }
   if (p.stage == "debrief") texts("Thank you", plan_.debrief);
   if (p.stage == "practice" || p.stage == "trial") {
     const bool practice = p.stage == "practice";

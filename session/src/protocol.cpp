@@ -309,7 +309,9 @@ Parsed<ClientMessage> parse_hello(const json& obj) {
 // A step is never negative: -1 (or -0, 2.5) is not a step of any state, so it is bad_field, and
 // out_of_turn (the server's, once the message is read) is for a step that is not the game's.
 Parsed<ClientMessage> parse_action_input(const json& obj) {
-  if (auto e = check_known_fields(obj, {"type", "step", "action"}, "an action")) return *e;
+  if (auto e = check_known_fields(obj, {"type", "step", "action", "shown_ms", "pressed_ms"},
+                                  "an action"))
+    return *e;
   ActionInput a;
   if (auto e = read_int(obj, "step", a.step, true, 0, std::numeric_limits<int>::max())) return *e;
   std::string name;
@@ -319,6 +321,17 @@ Parsed<ClientMessage> parse_action_input(const json& obj) {
     return bad_field("field \"action\" must be one of stay, E, NE, N, NW, W, SW, S, SE, not \"" +
                      name + "\"");
   a.action = *action;
+  using Timing = std::pair<const char*, std::optional<double>*>;
+  for (const auto& [key, out] :
+       {Timing{"shown_ms", &a.shown_ms}, Timing{"pressed_ms", &a.pressed_ms}}) {
+    const auto it = obj.find(key);
+    if (it == obj.end()) continue;
+    // A page's clock: milliseconds since it loaded, so not negative and not years.
+    if (!it->is_number() || it->get<double>() < 0 || it->get<double>() > 1e12)
+      return bad_field(std::string("field \"") + key +
+                       "\" must be a number of milliseconds between 0 and 1e12");
+    *out = it->get<double>();
+  }
   return ClientMessage{a};
 }
 
@@ -758,7 +771,10 @@ json to_json(const Hello& m) {
 }
 
 json to_json(const ActionInput& m) {
-  return {{"type", "action"}, {"step", m.step}, {"action", std::string(action_name(m.action))}};
+  json j = {{"type", "action"}, {"step", m.step}, {"action", std::string(action_name(m.action))}};
+  if (m.shown_ms) j["shown_ms"] = *m.shown_ms;
+  if (m.pressed_ms) j["pressed_ms"] = *m.pressed_ms;
+  return j;
 }
 
 json to_json(const Control& m) {

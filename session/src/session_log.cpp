@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 // older files in open_schema(); a file from a later version is refused rather than misread.
 //   1  the first schema
 //   2  the outcome 'interrupted' (a session a crashed server left open, closed at the next start)
-//   3  the sessions' study and trial, and the study tables (kStudyTables)
+//   3  the sessions' study and trial, their events, and the study tables (kStudyTables)
 constexpr int kSchemaVersion = 3;
 // PRAGMA application_id ("CDPL"): tells a session log from any other SQLite file.
 constexpr int kApplicationId = 0x4344504C;
@@ -69,6 +69,20 @@ std::string sessions_table(std::string_view name) {
 constexpr const char* kMigrate2To3 = R"sql(
 ALTER TABLE sessions ADD COLUMN study TEXT NOT NULL DEFAULT '';
 ALTER TABLE sessions ADD COLUMN trial INTEGER;
+)sql";
+// What happened in a session besides its steps (version 3): the hider joined, left, came back; the
+// inspector paused; each input with the client's timings; when each step's state was sent. One
+// row each, in the order they happened; detail is a JSON object (docs/study.md lists the kinds).
+constexpr const char* kEventsTable = R"sql(
+CREATE TABLE events (
+  id         INTEGER PRIMARY KEY,
+  session_id INTEGER NOT NULL REFERENCES sessions (id),
+  at         TEXT    NOT NULL,
+  kind       TEXT    NOT NULL,
+  step       INTEGER NOT NULL,
+  detail     TEXT    NOT NULL
+);
+CREATE INDEX events_by_session ON events (session_id, id);
 )sql";
 // The human-subject studies (docs/study.md), written by StudyLog. A participant's trials are
 // stored as assigned, at their first visit, so that the data say what each was meant to play
@@ -531,6 +545,10 @@ SessionLog::SessionLog(const std::filesystem::path& file) : file_(file) {
         "seeker_action, hider_input, input_received_at, belief, planning_ms, seeker_mode) "
         "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
         SQLITE_PREPARE_PERSISTENT);
+    insert_event_ = prepare_raw(db_, file_,
+                                "INSERT INTO events (session_id, at, kind, step, detail) "
+                                "VALUES (?, ?, ?, ?, ?)",
+                                SQLITE_PREPARE_PERSISTENT);
     end_session_ = prepare_raw(db_, file_,
                                "UPDATE sessions SET ended_at = ?, outcome = ?, steps = ? "
                                "WHERE id = ? AND ended_at IS NULL",
@@ -544,7 +562,7 @@ SessionLog::SessionLog(const std::filesystem::path& file) : file_(file) {
 SessionLog::~SessionLog() { close(); }
 
 void SessionLog::close() noexcept {
-  for (sqlite3_stmt** s : {&insert_session_, &insert_step_, &end_session_}) {
+  for (sqlite3_stmt** s : {&insert_session_, &insert_step_, &insert_event_, &end_session_}) {
     sqlite3_finalize(*s);
     *s = nullptr;
   }
@@ -592,7 +610,9 @@ void SessionLog::open_schema() {
             file_.string() +
             ": an SQLite file with tables, but not a session log (no schema version)");
       }
-      exec(db_, file_, (sessions_table("sessions") + kStepsTable + kTrigger + kStudyTables).c_str(),
+      exec(db_, file_,
+           (sessions_table("sessions") + kStepsTable + kTrigger + kEventsTable + kStudyTables)
+               .c_str(),
            "cannot create the schema");
       exec(db_, file_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
            "cannot set the application id");
@@ -612,7 +632,8 @@ void SessionLog::open_schema() {
       // (From version 1 the rebuilt table has the study columns already.)
       if (version == 2)
         exec(db_, file_, kMigrate2To3, "cannot migrate the session log from schema version 2 to 3");
-      exec(db_, file_, kStudyTables, "cannot add the study tables to the session log");
+      exec(db_, file_, (std::string(kEventsTable) + kStudyTables).c_str(),
+           "cannot add the events and study tables to the session log");
       // With foreign keys off nothing checked the steps' references while the tables moved.
       const auto check = prepare(db_, file_, "PRAGMA foreign_key_check");
       if (next_row(check.get(), db_, file_, "cannot check the migrated session log")) {
@@ -815,6 +836,52 @@ std::vector<SessionLog::Session> SessionLog::sessions() const {
   while (next_row(s.get(), db_, file_, "cannot read the sessions")) {
     Row r(s.get(), file_);
     out.push_back(read_session(r));
+  }
+  return out;
+}
+
+void SessionLog::append_event(std::int64_t session, const SessionEvent& event) {
+  std::lock_guard lock(mutex_);
+  append_event_locked(session, event);
+}
+
+void SessionLog::Batch::append_event(std::int64_t session, const SessionEvent& event) {
+  guarded([&] { log_.append_event_locked(session, event); });
+}
+
+void SessionLog::append_event_locked(std::int64_t session, const SessionEvent& event) {
+  const auto detail = nlohmann::json::parse(event.detail, nullptr, false);
+  if (!detail.is_object())
+    throw std::runtime_error(file_.string() + ": " + session_text(session) + ": the " + event.kind +
+                             " event's detail is not a JSON object");
+  const std::string what = "cannot log an event of " + session_text(session);
+  const Use use(insert_event_);
+  Binder(insert_event_, db_, file_, what)
+      .integer(session)
+      .text(event.at)
+      .text(event.kind)
+      .integer(event.step)
+      .text(event.detail);
+  if (sqlite3_step(insert_event_) != SQLITE_DONE) fail(db_, file_, what);
+}
+
+std::vector<SessionEvent> SessionLog::events(std::int64_t session) const {
+  std::lock_guard lock(mutex_);
+  const ReadTransaction snapshot(db_, file_);
+  require_session(db_, file_, session);
+  const auto s = prepare(
+      db_, file_, "SELECT at, kind, step, detail FROM events WHERE session_id = ? ORDER BY id");
+  const std::string what = "cannot read the events of " + session_text(session);
+  Binder(s.get(), db_, file_, what).integer(session);
+  std::vector<SessionEvent> out;
+  while (next_row(s.get(), db_, file_, what)) {
+    Row r(s.get(), file_);
+    SessionEvent e;
+    e.at = r.text();
+    e.kind = r.text();
+    e.step = r.integer();
+    e.detail = r.text();
+    out.push_back(std::move(e));
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -331,6 +332,16 @@ void StudyLog::add_response(const std::string& study, const std::string& partici
   q.text(study).text(participant).text(kind).text(item).text(value).text(now).run();
 }
 
+int StudyLog::responses(const std::string& study, const std::string& participant,
+                        const std::string& kind) const {
+  std::lock_guard lock(mutex_);
+  Query q(db_, file_,
+          "SELECT count(*) FROM study_responses WHERE study = ? AND participant = ? AND kind = ?",
+          "cannot read a participant's answers");
+  q.text(study).text(participant).text(kind);
+  return q.next() ? static_cast<int>(q.col_int()) : 0;
+}
+
 void StudyLog::add_event(const std::string& study, const std::string& participant,
                          const std::string& kind, const std::string& detail,
                          const std::string& now) {
@@ -396,6 +407,39 @@ void StudyLog::export_trials(std::ostream& out, const std::string& study,
   }
 }
 
+void StudyLog::export_events(std::ostream& out, const std::string& study,
+                             const std::string& format) const {
+  TableWriter table(out, format, file_);
+  table.header({"study", "participant", "participant_number", "trial", "practice", "condition",
+                "session_id", "at", "kind", "step", "detail"});
+  for (const auto& p : participants(study)) {
+    for (const auto& t : trials(study, p.participant)) {
+      for (const auto& s : trial_sessions(study, p.participant, t.trial)) {
+        std::lock_guard lock(mutex_);
+        Query q(db_, file_,
+                "SELECT at, kind, step, detail FROM events WHERE session_id = ? ORDER BY id",
+                "cannot read the events to export");
+        q.integer(s.id);
+        while (q.next()) {
+          ojson r;
+          r["study"] = study;
+          r["participant"] = p.participant;
+          r["participant_number"] = p.number;
+          r["trial"] = t.trial;
+          r["practice"] = t.practice;
+          r["condition"] = t.condition;
+          r["session_id"] = s.id;
+          r["at"] = q.col_text();
+          r["kind"] = q.col_text();
+          r["step"] = q.col_int();
+          r["detail"] = q.col_text();  // a JSON object, as text in both formats
+          table.row(r);
+        }
+      }
+    }
+  }
+}
+
 void StudyLog::export_steps(std::ostream& out, const std::string& study,
                             const std::string& format) const {
   TableWriter table(out, format, file_);
@@ -439,11 +483,34 @@ void StudyLog::export_steps(std::ostream& out, const std::string& study,
                                    "hider_input",
                                    "input_received_at",
                                    "planning_ms",
-                                   "seeker_mode"};
+                                   "seeker_mode",
+                                   "state_sent_at",
+                                   "input_shown_ms",
+                                   "input_pressed_ms"};
   for (const auto& s : strategies) columns.push_back("belief_" + s);
   table.header(columns);
   std::lock_guard lock(mutex_);
   for (const auto& c : rows) {
+    // The step's timings from the session's events: when the state after it was first sent, and
+    // the client's clock when it drew the state before it and when the key was pressed.
+    std::map<std::int64_t, std::string> sent;
+    std::map<std::int64_t, std::pair<ojson, ojson>> input;
+    Query e(db_, file_,
+            "SELECT kind, step, at, detail FROM events WHERE session_id = ? AND kind IN ('sent', "
+            "'input') ORDER BY id",
+            "cannot read the events to export");
+    e.integer(c.session);
+    while (e.next()) {
+      const std::string kind = e.col_text();
+      const std::int64_t step = e.col_int();
+      const std::string at = e.col_text();
+      const auto detail = nlohmann::json::parse(e.col_text(), nullptr, false);
+      if (kind == "sent") sent.emplace(step, at);  // the first: a pause sends it again
+      if (kind == "input" && detail.is_object())
+        input[step + 1] = {
+            detail.contains("shown_ms") ? ojson(detail["shown_ms"]) : ojson(nullptr),
+            detail.contains("pressed_ms") ? ojson(detail["pressed_ms"]) : ojson(nullptr)};
+    }
     Query q(db_, file_,
             "SELECT step, hider_row, hider_col, hider_heading, seeker_row, seeker_col, "
             "seeker_heading, hider_sees_seeker, seeker_sees_hider, hider_action, seeker_action, "
@@ -478,6 +545,10 @@ void StudyLog::export_steps(std::ostream& out, const std::string& study,
       r["input_received_at"] = q.col_text();
       r["planning_ms"] = q.col_real();
       r["seeker_mode"] = q.col_text();
+      const std::int64_t step = r["step"].get<std::int64_t>();
+      r["state_sent_at"] = sent.contains(step) ? ojson(sent[step]) : ojson(nullptr);
+      r["input_shown_ms"] = input.contains(step) ? input[step].first : ojson(nullptr);
+      r["input_pressed_ms"] = input.contains(step) ? input[step].second : ojson(nullptr);
       const auto belief = nlohmann::json::parse(q.col_text(), nullptr, false);
       for (std::size_t k = 0; k < c.t.strategies.size(); ++k)
         if (belief.is_array() && k < belief.size())

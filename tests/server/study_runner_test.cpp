@@ -2,10 +2,15 @@
 // refused out of order, the trials' rooms played by a hider over the WebSocket, what a
 // participant may not see, the operator's status, and a restart mid-trial.
 
+#include "study_runner.hpp"
+
 #include <gtest/gtest.h>
 
+#include <sstream>
+
+#include "cdp/session/session_log.hpp"
+#include "cdp/session/study_log.hpp"
 #include "server/test_server.hpp"
-#include "study_runner.hpp"
 
 namespace cdp::server::test {
 namespace {
@@ -36,12 +41,12 @@ completion: {code: DONE-1}
 class StudyServer {
  public:
   explicit StudyServer(const fs::path& db = {}) {
-    server_ = std::make_unique<TestServer>(
-        TestServer::fast_limits(), SeekerConfig{}, [&](ServerConfig& c, const fs::path& dir) {
-          write_file(dir / "study.yaml", kStudy);
-          c.study = dir / "study.yaml";
-          if (!db.empty()) c.db = db;
-        });
+    server_ = std::make_unique<TestServer>(TestServer::fast_limits(), SeekerConfig{},
+                                           [&](ServerConfig& c, const fs::path& dir) {
+                                             write_file(dir / "study.yaml", kStudy);
+                                             c.study = dir / "study.yaml";
+                                             if (!db.empty()) c.db = db;
+                                           });
   }
   unsigned short port() const { return server_->port(); }
   TestServer& server() { return *server_; }
@@ -49,7 +54,8 @@ class StudyServer {
   json get(const std::string& pid) {
     return http_request(port(), http::verb::get, "/api/study/participants/" + pid).body_json();
   }
-  HttpResult post(const std::string& pid, const std::string& action, const json& body = json::object()) {
+  HttpResult post(const std::string& pid, const std::string& action,
+                  const json& body = json::object()) {
     return http_request(port(), http::verb::post, "/api/study/participants/" + pid + "/" + action,
                         body.dump());
   }
@@ -98,6 +104,7 @@ TEST(StudyRunner, AParticipantGoesFromConsentToTheCompletionCode) {
   json wrong = s.post("P1", "check", {{"answers", {1}}}).body_json();
   EXPECT_EQ(wrong.at("stage"), "instructions");
   EXPECT_EQ(wrong.at("check").at("passed"), false);
+  EXPECT_EQ(s.get("P1").at("check").at("passed"), false);  // after a reload too
   EXPECT_EQ(s.post("P1", "instructions").body_json().at("stage"), "check");
   EXPECT_EQ(s.post("P1", "check", {{"answers", {0}}}).body_json().at("stage"), "trial");
 
@@ -113,7 +120,8 @@ TEST(StudyRunner, AParticipantGoesFromConsentToTheCompletionCode) {
   HttpResult missing = s.post("P1", "questionnaire", {{"answers", {{"effort", 3}}}});
   EXPECT_EQ(missing.status, 400);
   EXPECT_EQ(missing.body_json().at("message"), "item \"how\" is required");
-  HttpResult off_scale = s.post("P1", "questionnaire", {{"answers", {{"effort", 6}, {"how", "fast"}}}});
+  HttpResult off_scale =
+      s.post("P1", "questionnaire", {{"answers", {{"effort", 6}, {"how", "fast"}}}});
   EXPECT_EQ(off_scale.status, 400);
   EXPECT_NE(off_scale.body.find("effort"), std::string::npos) << off_scale.body;
   EXPECT_EQ(s.post("P1", "questionnaire", {{"answers", {{"effort", 5}, {"how", "slow"}}}})
@@ -207,6 +215,60 @@ TEST(StudyRunner, ARestartMidTrialKeepsTheParticipantAtTheTrial) {
   EXPECT_EQ(p.at("trial").at("number"), 1);
   EXPECT_EQ(p.at("trial").at("status"), "ready");
   EXPECT_EQ(play_trial(again, "P4"), "check");
+}
+
+// What the person did and saw besides the steps: joined, each state sent, each input with the
+// client's timings, a refused move, a dropped connection and the resume; and the steps table of
+// the export carries the timings.
+TEST(StudyRunner, AReloadAndTheInputsTimingsAreInTheSessionsEvents) {
+  TempDir keep;
+  const fs::path db = keep.path() / "sessions.sqlite";
+  {
+    StudyServer s(db);
+    to_practice(s, "P5");
+    const std::string room = s.post("P5", "trial").body_json().at("trial").at("room");
+    std::string token;
+    {
+      WsClient hider(s.port());
+      token = hider.hello("hider", room).at("resume_token");
+      hider.read_until("state");
+      hider.send({{"type", "action"},
+                  {"step", 0},
+                  {"action", "stay"},
+                  {"shown_ms", 1000.5},
+                  {"pressed_ms", 1450.25}});
+      hider.read_until("state");
+      hider.send({{"type", "action"}, {"step", 0}, {"action", "stay"}});  // out of turn: refused
+      hider.read_until("error");
+    }  // the page reloads: the connection drops without a close
+    WsClient back(s.port());
+    back.resume(room, token);
+    const json state = back.read_until("state");
+    EXPECT_EQ(state.at("step"), 1);
+  }
+  const session::SessionLog log(db);
+  const auto events = log.events(log.sessions().at(0).id);
+  std::vector<std::string> kinds;
+  for (const auto& e : events) kinds.push_back(e.kind);
+  const std::vector<std::string> expected{"joined",  "sent", "input",  "sent",
+                                          "refused", "left", "resumed"};
+  ASSERT_GE(kinds.size(), expected.size());
+  EXPECT_EQ(std::vector<std::string>(kinds.begin(), kinds.begin() + 7), expected);
+  EXPECT_EQ(json::parse(events[2].detail),
+            json({{"action", "stay"}, {"shown_ms", 1000.5}, {"pressed_ms", 1450.25}}));
+  EXPECT_EQ(events[2].step, 0);
+  EXPECT_EQ(json::parse(events[4].detail).at("code"), "out_of_turn");
+
+  // The study's steps table: the first step's state was sent, and its input's timings.
+  session::StudyLog study(db);
+  std::ostringstream out;
+  study.export_steps(out, "test-study", "jsonl");
+  // Only finished attempts count; this one was abandoned at the stop, so it is the latest.
+  const json first = json::parse(out.str().substr(0, out.str().find('\n')));
+  EXPECT_EQ(first.at("step"), 1);
+  EXPECT_EQ(first.at("input_shown_ms"), 1000.5);
+  EXPECT_EQ(first.at("input_pressed_ms"), 1450.25);
+  EXPECT_TRUE(first.at("state_sent_at").is_string());
 }
 
 TEST(StudyRunner, ABadStudyFileStopsTheServerNamingTheField) {

@@ -677,10 +677,24 @@ TEST(Protocol, ClientMessagesRoundTrip) {
   EXPECT_EQ(std::get<Hello>(ph.value()).room, "KQWZB");
   EXPECT_EQ(std::get<Hello>(ph.value()).token, "secret");
   EXPECT_FALSE(std::get<Hello>(ph.value()).resume);
-  const auto pa = parse_client_message(to_json(ActionInput{7, Action::SW}).dump());
+  const auto pa =
+      parse_client_message(to_json(ActionInput{7, Action::SW, 53210.5, 53702.25}).dump());
   ASSERT_TRUE(pa.ok());
   EXPECT_EQ(std::get<ActionInput>(pa.value()).step, 7);
   EXPECT_EQ(std::get<ActionInput>(pa.value()).action, Action::SW);
+  EXPECT_EQ(std::get<ActionInput>(pa.value()).shown_ms, 53210.5);
+  EXPECT_EQ(std::get<ActionInput>(pa.value()).pressed_ms, 53702.25);
+  // The client's timings are optional, and a number of milliseconds of a page's clock.
+  EXPECT_FALSE(std::get<ActionInput>(
+                   parse_client_message(R"({"type":"action","step":1,"action":"N"})").value())
+                   .shown_ms);
+  for (const char* bad : {R"({"type":"action","step":1,"action":"N","shown_ms":-1})",
+                          R"({"type":"action","step":1,"action":"N","pressed_ms":"soon"})",
+                          R"({"type":"action","step":1,"action":"N","pressed_ms":1e13})"}) {
+    const auto p = parse_client_message(bad);
+    ASSERT_FALSE(p.ok()) << bad;
+    EXPECT_EQ(p.error().code, ErrorCode::BadField) << bad;
+  }
   for (auto c : {ControlCommand::Pause, ControlCommand::Resume, ControlCommand::Step}) {
     const auto pc = parse_client_message(to_json(Control{c}).dump());
     ASSERT_TRUE(pc.ok());

@@ -42,7 +42,8 @@ class StudyLogTest : public ::testing::Test {
       if (calls) ++*calls;
       EXPECT_EQ(static_cast<std::size_t>(number), earlier.size());
       std::vector<StudyTrial> trials(2);
-      trials[0] = {0, true, "practice", "random", "crossroad", "north", 11, "{}", {"north", "south"}};
+      trials[0] = {0,       true, "practice", "random",          "crossroad",
+                   "north", 11,   "{}",       {"north", "south"}};
       trials[1] = {1, false, "a", "cdp", "office", "desk", 12, "{}", {"desk", "plant", "door"}};
       return std::pair{std::vector<std::string>{number % 2 ? "b" : "a", number % 2 ? "a" : "b"},
                        trials};
@@ -66,7 +67,7 @@ class StudyLogTest : public ::testing::Test {
     for (int n = 1; n <= steps; ++n) {
       StepRecord r;
       r.step = n;
-      r.hider_heading = 2;  // N
+      r.hider_heading = 2;   // N
       r.seeker_heading = 7;  // SE
       r.hider_action = "N";
       r.seeker_action = "SE";
@@ -181,8 +182,9 @@ TEST_F(StudyLogTest, TheExportCommandNamesAStudyThatIsNotThere) {
   EXPECT_NE(err.find("its studies: pilot"), std::string::npos) << err;
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(study_export_command(file_, "pilot", "answers", "csv", out), 1);
-  EXPECT_NE(::testing::internal::GetCapturedStderr().find("the tables are trials and steps"),
-            std::string::npos);
+  EXPECT_NE(
+      ::testing::internal::GetCapturedStderr().find("the tables are trials, steps and events"),
+      std::string::npos);
   EXPECT_EQ(study_export_command(file_, "pilot", "trials", "csv", out), 0);
   const std::string written = out.str();
   EXPECT_EQ(std::count(written.begin(), written.end(), '\n'), 3);  // the header and 2 trials

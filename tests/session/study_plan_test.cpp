@@ -82,7 +82,8 @@ TEST(StudyPlan, EveryMistakeNamesTheFileAndTheField) {
       {"not YAML", {"name: [", "not valid YAML"}},
       {"no conditions", {"name: s\nmaps: [m1]\n", "conditions: missing"}},
       {"bad counterbalance",
-       {std::string(kMinimal) + "counterbalance: sometimes\n", "counterbalance: must be latin_square"}},
+       {std::string(kMinimal) + "counterbalance: sometimes\n",
+        "counterbalance: must be latin_square"}},
       {"trials out of range",
        {[] {
           std::string s = kMinimal;
@@ -94,7 +95,8 @@ TEST(StudyPlan, EveryMistakeNamesTheFileAndTheField) {
        {std::string(kMinimal) + "comprehension:\n  - {question: Q, choices: [x, y], answer: 2}\n",
         "comprehension[0].answer: must be between 0 and 1"}},
       {"a likert with one label",
-       {std::string(kMinimal) + "questionnaire:\n  - {id: q, kind: likert, text: T, labels: [low]}\n",
+       {std::string(kMinimal) +
+            "questionnaire:\n  - {id: q, kind: likert, text: T, labels: [low]}\n",
         "questionnaire[0].labels"}},
       {"an unknown item kind",
        {std::string(kMinimal) + "questionnaire:\n  - {id: q, kind: slider, text: T}\n",
@@ -150,8 +152,9 @@ TEST(StudyPlan, MapsAndStrategiesAreCheckedAgainstTheMapsThereAre) {
     check_study_maps(plan, spots, "study.yaml");
     FAIL() << "accepted a strategy m2 does not have";
   } catch (const StudyFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("\"s1\" is not a hiding spot of the map \"m2\" (it has t1, t2)"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("\"s1\" is not a hiding spot of the map \"m2\" (it has t1, t2)"),
+        std::string::npos)
         << e.what();
   }
 }
@@ -168,7 +171,8 @@ TEST(StudyPlan, TheLatinSquareIsBalancedForFirstOrderCarryOver) {
       const auto row = latin_square_row(n, r);
       ASSERT_EQ(row.size(), static_cast<std::size_t>(n));
       EXPECT_EQ(std::set<int>(row.begin(), row.end()).size(), static_cast<std::size_t>(n));
-      for (int j = 0; j < n; ++j) ++at[static_cast<std::size_t>(j)][row[static_cast<std::size_t>(j)]];
+      for (int j = 0; j < n; ++j)
+        ++at[static_cast<std::size_t>(j)][row[static_cast<std::size_t>(j)]];
       for (int j = 0; j + 1 < n; ++j)
         ++follows[{row[static_cast<std::size_t>(j)], row[static_cast<std::size_t>(j) + 1]}];
     }
@@ -229,8 +233,8 @@ TEST(StudyPlan, EveryConditionPlaysTheSameMapsAndStrategies) {
 }
 
 TEST(StudyPlan, UnblockedTrialsTakeTheConditionsInTurnAfterThePractice) {
-  StudyPlan plan = parse_study_plan(std::string(kMinimal) + "blocked: false\npractice: {map: m2, trials: 2}\n",
-                                    "study.yaml");
+  StudyPlan plan = parse_study_plan(
+      std::string(kMinimal) + "blocked: false\npractice: {map: m2, trials: 2}\n", "study.yaml");
   const auto trials = plan_trials(plan, spots, "P", 0, {1, 2, 0});
   ASSERT_EQ(trials.size(), 14u);
   EXPECT_TRUE(trials[0].practice && trials[1].practice);

@@ -171,7 +171,7 @@ TEST(WireGolden, ClientMessages) {
   hider.room = "KQWZB";
   hider.resume = "0123456789abcdef";
   expect_client_golden("hello-hider-resume", to_json(hider));
-  expect_client_golden("action", to_json(ActionInput{12, Action::NE}));
+  expect_client_golden("action", to_json(ActionInput{12, Action::NE, {}, {}}));
   expect_client_golden("control-pause", to_json(Control{ControlCommand::Pause}));
   expect_client_golden("ping", ping_message());
 }

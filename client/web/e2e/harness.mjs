@@ -19,14 +19,15 @@ export const TOKEN = "e2e-inspector-token";
 export const screenshots = resolve(process.env.CDP_SCREENSHOTS ?? join(repo, "build/screenshots"));
 mkdirSync(screenshots, { recursive: true });
 
-export async function startServer() {
+// `args`: more of cdp-server's options, e.g. { args: ["--study", file] }.
+export async function startServer({ args = [] } = {}) {
   const bin = process.env.CDP_SERVER ?? join(repo, "build/bin/cdp-server");
   const webRoot = process.env.CDP_WEB_ROOT ?? join(repo, "build/web");
   const dir = mkdtempSync(join(tmpdir(), "cdp-web-e2e-"));
   const child = spawn(
     bin,
     ["--port", "0", "--db", join(dir, "sessions.sqlite"), "--web-root", webRoot, "--inspector-token", TOKEN,
-     "--log-level", "warn"],
+     "--log-level", "warn", ...args],
     { stdio: ["ignore", "pipe", "pipe"] },
   );
   let stderr = "";

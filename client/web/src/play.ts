@@ -36,6 +36,7 @@ let target: CellRC | undefined;
 let sentForStep = -1; // lock-step: one action per step
 let lastSent: Action | null = null;
 let stateArrived = 0; // performance.now() of the latest state, for the step timer
+let stateShown = 0; // performance.now() once the latest state was drawn: logged with the input
 let ended = false;
 
 const say = (text: string) => ($("message").textContent = text);
@@ -106,6 +107,7 @@ function onState(s: State): void {
   else if (s.status === "hider_away") say("The hider's connection dropped; the game waits for them.");
   else say("");
   draw();
+  stateShown = performance.now();
 }
 
 function onEnd(e: End): void {
@@ -150,8 +152,8 @@ function draw(): void {
   }
 }
 
-// True when the action was sent.
-function send(action: Action | null): boolean {
+// True when the action was sent. `pressedAt` is the key's or stick's time (performance.now()).
+function send(action: Action | null, pressedAt: number = performance.now()): boolean {
   if (!action || !state || !welcome || ended || role !== "hider") return false;
   if (state.status !== "running") return false;
   const lockStep = welcome.step_period_ms <= 0;
@@ -159,7 +161,14 @@ function send(action: Action | null): boolean {
   // change of mind within the period is sent.
   if (lockStep && sentForStep === state.step) return false;
   if (!lockStep && sentForStep === state.step && lastSent === action) return false;
-  conn.send({ type: "action", step: state.step, action });
+  // The two times go to the session's log, for the study's reaction times (docs/study.md).
+  conn.send({
+    type: "action",
+    step: state.step,
+    action,
+    shown_ms: Math.round(stateShown * 10) / 10,
+    pressed_ms: Math.round(pressedAt * 10) / 10,
+  });
   sentForStep = state.step;
   lastSent = action;
   view.dataset.actionsSent = String(Number(view.dataset.actionsSent ?? 0) + 1);
@@ -177,7 +186,8 @@ window.addEventListener("keydown", (ev) => {
   if (!action) return;
   ev.preventDefault();
   if (ev.repeat) return; // the system's key repeat: HeldMove repeats at its own pace
-  send(held.press(ev.code, action, performance.now()));
+  // ev.timeStamp is on performance.now()'s clock: the moment of the press, not of this handler.
+  send(held.press(ev.code, action, performance.now()), ev.timeStamp);
 });
 window.addEventListener("keyup", (ev) => held.release(ev.code));
 window.addEventListener("blur", () => held.release());

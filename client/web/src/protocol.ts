@@ -208,7 +208,8 @@ export interface Hello {
 
 export type ClientMessage =
   | Hello
-  | { type: "action"; step: number; action: Action }
+  // shown_ms, pressed_ms: when this step's state was drawn and the key pressed (performance.now()).
+  | { type: "action"; step: number; action: Action; shown_ms?: number; pressed_ms?: number }
   | { type: "control"; command: "pause" | "resume" | "step" }
   | { type: "ping" };
 

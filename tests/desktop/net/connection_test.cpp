@@ -109,7 +109,7 @@ TEST(Connection, AHiderAndAnInspectorPlayThroughTheirConnections) {
   EXPECT_FALSE(h.method);  // the hider is not told which seeker it plays
 
   // The hider's action goes at the sync point and is remembered for its step at once.
-  std::vector<Request> requests{session::ActionInput{0, Action::Stay}};
+  std::vector<Request> requests{session::ActionInput{0, Action::Stay, {}, {}}};
   h = hider.sync(requests);
   EXPECT_TRUE(requests.empty());
   EXPECT_EQ(h.action_sent_for_step, 0);

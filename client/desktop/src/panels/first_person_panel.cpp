@@ -28,7 +28,7 @@ void FirstPersonPanel::send(Frame& frame, Action a) {
   // In lock-step the game moves on as soon as the action arrives: a second one for the same
   // step would come out of turn.
   if (s.step_period_ms == 0 && s.action_sent_for_step == s.state->step) return;
-  frame.requests.push_back(session::ActionInput{s.state->step, a});
+  frame.requests.push_back(session::ActionInput{s.state->step, a, {}, {}});
 }
 
 void FirstPersonPanel::read_input(Frame& frame, GLFWwindow* window) {

@@ -113,6 +113,10 @@ struct Hello {
 struct ActionInput {
   int step = 0;
   Action action = Action::Stay;
+  // When the client drew the state of this step and when the key was pressed, in milliseconds
+  // of the page's clock (performance.now()); optional, logged for the study's reaction times.
+  std::optional<double> shown_ms;
+  std::optional<double> pressed_ms;
 };
 
 enum class ControlCommand { Pause, Resume, Step };

@@ -72,6 +72,16 @@ struct StepRecord {
   std::string seeker_mode;        // plan, queue, explore, random
 };
 
+// Something that happened in a session besides a step (docs/study.md, "The data"): kind is
+// joined, left, resumed, replaced, paused, unpaused, stepped, input, refused or sent; step the
+// step the game was at; detail a JSON object.
+struct SessionEvent {
+  std::string at;  // ISO 8601 UTC with milliseconds
+  std::string kind;
+  int step = 0;
+  std::string detail = "{}";
+};
+
 // The record of the step just played, as every writer of a log makes it: the match after the
 // step, both actions, and the seeker's decision (its belief after the step's update, its
 // planning time, how it decided). What the person sent, and when, is the caller's to add.
@@ -109,6 +119,10 @@ class SessionLog {
   // was left open by a run that stopped without ending it. It must not be called while another
   // process is writing sessions to the file: their running sessions would be closed under them.
   int close_interrupted();
+  // Logs an event of a session; std::runtime_error for an unknown session (its foreign key) or a
+  // detail that is not a JSON object. Events may come after the session's end (a late
+  // disconnect).
+  void append_event(std::int64_t session, const SessionEvent& event);
 
   // Writes in one transaction: one commit, so one fsync, for all of them. A server whose rooms
   // step together logs their steps in one batch (group commit) rather than one commit each.
@@ -125,6 +139,7 @@ class SessionLog {
 
     std::int64_t begin_session(const SessionInfo& info);
     void append_step(std::int64_t session, const StepRecord& step);
+    void append_event(std::int64_t session, const SessionEvent& event);
     void end_session(std::int64_t session, const std::string& outcome, int steps,
                      const std::string& ended_at);
     void commit();
@@ -148,6 +163,7 @@ class SessionLog {
   // exist).
   std::vector<Session> sessions() const;
   std::vector<StepRecord> steps(std::int64_t session) const;
+  std::vector<SessionEvent> events(std::int64_t session) const;  // in the order logged
 
   // The data for analysis: one row per step with its session's fields, all sessions or one, in
   // session then step order (a session without steps has no rows). A session that does not exist
@@ -167,6 +183,7 @@ class SessionLog {
   // The writes, with mutex_ held by the caller (a single call, or a Batch).
   std::int64_t begin_session_locked(const SessionInfo& info);
   void append_step_locked(std::int64_t session, const StepRecord& step);
+  void append_event_locked(std::int64_t session, const SessionEvent& event);
   void end_session_locked(std::int64_t session, const std::string& outcome, int steps,
                           const std::string& ended_at);
 
@@ -176,6 +193,7 @@ class SessionLog {
   // Prepared once, for the calls a running server makes (append_step every step).
   sqlite3_stmt* insert_session_ = nullptr;
   sqlite3_stmt* insert_step_ = nullptr;
+  sqlite3_stmt* insert_event_ = nullptr;
   sqlite3_stmt* end_session_ = nullptr;
 };
 

@@ -77,6 +77,9 @@ class StudyLog {
   void add_response(const std::string& study, const std::string& participant,
                     const std::string& kind, const std::string& item, const std::string& value,
                     const std::string& now);
+  // How many answers of a kind the participant has given.
+  int responses(const std::string& study, const std::string& participant,
+                const std::string& kind) const;
   void add_event(const std::string& study, const std::string& participant, const std::string& kind,
                  const std::string& detail, const std::string& now);
 
@@ -88,9 +91,13 @@ class StudyLog {
   //   trials: one row per assigned trial, with its condition and the attempt that counts (the
   //           first that ended caught or escaped, else the latest), its outcome and steps;
   //   steps:  one row per step of the counted attempts, headings and actions as compass letters,
-  //           the belief as one column per strategy named belief_<strategy>.
+  //           the belief as one column per strategy named belief_<strategy>, and the step's
+  //           timings from the events (when its state was sent; the client's shown_ms and
+  //           pressed_ms of the input it played).
   void export_trials(std::ostream& out, const std::string& study, const std::string& format) const;
   void export_steps(std::ostream& out, const std::string& study, const std::string& format) const;
+  //   events: every event of every session played for the study's trials (all attempts).
+  void export_events(std::ostream& out, const std::string& study, const std::string& format) const;
 
  private:
   void exec(const char* sql, const std::string& what) const;
