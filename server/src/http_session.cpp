@@ -373,9 +373,23 @@ void HttpSession::answer_study(const http::request<http::string_body>& req,
   if (!decoded)
     return send(error_response(req, http::status::bad_request, ErrorCode::BadRequest,
                                "the address has a bad percent escape"));
-  const auto answer = study->handle(std::string(req.method_string()), *decoded, req.body(),
+  const std::string target(req.target());
+  const auto q = target.find('?');
+  const std::string query = q == std::string::npos ? "" : target.substr(q + 1);
+  const auto answer = study->handle(std::string(req.method_string()), *decoded, query, req.body(),
                                     operator_authorized(req, *state_));
-  return send(json_response(req, static_cast<http::status>(answer.status), answer.body));
+  if (!answer.text)
+    return send(json_response(req, static_cast<http::status>(answer.status), answer.body));
+  // A download: the export's table as a file.
+  http::response<http::string_body> res{static_cast<http::status>(answer.status), req.version()};
+  res.set(http::field::server, "cdp-server");
+  res.set(http::field::content_type, answer.content_type);
+  res.set(http::field::cache_control, "no-store");
+  res.set(http::field::content_disposition, "attachment; filename=\"" + answer.filename + "\"");
+  res.keep_alive(req.keep_alive());
+  res.body() = *answer.text;
+  res.prepare_payload();
+  return send(std::move(res));
 }
 
 template <typename Body>

@@ -38,6 +38,18 @@ std::shared_ptr<const std::string> shared_text(const json& j) {
 
 }  // namespace
 
+namespace {
+
+// A room's start: the game's own rule, and a person's hider facing the most open way, so that the
+// first frame shows the room and not a wall (StartRule::hider_faces_open).
+StartRule start_rule(HiderKind hider) {
+  StartRule rule;
+  rule.hider_faces_open = hider == HiderKind::Person;
+  return rule;
+}
+
+}  // namespace
+
 Room::Room(net::io_context& ioc, net::thread_pool& planners, std::shared_ptr<const Environment> env,
            std::shared_ptr<LogWriter> log, std::shared_ptr<StepStats> stats, RoomSetup setup)
     : strand_(net::make_strand(ioc)),
@@ -49,7 +61,8 @@ Room::Room(net::io_context& ioc, net::thread_pool& planners, std::shared_ptr<con
       period_ms_(setup_.request.period_ms()),
       timer_(strand_),
       resume_timer_(strand_),
-      game_(*env_, setup_.request.method, setup_.seeker, setup_.seed, setup_.request.step_limit),
+      game_(*env_, setup_.request.method, setup_.seeker, setup_.seed, setup_.request.step_limit,
+            start_rule(setup_.request.hider)),
       schedule_(std::chrono::milliseconds(period_ms_)) {
   if (setup_.request.hider == HiderKind::Simulated)
     simulated_.emplace(env_->bank->strategy(setup_.strategy));
@@ -269,6 +282,16 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
   });
 }
 
+void Room::abandon() {
+  when_logged([self = shared_from_this()] {
+    if (self->status_ == RoomStatus::Ended) return;
+    spdlog::warn("room {}: the operator ended the game at step {}", self->code(),
+                 self->game_.match().state().step);
+    self->log_event("abandoned", {{"by", "operator"}});
+    self->finish("abandoned");
+  });
+}
+
 void Room::end_at_shutdown() {
   // The answer of a write in flight was posted to the stopped io_context and will never run: what
   // waited for it never will either, and each waiting piece of work holds the room.
@@ -459,6 +482,8 @@ void Room::play_step() {
 
 // The step just played is committed: everyone hears of it, and the next one begins.
 void Room::step_logged(LastStep step) {
+  if (step.overrun) ++overruns_;
+  max_planning_ms_ = std::max(max_planning_ms_, step.seeker.planning_ms);
   last_ = std::move(step);
   if (game_.match().over()) status_ = RoomStatus::Ended;
   broadcast_step();

@@ -80,6 +80,10 @@ struct RoomSetup {
 // What GET /api/rooms shows of a room (nothing that helps a hider), and when its game ended.
 struct RoomSummary : RoomListing {
   std::optional<std::chrono::steady_clock::time_point> ended_at;
+  // For the study's dashboard (not listed): decisions that came after their period, and the
+  // slowest decision so far.
+  int overruns = 0;
+  double max_planning_ms = 0;
 };
 
 class Room : public std::enable_shared_from_this<Room> {
@@ -100,6 +104,10 @@ class Room : public std::enable_shared_from_this<Room> {
   void submit(std::shared_ptr<WebsocketSession> session, ActionInput input,
               std::chrono::system_clock::time_point received);
   void control(std::shared_ptr<WebsocketSession> session, Control command);
+
+  // The operator ends the game (a study's trial aborted from the dashboard): abandoned, as when
+  // the hider does not come back. Any thread; nothing happens to a game that has ended.
+  void abandon();
 
   // At shutdown, once no thread runs the io_context and the planners have stopped: a session in
   // progress ends as abandoned in the log. Called directly, not through the strand.
@@ -198,6 +206,8 @@ class Room : public std::enable_shared_from_this<Room> {
   std::optional<Decision> decision_;
   bool period_over_ = false;
   bool overrun_ = false;
+  int overruns_ = 0;
+  double max_planning_ms_ = 0;
   bool step_once_ = false;  // the inspector's "step" while paused
   std::optional<Input> input_;
   StepSchedule schedule_;  // when the steps are due (timed rooms)

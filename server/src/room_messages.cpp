@@ -131,6 +131,8 @@ void Room::update_summary() {
   summary_.spectators = spectators;
   summary_.inspectors = inspectors;
   summary_.outcome = outcome_;
+  summary_.overruns = overruns_;
+  summary_.max_planning_ms = max_planning_ms_;
   if (session_ >= 0) summary_.session = session_;
   if (status_ == RoomStatus::Ended && !summary_.ended_at)
     summary_.ended_at = std::chrono::steady_clock::now();

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <sstream>
 
 #include "room.hpp"
 #include "server_state.hpp"
@@ -183,7 +184,7 @@ json StudyRunner::progress_json(const StudyParticipant& p) const {
 }
 
 StudyAnswer StudyRunner::handle(std::string_view method, std::string_view path,
-                                std::string_view body, bool operator_) {
+                                std::string_view query, std::string_view body, bool operator_) {
   std::lock_guard lock(mutex_);
   try {
     if (path == "/api/study") {
@@ -193,13 +194,20 @@ StudyAnswer StudyRunner::handle(std::string_view method, std::string_view path,
                {"title", plan_.title},
                {"participant_param", plan_.participant_param}}};
     }
+    // The operator's: the dashboard's status, its downloads, and aborting a trial.
+    const bool operators = path == "/api/study/status" || path == "/api/study/export" ||
+                           (path.size() > 6 && path.substr(path.size() - 6) == "/abort");
+    if (operators && !operator_)
+      return {401, error_message(ErrorCode::Unauthorized,
+                                 "this needs the operator token: send the header "
+                                 "\"Authorization: Bearer TOKEN\"")};
     if (path == "/api/study/status") {
       if (method != "GET") return bad("use GET");
-      if (!operator_)
-        return {401, error_message(ErrorCode::Unauthorized,
-                                   "the study's status needs the operator token: send the "
-                                   "header \"Authorization: Bearer TOKEN\"")};
       return status();
+    }
+    if (path == "/api/study/export") {
+      if (method != "GET") return bad("use GET");
+      return export_table(query);
     }
     constexpr std::string_view kPrefix = "/api/study/participants/";
     if (path.substr(0, kPrefix.size()) != kPrefix)
@@ -207,8 +215,8 @@ StudyAnswer StudyRunner::handle(std::string_view method, std::string_view path,
     std::string rest(path.substr(kPrefix.size()));
     const auto slash = rest.rfind('/');
     std::string pid = rest, action;
-    static const std::vector<std::string> kActions{"consent", "instructions",  "check",
-                                                   "trial",   "questionnaire", "debrief"};
+    static const std::vector<std::string> kActions{
+        "consent", "instructions", "check", "trial", "questionnaire", "debrief", "abort"};
     if (slash != std::string::npos &&
         std::find(kActions.begin(), kActions.end(), rest.substr(slash + 1)) != kActions.end()) {
       pid = rest.substr(0, slash);
@@ -221,6 +229,7 @@ StudyAnswer StudyRunner::handle(std::string_view method, std::string_view path,
       return progress(pid);
     }
     if (method != "POST") return bad("use POST");
+    if (action == "abort") return abort_trial(pid);
     const json parsed = body.empty() ? json::object() : json::parse(body, nullptr, false);
     if (!parsed.is_object()) return bad("the body must be a JSON object");
     return act(pid, action, parsed);
@@ -335,6 +344,44 @@ StudyAnswer StudyRunner::start_trial(StudyParticipant p) {
   return {200, progress_json(p)};
 }
 
+StudyAnswer StudyRunner::abort_trial(const std::string& pid) {
+  if (!log_.participant(plan_.name, pid))
+    return {404, error_message(ErrorCode::NotFound, "no participant \"" + pid + "\" in the study")};
+  const std::string code = live_room(pid);
+  if (code.empty()) return bad("the participant has no game running");
+  // The game ends as abandoned: the trial is not done, and the participant's Ready plays it
+  // again in a new room (a new attempt).
+  state_.find_room(code)->abandon();
+  rooms_.erase(pid);
+  event(pid, "trial_aborted", {{"room", code}, {"by", "operator"}});
+  return {200, progress_json(current(pid))};
+}
+
+StudyAnswer StudyRunner::export_table(std::string_view query) {
+  std::map<std::string, std::string> args{{"table", "trials"}, {"format", "csv"}};
+  for (std::size_t at = 0; at < query.size();) {
+    const auto end = std::min(query.find('&', at), query.size());
+    const auto item = query.substr(at, end - at);
+    const auto eq = item.find('=');
+    if (eq != std::string_view::npos) args[std::string(item.substr(0, eq))] = item.substr(eq + 1);
+    at = end + 1;
+  }
+  const std::string table = args["table"], format = args["format"];
+  if (table != "trials" && table != "steps" && table != "events")
+    return bad("table must be trials, steps or events, not \"" + table + "\"");
+  if (format != "csv" && format != "jsonl")
+    return bad("format must be csv or jsonl, not \"" + format + "\"");
+  std::ostringstream out;
+  if (table == "trials") log_.export_trials(out, plan_.name, format);
+  if (table == "steps") log_.export_steps(out, plan_.name, format);
+  if (table == "events") log_.export_events(out, plan_.name, format);
+  StudyAnswer a;
+  a.text = out.str();
+  a.content_type = format == "csv" ? "text/csv; charset=utf-8" : "application/x-ndjson";
+  a.filename = plan_.name + "-" + table + "." + format;
+  return a;
+}
+
 StudyAnswer StudyRunner::status() {
   json participants = json::array();
   std::map<std::string, json> counts;
@@ -356,7 +403,19 @@ StudyAnswer StudyRunner::status() {
       counts[p.condition_order.front()]["first"] =
           counts[p.condition_order.front()]["first"].get<int>() + 1;
     const std::string room = live_room(p.participant);
+    json game = nullptr;
+    if (const auto r = room.empty() ? nullptr : state_.find_room(room)) {
+      const RoomSummary s = r->summary();
+      game = {{"room", room},
+              {"status", s.status},
+              {"step", s.step},
+              {"step_limit", s.step_limit},
+              {"hider_connected", s.hider_connected},
+              {"overruns", s.overruns},
+              {"max_planning_ms", s.max_planning_ms}};
+    }
     participants.push_back({{"participant", p.participant},
+                            {"game", game},
                             {"number", p.number},
                             {"stage", p.stage},
                             {"trial", p.trial},

@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -25,8 +26,14 @@ class ServerState;
 
 // An answer to a study request: the HTTP status and the JSON body.
 struct StudyAnswer {
+  StudyAnswer() = default;
+  StudyAnswer(int s, nlohmann::json b) : status(s), body(std::move(b)) {}
   int status = 200;
   nlohmann::json body;
+  // A download instead (the export): its text, type and file name.
+  std::optional<std::string> text;
+  std::string content_type;
+  std::string filename;
 };
 
 class StudyRunner {
@@ -36,15 +43,18 @@ class StudyRunner {
 
   const session::StudyPlan& plan() const { return plan_; }
 
-  // GET and POST under /api/study: `path` percent-decoded, from "/api/study" on; `operator_`
-  // whether the request carried the operator token (for /api/study/status).
-  StudyAnswer handle(std::string_view method, std::string_view path, std::string_view body,
-                     bool operator_);
+  // GET and POST under /api/study: `path` percent-decoded, from "/api/study" on, and `query`
+  // what followed its "?"; `operator_` whether the request carried the operator token (for the
+  // status, the export and aborting a trial).
+  StudyAnswer handle(std::string_view method, std::string_view path, std::string_view query,
+                     std::string_view body, bool operator_);
 
  private:
   StudyAnswer progress(const std::string& pid);
   StudyAnswer act(const std::string& pid, const std::string& action, const nlohmann::json& body);
   StudyAnswer status();
+  StudyAnswer abort_trial(const std::string& pid);
+  StudyAnswer export_table(std::string_view query);
 
   // The participant, registered and assigned on first sight, moved past the trials it has
   // finished.

@@ -56,7 +56,7 @@ TEST(MatchRunner, APlanningDecisionCarriesItsPlanAndItsTime) {
   const auto env = env_of("crossroad");
   bool planned = false;
   for (std::uint64_t seed = 1; seed < 40 && !planned; ++seed) {
-    MatchRunner game(*env, "cdp", {}, seed, 40, StartRule{true, 0});
+    MatchRunner game(*env, "cdp", {}, seed, 40, StartRule{true, 0, false});
     while (!game.match().over() && !planned) {
       const SeekerDecision d = game.decide();
       EXPECT_GE(d.planning_ms, 0.0);

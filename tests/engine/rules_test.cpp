@@ -154,11 +154,32 @@ TEST(Starts, DrawnOverTheMapDistinctOutOfViewAndApart) {
   EXPECT_EQ(s.cell, (Cell{5, 12}));
 }
 
+// A person's hider faces the way that shows most of the floor, still out of the seeker's view.
+TEST(Starts, APersonsHiderFacesTheMostOpenWay) {
+  const auto w = tiny_world({"............", "............", "............", "............"},
+                            {{"a", 0, 0}, {"b", 3, 11}});
+  StartRule open;
+  open.whole_map = true;
+  open.hider_faces_open = true;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    Rng a(seed);
+    const auto [h, s] = draw_start(*w, a, open);
+    const int node = w->node_of(h.cell);
+    int most = 0;
+    for (int k = 0; k < kHeadingCount; ++k)
+      most = std::max(most, w->visibility().visible(node, static_cast<Heading>(k)).count());
+    EXPECT_EQ(w->visibility().visible(node, h.heading).count(), most) << "seed " << seed;
+    // Still out of each other's view, with the heading it faces.
+    EXPECT_FALSE(w->sees(h, s.cell)) << "seed " << seed;
+    EXPECT_FALSE(w->sees(s, h.cell)) << "seed " << seed;
+  }
+}
+
 TEST(Starts, AnImpossibleDistanceIsAClearError) {
   const auto w = tiny_world({"....", "...."});
   Rng rng(1);
   try {
-    draw_start(*w, rng, StartRule{true, 50});
+    draw_start(*w, rng, StartRule{true, 50, false});
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'tiny'"), std::string::npos);

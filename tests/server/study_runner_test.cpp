@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "cdp/session/session_log.hpp"
@@ -269,6 +270,59 @@ TEST(StudyRunner, AReloadAndTheInputsTimingsAreInTheSessionsEvents) {
   EXPECT_EQ(first.at("input_shown_ms"), 1000.5);
   EXPECT_EQ(first.at("input_pressed_ms"), 1450.25);
   EXPECT_TRUE(first.at("state_sent_at").is_string());
+}
+
+// The operator ends a participant's game from the dashboard: abandoned, and the trial is still
+// to play, in a new room; the status shows the game while it runs.
+TEST(StudyRunner, TheOperatorAbortsATrialAndItIsPlayedAgain) {
+  StudyServer s;
+  to_practice(s, "P6");
+  const std::string room = s.post("P6", "trial").body_json().at("trial").at("room");
+  WsClient hider(s.port());
+  hider.hello("hider", room);
+  hider.read_until("state");
+  const auto status = [&] {
+    return http_request(s.port(), http::verb::get, "/api/study/status", "", std::string(kToken))
+        .body_json()
+        .at("participants")
+        .at(0);
+  };
+  EXPECT_EQ(status().at("game").at("room"), room);
+  EXPECT_EQ(status().at("game").at("status"), "running");
+  const auto abort = [&](std::optional<std::string> token) {
+    return http_request(s.port(), http::verb::post, "/api/study/participants/P6/abort", "", token);
+  };
+  EXPECT_EQ(abort(std::nullopt).status, 401);
+  const HttpResult aborted = abort(std::string(kToken));
+  EXPECT_EQ(aborted.status, 200) << aborted.body;
+  EXPECT_EQ(hider.read_until("end").at("outcome"), "abandoned");
+  EXPECT_EQ(aborted.body_json().at("trial").at("status"), "ready");
+  EXPECT_TRUE(status().at("game").is_null());
+  EXPECT_EQ(abort(std::string(kToken)).status, 400);  // nothing running now
+  const json again = s.post("P6", "trial").body_json().at("trial");
+  EXPECT_NE(again.at("room"), room);
+  const std::string outcome = play_out(s.port(), again.at("room"));
+  EXPECT_TRUE(outcome == "caught" || outcome == "escaped") << outcome;
+  EXPECT_EQ(s.get("P6").at("stage"), "check");
+}
+
+TEST(StudyRunner, TheExportIsADownloadForTheOperator) {
+  StudyServer s;
+  to_practice(s, "P7");
+  const auto get = [&](const std::string& target, std::optional<std::string> token) {
+    return http_request(s.port(), http::verb::get, target, "", token);
+  };
+  EXPECT_EQ(get("/api/study/export?table=trials", std::nullopt).status, 401);
+  const HttpResult csv = get("/api/study/export?table=trials&format=csv", std::string(kToken));
+  EXPECT_EQ(csv.status, 200);
+  EXPECT_EQ(csv.content_type, "text/csv; charset=utf-8");
+  EXPECT_EQ(std::count(csv.body.begin(), csv.body.end(), '\n'), 4);  // the header, 3 trials
+  const HttpResult jsonl = get("/api/study/export?table=steps&format=jsonl", std::string(kToken));
+  EXPECT_EQ(jsonl.status, 200);
+  EXPECT_EQ(jsonl.body, "");  // nothing played yet
+  const HttpResult bad = get("/api/study/export?table=answers", std::string(kToken));
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_NE(bad.body.find("trials, steps or events"), std::string::npos) << bad.body;
 }
 
 TEST(StudyRunner, ABadStudyFileStopsTheServerNamingTheField) {

@@ -32,6 +32,27 @@ Match::Match(std::shared_ptr<const World> world, Pose hider, Pose seeker, int st
   if (step_limit_ <= 0) throw std::invalid_argument("Match: the step limit must be positive");
 }
 
+namespace {
+
+// The heading from `cell` whose cone sees the most cells; of equals the first counter-clockwise
+// from `drawn`.
+Heading most_open(const World& world, Cell cell, Heading drawn) {
+  const int node = world.node_of(cell);
+  Heading best = drawn;
+  int most = -1;
+  for (int k = 0; k < kHeadingCount; ++k) {
+    const auto h = static_cast<Heading>((static_cast<int>(drawn) + k) % kHeadingCount);
+    const int seen = world.visibility().visible(node, h).count();
+    if (seen > most) {
+      most = seen;
+      best = h;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 std::pair<Pose, Pose> draw_start(const World& world, Rng& rng, const StartRule& start) {
   const auto& hs = start.whole_map ? world.nodes() : world.hider_spawn();
   const auto& ss = start.whole_map ? world.nodes() : world.seeker_spawn();
@@ -41,8 +62,10 @@ std::pair<Pose, Pose> draw_start(const World& world, Rng& rng, const StartRule& 
   const bool strict = start.min_distance > 0;
   const int tries = strict ? 100000 : 1000;
   for (int attempt = 0; attempt < (strict ? tries : 2 * tries); ++attempt) {
-    const Pose h{rng.pick(std::span<const Cell>(hs)), heading()};
+    Pose h{rng.pick(std::span<const Cell>(hs)), heading()};
     const Pose s{rng.pick(std::span<const Cell>(ss)), heading()};
+    // The same draws either way, so the rest of a seeded game's randomness is unchanged.
+    if (start.hider_faces_open) h.heading = most_open(world, h.cell, h.heading);
     if (h.cell == s.cell) continue;
     if (strict && world.distance(h.cell, s.cell) < start.min_distance) continue;
     if (attempt < tries && (world.sees(h, s.cell) || world.sees(s, h.cell))) continue;

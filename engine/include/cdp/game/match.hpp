@@ -50,6 +50,11 @@ struct SeekerObservation {
 struct StartRule {
   bool whole_map = false;  // every playable cell, not the spawn areas
   int min_distance = 0;    // the least shortest-path distance between the two cells, in steps
+  // The hider faces the way its cone sees most floor (of equals, the first counter-clockwise
+  // from its drawn heading), not the drawn heading. For a person, who otherwise often starts
+  // facing a wall with nothing in view and no cue which way to turn; a departure from a random
+  // heading that the paper does not specify either way. Off for the simulation study.
+  bool hider_faces_open = false;
   friend bool operator==(const StartRule&, const StartRule&) = default;
 };
 
