@@ -28,6 +28,7 @@ add_library(cdp_engine
   src/io/map_file.cpp
   src/io/render.cpp
   src/io/advantage_figure.cpp
+  src/io/means_figure.cpp
   src/io/ros_map.cpp
 )
 target_include_directories(cdp_engine PUBLIC include)

@@ -40,4 +40,12 @@ if(CDP_BUILD_BENCHMARKS)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(cdp-server-load PRIVATE -Wno-maybe-uninitialized)
   endif()
+  # A pilot of a study with simulated participants (the paper's simulated human in each game).
+  add_executable(cdp-study-dry-run bench/study_dry_run.cpp)
+  target_link_libraries(cdp-study-dry-run PRIVATE cdp_session Boost::headers nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
+                                                  cdp_warnings)
+  target_compile_definitions(cdp-study-dry-run PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(cdp-study-dry-run PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endif()

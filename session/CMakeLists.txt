@@ -11,6 +11,7 @@ add_library(cdp_session
   src/role_views.cpp
   src/study_plan.cpp
   src/study_log.cpp
+  src/study_report.cpp
 )
 target_include_directories(cdp_session PUBLIC include)
 target_link_libraries(cdp_session PUBLIC cdp_engine nlohmann_json::nlohmann_json SQLite::SQLite3

@@ -25,7 +25,7 @@ add_custom_command(
 # Recursive: the inspector's panels are in src/inspect/.
 file(GLOB_RECURSE WEB_SOURCES CONFIGURE_DEPENDS ${WEB_DIR}/src/*.ts ${WEB_DIR}/src/*.css)
 set(WEB_PAGES ${WEB_DIR}/index.html ${WEB_DIR}/play/index.html ${WEB_DIR}/inspect/index.html
-              ${WEB_DIR}/study/index.html)
+              ${WEB_DIR}/study/index.html ${WEB_DIR}/dashboard/index.html)
 add_custom_command(
   OUTPUT ${WEB_OUT}/index.html
   COMMAND ${CMAKE_COMMAND} -E env CDP_WEB_OUT_DIR=${WEB_OUT} ${NPM} run --silent build

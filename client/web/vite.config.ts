@@ -1,5 +1,6 @@
-// Four pages, served by cdp-server from the build's output folder: the lobby (/), the hider's
-// play page (/play/), the inspector (/inspect/) and a study's participant page (/study/).
+// Five pages, served by cdp-server from the build's output folder: the lobby (/), the hider's
+// play page (/play/), the inspector (/inspect/), a study's participant page (/study/) and the
+// operator's study dashboard (/dashboard/).
 // CDP_WEB_OUT_DIR is set by the CMake build.
 import { defineConfig } from "vitest/config";
 import { resolve } from "node:path";
@@ -16,6 +17,7 @@ export default defineConfig({
         play: resolve(__dirname, "play/index.html"),
         inspect: resolve(__dirname, "inspect/index.html"),
         study: resolve(__dirname, "study/index.html"),
+        dashboard: resolve(__dirname, "dashboard/index.html"),
       },
     },
   },

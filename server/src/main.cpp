@@ -18,6 +18,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cdp/session/study_report.hpp"
 #include "room.hpp"
 #include "server.hpp"
 #include "session_names.hpp"
@@ -110,12 +111,20 @@ int main(int argc, char** argv) {
       ->excludes("--session");
   export_cmd->add_option("--table", export_table, "With --study: trials or steps")
       ->capture_default_str();
+  auto* report_cmd = app.add_subcommand(
+      "report", "A study's steps to catch per condition: a table, a CSV and a bar chart");
+  std::string report_db, report_study, report_out = "study-report";
+  report_cmd->add_option("--db", report_db, "The session log (SQLite)")->required();
+  report_cmd->add_option("--study", report_study, "The study's name")->required();
+  report_cmd->add_option("--out", report_out, "The folder to write to")->capture_default_str();
   std::string study;
   app.add_option("--study", study, "Run this human-subject study (a YAML file, docs/study.md)")
       ->check(CLI::ExistingFile);
 
   CLI11_PARSE(app, argc, argv);
 
+  if (report_cmd->parsed())
+    return cdp::session::study_report_command(report_db, report_study, report_out, std::cout);
   if (export_cmd->parsed() && !export_study.empty())
     return cdp::session::study_export_command(export_db, export_study, export_table, export_format,
                                               std::cout);

@@ -282,6 +282,11 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
   });
 }
 
+void Room::record_history() {
+  history_.push_back({game_.match().state().step, last_.seeker.belief, last_.seeker.planning_ms,
+                      last_.seeker.mode, last_.overrun});
+}
+
 void Room::abandon() {
   when_logged([self = shared_from_this()] {
     if (self->status_ == RoomStatus::Ended) return;
@@ -361,6 +366,7 @@ void Room::session_logged(const std::string& error) {
     return;
   }
   status_ = RoomStatus::Running;
+  record_history();
   spdlog::info(
       "room {}: session {} started on {} with the {} seeker, {} hider{}{}, seed {}, {}", code(),
       session_, setup_.request.map, setup_.request.method, hider_kind_name(setup_.request.hider),
@@ -485,6 +491,7 @@ void Room::step_logged(LastStep step) {
   if (step.overrun) ++overruns_;
   max_planning_ms_ = std::max(max_planning_ms_, step.seeker.planning_ms);
   last_ = std::move(step);
+  record_history();
   if (game_.match().over()) status_ = RoomStatus::Ended;
   broadcast_step();
   record_lateness();

@@ -207,6 +207,9 @@ class Room : public std::enable_shared_from_this<Room> {
   bool period_over_ = false;
   bool overrun_ = false;
   int overruns_ = 0;
+  // Every step's belief and decision time, for an inspector who joins late (its welcome).
+  std::vector<session::HistoryEntry> history_;
+  void record_history();
   double max_planning_ms_ = 0;
   bool step_once_ = false;  // the inspector's "step" while paused
   std::optional<Input> input_;

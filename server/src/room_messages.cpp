@@ -55,6 +55,7 @@ WelcomeMessage Room::welcome_for(Role role) const {
     w.hider_strategy = asked;
     w.method = setup_.request.method;
     for (const auto& s : env_->bank->strategies()) w.strategies.push_back(s.name());
+    w.history = history_;
   }
   w.step_limit = setup_.request.step_limit;
   w.step_period_ms = period_ms_;

@@ -609,6 +609,16 @@ json to_json(const WelcomeMessage& m) {
   if (m.hider_strategy) j["hider_strategy"] = *m.hider_strategy;
   if (m.method) j["method"] = *m.method;
   if (!m.strategies.empty()) j["strategies"] = m.strategies;
+  if (!m.history.empty()) {
+    json h = json::array();
+    for (const auto& e : m.history)
+      h.push_back({{"step", e.step},
+                   {"belief", e.belief},
+                   {"planning_ms", e.planning_ms},
+                   {"mode", e.mode},
+                   {"overrun", e.overrun}});
+    j["history"] = std::move(h);
+  }
   return j;
 }
 
@@ -1143,6 +1153,24 @@ WelcomeMessage read_welcome(const json& obj) {
     const json& s = array_field(obj, "", "strategies");
     for (std::size_t i = 0; i < s.size(); ++i)
       w.strategies.push_back(string_value(s[i], index_path("strategies", i)));
+  }
+  if (has(obj, "history")) {
+    const json& h = array_field(obj, "", "history");
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const std::string at = index_path("history", i);
+      HistoryEntry e;
+      e.step = int_field(h[i], at, "step");
+      const json& b = array_field(h[i], at, "belief");
+      for (std::size_t k = 0; k < b.size(); ++k) {
+        if (!b[k].is_number())
+          throw FieldError{"field \"" + index_path(at + ".belief", k) + "\" must be a number"};
+        e.belief.push_back(b[k].get<double>());
+      }
+      e.planning_ms = number_field(h[i], at, "planning_ms");
+      e.mode = string_field(h[i], at, "mode");
+      e.overrun = bool_field(h[i], at, "overrun");
+      w.history.push_back(std::move(e));
+    }
   }
   w.step_limit = int_field(obj, "", "step_limit", 1);
   w.step_period_ms = int_field(obj, "", "step_period_ms");

@@ -374,36 +374,53 @@ std::vector<TrialSession> StudyLog::trial_sessions(const std::string& study,
   return out;
 }
 
+std::vector<TrialResult> StudyLog::trial_results(const std::string& study) const {
+  std::vector<TrialResult> out;
+  for (const auto& p : participants(study)) {
+    for (const auto& t : trials(study, p.participant)) {
+      TrialResult r;
+      r.participant = p;
+      r.trial = t;
+      const auto request = nlohmann::json::parse(t.room_request, nullptr, false);
+      r.step_limit = request.is_object() ? request.value("step_limit", 0) : 0;
+      const auto attempts = trial_sessions(study, p.participant, t.trial);
+      r.attempts = static_cast<int>(attempts.size());
+      if (const TrialSession* s = counted(attempts)) r.counted = *s;
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
 void StudyLog::export_trials(std::ostream& out, const std::string& study,
                              const std::string& format) const {
   TableWriter table(out, format, file_);
   table.header({"study", "participant", "participant_number", "trial", "practice", "condition",
-                "method", "map", "strategy", "seed", "attempts", "session_id", "outcome", "caught",
-                "steps", "started_at", "ended_at"});
-  for (const auto& p : participants(study)) {
-    for (const auto& t : trials(study, p.participant)) {
-      const auto attempts = trial_sessions(study, p.participant, t.trial);
-      const TrialSession* s = counted(attempts);
-      ojson r;
-      r["study"] = study;
-      r["participant"] = p.participant;
-      r["participant_number"] = p.number;
-      r["trial"] = t.trial;
-      r["practice"] = t.practice;
-      r["condition"] = t.condition;
-      r["method"] = t.method;
-      r["map"] = t.map;
-      r["strategy"] = t.strategy;
-      r["seed"] = t.seed;
-      r["attempts"] = attempts.size();
-      r["session_id"] = s ? ojson(s->id) : ojson(nullptr);
-      r["outcome"] = s && s->outcome ? ojson(*s->outcome) : ojson(nullptr);
-      r["caught"] = s && s->outcome ? ojson(*s->outcome == "caught") : ojson(nullptr);
-      r["steps"] = s ? ojson(s->steps) : ojson(nullptr);
-      r["started_at"] = s ? ojson(s->started_at) : ojson(nullptr);
-      r["ended_at"] = s && s->ended_at ? ojson(*s->ended_at) : ojson(nullptr);
-      table.row(r);
-    }
+                "method", "map", "strategy", "seed", "step_limit", "attempts", "session_id",
+                "outcome", "caught", "steps", "started_at", "ended_at"});
+  for (const auto& res : trial_results(study)) {
+    const auto& t = res.trial;
+    const auto& s = res.counted;
+    ojson r;
+    r["study"] = study;
+    r["participant"] = res.participant.participant;
+    r["participant_number"] = res.participant.number;
+    r["trial"] = t.trial;
+    r["practice"] = t.practice;
+    r["condition"] = t.condition;
+    r["method"] = t.method;
+    r["map"] = t.map;
+    r["strategy"] = t.strategy;
+    r["seed"] = t.seed;
+    r["step_limit"] = res.step_limit;
+    r["attempts"] = res.attempts;
+    r["session_id"] = s ? ojson(s->id) : ojson(nullptr);
+    r["outcome"] = s && s->outcome ? ojson(*s->outcome) : ojson(nullptr);
+    r["caught"] = s && s->outcome ? ojson(*s->outcome == "caught") : ojson(nullptr);
+    r["steps"] = s ? ojson(s->steps) : ojson(nullptr);
+    r["started_at"] = s ? ojson(s->started_at) : ojson(nullptr);
+    r["ended_at"] = s && s->ended_at ? ojson(*s->ended_at) : ojson(nullptr);
+    table.row(r);
   }
 }
 

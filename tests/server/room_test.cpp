@@ -283,6 +283,45 @@ TEST(Room, PersonInLockStepPlaysTheSameGameAsTheEpisode) {
   }
 }
 
+// An inspector who joins mid-game (or reloads) gets the game so far in its welcome: one entry
+// per step, the start first, with the belief and the decision time each inspect message had.
+TEST(Room, ALateInspectorGetsTheBeliefAndTimingHistory) {
+  TestServer server;
+  const json room =
+      create_room(server.port(), {{"map", kMap},
+                                  {"hider", "person"},
+                                  {"seed", 5},
+                                  {"strategy", environment(kMap)->bank->strategy(1).name()}});
+  const std::string code = room.at("code");
+  WsClient early(server.port());
+  early.hello("inspector", code, std::string(kToken));
+  WsClient hider(server.port());
+  hider.hello("hider", code);
+  std::vector<json> seen;  // the early inspector's inspect messages, one per step
+  for (int step = 0; step < 4; ++step) {
+    hider.read_until("state");
+    seen.push_back(early.read_until("inspect"));
+    hider.send({{"type", "action"}, {"step", step}, {"action", "stay"}});
+  }
+  seen.push_back(early.read_until("inspect"));
+  WsClient late(server.port());
+  const json welcome = late.hello("inspector", code, std::string(kToken));
+  const json& history = welcome.at("history");
+  ASSERT_EQ(history.size(), seen.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(history[i].at("step"), seen[i].at("step"));
+    EXPECT_EQ(history[i].at("mode"), seen[i].at("mode"));
+    EXPECT_EQ(history[i].at("planning_ms"), seen[i].at("planning_ms"));
+    json belief = json::array();
+    for (const auto& b : seen[i].at("belief")) belief.push_back(b.at("p"));
+    EXPECT_EQ(history[i].at("belief"), belief) << "step " << i;
+  }
+  EXPECT_EQ(history[0].at("mode"), "start");
+  // The hider's welcome has none: the seeker's belief is not the hider's to know.
+  WsClient spectator(server.port());
+  EXPECT_FALSE(spectator.hello("spectator", code).contains("history"));
+}
+
 // THE information-hiding test: whole games with every method, in lock-step and timed mode, and
 // every message to the hider and to a spectator checked against the engine's visibility.
 TEST(Room, HiderAndSpectatorsSeeTheSeekerOnlyInTheirCone) {

@@ -135,9 +135,10 @@ TEST_F(StudyLogTest, TheTrialsTableCountsTheFirstFinishedAttempt) {
   std::getline(lines, trial);
   EXPECT_FALSE(std::getline(lines, extra));
   EXPECT_EQ(header.rfind("study,participant,participant_number,trial,practice,condition", 0), 0u);
-  EXPECT_NE(practice.find(",2," + std::to_string(counted) + ",escaped,false,4,"), std::string::npos)
+  EXPECT_NE(practice.find(",11,0,2," + std::to_string(counted) + ",escaped,false,4,"),
+            std::string::npos)
       << practice;
-  EXPECT_NE(trial.find("s,P1,0,1,false,a,cdp,office,desk,12,1,"), std::string::npos) << trial;
+  EXPECT_NE(trial.find("s,P1,0,1,false,a,cdp,office,desk,12,0,1,"), std::string::npos) << trial;
 
   std::ostringstream jsonl;
   study.export_trials(jsonl, "s", "jsonl");

@@ -5,6 +5,9 @@
 #   web_e2e_inspect   the live inspector (belief, tree, pause and step), the token
 #   web_e2e_study     a participant's whole run of a study (study-two-conditions.yaml): the
 #                     pages of every stage, reloads, held keys, no condition shown, the export
+#   web_e2e_dashboard the operator's study dashboard (study-two-conditions.yaml): the rows, the
+#                     live room and its Watch link, a dropped connection's alert, the download,
+#                     aborting a game, the token's form, the lobby's link
 # The browser tests drive Debian's Chromium (playwright-core) against this build's cdp-server and
 # write their screenshots to build/screenshots/.
 find_program(NODE node REQUIRED)
@@ -12,7 +15,7 @@ set(WEB_DIR ${CMAKE_SOURCE_DIR}/client/web)
 
 add_test(NAME web_unit COMMAND ${WEB_DIR}/node_modules/.bin/vitest run --reporter=verbose
          WORKING_DIRECTORY ${WEB_DIR})
-foreach(suite play inspect study)
+foreach(suite play inspect study dashboard)
   add_test(NAME web_e2e_${suite} COMMAND ${NODE} --test e2e/${suite}.test.mjs WORKING_DIRECTORY ${WEB_DIR})
   set_tests_properties(web_e2e_${suite} PROPERTIES
     TIMEOUT 300

@@ -147,11 +147,33 @@ async function refreshRooms(): Promise<void> {
   }
 }
 
+// When the server runs a study (GET /api/study answers 200; 404 without one), a link to its
+// dashboard, where the operator follows the participants. The dashboard finds the token this
+// tab stored; the study's participants never see the lobby.
+async function showStudyLink(): Promise<void> {
+  try {
+    const res = await fetch("/api/study", { cache: "no-store" });
+    // The body is read either way: one left unread keeps the request open in the browser.
+    const study = (await res.json()) as { name?: unknown };
+    if (res.status !== 200) return;
+    $("study-running").textContent = typeof study.name === "string" ? `This server runs the study ${study.name}.` : "";
+    $("study-links").hidden = false;
+  } catch {
+    // No study, or no answer: the lobby works the same without the link.
+  }
+}
+
 $<HTMLInputElement>("token").value = tokenFromAddress("");
 $<HTMLSelectElement>("map").addEventListener("change", onMapChange);
 $<HTMLSelectElement>("hider").addEventListener("change", onHiderChange);
 $<HTMLFormElement>("room-form").addEventListener("submit", (ev) => void createRoom(ev));
 $<HTMLFormElement>("join-form").addEventListener("submit", joinRoom);
+// A token typed into the form, not yet used for a room, goes along to the dashboard too.
+$("link-dashboard").addEventListener("click", () => {
+  const typed = $<HTMLInputElement>("token").value.trim();
+  if (typed) storeToken(typed);
+});
 void loadMaps().catch((e) => ($("form-error").textContent = `could not load the maps: ${e}`));
 void refreshRooms();
+void showStudyLink();
 window.setInterval(() => void refreshRooms(), 3000);

@@ -319,6 +319,17 @@ struct PlanView {
 PlanView plan_view(const Plan& plan, const PolicyBank& bank);
 nlohmann::json to_json(const PlanView& p);
 
+// One step of the game as the inspector saw it: for an inspector who joins late or reloads, the
+// belief's history and the decisions' times it would have drawn had it watched from the start.
+struct HistoryEntry {
+  int step = 0;
+  std::vector<double> belief;  // in the bank's order
+  double planning_ms = 0;
+  std::string mode;  // as an inspect message's: "start" for step 0
+  bool overrun = false;
+  friend bool operator==(const HistoryEntry&, const HistoryEntry&) = default;
+};
+
 struct WelcomeMessage {
   Role role = Role::Spectator;
   std::string room;
@@ -329,6 +340,7 @@ struct WelcomeMessage {
   std::optional<std::string> hider_strategy;  // the inspector's: the strategy asked of the hider
   std::optional<std::string> method;          // the inspector's: the seeker's method
   std::vector<std::string> strategies;  // the inspector's: the bank's strategy names, in order
+  std::vector<HistoryEntry> history;    // the inspector's: every step so far (none before any)
   int step_limit = kPaperStepLimit;
   int step_period_ms = 0;
   std::string status;  // "waiting", "running", "paused", "ended"

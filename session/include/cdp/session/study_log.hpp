@@ -47,6 +47,16 @@ struct TrialSession {
   std::optional<std::string> ended_at;
 };
 
+// One assigned trial with what was played for it: how many attempts, and the one that counts (the
+// first that ended caught or escaped, else the latest; none when never played).
+struct TrialResult {
+  StudyParticipant participant;
+  StudyTrial trial;
+  int step_limit = 0;  // from the trial's room request
+  int attempts = 0;
+  std::optional<TrialSession> counted;
+};
+
 class StudyLog {
  public:
   // Opens the session log's file; throws std::runtime_error naming it when it cannot, or when its
@@ -82,6 +92,9 @@ class StudyLog {
                 const std::string& kind) const;
   void add_event(const std::string& study, const std::string& participant, const std::string& kind,
                  const std::string& detail, const std::string& now);
+
+  // Every assigned trial of the study, by participant number then trial.
+  std::vector<TrialResult> trial_results(const std::string& study) const;
 
   // The sessions of one trial, in the order played.
   std::vector<TrialSession> trial_sessions(const std::string& study, const std::string& participant,
