@@ -265,3 +265,31 @@ test("one tap is one step; a held key repeats at its pace and keeps its directio
   }
   await page.close();
 });
+
+test("a refused join says why, and a spectator's page speaks of the hider", async () => {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await page.goto(`${server.url}play/?room=NOSUCH`);
+  await page.waitForSelector('#view[data-status="unknown_room"]');
+  assert.equal(await page.textContent("#step-label"), "No such game");
+  assert.match(await page.textContent("#message"), /no game with the code NOSUCH/);
+  await page.screenshot({ path: join(screenshots, "web-play-unknown-room.png") });
+
+  const room = await createRoom(server.url, { map: "small-dense-room", hider: "person", seed: 3, strategy: "behind-desk" });
+  const hider = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await hider.goto(`${server.url}play/?room=${room.code}`);
+  await hider.waitForSelector('#view[data-step="0"]');
+  // A second hider page (another tab, no resume token): the role is taken, and it says so.
+  const second = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await second.goto(`${server.url}play/?room=${room.code}`);
+  await second.waitForSelector('#view[data-status="role_taken"]');
+  assert.equal(await second.textContent("#step-label"), "Someone is already playing");
+  await second.screenshot({ path: join(screenshots, "web-play-role-taken.png") });
+
+  await page.goto(`${server.url}play/?room=${room.code}&role=spectator`);
+  await page.waitForSelector('#view[data-step="0"]');
+  assert.match(await page.textContent("#instructions"), /You are watching the hider/);
+  assert.match(await page.textContent("#heading-label"), /^The hider faces /);
+  assert.equal(await page.isVisible(".keys"), false, "a spectator has no keys");
+  await page.screenshot({ path: join(screenshots, "web-play-spectator.png") });
+  await Promise.all([page.close(), hider.close(), second.close()]);
+});

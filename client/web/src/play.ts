@@ -65,8 +65,10 @@ function handle(msg: ServerMessage): void {
       view.dataset.lastError = msg.code;
       if (msg.code === "illegal_move") sentForStep = -1; // let the participant try another move
       say(msg.code === "illegal_move" ? "You cannot move there." : msg.message);
-      if (msg.code === "unknown_room" || msg.code === "role_taken" || msg.code === "game_over")
+      if (msg.code === "unknown_room" || msg.code === "role_taken" || msg.code === "game_over") {
         view.dataset.status = msg.code;
+        refused(msg.code);
+      }
       // In a study the game may be gone (the server restarted, the trial was ended): the way on
       // is the study page, which starts the trial again or goes to the next one.
       if (study && (msg.code === "unknown_room" || msg.code === "game_over")) showGone();
@@ -76,15 +78,41 @@ function handle(msg: ServerMessage): void {
   }
 }
 
+// A join the server refused: the page says what happened in its header and message instead of
+// staying on "connecting..." over a black view.
+function refused(code: "unknown_room" | "role_taken" | "game_over"): void {
+  const title = { unknown_room: "No such game", role_taken: "Someone is already playing", game_over: "The game is over" }[code];
+  const text = {
+    unknown_room: `There is no game with the code ${room}: it may have ended a while ago, or the code is mistyped.`,
+    role_taken:
+      role === "hider"
+        ? "This game already has its hider. If that was you in another tab or window, close this one and go on there."
+        : "The game could not be joined.",
+    game_over: "This game has ended.",
+  }[code];
+  $("step-label").textContent = title;
+  say(text);
+  // Over the view, where the person looks, with the page's way out (the lobby, or the study).
+  $("end").hidden = false;
+  $("end").className = "refused";
+  $("end-title").textContent = title;
+  $("end-text").textContent = text;
+  $("instructions").hidden = true;
+}
+
 function onWelcome(w: Welcome): void {
   welcome = w;
   grid = new GridModel(w.map);
   $("room-label").textContent = `Room ${w.room} · ${w.map.name}${role === "spectator" ? " · watching" : ""}`;
   const spot = w.map.hiding_spots?.find((s) => s.name === w.your_strategy);
   target = spot?.cell;
-  $("instructions").textContent = w.your_strategy
-    ? instructionsFor(w.your_strategy, spot)
-    : "Stay out of the robot's sight.";
+  // A spectator watches the hider's view; the instruction to the hider is not theirs.
+  $("instructions").textContent =
+    role === "spectator"
+      ? "You are watching the hider: you see what the hider sees, and the robot only when the hider does."
+      : w.your_strategy
+        ? instructionsFor(w.your_strategy, spot)
+        : "Stay out of the robot's sight.";
   plan.hidden = !w.show_map;
   $("timer").hidden = w.step_period_ms <= 0;
   view.dataset.status = w.status;
@@ -98,7 +126,7 @@ function onState(s: State): void {
   for (const [r, c] of s.view) grid.learn(r, c, FLOOR);
   for (const [r, c, sym] of s.blocked_in_view ?? []) grid.learn(r, c, sym);
   $("step-label").textContent = `step ${s.step} / ${s.step_limit}`;
-  $("heading-label").textContent = `You face ${s.hider.heading}.`;
+  $("heading-label").textContent = role === "spectator" ? `The hider faces ${s.hider.heading}.` : `You face ${s.hider.heading}.`;
   $("seeker-alert").hidden = !s.seeker;
   view.dataset.step = String(s.step);
   view.dataset.seekerVisible = String(Boolean(s.seeker));
@@ -145,7 +173,7 @@ function draw(): void {
   view.dataset.renderMs = (performance.now() - t0).toFixed(3);
   if (welcome.show_map) {
     const agents = [
-      { pose: state.hider, colour: "#3cc0ff", label: "you", coneCells: state.view },
+      { pose: state.hider, colour: "#3cc0ff", label: role === "spectator" ? "hider" : "you", coneCells: state.view },
       ...(state.seeker ? [{ pose: state.seeker, colour: "#ff5a4e", label: "robot" }] : []),
     ];
     drawMap(plan, { grid, agents, target, labels: true });
@@ -216,8 +244,12 @@ function frame(): void {
   requestAnimationFrame(frame);
 }
 
+// A spectator has no keys to press.
+if (role === "spectator") (document.querySelector(".keys") as HTMLElement).hidden = true;
+
 if (!room) {
   say("No room given: make or join one in the lobby.");
+  $("step-label").textContent = "No game";
   view.dataset.status = "no_room";
 } else {
   conn.open();
