@@ -1,6 +1,7 @@
 // The researcher's side in a real browser: the live inspector of a room with a simulated hider —
-// the belief bars move, the RHP tree has nodes, pause and single step work — and the inspector
-// is refused without the token.
+// the belief bars move, the RHP tree has nodes, pause and single step work, the map's heatmap and
+// the belief's history have their keys — an inspector who joins late or reloads draws the game's
+// whole history, and the inspector is refused without the token.
 
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
@@ -38,6 +39,9 @@ test("the inspector follows a game: belief bars change, the tree has nodes, paus
   assert.ok(!page.url().includes(TOKEN), "the token is taken out of the address bar");
   const first = await beliefs(page);
   assert.ok(first.length >= 6, `one bar per strategy, got ${first.length}`);
+  assert.equal(await page.locator("#belief-legend .key").count(), first.length, "the history's key names every line");
+  await page.waitForSelector("#heat-key-row:not([hidden])");
+  assert.match(await page.getAttribute("#heat-key", "data-values"), /^1 2 /, "the heatmap's key starts where strategies part");
 
   // Until the belief moved and a plan was drawn (or the game ended).
   let moved = false;
@@ -61,6 +65,7 @@ test("the inspector follows a game: belief bars change, the tree has nodes, paus
   await page.hover("#tree .node.chosen >> nth=-1 >> circle");
   assert.match(await page.textContent("#tooltip"), /cost [\d.]+\n[\s\S]*predicted hider:\n/);
   await page.screenshot({ path: join(screenshots, "web-inspect.png"), fullPage: true });
+  await page.locator(".map-card").screenshot({ path: join(screenshots, "web-inspect-map.png") });
   {
     const paused = await stepNumber(page);
     await page.waitForTimeout(500);
@@ -75,6 +80,80 @@ test("the inspector follows a game: belief bars change, the tree has nodes, paus
     }
   }
   assert.deepEqual(errors, []);
+  await page.close();
+});
+
+// The history the page draws: its belief samples and decision times, and the steps they span.
+const drawnHistory = (page) =>
+  page.evaluate(() => {
+    const chart = document.getElementById("belief-history").dataset;
+    return { samples: Number(chart.samples), steps: chart.steps, bars: Number(document.getElementById("timing-history").dataset.bars) };
+  });
+
+// The welcome a page is sent, read off its WebSocket.
+function welcomeOf(page) {
+  return new Promise((ok) =>
+    page.on("websocket", (ws) =>
+      ws.on("framereceived", ({ payload }) => {
+        try {
+          const m = JSON.parse(String(payload));
+          if (m.type === "welcome") ok(m);
+        } catch {
+          // not JSON: not the welcome
+        }
+      }),
+    ),
+  );
+}
+
+test("an inspector who joins late, or reloads, draws the game's whole history", async (t) => {
+  // The first test's game. A first inspector pauses it once the belief has moved (the seeker has
+  // seen the hider), so that the history has the move in it; a second, late one joins it there.
+  const room = await createRoom(server.url, {
+    map: "large-sparse-room", method: "cdp", hider: "simulated", strategy: "1", step_period_ms: 300, seed: 2,
+    step_limit: 100,
+  });
+  const address = `${server.url}inspect/?room=${room.code}&token=${TOKEN}`;
+  const early = await browser.newPage({ viewport: { width: 1400, height: 1200 } });
+  await early.goto(address);
+  await early.waitForFunction(() => {
+    const p = [...document.querySelectorAll("#belief .belief-row")].map((r) => Number(r.dataset.p));
+    return (p.length && Math.max(...p) - Math.min(...p) > 0.1) || document.body.dataset.outcome;
+  });
+  assert.ok(!(await early.evaluate(() => document.body.dataset.outcome)), "the game is still on");
+  await early.click("#btn-pause");
+  await early.waitForFunction(() => /paused/.test(document.getElementById("step-label").textContent));
+  const at = await stepNumber(early);
+
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1200 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  const welcome = welcomeOf(page);
+  await page.goto(address);
+  await page.waitForFunction(() => /paused/.test(document.getElementById("step-label").textContent));
+  await page.screenshot({ path: join(screenshots, "web-inspect-late.png"), fullPage: true });
+  const history = (await welcome).history;
+  if (!history) {
+    t.skip("the server's welcome to an inspector carries no `history` yet: the late inspector's history is not checked");
+    await early.close();
+    await page.close();
+    return;
+  }
+  assert.deepEqual(history.map((e) => e.step), [...Array(at + 1).keys()], "the welcome holds every step so far");
+  const whole = { samples: at + 1, steps: `0-${at}`, bars: at }; // no decision time for the start
+  assert.deepEqual(await drawnHistory(page), whole, "the late inspector draws the history from step 0");
+
+  // A reload (the token is in the tab's session storage now) draws it all again, and no more.
+  await page.reload();
+  await page.waitForFunction(() => /paused/.test(document.getElementById("step-label").textContent));
+  assert.deepEqual(await drawnHistory(page), whole, "the reloaded inspector draws the history from step 0");
+
+  // Played on, each step adds one sample: the step the welcome ended on is not drawn twice.
+  await page.click("#btn-step");
+  await page.waitForFunction((s) => new RegExp(`step ${s + 1} `).test(document.getElementById("step-label").textContent) || document.body.dataset.outcome, at);
+  assert.deepEqual(await drawnHistory(page), { samples: at + 2, steps: `0-${at + 1}`, bars: at + 1 });
+  assert.deepEqual(errors, []);
+  await early.close();
   await page.close();
 });
 

@@ -86,6 +86,11 @@ export interface Welcome {
   method?: string; // the inspector's only, as are the two below
   hider_strategy?: string;
   strategies?: string[];
+  // The inspector's only, once the game has played its start: every step so far, in order, so
+  // that an inspector who joins late or reloads draws the belief's history and the decision
+  // times from step 0. `belief` is in the order of `strategies`; `mode` is inspect's ("start"
+  // for step 0, which has no decision behind it).
+  history?: { step: number; belief: number[]; planning_ms: number; mode: string; overrun: boolean }[];
 }
 
 export interface State {

@@ -6,3 +6,29 @@ export const $ = <T extends HTMLElement>(id: string) => document.getElementById(
 // A colour per strategy, in the belief's order (distinct on the dark background).
 const PALETTE = ["#3cc0ff", "#f0a030", "#38d070", "#e36bd8", "#ffd84a", "#8f7dff", "#ff7b6b", "#5fe0c8", "#c0c0c0"];
 export const colourOf = (i: number) => PALETTE[i % PALETTE.length];
+
+// A chart's canvas drawn at the size it is shown and at the screen's pixel density, so that its
+// lines and text are sharp rather than its width attribute's pixels stretched to the card. The
+// context is scaled to CSS pixels: the chart draws in `width` x `height` as it appears. Null
+// while the canvas is not shown (it has no size to fit).
+export interface Fitted {
+  ctx: CanvasRenderingContext2D;
+  width: number;
+  height: number;
+}
+
+export function fitCanvas(canvas: HTMLCanvasElement): Fitted | null {
+  const width = canvas.clientWidth;
+  const height = canvas.clientHeight;
+  const ctx = canvas.getContext("2d");
+  if (!width || !height || !ctx) return null;
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.round(width * dpr);
+  const h = Math.round(height * dpr);
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  return { ctx, width, height };
+}

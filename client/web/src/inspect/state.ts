@@ -53,21 +53,33 @@ export function isReady(s: RoomState): s is RoomState & Room {
   return s.welcome !== null && s.grid !== null;
 }
 
+// A welcome with the game's history (an inspector who joins late, reloads or reconnects) starts
+// the belief's history and the timings over from it: the server's record of every step so far is
+// the whole of it, where this page may have missed steps while it was away. A welcome without one
+// (the game has not started) leaves them as they are.
 export function recordWelcome(s: RoomState, msg: Welcome): void {
   s.welcome = msg;
   s.grid = new GridModel(msg.map);
+  if (!msg.history) return;
+  restartHistory(s);
+  for (const e of msg.history) recordStep(s, e.step, e.belief, e.mode, e.planning_ms, e.overrun);
 }
 
-// One belief sample and one timing per step: pausing and resuming report the same step again.
-// The "start" report has no decision behind it, so no timing.
 export function recordInspect(s: RoomState, m: Inspect): void {
   s.latest = m;
   if (m.plan) s.lastPlan = { step: m.step, plan: m.plan };
+  recordStep(s, m.step, m.belief.map((b) => b.p), m.mode, m.planning_ms, m.overrun);
+}
+
+// One belief sample and one timing per step. A room's steps only go forward, so a step at or
+// before the last one recorded is one the page has already: a pause or a resume reports the
+// same step again, and the inspect that follows a welcome repeats its history's last step. The
+// "start" report has no decision behind it, so no timing.
+function recordStep(s: RoomState, step: number, p: number[], mode: string, ms: number, overrun: boolean): void {
   const h = s.history;
-  if (h.length === 0 || h[h.length - 1].step !== m.step) h.push({ step: m.step, p: m.belief.map((b) => b.p) });
+  if (h.length === 0 || step > h[h.length - 1].step) h.push({ step, p });
   const t = s.timings;
-  if (m.mode !== "start" && (t.length === 0 || t[t.length - 1].step !== m.step))
-    t.push({ step: m.step, ms: m.planning_ms, overrun: m.overrun });
+  if (mode !== "start" && (t.length === 0 || step > t[t.length - 1].step)) t.push({ step, ms, overrun });
 }
 
 // Another room from the login form: its histories start empty. The rest is replaced as the new

@@ -3,7 +3,7 @@
 // queue; below, every decision's time as a bar (red: an overrun).
 
 import type { Inspect } from "../protocol";
-import { $ } from "./panel";
+import { $, fitCanvas } from "./panel";
 import type { Room, Timing } from "./state";
 
 // A row of the list: its name, its value and the value's CSS class, if any.
@@ -42,19 +42,23 @@ function fillList(rows: TimingRow[]): void {
 // is the game's slowest decision, so that the bars keep their heights as older ones scroll out.
 function drawBars(timings: readonly Timing[]): void {
   const canvas = $<HTMLCanvasElement>("timing-history");
-  const ctx = canvas.getContext("2d")!;
+  canvas.dataset.bars = String(timings.length); // for the browser tests: a late inspector's are all there
+  const fitted = fitCanvas(canvas);
+  if (!fitted) return;
+  const { ctx, width: W, height: H } = fitted;
   ctx.fillStyle = "#0d0f13";
-  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  ctx.fillRect(0, 0, W, H);
   const max = Math.max(1, ...timings.map((t) => t.ms));
-  const bw = Math.max(1, Math.min(6, (canvas.width - 10) / Math.max(1, timings.length)));
-  timings.slice(-Math.floor((canvas.width - 10) / bw)).forEach((t, i) => {
-    const h = ((canvas.height - 14) * t.ms) / max;
+  const bw = Math.max(1, Math.min(6, (W - 10) / Math.max(1, timings.length)));
+  timings.slice(-Math.floor((W - 10) / bw)).forEach((t, i) => {
+    const h = ((H - 18) * t.ms) / max;
     ctx.fillStyle = t.overrun ? "#ff6b6b" : "#f0a030";
-    ctx.fillRect(5 + i * bw, canvas.height - 2 - h, Math.max(1, bw - 1), h);
+    ctx.fillRect(5 + i * bw, H - 2 - h, Math.max(1, bw - 1), h);
   });
   ctx.fillStyle = "#9aa1ae";
-  ctx.font = "10px system-ui, sans-serif";
-  ctx.fillText(`max ${max.toFixed(2)} ms`, 6, 10);
+  ctx.font = "11px system-ui, sans-serif";
+  ctx.textBaseline = "top";
+  ctx.fillText(`decision time per step · full height ${max.toFixed(2)} ms · red: overrun`, 6, 3);
 }
 
 export function drawTimingsPanel(room: Room): void {
