@@ -15,12 +15,12 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <chrono>
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -139,8 +139,8 @@ std::string play(const Server& s, const std::string& room, Environments& envs, i
       const std::string action(cdp::action_name(hider->act(obs)));
       std::this_thread::sleep_until(last_move + std::chrono::milliseconds(move_ms));
       last_move = std::chrono::steady_clock::now();
-      ws.write(net::buffer(
-          json{{"type", "action"}, {"step", obs.step}, {"action", action}}.dump()));
+      ws.write(
+          net::buffer(json{{"type", "action"}, {"step", obs.step}, {"action", action}}.dump()));
     }
   }
 }
@@ -175,7 +175,8 @@ std::string run_participant(const Server& s, const cdp::session::StudyPlan& plan
       if (code != 200) throw std::runtime_error(pid + ": " + action + ": " + answer.dump());
       return answer;
     };
-    if (stage == "done") return pid + ": done, " + games + "code " + p["completion"].value("code", "");
+    if (stage == "done")
+      return pid + ": done, " + games + "code " + p["completion"].value("code", "");
     if (stage == "declined") return pid + ": declined";
     if (stage == "consent") post("consent", {{"agree", true}});
     if (stage == "instructions") post("instructions", json::object());
@@ -189,7 +190,8 @@ std::string run_participant(const Server& s, const cdp::session::StudyPlan& plan
       const std::string outcome = play(s, started.at("trial").at("room"), envs, move_ms);
       games += std::string(stage == "practice" ? "practice " : "") + outcome + ", ";
     }
-    if (stage == "questionnaire") post("questionnaire", {{"answers", questionnaire_answers(plan, rng)}});
+    if (stage == "questionnaire")
+      post("questionnaire", {{"answers", questionnaire_answers(plan, rng)}});
     if (stage == "debrief") post("debrief", json::object());
   }
   throw std::runtime_error(pid + ": did not finish in 1000 requests");

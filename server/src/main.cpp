@@ -4,7 +4,7 @@
 //              [--web-root DIR] [--max-connections N] [--max-rooms N]
 //              [--study study.yaml]
 //   cdp-server export --db FILE [--session N] --format csv|jsonl
-//   cdp-server export --db FILE --study NAME --table trials|steps --format csv|jsonl
+//   cdp-server export --db FILE --study NAME --table trials|steps|events|answers --format csv|jsonl
 //
 // main only wires: the flags into a ServerConfig, the Server, the export command.
 
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   std::string export_table = "trials";
   export_cmd->add_option("--study", export_study, "A study's data instead (docs/study.md)")
       ->excludes("--session");
-  export_cmd->add_option("--table", export_table, "With --study: trials or steps")
+  export_cmd->add_option("--table", export_table, "With --study: trials, steps, events or answers")
       ->capture_default_str();
   auto* report_cmd = app.add_subcommand(
       "report", "A study's steps to catch per condition: a table, a CSV and a bar chart");

@@ -367,14 +367,15 @@ StudyAnswer StudyRunner::export_table(std::string_view query) {
     at = end + 1;
   }
   const std::string table = args["table"], format = args["format"];
-  if (table != "trials" && table != "steps" && table != "events")
-    return bad("table must be trials, steps or events, not \"" + table + "\"");
+  if (table != "trials" && table != "steps" && table != "events" && table != "answers")
+    return bad("table must be trials, steps, events or answers, not \"" + table + "\"");
   if (format != "csv" && format != "jsonl")
     return bad("format must be csv or jsonl, not \"" + format + "\"");
   std::ostringstream out;
   if (table == "trials") log_.export_trials(out, plan_.name, format);
   if (table == "steps") log_.export_steps(out, plan_.name, format);
   if (table == "events") log_.export_events(out, plan_.name, format);
+  if (table == "answers") log_.export_answers(out, plan_.name, format);
   StudyAnswer a;
   a.text = out.str();
   a.content_type = format == "csv" ? "text/csv; charset=utf-8" : "application/x-ndjson";

@@ -52,9 +52,9 @@ std::string check_file(const std::filesystem::path& db) {
 
 int study_export_command(const std::filesystem::path& db, const std::string& study,
                          const std::string& table, const std::string& format, std::ostream& out) {
-  if (table != "trials" && table != "steps" && table != "events") {
+  if (table != "trials" && table != "steps" && table != "events" && table != "answers") {
     std::cerr << kPrefix << "unknown table '" << table
-              << "' (the tables are trials, steps and events)\n";
+              << "' (the tables are trials, steps, events and answers)\n";
     return 1;
   }
   if (format != "csv" && format != "jsonl") {
@@ -78,6 +78,7 @@ int study_export_command(const std::filesystem::path& db, const std::string& stu
     if (table == "trials") log.export_trials(out, study, format);
     if (table == "steps") log.export_steps(out, study, format);
     if (table == "events") log.export_events(out, study, format);
+    if (table == "answers") log.export_answers(out, study, format);
     out.flush();
     if (!out) throw std::runtime_error(db.string() + ": the export could not be written");
   } catch (const std::exception& e) {

@@ -424,6 +424,31 @@ void StudyLog::export_trials(std::ostream& out, const std::string& study,
   }
 }
 
+void StudyLog::export_answers(std::ostream& out, const std::string& study,
+                              const std::string& format) const {
+  TableWriter table(out, format, file_);
+  table.header(
+      {"study", "participant", "participant_number", "kind", "item", "value", "answered_at"});
+  std::lock_guard lock(mutex_);
+  Query q(db_, file_,
+          "SELECT r.participant, p.number, r.kind, r.item, r.value, r.answered_at FROM "
+          "study_responses r JOIN study_participants p ON p.study = r.study AND p.participant = "
+          "r.participant WHERE r.study = ? ORDER BY p.number, r.id",
+          "cannot read the answers to export");
+  q.text(study);
+  while (q.next()) {
+    ojson r;
+    r["study"] = study;
+    r["participant"] = q.col_text();
+    r["participant_number"] = q.col_int();
+    r["kind"] = q.col_text();
+    r["item"] = q.col_text();
+    r["value"] = q.col_text();
+    r["answered_at"] = q.col_text();
+    table.row(r);
+  }
+}
+
 void StudyLog::export_events(std::ostream& out, const std::string& study,
                              const std::string& format) const {
   TableWriter table(out, format, file_);

@@ -42,9 +42,9 @@ std::string table_markdown(const std::vector<ConditionResult>& results) {
         "trials | caught | participants | not finished |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : results)
-    md << "| " << r.condition << " | " << r.method << " | " << fixed(r.mean) << " ± "
-       << fixed(r.se) << " | " << fixed(r.participant_se) << " | " << r.trials << " | "
-       << r.caught << " | " << r.participants << " | " << r.unfinished << " |\n";
+    md << "| " << r.condition << " | " << r.method << " | " << fixed(r.mean) << " ± " << fixed(r.se)
+       << " | " << fixed(r.participant_se) << " | " << r.trials << " | " << r.caught << " | "
+       << r.participants << " | " << r.unfinished << " |\n";
   return md.str();
 }
 

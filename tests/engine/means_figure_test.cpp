@@ -23,8 +23,8 @@ int bar_pixels(const cv::Mat& img, int x) {
 }
 
 TEST(MeansFigure, BarHeightsAreInProportionToTheirMeans) {
-  const cv::Mat img = render_means_figure(
-      {{"a", 20, 2, 10}, {"b", 40, 4, 10}, {"c", 80, 0, 1}}, {"title", "steps", "", 0});
+  const cv::Mat img = render_means_figure({{"a", 20, 2, 10}, {"b", 40, 4, 10}, {"c", 80, 0, 1}},
+                                          {"title", "steps", "", 0});
   // Bar i is centred at 90 + 150 i + 75 (the layout's left margin and slots); 20 px right of the
   // centre misses the whisker.
   const int a = bar_pixels(img, 90 + 75 + 20), b = bar_pixels(img, 90 + 225 + 20),

@@ -320,9 +320,11 @@ TEST(StudyRunner, TheExportIsADownloadForTheOperator) {
   const HttpResult jsonl = get("/api/study/export?table=steps&format=jsonl", std::string(kToken));
   EXPECT_EQ(jsonl.status, 200);
   EXPECT_EQ(jsonl.body, "");  // nothing played yet
-  const HttpResult bad = get("/api/study/export?table=answers", std::string(kToken));
+  const HttpResult bad = get("/api/study/export?table=moods", std::string(kToken));
   EXPECT_EQ(bad.status, 400);
-  EXPECT_NE(bad.body.find("trials, steps or events"), std::string::npos) << bad.body;
+  EXPECT_NE(bad.body.find("trials, steps, events or answers"), std::string::npos) << bad.body;
+  const HttpResult answers = get("/api/study/export?table=answers", std::string(kToken));
+  EXPECT_NE(answers.body.find("P7,0,consent,agree,true,"), std::string::npos) << answers.body;
 }
 
 TEST(StudyRunner, ABadStudyFileStopsTheServerNamingTheField) {

@@ -120,6 +120,21 @@ TEST_F(StudyLogTest, ProgressAnswersAndEventsAreKept) {
   EXPECT_THROW(study.add_response("s", "P1", "mood", "x", "1", "t8"), std::runtime_error);
 }
 
+TEST_F(StudyLogTest, TheAnswersTableHasEveryAnswerInOrder) {
+  StudyLog study(file_);
+  study.register_participant("s", "P1", "consent", "t0", two_trials());
+  study.add_response("s", "P1", "consent", "agree", "true", "t1");
+  study.add_response("s", "P1", "check", "answers", "[1,0]", "t2");
+  study.add_response("s", "P1", "questionnaire", "comments", "\"fun, hard\"", "t3");
+  std::ostringstream csv;
+  study.export_answers(csv, "s", "csv");
+  EXPECT_EQ(csv.str(),
+            "study,participant,participant_number,kind,item,value,answered_at\r\n"
+            "s,P1,0,consent,agree,true,t1\r\n"
+            "s,P1,0,check,answers,\"[1,0]\",t2\r\n"
+            "s,P1,0,questionnaire,comments,\"\"\"fun, hard\"\"\",t3\r\n");
+}
+
 TEST_F(StudyLogTest, TheTrialsTableCountsTheFirstFinishedAttempt) {
   StudyLog study(file_);
   study.register_participant("s", "P1", "consent", "t0", two_trials());
@@ -182,10 +197,10 @@ TEST_F(StudyLogTest, TheExportCommandNamesAStudyThatIsNotThere) {
   EXPECT_NE(err.find("'pilto'"), std::string::npos) << err;
   EXPECT_NE(err.find("its studies: pilot"), std::string::npos) << err;
   ::testing::internal::CaptureStderr();
-  EXPECT_EQ(study_export_command(file_, "pilot", "answers", "csv", out), 1);
-  EXPECT_NE(
-      ::testing::internal::GetCapturedStderr().find("the tables are trials, steps and events"),
-      std::string::npos);
+  EXPECT_EQ(study_export_command(file_, "pilot", "moods", "csv", out), 1);
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find(
+                "the tables are trials, steps, events and answers"),
+            std::string::npos);
   EXPECT_EQ(study_export_command(file_, "pilot", "trials", "csv", out), 0);
   const std::string written = out.str();
   EXPECT_EQ(std::count(written.begin(), written.end(), '\n'), 3);  // the header and 2 trials

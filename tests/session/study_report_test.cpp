@@ -39,11 +39,18 @@ class StudyReportTest : public ::testing::Test {
   void assign(StudyLog& study, const std::string& pid, const std::vector<std::string>& conditions) {
     study.register_participant("s", pid, "consent", "t", [&](int, const auto&) {
       std::vector<StudyTrial> trials;
-      trials.push_back({0, true, "practice", "random", "m", "a", 1, R"({"step_limit":100})", {"a"}});
+      trials.push_back(
+          {0, true, "practice", "random", "m", "a", 1, R"({"step_limit":100})", {"a"}});
       for (std::size_t i = 0; i < conditions.size(); ++i)
-        trials.push_back({static_cast<int>(i) + 1, false, conditions[i],
-                          conditions[i] == "x" ? "cdp" : "distance", "m", "a", 2,
-                          R"({"step_limit":100})", {"a"}});
+        trials.push_back({static_cast<int>(i) + 1,
+                          false,
+                          conditions[i],
+                          conditions[i] == "x" ? "cdp" : "distance",
+                          "m",
+                          "a",
+                          2,
+                          R"({"step_limit":100})",
+                          {"a"}});
       return std::pair{conditions, trials};
     });
   }
@@ -70,9 +77,9 @@ TEST_F(StudyReportTest, AnEscapeCountsAsTheStepLimitAndPracticeIsLeftOut) {
   StudyLog study(file_);
   assign(study, "A", {"x", "y"});
   assign(study, "B", {"y", "x"});
-  play("A", 0, 3, "caught");   // practice: left out
-  play("A", 1, 20, "caught");  // x
-  play("A", 2, 40, "escaped"); // y: counts as 100
+  play("A", 0, 3, "caught");      // practice: left out
+  play("A", 1, 20, "caught");     // x
+  play("A", 2, 40, "escaped");    // y: counts as 100
   play("B", 1, 30, "abandoned");  // y, not finished
   play("B", 2, 10, "caught");     // x
   const auto results = study_results(study, "s");

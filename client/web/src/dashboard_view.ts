@@ -161,9 +161,9 @@ export const watchUrl = (room: string) => `/inspect/?room=${encodeURIComponent(r
 
 export const abortPath = (pid: string) => participantPath(pid, "abort");
 
-export type ExportTable = "trials" | "steps" | "events";
+export type ExportTable = "trials" | "steps" | "events" | "answers";
 export type ExportFormat = "csv" | "jsonl";
-export const EXPORT_TABLES: readonly ExportTable[] = ["trials", "steps", "events"];
+export const EXPORT_TABLES: readonly ExportTable[] = ["trials", "steps", "events", "answers"];
 export const EXPORT_FORMATS: readonly ExportFormat[] = ["csv", "jsonl"];
 
 export const exportPath = (table: ExportTable, format: ExportFormat) =>

@@ -90,7 +90,8 @@ cv::Mat render_means_figure(const std::vector<MeanBar>& bars, const MeansFigureO
     text(img, "n = " + std::to_string(b.n), {cx, hi - 8}, 0.4, 1, true);
     text(img, b.label, {cx, bottom + 24}, 0.5, 1, true);
   }
-  if (!options.caption.empty()) text(img, options.caption, {img.cols / 2, bottom + 62}, 0.42, 1, true);
+  if (!options.caption.empty())
+    text(img, options.caption, {img.cols / 2, bottom + 62}, 0.42, 1, true);
   return img;
 }
 

@@ -19,9 +19,10 @@ namespace cdp::session {
 int export_command(const std::filesystem::path& db, std::optional<std::int64_t> session,
                    const std::string& format, std::ostream& out);
 
-// `cdp-server export --db FILE --study NAME --table trials|steps --format csv|jsonl`: a study's
-// data (StudyLog::export_trials, export_steps), with the same checks and exit codes, and 1 for a
-// study with no participant in the file (the message lists the studies it holds).
+// `cdp-server export --db FILE --study NAME --table trials|steps|events|answers --format
+// csv|jsonl`: a study's data (StudyLog::export_trials, export_steps), with the same checks and exit
+// codes, and 1 for a study with no participant in the file (the message lists the studies it
+// holds).
 int study_export_command(const std::filesystem::path& db, const std::string& study,
                          const std::string& table, const std::string& format, std::ostream& out);
 

@@ -111,6 +111,9 @@ class StudyLog {
   void export_steps(std::ostream& out, const std::string& study, const std::string& format) const;
   //   events: every event of every session played for the study's trials (all attempts).
   void export_events(std::ostream& out, const std::string& study, const std::string& format) const;
+  //   answers: every answer (consent, each check attempt, each questionnaire item), its value as
+  //            JSON text (a number, a string, a list of choice numbers).
+  void export_answers(std::ostream& out, const std::string& study, const std::string& format) const;
 
  private:
   void exec(const char* sql, const std::string& what) const;

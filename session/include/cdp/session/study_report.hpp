@@ -22,13 +22,13 @@ namespace cdp::session {
 struct ConditionResult {
   std::string condition;
   std::string method;
-  int trials = 0;      // finished trials
+  int trials = 0;  // finished trials
   int caught = 0;
   int unfinished = 0;  // assigned, not (yet) finished
   double mean = 0;     // steps to catch, over trials
   double se = 0;
-  int participants = 0;        // with at least one finished trial
-  double participant_se = 0;   // SE of the participants' own means
+  int participants = 0;       // with at least one finished trial
+  double participant_se = 0;  // SE of the participants' own means
 };
 
 // The conditions in order of name. Throws what StudyLog throws.
