@@ -366,6 +366,7 @@ void Room::session_logged(const std::string& error) {
     return;
   }
   status_ = RoomStatus::Running;
+  first_move_pending_ = period_ms_ > 0 && !simulated_;
   record_history();
   spdlog::info(
       "room {}: session {} started on {} with the {} seeker, {} hider{}{}, seed {}, {}", code(),
@@ -396,7 +397,7 @@ void Room::begin_cycle() {
     net::post(self->strand_,
               [self, d = std::move(d)]() mutable { self->on_decision(std::move(d)); });
   });
-  if (period_ms_ > 0) arm_timer();
+  if (period_ms_ > 0 && !first_move_pending_) arm_timer();
 }
 
 void Room::arm_timer() {
@@ -433,7 +434,9 @@ void Room::try_step() {
   r.status = status_;
   r.hider_away = hider_away_;
   r.decided = decision_.has_value();
-  r.timed = period_ms_ > 0;
+  // A person's timed game waits for the first move: the clock starts once the person has seen
+  // the first frame and answered it, not when their page connected.
+  r.timed = period_ms_ > 0 && !first_move_pending_;
   r.period_over = period_over_;
   r.simulated = simulated_.has_value();
   r.hider_input = input_.has_value();
@@ -508,6 +511,11 @@ void Room::step_logged(LastStep step) {
 void Room::record_lateness() {
   if (period_ms_ == 0) return;
   const auto now = std::chrono::steady_clock::now();
+  if (first_move_pending_) {
+    // The first move was the person's to make when ready: the schedule begins from it.
+    first_move_pending_ = false;
+    return schedule_.begin(now);
+  }
   if (status_ == RoomStatus::Paused) return schedule_.begin(now);
   stats_->record(schedule_.stepped(now), last_.overrun, period_ms_);
 }

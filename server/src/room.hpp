@@ -207,6 +207,8 @@ class Room : public std::enable_shared_from_this<Room> {
   bool period_over_ = false;
   bool overrun_ = false;
   int overruns_ = 0;
+  // A person's timed game has not had its first move yet: step 0 waits for it, untimed.
+  bool first_move_pending_ = false;
   // Every step's belief and decision time, for an inspector who joins late (its welcome).
   std::vector<session::HistoryEntry> history_;
   void record_history();

@@ -409,21 +409,28 @@ TEST(Room, APlannerOverrunMakesTheStepWaitAndIsFlagged) {
   for (std::size_t i = 0; i < steps.size(); ++i) EXPECT_EQ(steps[i].step, static_cast<int>(i) + 1);
 }
 
-TEST(Room, TimedModeStaysWhenNoInputComes) {
+// A person's timed game waits for their first move, so that the clock starts once they have seen
+// the first frame; after it, a step with no input is a stay.
+TEST(Room, TimedModeWaitsForTheFirstMoveThenStaysWhenNoInputComes) {
   TestServer server;
   const json room = create_room(
       server.port(),
       {{"map", kMap}, {"hider", "person"}, {"step_period_ms", 5}, {"step_limit", 12}, {"seed", 4}});
   WsClient hider(server.port());
   ASSERT_EQ(hider.hello("hider", room.at("code")).at("type"), "welcome");
+  EXPECT_EQ(hider.read_until("state").at("step"), 0);
+  // Forty periods without a move: the game is still at its first frame.
+  EXPECT_THROW(hider.read(200ms), WsClient::ReadTimeout);
+  hider.send({{"type", "action"}, {"step", 0}, {"action", "stay"}});
   const json end = hider.read_until("end");
-  EXPECT_LE(end.at("step").get<int>(), 12);
+  EXPECT_EQ(end.at("step"), 12);
   SessionLog log(server.db());
   const auto steps = log.steps(log.sessions().at(0).id);
-  ASSERT_EQ(static_cast<int>(steps.size()), end.at("step").get<int>());
-  for (const auto& s : steps) {
-    EXPECT_EQ(s.hider_action, "stay");
-    EXPECT_TRUE(s.hider_input.empty());
+  ASSERT_EQ(static_cast<int>(steps.size()), 12);
+  EXPECT_EQ(steps[0].hider_input, "stay");
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    EXPECT_EQ(steps[i].hider_action, "stay");
+    EXPECT_TRUE(steps[i].hider_input.empty()) << "step " << steps[i].step;
   }
 }
 

@@ -133,6 +133,8 @@ function onState(s: State): void {
   view.dataset.status = s.status;
   if (s.status === "paused") say("The researcher paused the game.");
   else if (s.status === "hider_away") say("The hider's connection dropped; the game waits for them.");
+  else if (s.step === 0 && welcome.step_period_ms > 0)
+    say(role === "hider" ? "The clock starts with your first move." : "The game starts with the hider's first move.");
   else say("");
   draw();
   stateShown = performance.now();
@@ -236,7 +238,8 @@ function frame(): void {
     }
     const repeat = held.due(now);
     if (repeat && send(repeat)) held.repeated(now);
-    if (welcome && welcome.step_period_ms > 0 && state.status === "running") {
+    // A timed game waits for the hider's first move (docs/protocol.md): no clock runs before it.
+    if (welcome && welcome.step_period_ms > 0 && state.status === "running" && state.step > 0) {
       const f = Math.min(1, (performance.now() - stateArrived) / welcome.step_period_ms);
       $("timer-fill").style.width = `${(100 * f).toFixed(1)}%`;
     }
