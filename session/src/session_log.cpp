@@ -15,6 +15,7 @@
 
 #include "cdp/inference/belief.hpp"
 #include "cdp/planning/seeker_controller.hpp"
+#include "csv_text.hpp"
 
 namespace cdp::session {
 
@@ -443,19 +444,7 @@ std::string belief_json(const std::vector<double>& belief) {
   return s + "]";
 }
 
-// RFC 4180: a field holding a comma, a quote or a line break is quoted, its quotes doubled.
-void append_csv_text(std::string& out, const std::string& v) {
-  if (v.find_first_of(",\"\r\n") == std::string::npos) {
-    out += v;
-    return;
-  }
-  out += '"';
-  for (const char c : v) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-}
+using detail::append_csv_text;  // RFC 4180 (csv_text.hpp)
 
 // A read transaction: the export's queries see one snapshot of the file, even while another
 // connection (the server) commits steps.

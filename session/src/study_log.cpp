@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cdp/world/grid.hpp"
+#include "csv_text.hpp"
 
 namespace cdp::session {
 
@@ -122,7 +123,7 @@ class TableWriter {
     std::string line;
     for (std::size_t i = 0; i < columns.size(); ++i) {
       if (i) line += ',';
-      append_text(line, columns[i]);
+      detail::append_csv_text(line, columns[i]);
     }
     write(line + "\r\n");
   }
@@ -134,7 +135,7 @@ class TableWriter {
       const auto it = r.find(columns_[i]);
       if (it == r.end() || it->is_null()) continue;
       if (it->is_string())
-        append_text(line, it->get<std::string>());
+        detail::append_csv_text(line, it->get<std::string>());
       else
         line += it->dump();
     }
@@ -142,18 +143,6 @@ class TableWriter {
   }
 
  private:
-  static void append_text(std::string& out, const std::string& v) {
-    if (v.find_first_of(",\"\r\n") == std::string::npos) {
-      out += v;
-      return;
-    }
-    out += '"';
-    for (const char c : v) {
-      if (c == '"') out += '"';
-      out += c;
-    }
-    out += '"';
-  }
   void write(const std::string& s) {
     out_ << s;
     if (!out_) throw std::runtime_error(file_.string() + ": the export could not be written");

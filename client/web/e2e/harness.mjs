@@ -76,3 +76,34 @@ export async function createRoom(url, request) {
   if (res.status !== 201) throw new Error(`POST /api/rooms: ${res.status} ${JSON.stringify(body)}`);
   return body;
 }
+
+// Holds `key` for about `ms` and returns how long the page saw it held (its keyup's timeStamp
+// minus its keydown's). On a loaded machine the wait overshoots, and a test that judges a hold by
+// the time it asked for judges the machine instead; the steps a hold plays follow from how long
+// it really lasted.
+export async function holdKey(page, key, ms) {
+  await page.evaluate(() => {
+    if (window.__holds) return;
+    window.__holds = [];
+    window.addEventListener("keydown", (e) => !e.repeat && window.__holds.push({ down: e.timeStamp }), true);
+    window.addEventListener("keyup", (e) => {
+      const h = window.__holds.at(-1);
+      if (h && h.up === undefined) h.up = e.timeStamp;
+    }, true);
+  });
+  await page.keyboard.down(key);
+  await page.waitForTimeout(ms);
+  await page.keyboard.up(key);
+  return page.evaluate(() => {
+    const h = window.__holds.at(-1);
+    return h.up - h.down;
+  });
+}
+
+// The steps a hold of `held` ms plays by the play page's rule (controls.ts: one at the press, one
+// at 300 ms, then one every 200 ms), as the set of counts allowed: a hold that ends within 50 ms
+// of a repeat's time may or may not reach it, by where the page's frames fall.
+export function stepsForHold(held) {
+  const rule = (t) => 1 + (t >= 300 ? 1 + Math.floor((t - 300) / 200) : 0);
+  return new Set([rule(held - 50), rule(held + 50)]);
+}

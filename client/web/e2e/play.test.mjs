@@ -4,7 +4,7 @@
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
 import { join } from "node:path";
-import { TOKEN, createRoom, launchBrowser, screenshots, startServer } from "./harness.mjs";
+import { TOKEN, createRoom, holdKey, launchBrowser, screenshots, startServer, stepsForHold } from "./harness.mjs";
 
 let server;
 let browser;
@@ -250,18 +250,21 @@ test("one tap is one step; a held key repeats at its pace and keeps its directio
     [150, 1],
     [400, 2],
   ]) {
-    const pick = pickKey(steps);
+    // Room for one step more than asked, for a hold that overshoots on a loaded machine.
+    const pick = pickKey(steps + 1) ?? pickKey(steps);
     assert.ok(pick, `a key with ${steps} legal steps from ${JSON.stringify(lastState().hider)}`);
     const sentBefore = actions.length;
     const stepBefore = lastState().step;
-    await page.keyboard.down(pick.key);
-    await page.waitForTimeout(ms);
-    await page.keyboard.up(pick.key);
+    const held = await holdKey(page, pick.key, ms);
     await page.waitForTimeout(800); // longer than a repeat: nothing more may come
     const sent = actions.slice(sentBefore);
-    assert.equal(sent.length, steps, `a ${ms} ms hold of ${pick.key} sent ${JSON.stringify(sent)}`);
-    assert.deepEqual(sent, Array(steps).fill(pick.direction), `${pick.key} held keeps its direction`);
-    assert.equal(lastState().step, stepBefore + steps, `a ${ms} ms hold played ${steps} step(s)`);
+    const allowed = stepsForHold(held);
+    // The hold asked for is the one judged when the machine kept to it.
+    if (held < ms + 50) assert.ok(allowed.has(steps), `a ${ms} ms hold should play ${steps}`);
+    const what = `a ${ms} ms hold of ${pick.key} (${held.toFixed(0)} ms as the page saw it)`;
+    assert.ok(allowed.has(sent.length), `${what} sent ${JSON.stringify(sent)}, not ${[...allowed]} action(s)`);
+    assert.deepEqual(sent, Array(sent.length).fill(pick.direction), `${pick.key} held keeps its direction`);
+    assert.equal(lastState().step, stepBefore + sent.length, `${what} played a step per action`);
   }
   await page.close();
 });

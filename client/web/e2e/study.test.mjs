@@ -13,7 +13,7 @@ import { execFile } from "node:child_process";
 import { existsSync } from "node:fs";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
-import { TOKEN, launchBrowser, screenshots, startServer } from "./harness.mjs";
+import { TOKEN, holdKey, launchBrowser, screenshots, startServer, stepsForHold } from "./harness.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const repo = resolve(here, "../../..");
@@ -282,22 +282,23 @@ test("a participant's whole run, from the link to the completion code", async ()
   ]) {
     const before = await viewOf(page);
     assert.equal(before.status, "running", `the game runs before the ${ms} ms hold`);
-    await page.keyboard.down("Space");
-    await page.waitForTimeout(ms);
-    await page.keyboard.up("Space");
+    const held = await holdKey(page, "Space", ms);
+    const allowed = stepsForHold(held);
+    if (held < ms + 50) assert.ok(allowed.has(steps), `a ${ms} ms hold should play ${steps}`);
     await page.waitForFunction(
       (b) => {
         const v = document.getElementById("view");
         return Number(v.dataset.step) >= b || v.dataset.status === "ended";
       },
-      before.step + steps,
+      before.step + Math.min(...allowed),
       { timeout: 10000 },
     );
     await page.waitForTimeout(700); // longer than a repeat's interval: nothing more may come
     const after = await viewOf(page);
     assert.notEqual(after.status, "ended", `the game ended during the ${ms} ms hold (step ${after.step})`);
-    assert.equal(after.step - before.step, steps, `a ${ms} ms hold of Space played ${after.step - before.step} step(s)`);
-    assert.equal(after.sent - before.sent, steps, `a ${ms} ms hold of Space sent ${after.sent - before.sent} action(s)`);
+    const what = `a ${ms} ms hold of Space (${held.toFixed(0)} ms as the page saw it)`;
+    assert.ok(allowed.has(after.step - before.step), `${what} played ${after.step - before.step} step(s), not ${[...allowed]}`);
+    assert.equal(after.sent - before.sent, after.step - before.step, `${what}: a step per action sent`);
   }
   await playToEnd(page, seen, "trial 1");
   await continueFromEnd(page, seen, P1, "trial 1");
