@@ -302,7 +302,8 @@ StudyAnswer StudyRunner::questionnaire(StudyParticipant p, const json& body) {
   const auto answers = body.find("answers");
   if (answers == body.end() || !answers->is_object())
     return bad("field \"answers\" must be an object of item ids to answers");
-  for (const auto& [id, value] : answers->items()) {
+  for (const auto& [key, value] : answers->items()) {
+    const std::string id = key;  // a structured binding is not a lambda's to capture in C++20
     const auto it = std::find_if(plan_.questionnaire.begin(), plan_.questionnaire.end(),
                                  [&](const auto& item) { return item.id == id; });
     if (it == plan_.questionnaire.end()) return bad("no questionnaire item \"" + id + "\"");
