@@ -50,6 +50,17 @@ std::string check_file(const std::filesystem::path& db) {
 
 }  // namespace
 
+std::string study_data_problem(const std::filesystem::path& db, const std::string& study) {
+  if (const std::string problem = check_file(db); !problem.empty())
+    return db.string() + ": " + problem;
+  { const SessionLog log(db); }  // brings an older file's schema up to date
+  const StudyLog log(db);
+  if (!log.participants(study).empty()) return "";
+  const auto names = log.studies();
+  return db.string() + ": no participant of a study named '" + study + "' (" +
+         (names.empty() ? "it holds no study" : "its studies: " + join(names, ", ")) + ")";
+}
+
 int study_export_command(const std::filesystem::path& db, const std::string& study,
                          const std::string& table, const std::string& format, std::ostream& out) {
   if (table != "trials" && table != "steps" && table != "events" && table != "answers") {
@@ -61,20 +72,12 @@ int study_export_command(const std::filesystem::path& db, const std::string& stu
     std::cerr << kPrefix << "unknown format '" << format << "' (the formats are csv and jsonl)\n";
     return 1;
   }
-  if (const std::string problem = check_file(db); !problem.empty()) {
-    std::cerr << kPrefix << db.string() << ": " << problem << "\n";
-    return 1;
-  }
   try {
-    { const SessionLog log(db); }  // brings an older file's schema up to date
-    const StudyLog log(db);
-    if (log.participants(study).empty()) {
-      const auto names = log.studies();
-      std::cerr << kPrefix << db.string() << ": no participant of a study named '" << study << "' ("
-                << (names.empty() ? "it holds no study" : "its studies: " + join(names, ", "))
-                << ")\n";
+    if (const std::string problem = study_data_problem(db, study); !problem.empty()) {
+      std::cerr << kPrefix << problem << "\n";
       return 1;
     }
+    const StudyLog log(db);
     if (table == "trials") log.export_trials(out, study, format);
     if (table == "steps") log.export_steps(out, study, format);
     if (table == "events") log.export_events(out, study, format);
@@ -94,21 +97,7 @@ int export_command(const std::filesystem::path& db, std::optional<std::int64_t> 
     std::cerr << kPrefix << "unknown format '" << format << "' (the formats are csv and jsonl)\n";
     return 1;
   }
-  std::error_code ec;
-  const auto status = std::filesystem::status(db, ec);
-  if (status.type() == std::filesystem::file_type::not_found) {
-    std::cerr << kPrefix << db.string() << ": no such database file\n";
-    return 1;
-  }
-  if (ec) {
-    std::cerr << kPrefix << db.string() << ": " << ec.message() << "\n";
-    return 1;
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    std::cerr << kPrefix << db.string() << ": not a database file\n";
-    return 1;
-  }
-  if (const std::string problem = probe(db); !problem.empty()) {
+  if (const std::string problem = check_file(db); !problem.empty()) {
     std::cerr << kPrefix << db.string() << ": " << problem << "\n";
     return 1;
   }

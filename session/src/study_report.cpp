@@ -95,20 +95,12 @@ std::vector<ConditionResult> study_results(const StudyLog& log, const std::strin
 
 int study_report_command(const std::filesystem::path& db, const std::string& study,
                          const std::filesystem::path& out_dir, std::ostream& out) {
-  // The export's checks first: the same file problems, the same messages.
-  std::ostringstream discard;
-  std::ostringstream errors;
-  auto* old = std::cerr.rdbuf(errors.rdbuf());
-  const int checked = study_export_command(db, study, "trials", "csv", discard);
-  std::cerr.rdbuf(old);
-  if (checked != 0) {
-    std::string message = errors.str();
-    const std::string from = "cdp-server export: ";
-    if (message.rfind(from, 0) == 0) message = kPrefix + message.substr(from.size());
-    std::cerr << message;
-    return 1;
-  }
   try {
+    // The export's checks: the same file problems, the same messages.
+    if (const std::string problem = study_data_problem(db, study); !problem.empty()) {
+      std::cerr << kPrefix << problem << "\n";
+      return 1;
+    }
     const StudyLog log(db);
     const auto results = study_results(log, study);
     std::filesystem::create_directories(out_dir);

@@ -23,6 +23,12 @@ int export_command(const std::filesystem::path& db, std::optional<std::int64_t> 
 // csv|jsonl`: a study's data (StudyLog::export_trials, export_steps), with the same checks and exit
 // codes, and 1 for a study with no participant in the file (the message lists the studies it
 // holds).
+// Why `db` cannot be read as a study's data, or "" when it can: the file is missing, not a
+// session log, or holds no participant of `study` (the message lists the studies it holds). The
+// message starts with the file's name. An older session log's schema is brought up to date.
+// Throws what SessionLog and StudyLog throw.
+std::string study_data_problem(const std::filesystem::path& db, const std::string& study);
+
 int study_export_command(const std::filesystem::path& db, const std::string& study,
                          const std::string& table, const std::string& format, std::ostream& out);
 
