@@ -182,18 +182,24 @@ test("a cdp-watch room's tree marks the watched steps and tells the entropy", as
   page.on("pageerror", (e) => errors.push(e.message));
   await page.goto(`${server.url}inspect/?room=${room.code}&token=${TOKEN}`);
   await page.waitForSelector("#belief .belief-row");
-  // Until a drawn tree holds a watched node; then pause to read it.
-  let watched = 0;
-  for (let i = 0; i < 1000 && watched === 0; i++) {
-    if (await page.evaluate(() => Boolean(document.body.dataset.outcome))) break;
-    watched = await page.locator("#tree .node.watched").count();
-    if (watched === 0) await page.waitForTimeout(20);
-  }
-  assert.ok(watched > 0, "a tree with a watched step was drawn before the game ended");
+  // Paused at once, then stepped one step at a time until a drawn tree holds a watched node: a
+  // game that runs on its own could end between seeing that tree and the pause reaching the
+  // server on a slow (sanitizer) build.
   await page.click("#btn-pause");
   await page.waitForFunction(() => /paused/.test(document.getElementById("step-label").textContent));
-  watched = await page.locator("#tree .node.watched").count();
-  assert.ok(watched > 0, "the tree marks the steps on which the seeker watches the hider");
+  let watched = await page.locator("#tree .node.watched").count();
+  for (let i = 0; i < 100 && watched === 0; i++) {
+    if (await page.evaluate(() => Boolean(document.body.dataset.outcome))) break;
+    const before = await stepNumber(page);
+    await page.click("#btn-step");
+    await page.waitForFunction(
+      (s) => Number(document.getElementById("step-label").textContent.match(/step (\d+)/)?.[1]) > s || document.body.dataset.outcome,
+      before,
+    );
+    watched = await page.locator("#tree .node.watched").count();
+  }
+  assert.ok(watched > 0, "a tree with a watched step was drawn before the game ended");
+  assert.match(await stepText(page), /paused/, "the game is still paused, its tree held to be read");
   await page.hover("#tree .node.watched >> nth=0 >> circle");
   const tip = await page.textContent("#tooltip");
   assert.match(tip, /watch steps \d+ {2}entropy [\d.]+ nats/);
