@@ -16,6 +16,8 @@ add_library(cdp_engine
   src/planning/rhp_planner.cpp
   src/planning/rhp_merged.cpp
   src/planning/rhp_watch.cpp
+  src/planning/rhp_subtree.cpp
+  src/planning/exact_search.cpp
   src/planning/watch_terms.cpp
   src/planning/seekers.cpp
   src/planning/seeker_settings.cpp

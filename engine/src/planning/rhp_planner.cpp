@@ -40,13 +40,18 @@ void RhpPlanner::check_watch_config() const {
   if (!(config_.intercept_belief > 0 && config_.intercept_belief <= 1)) {
     throw std::invalid_argument("RhpPlanner: intercept_belief must be in (0, 1]");
   }
-  // The exact-state search packs a state in 64 bits (rhp_watch.cpp): the seeker's cell in the
+  check_exact_limits();
+}
+
+void RhpPlanner::check_exact_limits() const {
+  // The exact-state search packs a state in 64 bits (exact_search.cpp): the seeker's cell in the
   // square of side 2D - 1 and its heading in 18 bits, each hider pose code in 23.
   const long long side = 2LL * config_.horizon - 1;
   const long long poses = static_cast<long long>(bank_.world().node_count()) * kHeadingCount;
   if (poses + 1 >= (1LL << 23) || side * side * kHeadingCount >= (1LL << 18)) {
     throw std::invalid_argument(
-        "RhpPlanner: cdp-watch's search holds maps of up to 1 million cells and horizons up to 91");
+        "RhpPlanner: the exact-state search (cdp-watch's, and the debugger's) holds maps of up to "
+        "1 million cells and horizons up to 91");
   }
 }
 

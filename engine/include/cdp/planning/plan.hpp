@@ -3,6 +3,7 @@
 // bounded tree, and the parts of Eq. 2's cost. Plain data with no Eigen and no planner, so that
 // what only shows or sends a plan (the protocol, the clients) does not compile the planner.
 
+#include <optional>
 #include <vector>
 
 #include "cdp/world/grid.hpp"
@@ -62,6 +63,42 @@ struct Plan {
   std::vector<PlanNode> tree;
   std::vector<int> critical_in_radius;  // the CDP nodes the cost used
   long expanded = 0;                    // search nodes (tree) or states (merged) expanded
+};
+
+// The planner debugger's view of the literal tree (RhpPlanner::subtree): a node reached by a
+// sequence of seeker actions from the decision's state, and the levels below it.
+struct SubtreeQuery {
+  std::vector<Action> path;  // from the root; empty: the root
+  int depth = 1;             // levels below the node, 0 .. D - its depth
+  int max_nodes = 500;       // at most this many nodes, the opened one included
+};
+
+// A node under one strategy of the bank.
+struct SubtreeBranch {
+  bool ended = false;   // the branch ended in a catch above this node: nothing below holds
+  Pose hider;           // the hider's predicted pose here
+  bool caught = false;  // the step into this node catches it: the branch ends here
+  CostParts best;       // the best branch through this node: the path so far and the best rest
+  double cost = 0;      // its C_pi: (best.value + offset) / bel(pi)
+  std::optional<Action> next;  // the first action of the best rest; none at a leaf or a catch
+};
+
+struct SubtreeNode {
+  std::vector<Action> path;      // the seeker's actions from the root
+  int parent = -1;               // in Subtree::nodes; -1 for the opened node
+  int depth = 0;                 // path.size()
+  Action action = Action::Stay;  // the last of path (Stay at the root)
+  Pose seeker;
+  bool chosen = false;  // on the plan's chosen branch
+  int children = 0;     // legal seeker actions below (0 at the horizon or when every branch ended)
+  std::vector<SubtreeBranch> strategies;  // one per strategy of the bank
+};
+
+struct Subtree {
+  int horizon = 0;
+  std::vector<SubtreeNode> nodes;  // breadth first, the opened node first, in action order
+  bool truncated = false;          // max_nodes left some nodes off
+  long expanded = 0;               // states solved, over all strategies
 };
 
 }  // namespace cdp

@@ -53,6 +53,7 @@
 namespace cdp {
 
 namespace detail {
+class ExactSearch;
 class MergedSearch;
 class WatchTerms;
 }  // namespace detail
@@ -95,12 +96,23 @@ class RhpPlanner {
   Plan search_tree(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const;
   Plan search_merged(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief) const;
 
+  // The literal tree of Alg. 1 at a node and the levels below it, for the planner debugger: per
+  // strategy, the hider's predicted pose, whether the step catches it, and the best branch
+  // through each node, with the plan's chosen branch marked. Exact for every method: each
+  // strategy's tree is solved by the exact-state search (exact_search.hpp), so the root's best
+  // branches are the plan's and each first action's are those of search_tree. Throws
+  // std::invalid_argument for a path with an illegal action, longer than the horizon or through
+  // a catch under every strategy, and for a depth or node count out of range.
+  Subtree subtree(const Pose& seeker, const Pose& hider, const Eigen::VectorXd& belief,
+                  const SubtreeQuery& query) const;
+
   // One step of the hider under strategy i as the planner predicts it, given the seeker's pose:
   // the fast model of the merged search (tables), equal to the behaviour tree's act().
   PredictedHider predict(int strategy, const PredictedHider& hider, const Pose& seeker) const;
 
  private:
   friend class detail::MergedSearch;  // search_merged's search (rhp_merged.hpp) reads the Context
+  friend class detail::ExactSearch;   // the exact-state search (exact_search.hpp), the same
   struct Context;
   Context context(const Pose& hider) const;
   // cdp-watch's search (search_merged calls it): a dynamic programme over the exact states
@@ -109,6 +121,9 @@ class RhpPlanner {
   // Throws std::invalid_argument for watch settings out of range, or a map or horizon too large
   // for search_watch's state keys.
   void check_watch_config() const;
+  // Throws std::invalid_argument for a map or horizon too large for the exact-state search's
+  // state keys (64 bits).
+  void check_exact_limits() const;
   // The hider's predicted poses under a strategy along a branch's seeker poses (depth 0 .. end),
   // predict() step by step from `hider`, which remembers no seeker at the root.
   void walk_predicted(int strategy, const Pose& hider, const std::vector<Pose>& seekers,
