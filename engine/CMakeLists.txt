@@ -32,6 +32,7 @@ add_library(cdp_engine
   src/io/advantage_figure.cpp
   src/io/means_figure.cpp
   src/io/ros_map.cpp
+  src/io/decision_case.cpp
 )
 target_include_directories(cdp_engine PUBLIC include)
 target_link_libraries(cdp_engine PUBLIC cdp_opencv Eigen3::Eigen PRIVATE yaml-cpp cdp_warnings)

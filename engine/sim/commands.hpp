@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cdp/inference/cdp_map.hpp"
+#include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/study/episode.hpp"
 #include "cdp/study/experiment.hpp"
@@ -62,6 +63,27 @@ struct PlayOptions {
 };
 
 int play(const std::filesystem::path& map_file, const PlayOptions& options);
+
+// A pose as "[row, col] heading", the form every printed frame and plan uses.
+std::string pose_text(const Pose& p);
+// The plan behind a planning decision, as the inspector's tree shows it, and the action Baseline
+// 2 takes on the same state (plan_text.cpp).
+void print_plan(const Environment& env, const Plan& plan, const Eigen::VectorXd& belief,
+                const SeekerConfig& config);
+// A subtree of the literal tree (RhpPlanner::subtree), a node a line with its strategies below.
+void print_subtree(const Environment& env, const Subtree& tree);
+
+// cdp-sim plan --case: a decision case (io/decision_case.hpp) planned again and printed; exit 0
+// when the plan is the case's, 3 when it differs.
+struct PlanCaseOptions {
+  std::string case_file;
+  std::string open;  // the path to open, "N,NW"; empty: the root
+  int depth = 1;     // levels below it
+  int max_nodes = 500;
+};
+inline constexpr int kPlanDiffers = 3;
+
+int plan_case(const std::filesystem::path& maps_dir, const PlanCaseOptions& options);
 
 // cdp-sim experiment: the simulation study of the paper (IV.C), or one shard of it.
 struct ExperimentOptions {

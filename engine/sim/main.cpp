@@ -168,6 +168,20 @@ int main(int argc, char** argv) {
   cdp::sim::add_method_options(*play_cmd, play.method_options);
   cdp::sim::add_study_options(*play_cmd, play.study);
 
+  cdp::sim::PlanCaseOptions plan_case;
+  auto* plan_cmd = app.add_subcommand(
+      "plan",
+      "Make a decision again from its case file (the inspector's Export case) and print it");
+  plan_cmd->add_option("--case", plan_case.case_file, "The decision case, JSON")->required();
+  plan_cmd->add_option("--open", plan_case.open,
+                       "The node of the literal tree to print, as actions from the root: N,NW");
+  plan_cmd->add_option("--depth", plan_case.depth, "Levels below it to print")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 12));
+  plan_cmd->add_option("--max-nodes", plan_case.max_nodes, "At most this many nodes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+
   cdp::sim::ExperimentOptions exp;
   auto* exp_cmd = app.add_subcommand(
       "experiment", "Run the simulation study (paper IV.C, Fig. 5), or one shard of it");
@@ -293,6 +307,7 @@ int main(int argc, char** argv) {
     if (*cdp_cmd)
       return cdp_heatmap(cdp::resolve_map(cdp_map_name, maps_dir), cdp_out, theta, cell_pixels);
     if (*play_cmd) return cdp::sim::play(cdp::resolve_map(play.map, maps_dir), play);
+    if (*plan_cmd) return cdp::sim::plan_case(maps_dir, plan_case);
     if (*exp_cmd) return cdp::sim::experiment(maps_dir, exp);
     if (*merge_cmd) return cdp::sim::merge(merge_out, merge_dirs);
     if (*sweep_cmd) return cdp::sim::sweep(maps_dir, sw);

@@ -14,11 +14,6 @@ namespace cdp::sim {
 
 namespace {
 
-std::string pose_text(const Pose& p) {
-  return "[" + std::to_string(p.cell.row) + ", " + std::to_string(p.cell.col) + "] " +
-         std::string(heading_name(p.heading));
-}
-
 void print_belief(const PolicyBank& bank, const Belief& belief, int truth) {
   const Eigen::VectorXd p = belief.probabilities();
   for (int i = 0; i < bank.size(); ++i) {
@@ -26,43 +21,6 @@ void print_belief(const PolicyBank& bank, const Belief& belief, int truth) {
     std::printf("  %c %-22s %5.3f %s\n", i == truth ? '*' : ' ', bank.strategy(i).name().c_str(),
                 p(i), std::string(static_cast<std::size_t>(bar), '#').c_str());
   }
-}
-
-// The plan behind a planning decision, as the inspector's tree shows it: the chosen strategy,
-// then each first action kept (the chosen one first) along its best branch, with the cost parts
-// and, for cdp-watch, each step's predicted observation. Below it, the action Baseline 2's
-// planner takes on the same state, so that a decision where the two differ can be read.
-void print_plan(const Environment& env, const Plan& plan, const Belief& belief,
-                const SeekerConfig& config) {
-  const PlanNode& root = plan.tree.front();
-  std::printf("  plan from seeker %s, hider %s (the step before): strategy %d (%s), cost %.3f\n",
-              pose_text(root.seeker).c_str(), pose_text(root.hider.front()).c_str(), plan.strategy,
-              env.bank->strategy(plan.strategy).name().c_str(), plan.cost);
-  for (std::size_t k = 1; k < plan.tree.size(); ++k) {
-    const PlanNode& n = plan.tree[k];
-    if (n.depth == 1) {
-      const CostParts& c = n.parts;
-      std::printf("   %s %-5s value %.3f: cdp %d task %d cone %d%s", n.chosen ? "*" : " ",
-                  std::string(action_name(n.action)).c_str(), c.value, c.cdp_distance, c.task,
-                  c.cone_steps, c.caught ? " caught" : "");
-      if (config.rhp.watch)
-        std::printf(" watched %d entropy %.3f%s", c.watch_steps, c.entropy / 1000.0,
-                    c.intercept ? " intercept" : "");
-      std::printf("\n");
-    }
-    std::printf("       d%d %-5s seeker %-13s hider %-13s", n.depth,
-                std::string(action_name(n.action)).c_str(), pose_text(n.seeker).c_str(),
-                pose_text(n.hider[static_cast<std::size_t>(plan.strategy)]).c_str());
-    if (config.rhp.watch)
-      std::printf(" %s H %.3f", n.watched ? "watched" : "       ", n.entropy_after);
-    std::printf("\n");
-  }
-  SeekerConfig b2 = config;
-  apply_method("distance", b2);
-  const Plan other = RhpPlanner(*env.bank, *env.cdp, b2.rhp)
-                         .search_merged(root.seeker, root.hider.front(), belief.probabilities());
-  std::printf("  Baseline 2 on this state: %s%s\n", std::string(action_name(other.action)).c_str(),
-              other.action == plan.action ? " (the same)" : " (differs)");
 }
 
 }  // namespace
@@ -99,7 +57,7 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
     std::cout << ascii_frame(world, s);
     if (seeker.belief()) print_belief(*env->bank, *seeker.belief(), hider.strategy_index());
     if (o.tree && seeker.last_plan() && seeker.belief()) {
-      print_plan(*env, *seeker.last_plan(), *seeker.belief(), config);
+      print_plan(*env, *seeker.last_plan(), seeker.belief()->probabilities(), config);
     }
     std::cout << std::endl;
   };

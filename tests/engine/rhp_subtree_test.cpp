@@ -24,7 +24,8 @@ constexpr int kSituations = 40;
 const Environment& shipped(const std::string& map) {
   static std::map<std::string, std::shared_ptr<const Environment>> cache;
   auto& env = cache[map];
-  if (!env) env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/" + map + ".yaml"));
+  if (!env)
+    env = Environment::build(load_map_file(std::string(CDP_MAPS_DIR) + "/" + map + ".yaml"));
   return *env;
 }
 
@@ -144,7 +145,8 @@ TEST_P(Subtrees, EachNodesBestIsItsBestChilds) {
         if (node.depth == t.horizon) {
           EXPECT_FALSE(b.next);
           if (GetParam() == "distance") {
-            EXPECT_EQ(b.best.task - 4 * b.best.cone_steps, w.distance(node.seeker.cell, b.hider.cell));
+            EXPECT_EQ(b.best.task - 4 * b.best.cone_steps,
+                      w.distance(node.seeker.cell, b.hider.cell));
             EXPECT_EQ(b.best.cone_steps, 0);  // Baseline 2 draws no penalty
           }
           continue;
@@ -152,11 +154,12 @@ TEST_P(Subtrees, EachNodesBestIsItsBestChilds) {
         const SubtreeBranch* best = nullptr;
         Action best_action = Action::Stay;
         for (int c : children[j]) {
-          const SubtreeBranch& cb = t.nodes[static_cast<std::size_t>(c)].strategies[static_cast<std::size_t>(i)];
+          const SubtreeBranch& cb =
+              t.nodes[static_cast<std::size_t>(c)].strategies[static_cast<std::size_t>(i)];
           ASSERT_FALSE(cb.ended);
-          const bool better = !best || cb.best.value < best->best.value ||
-                              (cb.best.value == best->best.value &&
-                               cb.best.end_depth < best->best.end_depth);
+          const bool better =
+              !best || cb.best.value < best->best.value ||
+              (cb.best.value == best->best.value && cb.best.end_depth < best->best.end_depth);
           if (better) {
             best = &cb;
             best_action = t.nodes[static_cast<std::size_t>(c)].action;
@@ -221,9 +224,9 @@ TEST(Subtree, KeepsToItsLimitsAndNamesWhatIsWrong) {
     EXPECT_LE(some.nodes[j - 1].depth, some.nodes[j].depth) << "breadth first";
   EXPECT_THROW(planner.subtree(s.seeker, s.hider, s.belief, {{}, 6, 20}), std::invalid_argument);
   EXPECT_THROW(planner.subtree(s.seeker, s.hider, s.belief, {{}, 1, 0}), std::invalid_argument);
-  EXPECT_THROW(planner.subtree(s.seeker, s.hider, s.belief,
-                               {std::vector<Action>(6, Action::Stay), 0, 1}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      planner.subtree(s.seeker, s.hider, s.belief, {std::vector<Action>(6, Action::Stay), 0, 1}),
+      std::invalid_argument);
   // An action into a wall, named with its place in the path and the cell.
   Action into_wall = Action::Stay;
   for (Action a : kAllActions) {

@@ -21,6 +21,9 @@ set(cdp_cli_cases
   play_paper_rules
   switching_help
   seeker_flags
+  plan_cases
+  plan_case_differs
+  plan_case_errors
 )
 foreach(case IN LISTS cdp_cli_cases)
   add_test(NAME cdp_sim_cli.${case}

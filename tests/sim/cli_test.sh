@@ -553,11 +553,56 @@ case_experiment_shards_merge() {
   done
 }
 
+# Every decision case of tests/cases/ (exported from a game by the inspector's Export case)
+# replays to the plan it holds: a case is a test.
+cases_dir=$(cd "$(dirname "$0")/../cases" && pwd)
+case_plan_cases() {
+  local n=0
+  for f in "$cases_dir"/*.json; do
+    run plan --case "$f" --open SW --depth 1
+    expect_rc 0
+    expect_in "$tmp/out" "the case's plan: "
+    expect_in "$tmp/out" "the literal tree at SW:"
+    n=$((n + 1))
+  done
+  [ "$n" -gt 0 ] || fail "no case in $cases_dir"
+}
+
+# A case whose plan is no longer what the planner makes: exit 3, both plans named.
+case_plan_case_differs() {
+  local f
+  f=$(ls "$cases_dir"/*.json | head -1)
+  sed 's/"action": "SW"/"action": "NE"/' "$f" >"$tmp/changed.json"
+  run plan --case "$tmp/changed.json"
+  expect_rc 3
+  expect_in "$tmp/out" "the plan differs: SW"
+  expect_in "$tmp/out" "(the case holds NE"
+}
+
+case_plan_case_errors() {
+  local f
+  f=$(ls "$cases_dir"/*.json | head -1)
+  sed '0,/"heading": "W"/s//"heading": "up"/' "$f" >"$tmp/bad.json"
+  run plan --case "$tmp/bad.json"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/bad.json: seeker.heading: \"up\" is not a heading"
+  run plan --case "$tmp/none.json"
+  expect_rc 1
+  expect_in "$tmp/err" "$tmp/none.json: cannot be read"
+  run plan --case "$f" --open SW,UP
+  expect_rc 1
+  expect_in "$tmp/err" "--open: \"UP\" is not an action"
+  run plan --case "$f" --open NE,NE,NE,NE,NE,NE
+  expect_rc 1
+  expect_in "$tmp/err" "more than the horizon 5"
+}
+
 cases="validate_shipped validate_bad maps render play_deterministic play_seed_matters play_tree"
 cases="$cases play_bad_strategy play_bad_map import_ros import_ros_errors"
 cases="$cases sweep_shards_join sweep_merge_wrong_flags sweep_merge_other_seed sweep_bad_axis"
 cases="$cases experiment_rules experiment_shards_merge"
 cases="$cases play_paper_rules switching_help seeker_flags"
+cases="$cases plan_cases plan_case_differs plan_case_errors"
 if [ "$case_name" = all ]; then
   selected=$cases
 else

@@ -87,4 +87,39 @@ std::string rules_json(const Rules& r) {
   return j.dump();
 }
 
+Rules rules_from_json(const std::string& json) {
+  const nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
+  if (!j.is_object()) throw std::invalid_argument("rules: not a JSON object");
+  Rules r;
+  for (const auto& item : j.items()) {
+    // Copied, not bound: clang's C++20 does not let a lambda capture a structured binding.
+    const std::string key = item.key();
+    const nlohmann::json& value = item.value();
+    const auto number_or = [&](std::string_view word) -> std::optional<double> {
+      if (value.is_string() && value.get<std::string>() == "map") return std::nullopt;
+      if (!word.empty() && value.is_string() && value.get<std::string>() == word)
+        return kUnlimitedRange;
+      if (value.is_number() && value.get<double>() > 0) return value.get<double>();
+      throw std::invalid_argument("rules." + key + ": must be a number above 0 or \"map\"" +
+                                  (word.empty() ? "" : " or \"" + std::string(word) + "\""));
+    };
+    const auto name = [&] {
+      if (!value.is_string()) throw std::invalid_argument("rules." + key + ": must be a name");
+      return value.get<std::string>();
+    };
+    if (key == "catch") {
+      r.catch_rule = parse_catch_rule(name());
+    } else if (key == "evasion") {
+      r.evasion = parse_evasion_rule(name());
+    } else if (key == "view_angle") {
+      r.view_angle_degrees = number_or("");
+    } else if (key == "view_range") {
+      r.view_range_cells = number_or("unlimited");
+    } else {
+      throw std::invalid_argument("rules." + key + ": unknown field");
+    }
+  }
+  return r;
+}
+
 }  // namespace cdp

@@ -50,9 +50,8 @@ std::uint64_t ExactSearch::key(const Pose& s, const PredictedHider& h) const {
   const long long local =
       (s.cell.row - seeker_.cell.row + D - 1) * side + (s.cell.col - seeker_.cell.col + D - 1);
   const long long seen = h.estimate ? pose_code(*h.estimate) + 1 : 0;
-  return static_cast<std::uint64_t>(
-      ((local * kHeadingCount + static_cast<int>(s.heading)) << 46) | (pose_code(h.pose) << 23) |
-      seen);
+  return static_cast<std::uint64_t>(((local * kHeadingCount + static_cast<int>(s.heading)) << 46) |
+                                    (pose_code(h.pose) << 23) | seen);
 }
 
 void ExactSearch::note(int node) {
@@ -75,7 +74,8 @@ CostParts ExactSearch::step_parts(const Pose& s1, const Pose& h1) const {
 CostParts ExactSearch::end_parts(const Pose& s, const Pose& h) {
   CostParts p;
   p.intercept = watch_.intercepts(strategy_);
-  p.cdp_distance = cdp_term_ && !p.intercept ? ctx_.distance_to_critical(world_.node_of(h.cell)) : 0;
+  p.cdp_distance =
+      cdp_term_ && !p.intercept ? ctx_.distance_to_critical(world_.node_of(h.cell)) : 0;
   if (p.intercept) {
     for (int q : watch_.way(strategy_, world_.node_of(h.cell))) note(q);
   }
@@ -95,7 +95,8 @@ long ExactSearch::solve(int strategy) {
   for (int d = 0; d < horizon_; ++d) index_[static_cast<std::size_t>(d)].clear();  // O(1)
   first_parts_.fill(worst());
   root_child_.fill(kEnd);
-  layers_[0].push_back(State{seeker_, PredictedHider{hider_, std::nullopt}, Action::Stay, kEnd, {}});
+  layers_[0].push_back(
+      State{seeker_, PredictedHider{hider_, std::nullopt}, Action::Stay, kEnd, {}});
   solve_state(0, 0);
   return solved_;
 }
@@ -129,9 +130,9 @@ void ExactSearch::solve_state(int d, int k) {
         next.push_back(State{s1, h1, Action::Stay, kEnd, CostParts{}});
         solve_state(d + 1, child);
       }
-      candidate = joined(
-          step_parts(s1, h1.pose),
-          layers_[static_cast<std::size_t>(d) + 1][static_cast<std::size_t>(child)].best);
+      candidate =
+          joined(step_parts(s1, h1.pose),
+                 layers_[static_cast<std::size_t>(d) + 1][static_cast<std::size_t>(child)].best);
     }
     candidate.value = watch_.value(candidate);
     if (d == 0) {

@@ -93,7 +93,8 @@ Subtree RhpPlanner::subtree(const Pose& seeker, const Pose& hider, const Eigen::
         next.hider = predict(i, p.hider, parent.view.seeker);
         next.caught = is_catch(catch_rule, parent.view.seeker.cell, c.view.seeker.cell,
                                p.hider.pose.cell, next.hider.pose.cell);
-        if (!next.caught) next.prefix = detail::joined(search.step_parts(c.view.seeker, next.hider.pose), p.prefix);
+        if (!next.caught)
+          next.prefix = detail::joined(search.step_parts(c.view.seeker, next.hider.pose), p.prefix);
       }
       c.walks.push_back(next);
     }

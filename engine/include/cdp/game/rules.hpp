@@ -104,5 +104,8 @@ Pose observed_pose(const World& world, double noise, const Pose& truth, Cell obs
 
 // The rules as a JSON object (text), for the settings files of a study.
 std::string rules_json(const Rules& rules);
+// The rules read back from rules_json's text (or an object of it); throws std::invalid_argument
+// naming the field and what it must be.
+Rules rules_from_json(const std::string& json);
 
 }  // namespace cdp
