@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 add_library(cdp_server
   src/room.cpp
   src/room_messages.cpp
+  src/room_debugger.cpp
   src/step_pacing.cpp
   src/rate_limits.cpp
   src/websocket_session.cpp

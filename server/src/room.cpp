@@ -188,6 +188,8 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
                                                      self->setup_.seeker.rhp.cdp_radius));
       }
       session->send(self->cdp_map_);
+      if (!self->breakpoints_.set.empty())
+        session->send(shared_text(session::breakpoints_message(self->breakpoints_)));
     }
     if (hello.role == Role::Hider && self->status_ == RoomStatus::Waiting) {
       self->begin_session();  // broadcasts the first state to everyone, the hider included
@@ -280,6 +282,17 @@ void Room::control(std::shared_ptr<WebsocketSession> session, Control command) {
                  room_status_name(self->status_));
     self->update_summary();
   });
+}
+
+void Room::question(std::shared_ptr<WebsocketSession> session, Question q) {
+  when_logged([self = shared_from_this(), session = std::move(session), q = std::move(q)] {
+    self->ask(session, q);
+  });
+}
+
+void Room::set_breakpoints(Breakpoints breakpoints) {
+  when_logged(
+      [self = shared_from_this(), b = std::move(breakpoints)] { self->apply_breakpoints(b); });
 }
 
 void Room::record_history() {
@@ -386,14 +399,26 @@ void Room::begin_cycle() {
   overrun_ = false;
   period_over_ = period_ms_ == 0;
   const SeekerObservation obs = game_.match().seeker_observation();
-  net::post(planners_, [self = shared_from_this(), obs] {
+  const bool want_baseline =
+      std::any_of(breakpoints_.set.begin(), breakpoints_.set.end(),
+                  [](const Breakpoint& b) { return b.when == BreakWhen::CdpChangedAction; });
+  net::post(planners_, [self = shared_from_this(), obs, want_baseline] {
     const SeekerDecision made = self->game_.decide(obs);
     Decision d;
     d.action = made.action;
     d.planning_ms = made.planning_ms;
     d.mode = std::string(made.mode);
     d.belief = session::belief_values(self->game_.seeker());
-    if (made.plan && d.mode == "plan") d.plan = plan_view(*made.plan, *self->env_->bank);
+    d.seeker = obs.self;
+    d.hider = obs.hider;
+    if (made.plan && d.mode == "plan") {
+      d.plan = plan_view(*made.plan, *self->env_->bank);
+      const CostParts& chosen =
+          made.plan->strategies[static_cast<std::size_t>(made.plan->strategy)].parts;
+      d.predicted_catch = chosen.caught;
+      d.catch_depth = chosen.end_depth;
+      if (want_baseline && obs.hider) d.baseline = self->baseline_action(obs, d.belief);
+    }
     net::post(self->strand_,
               [self, d = std::move(d)]() mutable { self->on_decision(std::move(d)); });
   });
@@ -495,6 +520,8 @@ void Room::step_logged(LastStep step) {
   max_planning_ms_ = std::max(max_planning_ms_, step.seeker.planning_ms);
   last_ = std::move(step);
   record_history();
+  record_decision();
+  check_breakpoints();
   if (game_.match().over()) status_ = RoomStatus::Ended;
   broadcast_step();
   record_lateness();

@@ -105,6 +105,12 @@ class Room : public std::enable_shared_from_this<Room> {
               std::chrono::system_clock::time_point received);
   void control(std::shared_ptr<WebsocketSession> session, Control command);
 
+  // The planner debugger (room_debugger.cpp; docs/protocol.md, "The planner debugger"): an
+  // inspector's question about a decision, answered on the planners' pool from the decision's
+  // inputs without touching the game; and the room's breakpoints, which pause it.
+  void question(std::shared_ptr<WebsocketSession> session, Question question);
+  void set_breakpoints(Breakpoints breakpoints);
+
   // The operator ends the game (a study's trial aborted from the dashboard): abandoned, as when
   // the hider does not come back. Any thread; nothing happens to a game that has ended.
   void abandon();
@@ -125,6 +131,24 @@ class Room : public std::enable_shared_from_this<Room> {
     std::string mode = "start";    // "start" before the first step
     std::vector<double> belief;    // after the step's update
     std::optional<PlanView> plan;  // when the seeker planned
+    // What it decided from, for the debugger: the seeker's pose and the hider as it saw it.
+    Pose seeker;
+    std::optional<Pose> hider;
+    // Baseline 2's first action on the same state, when a breakpoint asks for it.
+    std::optional<Action> baseline;
+    bool predicted_catch = false;  // the plan's chosen branch ends in a catch ...
+    int catch_depth = 0;           // ... this many steps ahead
+  };
+  // A decision's inputs, kept for every step so that the debugger can plan it again: a decision
+  // is deterministic given them and the room's settings. Keyed by the step its inspect carried.
+  struct DecisionInputs {
+    int step = 0;
+    std::string mode;
+    Pose seeker;
+    std::optional<Pose> hider;
+    std::vector<double> belief;
+    double planning_ms = 0;
+    std::optional<Pose> previous_hider;  // the hider as seen the step before, if it was
   };
   struct Input {  // the person's latest action for the current step
     Action action = Action::Stay;
@@ -138,6 +162,21 @@ class Room : public std::enable_shared_from_this<Room> {
     std::optional<Action> seeker_action;
     std::optional<std::string> hider_input;
   };
+
+  // The debugger (room_debugger.cpp).
+  void record_decision();
+  // On the strand: a question answered on the pool (or no_decision); the breakpoints set.
+  void ask(const std::shared_ptr<WebsocketSession>& session, const Question& q);
+  void apply_breakpoints(const Breakpoints& b);
+  // Baseline 2's first action on a decision's state (for cdp_changed_action); on the worker.
+  Action baseline_action(const SeekerObservation& obs, const std::vector<double>& belief) const;
+  nlohmann::json answer(const Question& q, const DecisionInputs& d) const;
+  Plan replan(const SeekerConfig& config, const DecisionInputs& d) const;
+  nlohmann::json what_if(const Question& q, const DecisionInputs& d) const;
+  nlohmann::json decision_case(const Question& q, const DecisionInputs& d) const;
+  // After a step: the breakpoint that holds, if any, with the message that says why.
+  std::optional<std::pair<BreakWhen, std::string>> breakpoint_hit();
+  void check_breakpoints();
 
   // The game (room.cpp).
   void begin_session();
@@ -217,6 +256,11 @@ class Room : public std::enable_shared_from_this<Room> {
   std::optional<Input> input_;
   StepSchedule schedule_;  // when the steps are due (timed rooms)
   LastStep last_;
+
+  std::vector<DecisionInputs> decisions_;  // every step's, in order
+  Breakpoints breakpoints_;
+  bool entropy_was_below_ = false;  // entropy_below holds on the step it first does
+  std::vector<int> catches_due_;    // steps by which a plan predicted a catch
 
   RoomMembers<WebsocketSession> members_;
   std::string resume_token_;  // the person hider's, made when it first joins

@@ -44,6 +44,7 @@ class RoomMembers {
     send_to(spectators_, state);
     send_to(inspectors_, inspect);
   }
+  void send_inspectors(const Message& message) const { send_to(inspectors_, message); }
   void send_all(const Message& message) const {
     if (auto h = hider_.lock()) h->send(message);
     send_to(spectators_, message);

@@ -10,6 +10,9 @@ namespace cdp::server {
 
 using session::ActionInput;
 using session::apply_seeker_settings;
+using session::Breakpoint;
+using session::Breakpoints;
+using session::BreakWhen;
 using session::cdp_map_message;
 using session::ClientMessage;
 using session::Control;
@@ -36,6 +39,8 @@ using session::plan_view;
 using session::PlanView;
 using session::pong_message;
 using session::ProtocolError;
+using session::Question;
+using session::QuestionKind;
 using session::Role;
 using session::role_name;
 using session::RoomInfo;

@@ -155,6 +155,17 @@ void WebsocketSession::handle(const std::string& text) {
           if (role_ != Role::Inspector)
             return refuse(ErrorCode::Forbidden, "only an inspector controls the game");
           room_->control(shared_from_this(), m);
+        } else if constexpr (std::is_same_v<T, Question> || std::is_same_v<T, Breakpoints>) {
+          if (!room_)
+            return refuse(ErrorCode::NotJoined,
+                          "send hello and wait for welcome before a question");
+          if (role_ != Role::Inspector)
+            return refuse(ErrorCode::Forbidden, "only an inspector debugs the planner");
+          if constexpr (std::is_same_v<T, Question>) {
+            room_->question(shared_from_this(), std::move(m));
+          } else {
+            room_->set_breakpoints(std::move(m));
+          }
         }
       },
       parsed.value());

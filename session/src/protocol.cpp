@@ -69,6 +69,8 @@ std::string_view error_code_name(ErrorCode c) {
       return "rate_limited";
     case ErrorCode::GameOver:
       return "game_over";
+    case ErrorCode::NoDecision:
+      return "no_decision";
     case ErrorCode::Internal:
       return "internal";
     case ErrorCode::NotFound:
@@ -95,6 +97,36 @@ std::string_view control_name(ControlCommand c) {
       return "step";
   }
   return "pause";
+}
+
+std::string_view question_name(QuestionKind k) {
+  switch (k) {
+    case QuestionKind::Decision:
+      return "decision";
+    case QuestionKind::Open:
+      return "open";
+    case QuestionKind::WhatIf:
+      return "what_if";
+    case QuestionKind::Case:
+      return "case";
+  }
+  return "decision";
+}
+
+std::string_view break_when_name(BreakWhen w) {
+  switch (w) {
+    case BreakWhen::CdpChangedAction:
+      return "cdp_changed_action";
+    case BreakWhen::EntropyBelow:
+      return "entropy_below";
+    case BreakWhen::SeesHiderOnCdp:
+      return "sees_hider_on_cdp";
+    case BreakWhen::OverBudget:
+      return "over_budget";
+    case BreakWhen::CatchMissed:
+      return "catch_missed";
+  }
+  return "cdp_changed_action";
 }
 
 std::string_view hider_kind_name(HiderKind k) {
@@ -345,6 +377,92 @@ Parsed<ClientMessage> parse_control(const json& obj) {
   return bad_field("field \"command\" must be pause, resume or step, not \"" + name + "\"");
 }
 
+// A debugger question: its id and step, and what its kind takes (docs/protocol.md).
+Parsed<ClientMessage> parse_question(const json& obj, QuestionKind kind) {
+  std::vector<std::string_view> fields{"type", "id", "step"};
+  if (kind == QuestionKind::Open) fields.insert(fields.end(), {"path", "depth", "max_nodes"});
+  if (kind == QuestionKind::WhatIf) fields.insert(fields.end(), {"method", "seeker"});
+  const std::string what = "a " + std::string(question_name(kind));
+  if (auto e = check_known_fields(obj, fields, what)) return *e;
+  Question q;
+  q.kind = kind;
+  if (auto e = read_int(obj, "id", q.id, true, 0, std::numeric_limits<int>::max())) return *e;
+  if (auto e = read_int(obj, "step", q.step, true, 0, std::numeric_limits<int>::max())) return *e;
+  if (kind == QuestionKind::Open) {
+    if (const auto it = obj.find("path"); it != obj.end()) {
+      if (!it->is_array() || it->size() > 64)
+        return bad_field("field \"path\" must be a list of actions");
+      for (const auto& a : *it) {
+        const auto action = a.is_string() ? parse_action(a.get<std::string>()) : std::nullopt;
+        if (!action)
+          return bad_field("field \"path\" must hold actions: stay, E, NE, N, NW, W, SW, S, SE");
+        q.open.path.push_back(*action);
+      }
+    }
+    if (auto e = read_int(obj, "depth", q.open.depth, false, 0, 64)) return *e;
+    if (auto e = read_int(obj, "max_nodes", q.open.max_nodes, false, 1, kMaxSubtreeNodes))
+      return *e;
+  }
+  if (kind == QuestionKind::WhatIf) {
+    std::string method;
+    if (auto e = read_string(obj, "method", method, false, 32)) return *e;
+    if (obj.contains("method")) {
+      if (method != "cdp" && method != "distance" && method != "cdp-watch")
+        return bad_field(
+            "field \"method\" must be a planning method (cdp, distance, cdp-watch), "
+            "not \"" +
+            method + "\"");
+      q.method = method;
+    }
+    if (const auto it = obj.find("seeker"); it != obj.end()) {
+      SeekerSettings settings;
+      if (auto e = read_seeker_settings(*it, settings)) return *e;
+      q.seeker = std::move(settings.given);
+    }
+  }
+  return ClientMessage{std::move(q)};
+}
+
+Parsed<ClientMessage> parse_breakpoints(const json& obj) {
+  if (auto e = check_known_fields(obj, {"type", "set"}, "breakpoints")) return *e;
+  const auto it = obj.find("set");
+  if (it == obj.end() || !it->is_array() || it->size() > 16)
+    return bad_field("field \"set\" must be a list of at most 16 breakpoints");
+  Breakpoints b;
+  for (std::size_t k = 0; k < it->size(); ++k) {
+    const json& entry = (*it)[k];
+    const std::string at = "set[" + std::to_string(k) + "]";
+    if (!entry.is_object()) return bad_field("field \"" + at + "\" must be an object");
+    const auto when = entry.find("when");
+    std::optional<BreakWhen> kind;
+    for (BreakWhen w : {BreakWhen::CdpChangedAction, BreakWhen::EntropyBelow,
+                        BreakWhen::SeesHiderOnCdp, BreakWhen::OverBudget, BreakWhen::CatchMissed}) {
+      if (when != entry.end() && when->is_string() &&
+          when->get<std::string>() == break_when_name(w))
+        kind = w;
+    }
+    if (!kind)
+      return bad_field("field \"" + at +
+                       ".when\" must be cdp_changed_action, entropy_below, "
+                       "sees_hider_on_cdp, over_budget or catch_missed");
+    Breakpoint bp{*kind, 0};
+    const char* number = *kind == BreakWhen::EntropyBelow ? "nats"
+                         : *kind == BreakWhen::OverBudget ? "ms"
+                                                          : nullptr;
+    std::vector<std::string_view> known{"when"};
+    if (number) known.emplace_back(number);
+    if (auto e = check_known_fields(entry, known, at)) return *e;
+    if (number) {
+      const auto v = entry.find(number);
+      if (v == entry.end() || !v->is_number() || !(v->get<double>() >= 0) || v->get<double>() > 1e6)
+        return bad_field("field \"" + at + "." + number + "\" must be a number from 0 to 1e6");
+      bp.value = v->get<double>();
+    }
+    b.set.push_back(bp);
+  }
+  return ClientMessage{std::move(b)};
+}
+
 Parsed<ClientMessage> parse_ping(const json& obj) {
   if (auto e = check_known_fields(obj, {"type"}, "a ping")) return *e;
   return ClientMessage{Ping{}};
@@ -365,10 +483,17 @@ Parsed<ClientMessage> parse_client_message(std::string_view text) noexcept {
     if (t == "action") return parse_action_input(obj);
     if (t == "control") return parse_control(obj);
     if (t == "ping") return parse_ping(obj);
+    if (t == "breakpoints") return parse_breakpoints(obj);
+    for (QuestionKind k :
+         {QuestionKind::Decision, QuestionKind::Open, QuestionKind::WhatIf, QuestionKind::Case}) {
+      if (t == question_name(k)) return parse_question(obj, k);
+    }
     std::string shown = t.substr(0, 64);
     return ProtocolError{
         ErrorCode::UnknownType,
-        "unknown message type \"" + shown + "\" (expected hello, action, control or ping)"};
+        "unknown message type \"" + shown +
+            "\" (expected hello, action, control, ping, decision, open, what_if, case or "
+            "breakpoints)"};
   } catch (const std::exception& e) {
     // Only allocation failures can get here; the message is refused like any bad input.
     return ProtocolError{ErrorCode::BadJson,
@@ -740,6 +865,98 @@ json to_json(const PlanView& p) {
           {"expanded", p.expanded}};
 }
 
+namespace {
+
+json question_reply(const Question& q) {
+  return {{"type", question_name(q.kind) == "open" ? "subtree" : question_name(q.kind)},
+          {"id", q.id},
+          {"step", q.step}};
+}
+
+json branch_json(const SubtreeBranch& b) {
+  if (b.ended) return {{"ended", true}};
+  return {{"hider", pose_json(b.hider)},
+          {"caught", b.caught},
+          {"best", parts_json(b.best)},
+          {"cost", b.cost},
+          {"next", b.next ? json(std::string(action_name(*b.next))) : json(nullptr)}};
+}
+
+json side_json(const WhatIfSide& s) {
+  return {{"strategy", s.strategy}, {"cost", s.cost}, {"parts", parts_json(s.parts)}};
+}
+
+}  // namespace
+
+json decision_message(const Question& q, const Pose& seeker, const Pose& hider,
+                      const std::vector<double>& belief, double planning_ms, const PlanView& plan) {
+  json j = question_reply(q);
+  j["seeker"] = pose_json(seeker);
+  j["hider"] = pose_json(hider);
+  j["belief"] = belief;
+  j["planning_ms"] = planning_ms;
+  j["plan"] = to_json(plan);
+  return j;
+}
+
+json subtree_message(const Question& q, const Subtree& tree, double ms) {
+  json nodes = json::array();
+  for (const SubtreeNode& n : tree.nodes) {
+    json strategies = json::array();
+    for (const SubtreeBranch& b : n.strategies) strategies.push_back(branch_json(b));
+    nodes.push_back({{"path", actions_json(n.path)},
+                     {"parent", n.parent},
+                     {"depth", n.depth},
+                     {"action", std::string(action_name(n.action))},
+                     {"seeker", pose_json(n.seeker)},
+                     {"chosen", n.chosen},
+                     {"children", n.children},
+                     {"strategies", std::move(strategies)}});
+  }
+  json j = question_reply(q);
+  j["horizon"] = tree.horizon;
+  j["path"] = actions_json(q.open.path);
+  j["truncated"] = tree.truncated;
+  j["expanded"] = tree.expanded;
+  j["ms"] = ms;
+  j["nodes"] = std::move(nodes);
+  return j;
+}
+
+json what_if_message(const Question& q, const std::string& method, const std::string& config_json,
+                     const PlanView& plan, const std::vector<WhatIfRow>& compare) {
+  json rows = json::array();
+  for (const WhatIfRow& r : compare) {
+    rows.push_back({{"action", std::string(action_name(r.action))},
+                    {"room", side_json(r.room)},
+                    {"what_if", side_json(r.what_if)}});
+  }
+  json j = question_reply(q);
+  j["method"] = method;
+  j["config"] = json::parse(config_json);
+  j["plan"] = to_json(plan);
+  j["compare"] = std::move(rows);
+  return j;
+}
+
+json case_message(const Question& q, const json& decision_case) {
+  json j = question_reply(q);
+  j["case"] = decision_case;
+  return j;
+}
+
+json breakpoints_message(const Breakpoints& b) {
+  json j = to_json(b);
+  return j;
+}
+
+json break_message(int step, BreakWhen when, const std::string& message) {
+  return {{"type", "break"},
+          {"step", step},
+          {"when", std::string(break_when_name(when))},
+          {"message", message}};
+}
+
 json cdp_map_message(const CdpMap& cdp, const World& world, int radius) {
   json cells = json::array();
   json critical = json::array();
@@ -785,6 +1002,31 @@ json to_json(const ActionInput& m) {
   if (m.shown_ms) j["shown_ms"] = *m.shown_ms;
   if (m.pressed_ms) j["pressed_ms"] = *m.pressed_ms;
   return j;
+}
+
+json to_json(const Question& m) {
+  json j = {{"type", std::string(question_name(m.kind))}, {"id", m.id}, {"step", m.step}};
+  if (m.kind == QuestionKind::Open) {
+    j["path"] = actions_json(m.open.path);
+    j["depth"] = m.open.depth;
+    j["max_nodes"] = m.open.max_nodes;
+  }
+  if (m.kind == QuestionKind::WhatIf) {
+    if (m.method) j["method"] = *m.method;
+    if (!m.seeker.empty()) j["seeker"] = to_json(SeekerSettings{m.seeker});
+  }
+  return j;
+}
+
+json to_json(const Breakpoints& m) {
+  json set = json::array();
+  for (const Breakpoint& b : m.set) {
+    json e = {{"when", std::string(break_when_name(b.when))}};
+    if (b.when == BreakWhen::EntropyBelow) e["nats"] = b.value;
+    if (b.when == BreakWhen::OverBudget) e["ms"] = b.value;
+    set.push_back(std::move(e));
+  }
+  return {{"type", "breakpoints"}, {"set", std::move(set)}};
 }
 
 json to_json(const Control& m) {

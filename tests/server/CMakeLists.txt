@@ -29,6 +29,7 @@ cdp_server_test(rate_limits_test cdp_server)
 cdp_server_test(soak_test cdp_server)
 cdp_server_test(log_writer_test cdp_server)
 cdp_server_test(study_runner_test cdp_server)
+cdp_server_test(debugger_test cdp_server)
 
 # The cdp-server command line: flags and their errors, a real start that serves the web client and
 # the room --open-room made, export's errors, a kill -9 mid-game and the restart that closes its

@@ -65,6 +65,7 @@ enum class ErrorCode {
   Forbidden,           // "forbidden": control from anyone but an inspector
   RateLimited,         // "rate_limited": too many messages per second; the message was dropped
   GameOver,            // "game_over": the game has ended
+  NoDecision,          // "no_decision": a debugger question about a step the seeker did not plan
   Internal,            // "internal": the server failed (e.g. the session log could not be written)
   NotFound,            // "not_found": HTTP only: no such endpoint or file
   BadRequest,  // "bad_request": HTTP only: a method the endpoint does not take, a body too large
@@ -130,7 +131,41 @@ struct Control {
 // {"type":"ping"}: answered with {"type":"pong"}.
 struct Ping {};
 
-using ClientMessage = std::variant<Hello, ActionInput, Control, Ping>;
+// The planner debugger's questions about a decision (docs/protocol.md, "The planner
+// debugger"): inspector only, each answered by a message of its own, none touching the game.
+enum class QuestionKind { Decision, Open, WhatIf, Case };
+std::string_view question_name(QuestionKind k);  // "decision", "open", "what_if", "case"
+
+inline constexpr int kMaxSubtreeNodes = 5000;
+
+// {"type":"open","id":4,"step":12,"path":["N","NW"],"depth":2,"max_nodes":500}, and the others
+// with their fields: {"type":"decision"|"case","id","step"};
+// {"type":"what_if","id","step","method","seeker":{...}}.
+struct Question {
+  QuestionKind kind = QuestionKind::Decision;
+  int id = 0;
+  int step = 0;
+  SubtreeQuery open;                  // Open: the node's path, the depth and the node count
+  std::optional<std::string> method;  // WhatIf: a planning method; none: the room's
+  std::map<std::string, SettingValue> seeker;  // WhatIf: settings by room name
+};
+
+// When a room pauses itself for the inspector.
+enum class BreakWhen { CdpChangedAction, EntropyBelow, SeesHiderOnCdp, OverBudget, CatchMissed };
+// "cdp_changed_action", "entropy_below", "sees_hider_on_cdp", "over_budget", "catch_missed"
+std::string_view break_when_name(BreakWhen w);
+struct Breakpoint {
+  BreakWhen when = BreakWhen::CdpChangedAction;
+  double value = 0;  // entropy_below: nats; over_budget: ms; unused otherwise
+  friend bool operator==(const Breakpoint&, const Breakpoint&) = default;
+};
+// {"type":"breakpoints","set":[{"when":"entropy_below","nats":0.5}, ...]}: the room's whole set.
+struct Breakpoints {
+  std::vector<Breakpoint> set;
+  friend bool operator==(const Breakpoints&, const Breakpoints&) = default;
+};
+
+using ClientMessage = std::variant<Hello, ActionInput, Control, Ping, Question, Breakpoints>;
 
 // Strict, as is parse_room_request (docs/protocol.md, "Strictness"): the text must be one JSON
 // object with no key given twice (bad_json, bad_field); an unknown field is bad_field naming it;
@@ -145,6 +180,8 @@ Parsed<ClientMessage> parse_client_message(std::string_view text) noexcept;
 nlohmann::json to_json(const Hello& m);
 nlohmann::json to_json(const ActionInput& m);
 nlohmann::json to_json(const Control& m);
+nlohmann::json to_json(const Question& m);
+nlohmann::json to_json(const Breakpoints& m);
 nlohmann::json ping_message();
 
 // ---- room creation (POST /api/rooms) ---------------------------------------------------------
@@ -388,6 +425,30 @@ nlohmann::json cdp_map_message(const CdpMap& cdp, const World& world, int radius
 
 // outcome: "caught", "escaped" or "abandoned"; step: the steps played.
 nlohmann::json end_message(std::string_view outcome, int step);
+
+// The planner debugger's answers (docs/protocol.md, "The planner debugger"), each repeating its
+// question's id and step.
+nlohmann::json decision_message(const Question& q, const Pose& seeker, const Pose& hider,
+                                const std::vector<double>& belief, double planning_ms,
+                                const PlanView& plan);
+nlohmann::json subtree_message(const Question& q, const Subtree& tree, double ms);
+// One first action scored under the room's settings and the what-if's: its best branch under the
+// strategy each one's plan chose.
+struct WhatIfSide {
+  std::string strategy;
+  double cost = 0;
+  CostParts parts;
+};
+struct WhatIfRow {
+  Action action = Action::Stay;
+  WhatIfSide room, what_if;
+};
+nlohmann::json what_if_message(const Question& q, const std::string& method,
+                               const std::string& config_json, const PlanView& plan,
+                               const std::vector<WhatIfRow>& compare);
+nlohmann::json case_message(const Question& q, const nlohmann::json& decision_case);
+nlohmann::json breakpoints_message(const Breakpoints& b);
+nlohmann::json break_message(int step, BreakWhen when, const std::string& message);
 nlohmann::json error_message(const ProtocolError& e);
 nlohmann::json error_message(ErrorCode code, std::string message);
 nlohmann::json pong_message();
