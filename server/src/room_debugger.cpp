@@ -4,9 +4,10 @@
 // so the game never waits for it; the room's breakpoints pause it after the step on which one
 // holds.
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <cmath>
-#include <spdlog/spdlog.h>
 
 #include "cdp/io/decision_case.hpp"
 #include "room.hpp"
@@ -51,7 +52,8 @@ void Room::record_decision() {
   decisions_.push_back(std::move(d));
 }
 
-Action Room::baseline_action(const SeekerObservation& obs, const std::vector<double>& belief) const {
+Action Room::baseline_action(const SeekerObservation& obs,
+                             const std::vector<double>& belief) const {
   if (!setup_.seeker.rhp.influence) return Action::Stay;  // unused: Baseline 2 changes nothing
   SeekerConfig b2 = setup_.seeker;
   apply_method("distance", b2);
@@ -68,7 +70,9 @@ void Room::ask(const std::shared_ptr<WebsocketSession>& session, const Question&
                                 ? "step " + std::to_string(q.step) + " has not been played"
                                 : "the seeker did not plan at step " + std::to_string(q.step) +
                                       " (it decided by " + it->mode + ")";
-    session->send(shared_text(error_message(ErrorCode::NoDecision, why)));
+    json e = error_message(ErrorCode::NoDecision, why);
+    e["id"] = q.id;  // so that the inspector knows which question it answers
+    session->send(shared_text(e));
     return;
   }
   net::post(planners_, [self = shared_from_this(), session, q, d = *it] {
@@ -93,9 +97,9 @@ json Room::answer(const Question& q, const DecisionInputs& d) const {
         const auto start = std::chrono::steady_clock::now();
         const RhpPlanner planner(*env_->bank, *env_->cdp, setup_.seeker.rhp);
         const Subtree tree = planner.subtree(d.seeker, *d.hider, belief_vector(d.belief), q.open);
-        const double ms = std::chrono::duration<double, std::milli>(
-                              std::chrono::steady_clock::now() - start)
-                              .count();
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
         return subtree_message(q, tree, ms);
       }
       case QuestionKind::WhatIf:
@@ -105,8 +109,10 @@ json Room::answer(const Question& q, const DecisionInputs& d) const {
     }
   } catch (const std::invalid_argument& e) {
     // A path into a wall, a depth past the horizon, a setting the planner refuses: the question's
-    // fault, named.
-    return error_message(ErrorCode::BadField, e.what());
+    // fault, named, with its id.
+    json error = error_message(ErrorCode::BadField, e.what());
+    error["id"] = q.id;
+    return error;
   }
   return error_message(ErrorCode::Internal, "an unknown question");
 }
@@ -122,8 +128,8 @@ json Room::what_if(const Question& q, const DecisionInputs& d) const {
   const Plan other_plan = replan(other, d);
   const Eigen::VectorXd belief = belief_vector(d.belief);
   const auto side = [&](const SeekerConfig& config, const Plan& plan, Action a) {
-    const Subtree t =
-        RhpPlanner(*env_->bank, *env_->cdp, config.rhp).subtree(d.seeker, *d.hider, belief, {{a}, 0, 1});
+    const Subtree t = RhpPlanner(*env_->bank, *env_->cdp, config.rhp)
+                          .subtree(d.seeker, *d.hider, belief, {{a}, 0, 1});
     const SubtreeBranch& b = t.nodes.front().strategies[static_cast<std::size_t>(plan.strategy)];
     return session::WhatIfSide{env_->bank->strategy(plan.strategy).name(), b.cost, b.best};
   };
@@ -148,7 +154,8 @@ json Room::decision_case(const Question& q, const DecisionInputs& d) const {
   c.step = q.step;
   c.seeker = d.seeker;
   c.hider = *d.hider;
-  for (int i = 0; i < env_->bank->size(); ++i) c.strategies.push_back(env_->bank->strategy(i).name());
+  for (int i = 0; i < env_->bank->size(); ++i)
+    c.strategies.push_back(env_->bank->strategy(i).name());
   c.belief = d.belief;
   c.previous_hider = d.previous_hider;
   c.action = plan.action;
@@ -192,7 +199,8 @@ std::optional<std::pair<BreakWhen, std::string>> Room::breakpoint_hit() {
         break;
       case BreakWhen::EntropyBelow:
         if (h < b.value && !entropy_was_below_)
-          hold(b.when, fmt::format("the belief's entropy fell to {:.3f} nats, below {}", h, b.value));
+          hold(b.when,
+               fmt::format("the belief's entropy fell to {:.3f} nats, below {}", h, b.value));
         break;
       case BreakWhen::SeesHiderOnCdp:
         if (m.seeker_sees_hider() &&
@@ -201,10 +209,12 @@ std::optional<std::pair<BreakWhen, std::string>> Room::breakpoint_hit() {
         break;
       case BreakWhen::OverBudget:
         if (d.planning_ms > b.value)
-          hold(b.when, fmt::format("the decision took {:.1f} ms, over {} ms", d.planning_ms, b.value));
+          hold(b.when,
+               fmt::format("the decision took {:.1f} ms, over {} ms", d.planning_ms, b.value));
         break;
       case BreakWhen::CatchMissed:
-        if (missed > 0) hold(b.when, "a plan predicted a catch by now, and the hider was not caught");
+        if (missed > 0)
+          hold(b.when, "a plan predicted a catch by now, and the hider was not caught");
         break;
     }
   }

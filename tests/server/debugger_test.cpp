@@ -56,7 +56,8 @@ TEST(Debugger, EveryPlannedDecisionIsTheOneThatWasPlayed) {
   TestServer server;
   const FinishedGame g = finished_game(server, "cdp");
   WsClient inspector(server.port());
-  const std::vector<int> planned = planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  const std::vector<int> planned =
+      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
   ASSERT_GE(planned.size(), 3u) << "the game planned too little to test";
   SessionLog log(server.db());
   const auto sessions = log.sessions();
@@ -79,7 +80,8 @@ TEST(Debugger, ASubtreeIsTheOneItsCaseGives) {
   TestServer server;
   const FinishedGame g = finished_game(server, "cdp");
   WsClient inspector(server.port());
-  const std::vector<int> planned = planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  const std::vector<int> planned =
+      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
   ASSERT_FALSE(planned.empty());
   const int step = planned.front();
   const json c = ask(inspector, {{"type", "case"}, {"id", 1}, {"step", step}});
@@ -95,8 +97,12 @@ TEST(Debugger, ASubtreeIsTheOneItsCaseGives) {
   path.resize(std::min<std::size_t>(path.size(), 2));
   json wire_path = json::array();
   for (Action a : path) wire_path.push_back(std::string(action_name(a)));
-  const json sub = ask(inspector, {{"type", "open"}, {"id", 2}, {"step", step}, {"path", wire_path},
-                                   {"depth", 1}, {"max_nodes", 100}});
+  const json sub = ask(inspector, {{"type", "open"},
+                                   {"id", 2},
+                                   {"step", step},
+                                   {"path", wire_path},
+                                   {"depth", 1},
+                                   {"max_nodes", 100}});
   ASSERT_EQ(sub.at("type"), "subtree") << sub.dump().substr(0, 300);
   Eigen::VectorXd belief(static_cast<int>(dc.belief.size()));
   for (std::size_t i = 0; i < dc.belief.size(); ++i) belief(static_cast<int>(i)) = dc.belief[i];
@@ -121,7 +127,8 @@ TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
   TestServer server;
   const FinishedGame g = finished_game(server, "cdp");
   WsClient inspector(server.port());
-  const std::vector<int> planned = planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  const std::vector<int> planned =
+      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
   ASSERT_FALSE(planned.empty());
   int id = 0;
   int differed = 0;
@@ -133,7 +140,8 @@ TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
     EXPECT_EQ(same.at("plan").at("cost"), room.at("plan").at("cost"));
     ASSERT_EQ(same.at("compare").size(), 1u);
     EXPECT_EQ(same.at("compare")[0].at("room"), same.at("compare")[0].at("what_if"));
-    const json b2 = ask(inspector, {{"type", "what_if"}, {"id", ++id}, {"step", step}, {"method", "distance"}});
+    const json b2 =
+        ask(inspector, {{"type", "what_if"}, {"id", ++id}, {"step", step}, {"method", "distance"}});
     ASSERT_EQ(b2.at("type"), "what_if");
     EXPECT_EQ(b2.at("method"), "distance");
     EXPECT_EQ(b2.at("config").at("rhp").at("influence"), false);
@@ -147,8 +155,9 @@ TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
     }
   }
   // A setting too: the horizon, as a room request names it.
-  const json d8 = ask(inspector, {{"type", "what_if"}, {"id", ++id}, {"step", planned.front()},
-                                  {"seeker", {{"horizon", 8}}}});
+  const json d8 = ask(
+      inspector,
+      {{"type", "what_if"}, {"id", ++id}, {"step", planned.front()}, {"seeker", {{"horizon", 8}}}});
   EXPECT_EQ(d8.at("config").at("rhp").at("horizon"), 8);
   // The chosen branch runs to the new horizon, or to a catch before it.
   const json& plan8 = d8.at("plan");
@@ -173,12 +182,14 @@ TEST(Debugger, QuestionsItCannotAnswerAreRefusedByName) {
   ASSERT_GE(not_planned, 0);
   json e = ask(inspector, {{"type", "decision"}, {"id", 1}, {"step", not_planned}});
   EXPECT_EQ(e.at("code"), "no_decision");
+  EXPECT_EQ(e.at("id"), 1) << "an error names the question it answers";
   e = ask(inspector, {{"type", "open"}, {"id", 2}, {"step", 100000}});
   EXPECT_EQ(e.at("code"), "no_decision");
   EXPECT_NE(e.at("message").get<std::string>().find("has not been played"), std::string::npos);
   const int step = planned_steps(welcome).front();
   e = ask(inspector, {{"type", "open"}, {"id", 3}, {"step", step}, {"depth", 9}});
   EXPECT_EQ(e.at("code"), "bad_field");
+  EXPECT_EQ(e.at("id"), 3);
   e = ask(inspector, {{"type", "what_if"}, {"id", 4}, {"step", step}, {"method", "random"}});
   EXPECT_EQ(e.at("code"), "bad_field");
   WsClient spectator(server.port());
@@ -191,12 +202,14 @@ TEST(Debugger, QuestionsItCannotAnswerAreRefusedByName) {
 // entropy first falls below that of the uniform belief, and the room pauses on that step.
 TEST(Debugger, ABreakpointPausesOnTheStepItsConditionFirstHolds) {
   TestServer server;
-  const json room = create_room(server.port(), {{"map", "small-dense-room"}, {"hider", "person"}, {"seed", 5}});
+  const json room =
+      create_room(server.port(), {{"map", "small-dense-room"}, {"hider", "person"}, {"seed", 5}});
   const std::string code = room.at("code");
   WsClient inspector(server.port());
   const json welcome = inspector.hello("inspector", code, std::string(kToken));
   const double uniform = std::log(static_cast<double>(welcome.at("strategies").size()));
-  inspector.send({{"type", "breakpoints"}, {"set", {{{"when", "entropy_below"}, {"nats", uniform - 1e-3}}}}});
+  inspector.send(
+      {{"type", "breakpoints"}, {"set", {{{"when", "entropy_below"}, {"nats", uniform - 1e-3}}}}});
   const json echoed = inspector.read_until("breakpoints");
   EXPECT_EQ(echoed.at("set")[0].at("when"), "entropy_below");
   WsClient hider(server.port());

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "cdp/io/decision_case.hpp"
 #include "cdp/planning/rhp_planner.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/session/protocol.hpp"
@@ -174,6 +175,86 @@ TEST(WireGolden, ClientMessages) {
   expect_client_golden("action", to_json(ActionInput{12, Action::NE, {}, {}}));
   expect_client_golden("control-pause", to_json(Control{ControlCommand::Pause}));
   expect_client_golden("ping", ping_message());
+}
+
+// ---- the planner debugger ----
+
+// The situation of planned_inspect, asked about and answered.
+struct Asked {
+  std::shared_ptr<const Environment> env;
+  Pose seeker{{12, 12}, Heading::N};
+  Pose hider{{9, 9}, Heading::S};
+  Eigen::VectorXd belief;
+  Asked() : env(environment("small-dense-room")) {
+    belief = Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
+    belief(0) *= 3;
+    belief /= belief.sum();
+  }
+  std::vector<double> belief_values() const {
+    return {belief.data(), belief.data() + belief.size()};
+  }
+};
+
+TEST(WireGolden, DebuggerQuestions) {
+  Question open;
+  open.kind = QuestionKind::Open;
+  open.id = 4;
+  open.step = 7;
+  open.open = {{Action::N, Action::NW}, 1, 50};
+  expect_client_golden("ask-open", to_json(open));
+  Question what_if;
+  what_if.kind = QuestionKind::WhatIf;
+  what_if.id = 5;
+  what_if.step = 7;
+  what_if.method = "distance";
+  what_if.seeker["horizon"] = 8;
+  expect_client_golden("ask-what-if", to_json(what_if));
+  expect_client_golden("ask-breakpoints", to_json(Breakpoints{{{BreakWhen::EntropyBelow, 0.5},
+                                                               {BreakWhen::CdpChangedAction, 0},
+                                                               {BreakWhen::OverBudget, 20}}}));
+}
+
+TEST(WireGolden, DebuggerAnswers) {
+  const Asked a;
+  const RhpPlanner planner(*a.env->bank, *a.env->cdp, RhpConfig{});
+  const Plan plan = planner.search_merged(a.seeker, a.hider, a.belief);
+  Question q;
+  q.id = 3;
+  q.step = 7;
+  expect_golden("answer-decision", decision_message(q, a.seeker, a.hider, a.belief_values(), 0.25,
+                                                    plan_view(plan, *a.env->bank)));
+  q.kind = QuestionKind::Open;
+  q.open = {{plan.action}, 1, 4};
+  expect_golden("answer-subtree",
+                subtree_message(q, planner.subtree(a.seeker, a.hider, a.belief, q.open), 1.5));
+  q.kind = QuestionKind::WhatIf;
+  SeekerConfig b2;
+  apply_method("distance", b2);
+  const Plan other =
+      RhpPlanner(*a.env->bank, *a.env->cdp, b2.rhp).search_merged(a.seeker, a.hider, a.belief);
+  const WhatIfSide side{a.env->bank->strategy(plan.strategy).name(), plan.cost,
+                        plan.strategies[static_cast<std::size_t>(plan.strategy)].parts};
+  expect_golden("answer-what-if",
+                what_if_message(q, "distance", seeker_config_json(b2),
+                                plan_view(other, *a.env->bank), {{plan.action, side, side}}));
+  q.kind = QuestionKind::Case;
+  DecisionCase c;
+  c.map = "small-dense-room";
+  c.room = "KQWZB";
+  c.step = 7;
+  c.seeker = a.seeker;
+  c.hider = a.hider;
+  for (const auto& s : a.env->bank->strategies()) c.strategies.push_back(s.name());
+  c.belief = a.belief_values();
+  c.action = plan.action;
+  c.strategy = a.env->bank->strategy(plan.strategy).name();
+  c.cost = plan.cost;
+  expect_golden("answer-case", case_message(q, decision_case_json(c)));
+  expect_golden("answer-breakpoints",
+                breakpoints_message(Breakpoints{{{BreakWhen::SeesHiderOnCdp, 0}}}));
+  expect_golden("break-entropy",
+                break_message(14, BreakWhen::EntropyBelow,
+                              "the belief's entropy fell to 0.410 nats, below 0.5"));
 }
 
 // ---- the REST bodies ----
