@@ -8,6 +8,8 @@
 #   web_e2e_dashboard the operator's study dashboard (study-two-conditions.yaml): the rows, the
 #                     live room and its Watch link, a dropped connection's alert, the download,
 #                     aborting a game, the token's form, the lobby's link
+#   web_e2e_debugger  the planner debugger: the timeline, a node opened three levels down,
+#                     Baseline 2's what-if, a breakpoint, a decision exported as a case
 # The browser tests drive Debian's Chromium (playwright-core) against this build's cdp-server and
 # write their screenshots to build/screenshots/.
 find_program(NODE node REQUIRED)
@@ -15,7 +17,7 @@ set(WEB_DIR ${CMAKE_SOURCE_DIR}/client/web)
 
 add_test(NAME web_unit COMMAND ${WEB_DIR}/node_modules/.bin/vitest run --reporter=verbose
          WORKING_DIRECTORY ${WEB_DIR})
-foreach(suite play inspect study dashboard)
+foreach(suite play inspect study dashboard debugger)
   add_test(NAME web_e2e_${suite} COMMAND ${NODE} --test e2e/${suite}.test.mjs WORKING_DIRECTORY ${WEB_DIR})
   set_tests_properties(web_e2e_${suite} PROPERTIES
     TIMEOUT 300

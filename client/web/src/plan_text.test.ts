@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { nats, nodeLabel, nodeText, showsWatch } from "./plan_text";
+import { literalNodeText, nats, nodeLabel, nodeText, showsWatch } from "./plan_text";
+import { ended, live, subtreeNode } from "./inspect/debugger_fixture";
 import type { CostParts, Plan, TreeNode } from "./protocol";
 
 const pose = { row: 2, col: 3, heading: "N" as const };
@@ -52,5 +53,29 @@ describe("the node's text", () => {
     const text = nodeText(node(), ["a"], true);
     expect(text).toContain("watch steps 0  entropy 0.00 nats\n");
     expect(text).toContain("not watched · entropy after 0.00 nats");
+  });
+});
+
+describe("literalNodeText", () => {
+  const n = subtreeNode(["N", "NW"], 0, 0, [live(9.5, null, { caught: true }), ended], true);
+
+  it("tells per strategy the predicted hider, the catch, the best branch's parts, its cost and next action", () => {
+    expect(literalNodeText(n, ["behind-cabinet", "behind-desk"], false)).toBe(
+      [
+        "path N NW · depth 2 · on the chosen branch",
+        "seeker (3,9) N · nothing below",
+        "per strategy: predicted hider, best branch through here:",
+        "  behind-cabinet     hider (3,5) E · caught here · cost 9.500 · next -",
+        "      cdp distance 1  task 3  cone steps 0",
+        "      end depth 5  caught false  value 4.000",
+        "  behind-desk        ended: caught above this node",
+      ].join("\n"),
+    );
+  });
+
+  it("adds cdp-watch's parts, and the bounded tree's observation of the node", () => {
+    const text = literalNodeText(subtreeNode([], -1, 9, [live(2, "N")]), ["a"], true, node({ watched: true, entropy_after: 0.4 }));
+    expect(text).toMatch(/^the root · depth 0\nseeker \(5,9\) N · 9 actions below\nwatched: the seeker sees the hider, unseen · entropy after 0.40 nats\n/);
+    expect(text).toMatch(/ {6}watch steps 0 {2}entropy 0.00 nats$/);
   });
 });

@@ -2,7 +2,7 @@
 // observations and the belief's entropy) are shown only for a plan that has them, so that cdp and
 // distance plans read as they always have.
 
-import type { CostParts, Plan, Pose, TreeNode } from "./protocol";
+import type { CostParts, EndedStrategy, NodeStrategy, Plan, Pose, SubtreeNode, TreeNode } from "./protocol";
 
 export const WATCH_METHOD = "cdp-watch";
 
@@ -35,13 +35,13 @@ export function nodeLabel(n: TreeNode, watch: boolean): string {
   return watch ? `${label}  H ${(n.entropy_after ?? 0).toFixed(2)}` : label;
 }
 
-function partsLines(p: CostParts, watch: boolean): string[] {
+function partsLines(p: CostParts, watch: boolean, indent = "  "): string[] {
   const lines = [
-    `  cdp distance ${p.cdp_distance}  task ${p.task}  cone steps ${p.cone_steps}`,
-    `  end depth ${p.end_depth}  caught ${p.caught}  value ${p.value.toFixed(3)}`,
+    `${indent}cdp distance ${p.cdp_distance}  task ${p.task}  cone steps ${p.cone_steps}`,
+    `${indent}end depth ${p.end_depth}  caught ${p.caught}  value ${p.value.toFixed(3)}`,
   ];
   if (watch)
-    lines.push(`  watch steps ${p.watch_steps ?? 0}  entropy ${nats(p.entropy ?? 0)} nats${p.intercept ? "  intercept" : ""}`);
+    lines.push(`${indent}watch steps ${p.watch_steps ?? 0}  entropy ${nats(p.entropy ?? 0)} nats${p.intercept ? "  intercept" : ""}`);
   return lines;
 }
 
@@ -61,4 +61,26 @@ export function nodeText(n: TreeNode, names: string[], watch: boolean): string {
   lines.push("predicted hider:");
   n.hider.forEach((h, i) => lines.push(`  ${(names[i] ?? String(i)).padEnd(18)} ${poseText(h)}`));
   return lines.join("\n");
+}
+
+// A node of the literal tree (an `open` answer): per strategy, the hider's predicted pose, whether
+// the step into the node catches it, its best branch's parts through the node, that branch's cost
+// and its next action; a strategy whose branch ended above the node says so. A node the bounded
+// tree also has keeps its predicted observation (cdp-watch).
+export function literalNodeText(n: SubtreeNode, names: string[], watch: boolean, bounded?: TreeNode): string {
+  const below = n.children === 0 ? "nothing below" : `${n.children} actions below`;
+  const lines = [
+    `${n.path.length ? `path ${n.path.join(" ")}` : "the root"} · depth ${n.depth}${n.chosen ? " · on the chosen branch" : ""}`,
+    `seeker ${poseText(n.seeker)} · ${below}`,
+  ];
+  if (watch && bounded) lines.push(observationLine(bounded));
+  lines.push("per strategy: predicted hider, best branch through here:");
+  n.strategies.forEach((s, i) => lines.push(...strategyLines(s, names[i] ?? String(i), watch)));
+  return lines.join("\n");
+}
+
+function strategyLines(s: NodeStrategy | EndedStrategy, name: string, watch: boolean): string[] {
+  if ("ended" in s) return [`  ${name.padEnd(18)} ended: caught above this node`];
+  const head = `  ${name.padEnd(18)} hider ${poseText(s.hider)}${s.caught ? " · caught here" : ""} · cost ${s.cost.toFixed(3)} · next ${s.next ?? "-"}`;
+  return [head, ...partsLines(s.best, watch, "      ")];
 }

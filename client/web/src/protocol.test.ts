@@ -26,6 +26,15 @@ const KINDS: { prefix: string; type: string; message?: string }[] = [
   { prefix: "action", type: "ClientMessage", message: "action" },
   { prefix: "control-", type: "ClientMessage", message: "control" },
   { prefix: "ping", type: "ClientMessage", message: "ping" },
+  { prefix: "ask-open", type: "ClientMessage", message: "open" }, // the planner debugger's questions
+  { prefix: "ask-what-if", type: "ClientMessage", message: "what_if" },
+  { prefix: "ask-breakpoints", type: "ClientMessage", message: "breakpoints" },
+  { prefix: "answer-decision", type: "ServerMessage", message: "decision" }, // and the answers
+  { prefix: "answer-subtree", type: "ServerMessage", message: "subtree" },
+  { prefix: "answer-what-if", type: "ServerMessage", message: "what_if" },
+  { prefix: "answer-case", type: "ServerMessage", message: "case" },
+  { prefix: "answer-breakpoints", type: "ServerMessage", message: "breakpoints" },
+  { prefix: "break-", type: "ServerMessage", message: "break" },
   { prefix: "maps", type: "MapSummary[]" }, // GET /api/maps
   { prefix: "room-request", type: "RoomRequest" }, // POST /api/rooms
   { prefix: "room-info", type: "RoomInfo" }, // its answer

@@ -36,3 +36,18 @@ describe("chosenPath", () => {
     expect(chosenPath(tree).map((n) => n.depth)).toEqual([0, 1, 2]);
   });
 });
+
+describe("layoutTree of any flat tree", () => {
+  it("lays out nodes of its own kind, a node without a cost last", () => {
+    const flat = [
+      { parent: -1, cost: 1, chosen: true, name: "root" },
+      { parent: 0, cost: Infinity, chosen: false, name: "ended" },
+      { parent: 0, cost: 2, chosen: false, name: "dear" },
+      { parent: 0, cost: 1, chosen: true, name: "cheap" },
+    ];
+    const l = layoutTree(flat, 100, 20);
+    const order = [...l.nodes].filter((n) => n.index > 0).sort((a, b) => a.y - b.y).map((n) => n.node.name);
+    expect(order).toEqual(["cheap", "dear", "ended"]);
+    expect(l.links.filter((k) => k.chosen).map((k) => k.to.node.name)).toEqual(["cheap"]);
+  });
+});

@@ -62,6 +62,22 @@ describe("the inspector's room state", () => {
     expect(s.history.map((h) => h.step)).toEqual([0, 1, 2, 3]);
   });
 
+  it("keeps one timeline mark per step, the start among them, from the history and the inspects", () => {
+    const s = emptyRoom();
+    recordWelcome(s, welcome({ history: [
+      { step: 0, belief: [0.5, 0.5], planning_ms: 0, mode: "start", overrun: false },
+      { step: 1, belief: [0.4, 0.6], planning_ms: 3, mode: "plan", overrun: true },
+    ] }));
+    recordInspect(s, inspect(1, { planning_ms: 3 }));
+    recordInspect(s, inspect(2, { mode: "queue", planning_ms: 0.1 }));
+    expect(s.steps).toEqual([
+      { step: 0, mode: "start", ms: 0, overrun: false }, { step: 1, mode: "plan", ms: 3, overrun: true },
+      { step: 2, mode: "queue", ms: 0.1, overrun: false },
+    ]);
+    restartHistory(s);
+    expect(s.steps).toEqual([]);
+  });
+
   it("keeps the latest plan and its step while the seeker follows its queue", () => {
     const s = emptyRoom();
     const p = plan();

@@ -16,6 +16,15 @@ export interface Timing {
   overrun: boolean;
 }
 
+// One mark of the decision timeline per step played: how the seeker decided it (`plan` is a
+// decision the debugger can ask about; `queue`, `explore`, `random` and the `start` are not).
+export interface StepMark {
+  step: number;
+  mode: string;
+  ms: number;
+  overrun: boolean;
+}
+
 export interface PlanAt {
   step: number;
   plan: Plan;
@@ -31,6 +40,7 @@ export interface RoomState {
   lastPlan: PlanAt | null;
   history: BeliefSample[];
   timings: Timing[];
+  steps: StepMark[];
 }
 
 // What the panels draw from: the room once its welcome, and so its map, has arrived. Read-only:
@@ -43,10 +53,11 @@ export interface Room {
   readonly lastPlan: PlanAt | null;
   readonly history: readonly BeliefSample[];
   readonly timings: readonly Timing[];
+  readonly steps: readonly StepMark[];
 }
 
 export function emptyRoom(): RoomState {
-  return { welcome: null, grid: null, cdp: null, latest: null, lastPlan: null, history: [], timings: [] };
+  return { welcome: null, grid: null, cdp: null, latest: null, lastPlan: null, history: [], timings: [], steps: [] };
 }
 
 export function isReady(s: RoomState): s is RoomState & Room {
@@ -71,7 +82,7 @@ export function recordInspect(s: RoomState, m: Inspect): void {
   recordStep(s, m.step, m.belief.map((b) => b.p), m.mode, m.planning_ms, m.overrun);
 }
 
-// One belief sample and one timing per step. A room's steps only go forward, so a step at or
+// One belief sample, one timing and one timeline mark per step. A room's steps only go forward, so a step at or
 // before the last one recorded is one the page has already: a pause or a resume reports the
 // same step again, and the inspect that follows a welcome repeats its history's last step. The
 // "start" report has no decision behind it, so no timing.
@@ -80,6 +91,8 @@ function recordStep(s: RoomState, step: number, p: number[], mode: string, ms: n
   if (h.length === 0 || step > h[h.length - 1].step) h.push({ step, p });
   const t = s.timings;
   if (mode !== "start" && (t.length === 0 || step > t[t.length - 1].step)) t.push({ step, ms, overrun });
+  const m = s.steps;
+  if (m.length === 0 || step > m[m.length - 1].step) m.push({ step, mode, ms, overrun });
 }
 
 // Another room from the login form: its histories start empty. The rest is replaced as the new
@@ -87,4 +100,5 @@ function recordStep(s: RoomState, step: number, p: number[], mode: string, ms: n
 export function restartHistory(s: RoomState): void {
   s.history.length = 0;
   s.timings.length = 0;
+  s.steps.length = 0;
 }
