@@ -62,8 +62,9 @@ int plan_case(const std::filesystem::path& maps_dir, const PlanCaseOptions& o) {
   print_subtree(*env, planner.subtree(c.seeker, c.hider, belief,
                                       SubtreeQuery{parse_path(o.open), o.depth, o.max_nodes}));
   const std::string strategy = env->bank->strategy(plan.strategy).name();
-  const bool same = plan.action == c.action && strategy == c.strategy &&
-                    (plan.cost == c.cost || std::abs(plan.cost - c.cost) <= 1e-9 * std::abs(c.cost));
+  const bool same =
+      plan.action == c.action && strategy == c.strategy &&
+      (plan.cost == c.cost || std::abs(plan.cost - c.cost) <= 1e-9 * std::abs(c.cost));
   std::printf("\n%s: %s, strategy %s, cost %.6g", same ? "the case's plan" : "the plan differs",
               std::string(action_name(plan.action)).c_str(), strategy.c_str(), plan.cost);
   if (!same) {

@@ -12,7 +12,6 @@ std::string pose_text(const Pose& p) {
          std::string(heading_name(p.heading));
 }
 
-
 // The plan behind a planning decision, as the inspector's tree shows it: the chosen strategy,
 // then each first action kept (the chosen one first) along its best branch, with the cost parts
 // and, for cdp-watch, each step's predicted observation. Below it, the action Baseline 2's
@@ -71,7 +70,9 @@ void print_subtree(const Environment& env, const Subtree& tree) {
       std::printf("%s    %-18s hider %-13s cost %8.3f value %7.3f cdp %d task %d cone %d%s%s%s\n",
                   indent.c_str(), name.c_str(), pose_text(b.hider).c_str(), b.cost, b.best.value,
                   b.best.cdp_distance, b.best.task, b.best.cone_steps,
-                  b.caught ? " caught here" : b.best.caught ? " caught below" : "",
+                  b.caught        ? " caught here"
+                  : b.best.caught ? " caught below"
+                                  : "",
                   b.next ? " next " : "", b.next ? std::string(action_name(*b.next)).c_str() : "");
     }
   }

@@ -53,7 +53,8 @@ TEST(DecisionCase, AGamesDecisionsReadBackAndPlanAgainToThemselves) {
     const auto cases = cases_of_a_game(method);
     ASSERT_FALSE(cases.empty()) << method;
     for (const DecisionCase& c : cases) {
-      const DecisionCase back = decision_case_from_json(nlohmann::json::parse(decision_case_json(c).dump()));
+      const DecisionCase back =
+          decision_case_from_json(nlohmann::json::parse(decision_case_json(c).dump()));
       EXPECT_EQ(decision_case_json(back), decision_case_json(c));
       const Plan p = replan(*env(), back);
       EXPECT_EQ(p.action, c.action) << method << " step " << c.step;
@@ -74,8 +75,9 @@ TEST(DecisionCase, ABadCaseNamesItsField) {
   };
   nlohmann::json j = good;
   j["belief"].erase(0);
-  EXPECT_NE(message(j).find("belief: " + std::to_string(good["belief"].size() - 1) + " numbers for"),
-            std::string::npos);
+  EXPECT_NE(
+      message(j).find("belief: " + std::to_string(good["belief"].size() - 1) + " numbers for"),
+      std::string::npos);
   j = good;
   j["hider"]["heading"] = "up";
   EXPECT_EQ(message(j), "hider.heading: \"up\" is not a heading");
@@ -101,7 +103,8 @@ TEST(DecisionCase, ABadCaseNamesItsField) {
 }
 
 TEST(DecisionCase, TheRulesReadBackFromTheirJson) {
-  for (const Rules& r : {project_rules(), paper_rules()}) EXPECT_EQ(rules_from_json(rules_json(r)), r);
+  for (const Rules& r : {project_rules(), paper_rules()})
+    EXPECT_EQ(rules_from_json(rules_json(r)), r);
   Rules r;
   r.view_angle_degrees = 120;
   r.view_range_cells = 6;

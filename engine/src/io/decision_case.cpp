@@ -13,7 +13,8 @@ constexpr const char* kFormat = "cdp-decision-case";
 constexpr int kVersion = 1;
 
 nlohmann::json pose_json(const Pose& p) {
-  return {{"row", p.cell.row}, {"col", p.cell.col}, {"heading", std::string(heading_name(p.heading))}};
+  return {
+      {"row", p.cell.row}, {"col", p.cell.col}, {"heading", std::string(heading_name(p.heading))}};
 }
 
 [[noreturn]] void wrong(const std::string& field, const std::string& what) {
@@ -87,7 +88,8 @@ nlohmann::json decision_case_json(const DecisionCase& c) {
 
 DecisionCase decision_case_from_json(const nlohmann::json& j) {
   if (!j.is_object()) wrong("the case", "must be a JSON object");
-  if (string_field(j, "format") != kFormat) wrong("format", std::string("must be \"") + kFormat + "\"");
+  if (string_field(j, "format") != kFormat)
+    wrong("format", std::string("must be \"") + kFormat + "\"");
   if (int_field(j, "version", "") != kVersion) wrong("version", "must be 1");
   DecisionCase c;
   c.map = string_field(j, "map");

@@ -24,7 +24,7 @@ struct DecisionCase {
   std::string room;            // where it was taken, for the reader ("" when made by hand)
   int step = 0;                // the step whose state it planned from
   Pose seeker;
-  Pose hider;                        // as the seeker observed it
+  Pose hider;                           // as the seeker observed it
   std::vector<std::string> strategies;  // the bank's names, in the belief's order
   std::vector<double> belief;           // after the step's update: what the plan used
   // The seeker's memory besides the belief: the hider's pose it saw the step before (what the
