@@ -23,7 +23,6 @@ std::vector<DecisionCase> cases_of_a_game(const std::string& method) {
   std::vector<DecisionCase> out;
   SeekerConfig config;
   apply_method(method, config);
-  std::optional<Pose> seen;
   run_episode(*env(), method, 1, 3, config, kPaperStepLimit,
               [&](const Match& m, const SimulatedHider&, const SeekerController& s) {
                 if (s.last_mode() != "plan" || !s.last_plan()) return;

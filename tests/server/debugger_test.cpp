@@ -131,7 +131,6 @@ TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
       planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
   ASSERT_FALSE(planned.empty());
   int id = 0;
-  int differed = 0;
   for (int step : planned) {
     const json room = ask(inspector, {{"type", "decision"}, {"id", ++id}, {"step", step}});
     const json same = ask(inspector, {{"type", "what_if"}, {"id", ++id}, {"step", step}});
@@ -146,7 +145,6 @@ TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
     EXPECT_EQ(b2.at("method"), "distance");
     EXPECT_EQ(b2.at("config").at("rhp").at("influence"), false);
     const bool differs = b2.at("plan").at("action") != room.at("plan").at("action");
-    differed += differs;
     EXPECT_EQ(b2.at("compare").size(), differs ? 2u : 1u);
     // Under Baseline 2's own settings its action is at least as good as the room's.
     if (differs) {
