@@ -41,6 +41,11 @@ if(CDP_BUILD_BENCHMARKS)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(cdp-server-load PRIVATE -Wno-maybe-uninitialized)
   endif()
+  # What a planner debugger's question costs: the subtree's time and bytes (Google Benchmark).
+  find_package(benchmark REQUIRED)
+  add_executable(cdp-debugger-bench bench/debugger_bench.cpp)
+  target_link_libraries(cdp-debugger-bench PRIVATE cdp_session benchmark::benchmark cdp_warnings)
+  target_compile_definitions(cdp-debugger-bench PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
   # A pilot of a study with simulated participants (the paper's simulated human in each game).
   add_executable(cdp-study-dry-run bench/study_dry_run.cpp)
   target_link_libraries(cdp-study-dry-run PRIVATE cdp_session Boost::headers nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads

@@ -571,7 +571,7 @@ case_plan_cases() {
 # A case whose plan is no longer what the planner makes: exit 3, both plans named.
 case_plan_case_differs() {
   local f
-  f=$(ls "$cases_dir"/*.json | head -1)
+  f=$cases_dir/large-sparse-room-first-sight.json  # its plan: SW; its seeker faces W
   sed 's/"action": "SW"/"action": "NE"/' "$f" >"$tmp/changed.json"
   run plan --case "$tmp/changed.json"
   expect_rc 3
@@ -581,7 +581,7 @@ case_plan_case_differs() {
 
 case_plan_case_errors() {
   local f
-  f=$(ls "$cases_dir"/*.json | head -1)
+  f=$cases_dir/large-sparse-room-first-sight.json  # its plan: SW; its seeker faces W
   sed '0,/"heading": "W"/s//"heading": "up"/' "$f" >"$tmp/bad.json"
   run plan --case "$tmp/bad.json"
   expect_rc 1
