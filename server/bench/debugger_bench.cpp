@@ -82,7 +82,9 @@ void register_open(const std::string& map, int horizon, const std::string& node,
       nodes += static_cast<double>(t.nodes.size());
       expanded += static_cast<double>(t.expanded);
     }
-    const auto per = [&](double v) { return benchmark::Counter(v / static_cast<double>(state.iterations())); };
+    const auto per = [&](double v) {
+      return benchmark::Counter(v / static_cast<double>(state.iterations()));
+    };
     state.counters["bytes"] = per(bytes);
     state.counters["nodes"] = per(nodes);
     state.counters["states"] = per(expanded);

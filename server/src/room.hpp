@@ -42,6 +42,7 @@
 #include <boost/asio/thread_pool.hpp>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -168,6 +169,7 @@ class Room : public std::enable_shared_from_this<Room> {
   // On the strand: a question answered on the pool (or no_decision); the breakpoints set.
   void ask(const std::shared_ptr<WebsocketSession>& session, const Question& q);
   void apply_breakpoints(const Breakpoints& b);
+  void answer_next();
   // Baseline 2's first action on a decision's state (for cdp_changed_action); on the worker.
   Action baseline_action(const SeekerObservation& obs, const std::vector<double>& belief) const;
   nlohmann::json answer(const Question& q, const DecisionInputs& d) const;
@@ -258,6 +260,14 @@ class Room : public std::enable_shared_from_this<Room> {
   LastStep last_;
 
   std::vector<DecisionInputs> decisions_;  // every step's, in order
+  struct PendingQuestion {
+    std::shared_ptr<WebsocketSession> session;
+    Question question;
+    DecisionInputs decision;
+  };
+  static constexpr std::size_t kMaxQueuedQuestions = 32;
+  std::deque<PendingQuestion> questions_;  // asked, not yet on the pool
+  bool answering_ = false;                 // one of the room's questions is on the pool
   Breakpoints breakpoints_;
   bool entropy_was_below_ = false;  // entropy_below holds on the step it first does
   std::vector<int> catches_due_;    // steps by which a plan predicted a catch

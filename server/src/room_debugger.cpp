@@ -75,8 +75,33 @@ void Room::ask(const std::shared_ptr<WebsocketSession>& session, const Question&
     session->send(shared_text(e));
     return;
   }
-  net::post(planners_, [self = shared_from_this(), session, q, d = *it] {
-    session->send(shared_text(self->answer(q, d)));
+  if (questions_.size() >= kMaxQueuedQuestions) {
+    json e = error_message(ErrorCode::RateLimited, "the room is still answering " +
+                                                       std::to_string(questions_.size()) +
+                                                       " questions: this one was dropped");
+    e["id"] = q.id;
+    session->send(shared_text(e));
+    return;
+  }
+  questions_.push_back({session, q, *it});
+  answer_next();
+}
+
+// One question of the room at a time on the planners' pool, which the games' seekers share: a
+// deep what-if or subtree at a large horizon takes tens of milliseconds, and a flood of them must
+// not hold every worker while other rooms wait for their decisions. Answers go out in the order
+// asked.
+void Room::answer_next() {
+  if (answering_ || questions_.empty()) return;
+  answering_ = true;
+  PendingQuestion next = std::move(questions_.front());
+  questions_.pop_front();
+  net::post(planners_, [self = shared_from_this(), next = std::move(next)] {
+    next.session->send(shared_text(self->answer(next.question, next.decision)));
+    net::post(self->strand_, [self] {
+      self->answering_ = false;
+      self->answer_next();
+    });
   });
 }
 

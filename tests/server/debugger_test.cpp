@@ -168,6 +168,30 @@ TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
   EXPECT_TRUE(parts8.at("caught") == true || parts8.at("end_depth") == 8) << parts8.dump();
 }
 
+// Questions sent at once are answered one at a time, in the order asked (the room keeps the
+// planners' pool for the games), and each gets its answer.
+TEST(Debugger, QuestionsAtOnceAreAnsweredInTheOrderAsked) {
+  TestServer server;
+  const FinishedGame g = finished_game(server, "cdp");
+  WsClient inspector(server.port());
+  const std::vector<int> planned =
+      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  ASSERT_FALSE(planned.empty());
+  const std::vector<std::string> kinds = {"open", "what_if", "decision", "case"};
+  for (int id = 1; id <= 12; ++id) {
+    json q = {{"type", kinds[static_cast<std::size_t>(id) % kinds.size()]},
+              {"id", id},
+              {"step", planned[static_cast<std::size_t>(id) % planned.size()]}};
+    if (q["type"] == "open") q["depth"] = 2;
+    inspector.send(q);
+  }
+  for (int id = 1; id <= 12; ++id) {
+    json m = inspector.read(30s);
+    while (!m.contains("id")) m = inspector.read(30s);
+    EXPECT_EQ(m.at("id"), id) << m.dump().substr(0, 200);
+  }
+}
+
 TEST(Debugger, QuestionsItCannotAnswerAreRefusedByName) {
   TestServer server;
   const FinishedGame g = finished_game(server, "cdp");
