@@ -26,9 +26,9 @@ const stepNumber = async (page) => Number((await stepText(page)).match(/step (\d
 test("the inspector follows a game: belief bars change, the tree has nodes, pause and step work", async () => {
   const room = await createRoom(server.url, {
     // A game in which the seeker sees the hider at step 17 and catches it at step 22 with this
-    // seed; 400 ms a step leaves 2 s between the belief's first move and the end, so that the
+    // seed; 800 ms a step leaves 4 s between the belief's first move and the end, so that the
     // inspector is checked while the game is still on.
-    map: "large-sparse-room", method: "cdp", hider: "simulated", strategy: "1", step_period_ms: 400, seed: 2,
+    map: "large-sparse-room", method: "cdp", hider: "simulated", strategy: "1", step_period_ms: 800, seed: 2,
     step_limit: 100,
   });
   const page = await browser.newPage({ viewport: { width: 1400, height: 1200 } });
