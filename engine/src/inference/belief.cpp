@@ -109,8 +109,7 @@ int Belief::most_likely() const {
   return static_cast<int>(i);
 }
 
-double Belief::entropy() const {
-  const Eigen::VectorXd p = probabilities();
+double entropy(const Eigen::VectorXd& p) {
   double h = 0;
   for (double x : p) {
     if (x > 0) h -= x * std::log(x);

@@ -158,9 +158,8 @@ Plan replan(const Environment& env, const DecisionCase& c) {
   }
   Eigen::VectorXd belief(bank.size());
   for (int i = 0; i < bank.size(); ++i) belief(i) = c.belief[static_cast<std::size_t>(i)];
-  const RhpPlanner planner(bank, *env.cdp, c.config.rhp);
-  return c.config.search == SearchKind::Tree ? planner.search_tree(c.seeker, c.hider, belief)
-                                             : planner.search_merged(c.seeker, c.hider, belief);
+  return search(RhpPlanner(bank, *env.cdp, c.config.rhp), c.config.search, c.seeker, c.hider,
+                belief);
 }
 
 }  // namespace cdp

@@ -48,6 +48,12 @@ ExploreTies parse_explore_ties(std::string_view name) {
                               "' (choices: nearest, random, order)");
 }
 
+Plan search(const RhpPlanner& planner, SearchKind kind, const Pose& seeker, const Pose& hider,
+            const Eigen::VectorXd& belief) {
+  return kind == SearchKind::Tree ? planner.search_tree(seeker, hider, belief)
+                                  : planner.search_merged(seeker, hider, belief);
+}
+
 Action PlanningSeeker::act(const SeekerObservation& obs, Rng& rng) {
   belief_.step(bank_, obs.hider, previous_);
   previous_ = obs.hider;
@@ -56,8 +62,7 @@ Action PlanningSeeker::act(const SeekerObservation& obs, Rng& rng) {
     last_seen_step_ = obs.step;
     std::fill(tried_.begin(), tried_.end(), false);
     const Eigen::VectorXd bel = belief_.probabilities();
-    plan_ = config_.search == SearchKind::Merged ? planner_.search_merged(obs.self, *obs.hider, bel)
-                                                 : planner_.search_tree(obs.self, *obs.hider, bel);
+    plan_ = search(planner_, config_.search, obs.self, *obs.hider, bel);
     planned_ = true;
     queue_ = plan_.queue;
     mode_ = "plan";

@@ -3,17 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cdp/inference/belief.hpp"
+
 namespace cdp::detail {
 
 namespace {
-
-double entropy(const Eigen::VectorXd& p) {
-  double h = 0;
-  for (double x : p) {
-    if (x > 0) h -= x * std::log(x);
-  }
-  return h;
-}
 
 int milli(double nats) { return static_cast<int>(std::lround(1000 * nats)); }
 

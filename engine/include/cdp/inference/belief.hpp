@@ -28,6 +28,10 @@ std::string_view likelihood_name(Likelihood l);
 // Throws std::invalid_argument naming the value and the choices.
 Likelihood parse_likelihood(std::string_view name);
 
+// Shannon entropy in nats of a probability vector (0 log 0 = 0): how settled a belief is. The
+// belief, the watch term's information gain and the debugger's breakpoint all count it so.
+double entropy(const Eigen::VectorXd& p);
+
 struct BeliefConfig {
   Likelihood likelihood = Likelihood::StateVisitation;
   double floor = 1e-4;     // the least probability a strategy keeps after an update
@@ -56,7 +60,7 @@ class Belief {
   int size() const { return static_cast<int>(log_.size()); }
   const BeliefConfig& config() const { return config_; }
   // Shannon entropy in nats, for judging how settled the belief is.
-  double entropy() const;
+  double entropy() const { return cdp::entropy(probabilities()); }
 
  private:
   void normalise_with_floor();

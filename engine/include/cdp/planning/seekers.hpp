@@ -42,6 +42,10 @@ enum class SearchKind { Merged, Tree };
 std::string_view search_kind_name(SearchKind k);  // "merged", "tree"
 // Throws std::invalid_argument naming the value and the choices.
 SearchKind parse_search_kind(std::string_view name);
+// The plan the search `kind` makes: the one place that picks between the two, for the seeker, a
+// decision case planned again and the debugger.
+Plan search(const RhpPlanner& planner, SearchKind kind, const Pose& seeker, const Pose& hider,
+            const Eigen::VectorXd& belief);
 
 // How the default exploration chooses among equally likely hiding spots.
 enum class ExploreTies {
