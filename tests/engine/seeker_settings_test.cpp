@@ -43,10 +43,11 @@ TEST(SeekerSettings, NamesAreUniqueAndEveryKnobHasAFlag) {
       EXPECT_EQ(seeker_setting_by_room_name(s.room_name), &s);
     }
   }
-  // The names a room request has always taken.
-  EXPECT_EQ(rooms, (std::set<std::string_view>{"horizon", "lambda_cdp", "lambda_task", "cdp_radius",
-                                               "approach", "cone_penalty", "likelihood",
-                                               "switching", "belief_floor"}));
+  // The names a room request takes: the paper's method's, and cdp-watch's two weights.
+  EXPECT_EQ(rooms,
+            (std::set<std::string_view>{"horizon", "lambda_cdp", "lambda_task", "cdp_radius",
+                                        "approach", "cone_penalty", "likelihood", "switching",
+                                        "belief_floor", "lambda_watch", "intercept_belief"}));
   EXPECT_EQ(seeker_setting_by_flag("--theta"), nullptr);  // the CDP map's, not the seeker's
   EXPECT_EQ(seeker_setting_by_room_name("approach_distance"), nullptr);
 }

@@ -268,10 +268,10 @@ TEST(Protocol, RoomSeekerSettingsApplyOverAConfigAndReadBack) {
   const auto r = parse_room_request(
       R"({"map":"m","seeker":{"horizon":3,"lambda_cdp":0.5,"lambda_task":2,"cdp_radius":7,)"
       R"("approach":2,"cone_penalty":9,"likelihood":"action","switching":0.1,)"
-      R"("belief_floor":0.01}})");
+      R"("belief_floor":0.01,"lambda_watch":3,"intercept_belief":0.8}})");
   ASSERT_TRUE(r.ok()) << r.error().message;
   const SeekerSettings& all = r.value().seeker;
-  EXPECT_EQ(all.given.size(), 9u);
+  EXPECT_EQ(all.given.size(), 11u);
   SeekerConfig config;
   apply_seeker_settings(all, config);
   EXPECT_EQ(config.rhp.horizon, 3);
@@ -279,6 +279,8 @@ TEST(Protocol, RoomSeekerSettingsApplyOverAConfigAndReadBack) {
   EXPECT_EQ(config.rhp.approach_distance, 2);
   EXPECT_DOUBLE_EQ(config.rhp.lambda_task, 2.0);
   EXPECT_EQ(config.belief.likelihood, Likelihood::Action);
+  EXPECT_DOUBLE_EQ(config.rhp.lambda_watch, 3.0);
+  EXPECT_DOUBLE_EQ(config.rhp.intercept_belief, 0.8);
   EXPECT_EQ(seeker_settings_of(config), all);
   EXPECT_EQ(to_json(all).at("lambda_task"), json(2.0));
   // A setting not given keeps the config's.
@@ -287,7 +289,7 @@ TEST(Protocol, RoomSeekerSettingsApplyOverAConfigAndReadBack) {
   apply_seeker_settings(some.value().seeker, config);
   EXPECT_EQ(config.belief.likelihood, Likelihood::StateVisitation);
   EXPECT_EQ(config.rhp.horizon, 3);
-  EXPECT_EQ(to_json(seeker_settings_of(SeekerConfig{})).size(), 9u);  // every setting, always
+  EXPECT_EQ(to_json(seeker_settings_of(SeekerConfig{})).size(), 11u);  // every setting, always
   const auto bad = parse_room_request(R"({"map":"m","seeker":{"horizon":13}})");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().message, "field \"horizon\" must be an integer between 1 and 12, not 13");

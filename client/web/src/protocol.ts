@@ -256,6 +256,8 @@ export interface SeekerSettings {
   likelihood?: "state" | "action";
   switching?: number;
   belief_floor?: number;
+  lambda_watch?: number; // cdp-watch's lambda3
+  intercept_belief?: number; // cdp-watch's
 }
 
 export interface RoomInfo extends Required<Omit<RoomRequest, "participant" | "seed">> {

@@ -101,19 +101,20 @@ std::vector<SeekerSetting> rhp_settings() {
       // The cdp-watch settings came after the first session logs: a seeker from before them had
       // none, which RhpConfig's defaults (watch off) replay.
       logged_later(plain<kRhp, &RhpConfig::watch>("rhp.watch", K::Flag, 0, 1), paper.watch),
-      logged_later(
-          with_flag(
-              plain<kRhp, &RhpConfig::lambda_watch>("rhp.lambda_watch", K::Number, 0, kMaxWeight),
-              "--lambda-watch",
-              "cdp-watch's lambda3, the weight per nat of the belief's entropy left after each "
-              "predicted step"),
-          paper.lambda_watch),
-      logged_later(with_flag(plain<kRhp, &RhpConfig::intercept_belief>("rhp.intercept_belief",
-                                                                       K::Number, 0, 1),
-                             "--intercept-belief",
-                             "cdp-watch plans against a strategy at least this likely by "
-                             "intercepting its way to its spot"),
-                   paper.intercept_belief),
+      in_rooms(logged_later(with_flag(plain<kRhp, &RhpConfig::lambda_watch>(
+                                          "rhp.lambda_watch", K::Number, 0, kMaxWeight),
+                                      "--lambda-watch",
+                                      "cdp-watch's lambda3, the weight per nat of the belief's "
+                                      "entropy left after each predicted step"),
+                            paper.lambda_watch),
+               "lambda_watch"),
+      in_rooms(logged_later(with_flag(plain<kRhp, &RhpConfig::intercept_belief>(
+                                          "rhp.intercept_belief", K::Number, 0, 1),
+                                      "--intercept-belief",
+                                      "cdp-watch plans against a strategy at least this likely "
+                                      "by intercepting its way to its spot"),
+                            paper.intercept_belief),
+               "intercept_belief"),
   };
 }
 

@@ -6,7 +6,9 @@ import {
 import type { WhatIfFields } from "./what_if_panel";
 import * as F from "./debugger_fixture";
 
-const empty: WhatIfFields = { method: "", horizon: "", lambda_cdp: "", lambda_task: "", cone_penalty: "" };
+const empty: WhatIfFields = {
+  method: "", horizon: "", lambda_cdp: "", lambda_task: "", cone_penalty: "", lambda_watch: "", intercept_belief: "",
+};
 
 describe("the what-if form", () => {
   it("keeps the room's settings where a field is empty", () => {
@@ -15,9 +17,17 @@ describe("the what-if form", () => {
   });
 
   it("reads the settings it is given", () => {
-    expect(readWhatIfFields({ method: "cdp-watch", horizon: " 8 ", lambda_cdp: "2.5", lambda_task: "0", cone_penalty: "10" })).toEqual({
-      method: "cdp-watch", seeker: { horizon: 8, lambda_cdp: 2.5, lambda_task: 0, cone_penalty: 10 },
+    const f = { method: "cdp-watch", horizon: " 8 ", lambda_cdp: "2.5", lambda_task: "0", cone_penalty: "10" };
+    expect(readWhatIfFields({ ...f, lambda_watch: "16", intercept_belief: " 0.9 " })).toEqual({
+      method: "cdp-watch",
+      seeker: { horizon: 8, lambda_cdp: 2.5, lambda_task: 0, cone_penalty: 10, lambda_watch: 16, intercept_belief: 0.9 },
     });
+  });
+
+  it("keeps the room's cdp-watch settings where their fields are empty", () => {
+    expect(readWhatIfFields({ ...empty, lambda_watch: "4" })).toEqual({ seeker: { lambda_watch: 4 } });
+    expect(readWhatIfFields({ ...empty, intercept_belief: "1" })).toEqual({ seeker: { intercept_belief: 1 } });
+    expect(readWhatIfFields({ ...empty, intercept_belief: "  " })).toEqual({ seeker: {} });
   });
 
   it("refuses what the server would", () => {
@@ -26,6 +36,8 @@ describe("the what-if form", () => {
     expect(readWhatIfFields({ ...empty, horizon: "13" })).toMatch(/^the horizon/);
     expect(readWhatIfFields({ ...empty, lambda_cdp: "-1" })).toBe('lambda_cdp must be a number from 0 to 1000000, not "-1"');
     expect(readWhatIfFields({ ...empty, cone_penalty: "lots" })).toMatch(/^cone_penalty must be a number/);
+    expect(readWhatIfFields({ ...empty, intercept_belief: "1.5" })).toBe('intercept_belief must be a number from 0 to 1, not "1.5"');
+    expect(readWhatIfFields({ ...empty, lambda_watch: "2e6" })).toBe('lambda_watch must be a number from 0 to 1000000, not "2e6"');
     expect(readWhatIfFields({ ...empty, method: "random" })).toBe('"random" is not a planning method');
   });
 

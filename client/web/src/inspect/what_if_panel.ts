@@ -16,6 +16,8 @@ export interface WhatIfFields {
   lambda_cdp: string;
   lambda_task: string;
   cone_penalty: string;
+  lambda_watch: string;
+  intercept_belief: string;
 }
 
 export interface WhatIfAsk {
@@ -28,8 +30,10 @@ export const BASELINE_2: WhatIfAsk = { method: "distance", seeker: {} };
 
 // The settings' ranges as a room request takes them (docs/protocol.md, "Making a room"): what the
 // server would refuse is said here, before asking.
-const NUMBER_FIELDS: { key: "lambda_cdp" | "lambda_task" | "cone_penalty"; max: number }[] = [
+type NumberKey = "lambda_cdp" | "lambda_task" | "cone_penalty" | "lambda_watch" | "intercept_belief";
+const NUMBER_FIELDS: { key: NumberKey; max: number }[] = [
   { key: "lambda_cdp", max: 1e6 }, { key: "lambda_task", max: 1e6 }, { key: "cone_penalty", max: 1e6 },
+  { key: "lambda_watch", max: 1e6 }, { key: "intercept_belief", max: 1 },
 ];
 
 function readHorizon(text: string): number | string {
@@ -262,6 +266,7 @@ function fields(): WhatIfFields {
   return {
     method: value("wi-method"), horizon: value("wi-horizon"), lambda_cdp: value("wi-lambda-cdp"),
     lambda_task: value("wi-lambda-task"), cone_penalty: value("wi-cone-penalty"),
+    lambda_watch: value("wi-lambda-watch"), intercept_belief: value("wi-intercept-belief"),
   };
 }
 
