@@ -6,6 +6,7 @@ find_package(SQLite3 REQUIRED)
 
 add_library(cdp_session
   src/protocol.cpp
+  src/decision_questions.cpp
   src/session_log.cpp
   src/export_command.cpp
   src/role_views.cpp

@@ -54,6 +54,7 @@
 #include "cdp/inference/environment.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/play/match_runner.hpp"
+#include "cdp/session/decision_questions.hpp"
 #include "log_writer.hpp"
 #include "room_members.hpp"
 #include "session_names.hpp"
@@ -140,17 +141,6 @@ class Room : public std::enable_shared_from_this<Room> {
     bool predicted_catch = false;  // the plan's chosen branch ends in a catch ...
     int catch_depth = 0;           // ... this many steps ahead
   };
-  // A decision's inputs, kept for every step so that the debugger can plan it again: a decision
-  // is deterministic given them and the room's settings. Keyed by the step its inspect carried.
-  struct DecisionInputs {
-    int step = 0;
-    std::string mode;
-    Pose seeker;
-    std::optional<Pose> hider;
-    std::vector<double> belief;
-    double planning_ms = 0;
-    std::optional<Pose> previous_hider;  // the hider as seen the step before, if it was
-  };
   struct Input {  // the person's latest action for the current step
     Action action = Action::Stay;
     std::string received_at;
@@ -172,10 +162,8 @@ class Room : public std::enable_shared_from_this<Room> {
   void answer_next();
   // Baseline 2's first action on a decision's state (for cdp_changed_action); on the worker.
   Action baseline_action(const SeekerObservation& obs, const std::vector<double>& belief) const;
-  nlohmann::json answer(const Question& q, const DecisionInputs& d) const;
-  Plan replan(const SeekerConfig& config, const DecisionInputs& d) const;
-  nlohmann::json what_if(const Question& q, const DecisionInputs& d) const;
-  nlohmann::json decision_case(const Question& q, const DecisionInputs& d) const;
+  // Whose decisions the debugger answers about: the room's environment and seeker.
+  session::DecisionMaker decision_maker() const;
   // After a step: the breakpoint that holds, if any, with the message that says why.
   std::optional<std::pair<BreakWhen, std::string>> breakpoint_hit();
   void check_breakpoints();
@@ -259,11 +247,12 @@ class Room : public std::enable_shared_from_this<Room> {
   StepSchedule schedule_;  // when the steps are due (timed rooms)
   LastStep last_;
 
-  std::vector<DecisionInputs> decisions_;  // every step's, in order
+  // Every step's decision inputs, so that the debugger can plan any of them again.
+  session::DecisionTimeline decisions_;
   struct PendingQuestion {
     std::shared_ptr<WebsocketSession> session;
     Question question;
-    DecisionInputs decision;
+    session::DecisionInputs decision;
   };
   static constexpr std::size_t kMaxQueuedQuestions = 32;
   std::deque<PendingQuestion> questions_;  // asked, not yet on the pool

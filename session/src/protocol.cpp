@@ -1,5 +1,6 @@
 #include "cdp/session/protocol.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -377,6 +378,11 @@ Parsed<ClientMessage> parse_control(const json& obj) {
   return bad_field("field \"command\" must be pause, resume or step, not \"" + name + "\"");
 }
 
+// The methods a what-if can plan with, and that a what-if's answer names.
+bool planning_method(std::string_view m) {
+  return m == "cdp" || m == "distance" || m == "cdp-watch";
+}
+
 // A debugger question: its id and step, and what its kind takes (docs/protocol.md).
 Parsed<ClientMessage> parse_question(const json& obj, QuestionKind kind) {
   std::vector<std::string_view> fields{"type", "id", "step"};
@@ -407,7 +413,7 @@ Parsed<ClientMessage> parse_question(const json& obj, QuestionKind kind) {
     std::string method;
     if (auto e = read_string(obj, "method", method, false, 32)) return *e;
     if (obj.contains("method")) {
-      if (method != "cdp" && method != "distance" && method != "cdp-watch")
+      if (!planning_method(method))
         return bad_field(
             "field \"method\" must be a planning method (cdp, distance, cdp-watch), "
             "not \"" +
@@ -423,6 +429,17 @@ Parsed<ClientMessage> parse_question(const json& obj, QuestionKind kind) {
   return ClientMessage{std::move(q)};
 }
 
+constexpr const char* kBreakWhenNames =
+    "cdp_changed_action, entropy_below, sees_hider_on_cdp, over_budget or catch_missed";
+
+std::optional<BreakWhen> parse_break_when(std::string_view name) {
+  for (BreakWhen w : {BreakWhen::CdpChangedAction, BreakWhen::EntropyBelow,
+                      BreakWhen::SeesHiderOnCdp, BreakWhen::OverBudget, BreakWhen::CatchMissed}) {
+    if (break_when_name(w) == name) return w;
+  }
+  return std::nullopt;
+}
+
 Parsed<ClientMessage> parse_breakpoints(const json& obj) {
   if (auto e = check_known_fields(obj, {"type", "set"}, "breakpoints")) return *e;
   const auto it = obj.find("set");
@@ -434,17 +451,10 @@ Parsed<ClientMessage> parse_breakpoints(const json& obj) {
     const std::string at = "set[" + std::to_string(k) + "]";
     if (!entry.is_object()) return bad_field("field \"" + at + "\" must be an object");
     const auto when = entry.find("when");
-    std::optional<BreakWhen> kind;
-    for (BreakWhen w : {BreakWhen::CdpChangedAction, BreakWhen::EntropyBelow,
-                        BreakWhen::SeesHiderOnCdp, BreakWhen::OverBudget, BreakWhen::CatchMissed}) {
-      if (when != entry.end() && when->is_string() &&
-          when->get<std::string>() == break_when_name(w))
-        kind = w;
-    }
-    if (!kind)
-      return bad_field("field \"" + at +
-                       ".when\" must be cdp_changed_action, entropy_below, "
-                       "sees_hider_on_cdp, over_budget or catch_missed");
+    const std::optional<BreakWhen> kind = when != entry.end() && when->is_string()
+                                              ? parse_break_when(when->get<std::string>())
+                                              : std::nullopt;
+    if (!kind) return bad_field("field \"" + at + ".when\" must be " + kBreakWhenNames);
     Breakpoint bp{*kind, 0};
     const char* number = *kind == BreakWhen::EntropyBelow ? "nats"
                          : *kind == BreakWhen::OverBudget ? "ms"
@@ -1157,6 +1167,17 @@ std::string index_path(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
+std::vector<double> numbers_field(const json& obj, const std::string& path, std::string_view key) {
+  const json& a = array_field(obj, path, key);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!a[i].is_number())
+      throw FieldError{"field \"" + index_path(at_path(path, key), i) + "\" must be a number"};
+    out.push_back(a[i].get<double>());
+  }
+  return out;
+}
+
 Action action_value(const json& v, const std::string& name) {
   const std::string s = string_value(v, name);
   const auto a = parse_action(s);
@@ -1215,9 +1236,10 @@ Pose pose_field(const json& obj, const std::string& path, std::string_view key) 
   return pose_value(field(obj, path, key), at_path(path, key));
 }
 
-CostParts parts_field(const json& obj, const std::string& path) {
-  const json& p = field(obj, path, "parts");
-  const std::string name = at_path(path, "parts");
+// A plan's "parts", or a subtree branch's "best": the cost parts of a branch.
+CostParts parts_field(const json& obj, const std::string& path, std::string_view key = "parts") {
+  const json& p = field(obj, path, key);
+  const std::string name = at_path(path, key);
   CostParts c;
   c.cdp_distance = int_field(p, name, "cdp_distance", std::numeric_limits<int>::min());
   c.task = int_field(p, name, "task", std::numeric_limits<int>::min());
@@ -1402,12 +1424,7 @@ WelcomeMessage read_welcome(const json& obj) {
       const std::string at = index_path("history", i);
       HistoryEntry e;
       e.step = int_field(h[i], at, "step");
-      const json& b = array_field(h[i], at, "belief");
-      for (std::size_t k = 0; k < b.size(); ++k) {
-        if (!b[k].is_number())
-          throw FieldError{"field \"" + index_path(at + ".belief", k) + "\" must be a number"};
-        e.belief.push_back(b[k].get<double>());
-      }
+      e.belief = numbers_field(h[i], at, "belief");
       e.planning_ms = number_field(h[i], at, "planning_ms");
       e.mode = string_field(h[i], at, "mode");
       e.overrun = bool_field(h[i], at, "overrun");
@@ -1502,7 +1519,185 @@ ErrorNotice read_error(const json& obj) {
   if (!c)
     throw FieldError{"field \"code\" is not an error code of protocol 1: \"" + code.substr(0, 32) +
                      "\""};
-  return ErrorNotice{ProtocolError{*c, string_field(obj, "", "message")}};
+  ErrorNotice n{ProtocolError{*c, string_field(obj, "", "message")}, std::nullopt};
+  if (has(obj, "id")) n.id = int_field(obj, "", "id");
+  return n;
+}
+
+// ---- the planner debugger's answers ----
+
+DecisionReply read_decision(const json& obj) {
+  DecisionReply r;
+  r.id = int_field(obj, "", "id");
+  r.step = int_field(obj, "", "step");
+  r.seeker = pose_field(obj, "", "seeker");
+  r.hider = pose_field(obj, "", "hider");
+  r.belief = numbers_field(obj, "", "belief");
+  r.planning_ms = number_field(obj, "", "planning_ms");
+  r.plan = read_plan(field(obj, "", "plan"));
+  if (r.belief.size() != r.plan.strategies.size())
+    throw FieldError{"field \"belief\" must hold one number per strategy of the plan (" +
+                     std::to_string(r.plan.strategies.size()) + ")"};
+  return r;
+}
+
+// One strategy at a subtree node: {"ended": true}, or its hider, catch, best branch and next
+// action.
+SubtreeBranch read_subtree_branch(const json& b, const std::string& name) {
+  if (!b.is_object()) throw FieldError{"field \"" + name + "\" must be an object"};
+  SubtreeBranch s;
+  if (has(b, "ended")) {
+    if (!bool_field(b, name, "ended"))
+      throw FieldError{"field \"" + name + ".ended\" must be true when given"};
+    s.ended = true;
+    return s;
+  }
+  s.hider = pose_field(b, name, "hider");
+  s.caught = bool_field(b, name, "caught");
+  const json& next = field(b, name, "next");
+  if (!next.is_null()) s.next = action_value(next, name + ".next");
+  s.cost = number_field(b, name, "cost");
+  s.best = parts_field(b, name, "best");
+  return s;
+}
+
+SubtreeNode read_subtree_node(const json& n, const std::string& name) {
+  if (!n.is_object()) throw FieldError{"field \"" + name + "\" must be an object"};
+  SubtreeNode s;
+  s.path = actions_field(n, name, "path");
+  s.parent = int_field(n, name, "parent", -1);
+  s.depth = int_field(n, name, "depth");
+  s.action = action_value(field(n, name, "action"), name + ".action");
+  s.seeker = pose_field(n, name, "seeker");
+  s.chosen = bool_field(n, name, "chosen");
+  s.children = int_field(n, name, "children", 0, kActionCount);
+  const json& strategies = array_field(n, name, "strategies");
+  for (std::size_t i = 0; i < strategies.size(); ++i)
+    s.strategies.push_back(read_subtree_branch(strategies[i], index_path(name + ".strategies", i)));
+  return s;
+}
+
+// The nodes hang by their paths: the opened node first, at the answer's path, every other one
+// action below an earlier node, each as deep as its path is long and with one entry per strategy.
+void check_subtree_shape(const std::vector<Action>& path, const Subtree& tree) {
+  if (tree.nodes.empty()) throw FieldError{"field \"nodes\" must hold the opened node at least"};
+  for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+    const std::string name = index_path("nodes", i);
+    const SubtreeNode& n = tree.nodes[i];
+    if (n.depth != static_cast<int>(n.path.size()) || n.depth > tree.horizon)
+      throw FieldError{"field \"" + name + ".depth\" must be its path's length (" +
+                       std::to_string(n.path.size()) + "), at most the horizon " +
+                       std::to_string(tree.horizon) + ", not " + std::to_string(n.depth)};
+    if (n.action != (n.path.empty() ? Action::Stay : n.path.back()))
+      throw FieldError{"field \"" + name + ".action\" must be the last of its path"};
+    if (n.strategies.size() != tree.nodes.front().strategies.size())
+      throw FieldError{"field \"" + name + ".strategies\" must have as many entries as nodes[0]'s"};
+    if (i == 0) {
+      if (n.parent != -1 || n.path != path)
+        throw FieldError{"field \"nodes[0]\" must be the opened node: parent -1, at \"path\""};
+      continue;
+    }
+    if (n.parent < 0 || static_cast<std::size_t>(n.parent) >= i)
+      throw FieldError{"field \"" + name + ".parent\" must name an earlier node, not " +
+                       std::to_string(n.parent)};
+    const std::vector<Action>& up = tree.nodes[static_cast<std::size_t>(n.parent)].path;
+    if (n.path.size() != up.size() + 1 || !std::equal(up.begin(), up.end(), n.path.begin()))
+      throw FieldError{"field \"" + name + ".path\" must be one action below its parent's"};
+  }
+}
+
+SubtreeReply read_subtree(const json& obj) {
+  SubtreeReply r;
+  r.id = int_field(obj, "", "id");
+  r.step = int_field(obj, "", "step");
+  r.path = actions_field(obj, "", "path");
+  r.tree.horizon = int_field(obj, "", "horizon", 1);
+  r.tree.truncated = bool_field(obj, "", "truncated");
+  r.tree.expanded = static_cast<long>(
+      integer(field(obj, "", "expanded"), "expanded", 0, std::numeric_limits<long>::max()));
+  r.ms = number_field(obj, "", "ms");
+  const json& nodes = array_field(obj, "", "nodes");
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    r.tree.nodes.push_back(read_subtree_node(nodes[i], index_path("nodes", i)));
+  check_subtree_shape(r.path, r.tree);
+  return r;
+}
+
+WhatIfSide read_what_if_side(const json& row, const std::string& path, std::string_view key) {
+  const json& s = field(row, path, key);
+  const std::string name = at_path(path, key);
+  if (!s.is_object()) throw FieldError{"field \"" + name + "\" must be an object"};
+  return {string_field(s, name, "strategy"), number_field(s, name, "cost"), parts_field(s, name)};
+}
+
+// The first actions compared: the room's and the what-if's, one row when they are the same.
+std::vector<WhatIfRow> read_compare(const json& obj, Action what_if_action) {
+  const json& rows = array_field(obj, "", "compare");
+  if (rows.empty() || rows.size() > 2)
+    throw FieldError{"field \"compare\" must hold one or two first actions, not " +
+                     std::to_string(rows.size())};
+  std::vector<WhatIfRow> out;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string name = index_path("compare", i);
+    out.push_back({action_value(field(rows[i], name, "action"), name + ".action"),
+                   read_what_if_side(rows[i], name, "room"),
+                   read_what_if_side(rows[i], name, "what_if")});
+  }
+  if (std::none_of(out.begin(), out.end(),
+                   [&](const WhatIfRow& r) { return r.action == what_if_action; }))
+    throw FieldError{"field \"compare\" must score the what-if's action " +
+                     std::string(action_name(what_if_action))};
+  return out;
+}
+
+WhatIfReply read_what_if(const json& obj) {
+  WhatIfReply r;
+  r.id = int_field(obj, "", "id");
+  r.step = int_field(obj, "", "step");
+  r.method = string_field(obj, "", "method");
+  if (!planning_method(r.method))
+    throw FieldError{
+        "field \"method\" must be a planning method (cdp, distance, cdp-watch), not \"" +
+        r.method.substr(0, 32) + "\""};
+  const json& config = field(obj, "", "config");
+  if (!config.is_object())
+    throw FieldError{"field \"config\" must be an object of the seeker's settings"};
+  r.config_json = config.dump();
+  r.plan = read_plan(field(obj, "", "plan"));
+  r.compare = read_compare(obj, r.plan.action);
+  return r;
+}
+
+CaseReply read_case(const json& obj) {
+  CaseReply r;
+  r.id = int_field(obj, "", "id");
+  r.step = int_field(obj, "", "step");
+  const json& c = field(obj, "", "case");
+  if (!c.is_object()) throw FieldError{"field \"case\" must be an object: a decision case"};
+  if (string_field(c, "case", "format") != "cdp-decision-case")
+    throw FieldError{"field \"case.format\" must be \"cdp-decision-case\""};
+  r.decision_case = c;
+  return r;
+}
+
+// The room's whole set, read as the server reads an inspector's.
+Breakpoints read_breakpoints(const json& obj) {
+  const auto parsed = parse_breakpoints(obj);
+  if (!parsed) throw FieldError{parsed.error().message};
+  return std::get<Breakpoints>(parsed.value());
+}
+
+BreakNotice read_break(const json& obj) {
+  BreakNotice b;
+  b.step = int_field(obj, "", "step");
+  const std::string when = string_field(obj, "", "when");
+  const auto w = parse_break_when(when);
+  if (!w)
+    throw FieldError{"field \"when\" must be " + std::string(kBreakWhenNames) + ", not \"" +
+                     when.substr(0, 32) + "\""};
+  b.when = *w;
+  b.message = string_field(obj, "", "message");
+  return b;
 }
 
 }  // namespace
@@ -1522,9 +1717,16 @@ Parsed<ServerMessage> parse_server_message(std::string_view text) noexcept {
     if (type == "end") return ServerMessage{read_end(obj)};
     if (type == "error") return ServerMessage{read_error(obj)};
     if (type == "pong") return ServerMessage{Pong{}};
+    if (type == "decision") return ServerMessage{read_decision(obj)};
+    if (type == "subtree") return ServerMessage{read_subtree(obj)};
+    if (type == "what_if") return ServerMessage{read_what_if(obj)};
+    if (type == "case") return ServerMessage{read_case(obj)};
+    if (type == "breakpoints") return ServerMessage{read_breakpoints(obj)};
+    if (type == "break") return ServerMessage{read_break(obj)};
     return ProtocolError{ErrorCode::UnknownType,
                          "unknown message type \"" + type.substr(0, 64) +
-                             "\" (expected welcome, state, inspect, cdp_map, end, error or pong)"};
+                             "\" (expected welcome, state, inspect, cdp_map, end, error, pong, "
+                             "decision, subtree, what_if, case, breakpoints or break)"};
   } catch (const FieldError& e) {
     return ProtocolError{ErrorCode::BadField, e.message};
   } catch (const std::exception& e) {

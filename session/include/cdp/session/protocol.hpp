@@ -478,13 +478,53 @@ struct EndMessage {
 // {"type":"error","code":"out_of_turn","message":"..."}: the error the server reported.
 struct ErrorNotice {
   ProtocolError error;
+  std::optional<int> id;  // the debugger question it answers, if it answers one
 };
 
 // {"type":"pong"}
 struct Pong {};
 
+// The planner debugger's answers as an inspector reads them (docs/protocol.md, "The planner
+// debugger"); each repeats its question's id and step.
+struct DecisionReply {  // {"type":"decision",...}
+  int id = 0;
+  int step = 0;
+  Pose seeker;
+  Pose hider;
+  std::vector<double> belief;  // in the order of the welcome's strategies
+  double planning_ms = 0;
+  PlanView plan;
+};
+struct SubtreeReply {  // {"type":"subtree",...}
+  int id = 0;
+  int step = 0;
+  std::vector<Action> path;  // the opened node's
+  Subtree tree;              // horizon, nodes (the opened one first), truncated, expanded
+  double ms = 0;
+};
+struct WhatIfReply {  // {"type":"what_if",...}
+  int id = 0;
+  int step = 0;
+  std::string method;
+  std::string config_json;  // every setting of the what-if, as the session log keeps them
+  PlanView plan;
+  std::vector<WhatIfRow> compare;
+};
+struct CaseReply {  // {"type":"case",...}
+  int id = 0;
+  int step = 0;
+  nlohmann::json decision_case;  // the file cdp-sim plan --case reads
+};
+struct BreakNotice {  // {"type":"break","step","when","message"}
+  int step = 0;
+  BreakWhen when = BreakWhen::CdpChangedAction;
+  std::string message;
+};
+
+// {"type":"breakpoints","set":[...]} from the server is the room's whole set: Breakpoints.
 using ServerMessage = std::variant<WelcomeMessage, StateMessage, InspectMessage, CdpMapMessage,
-                                   EndMessage, ErrorNotice, Pong>;
+                                   EndMessage, ErrorNotice, Pong, DecisionReply, SubtreeReply,
+                                   WhatIfReply, CaseReply, Breakpoints, BreakNotice>;
 
 // One server message, with a welcome's map read by parse_map_layout and an inspect's plan by
 // parse_plan.
