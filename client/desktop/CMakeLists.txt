@@ -16,6 +16,7 @@ target_link_libraries(cdp_imgui INTERFACE PkgConfig::IMGUI PkgConfig::GLFW3 Open
 
 add_library(cdp_client_core
   src/model/snapshot.cpp
+  src/model/debugger_state.cpp
   src/net/ws_url.cpp
   src/net/connection.cpp
   src/replay/replay.cpp
@@ -24,6 +25,7 @@ add_library(cdp_client_core
   src/logic/heatmap.cpp
   src/logic/first_person.cpp
   src/logic/hider_input.cpp
+  src/logic/debugger_logic.cpp
 )
 target_include_directories(cdp_client_core PUBLIC src)
 target_link_libraries(cdp_client_core PUBLIC cdp_session cdp_engine Boost::headers
@@ -45,6 +47,7 @@ add_executable(cdp-client
   src/panels/controls_panel.cpp
   src/panels/replay_panel.cpp
   src/panels/first_person_panel.cpp
+  src/panels/debugger_panel.cpp
 )
 target_link_libraries(cdp-client PRIVATE cdp_client_core cdp_imgui cdp_opencv CLI11::CLI11 cdp_warnings)
 target_compile_definitions(cdp-client PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")

@@ -197,6 +197,16 @@ class ClientUnderXvfb : public ::testing::Test {
     EXPECT_EQ(a.status, 201) << a.body;
     return json::parse(a.body);
   }
+  // The room's summary once its game has ended (or after 30 s, whatever it says then).
+  static json summary_at_end(const std::string& code) {
+    json summary;
+    for (int i = 0; i < 1500; ++i) {
+      summary = room_summary(code);
+      if (summary.value("status", "") == "ended") break;
+      std::this_thread::sleep_for(20ms);
+    }
+    return summary;
+  }
   static json room_summary(const std::string& code) {
     const json rooms = json::parse(http_request(port_, http::verb::get, "/api/rooms").body);
     for (const json& r : rooms)
@@ -288,12 +298,7 @@ TEST_F(ClientUnderXvfb, ReplayOfTheServersLog) {
                                {"step_period_ms", 0},
                                {"seed", 9},
                                {"step_limit", 60}});
-  json summary;
-  for (int i = 0; i < 1500; ++i) {
-    summary = room_summary(room.at("code"));
-    if (summary.value("status", "") == "ended") break;
-    std::this_thread::sleep_for(20ms);
-  }
+  const json summary = summary_at_end(room.at("code"));
   ASSERT_EQ(summary.value("status", ""), "ended") << summary.dump();
   const int session = summary.at("session").get<int>();
   const int steps = summary.at("step").get<int>();
@@ -307,6 +312,50 @@ TEST_F(ClientUnderXvfb, ReplayOfTheServersLog) {
   // The server's game replays exactly: the seed and the logged hider actions make the same game.
   EXPECT_EQ(err.find("diverged"), std::string::npos) << err;
   expect_picture(png);
+}
+
+// The screenshots a person should look at go to build/screenshots/, the others stay in the
+// test's folder.
+fs::path kept_screenshot(const std::string& name) {
+  fs::create_directories(CDP_SCREENSHOTS_DIR);
+  return fs::path(CDP_SCREENSHOTS_DIR) / name;
+}
+
+// The planner debugger in a replay: the latest decision's literal tree opened three levels down
+// (stay, stay, stay is legal everywhere), and the what-if with Baseline 2 beside the room's.
+TEST_F(ClientUnderXvfb, DebuggerOpensANodeThreeLevelsDownAndShowsBaseline2) {
+  // A game in which the seeker saw the hider and planned: the first of a few seeds that has one
+  // (the replay's screenshot line names the plan's step).
+  std::vector<std::string> replay;
+  std::string out;
+  const fs::path tree_png = kept_screenshot("desktop-debugger-open.png");
+  for (int seed : {9, 21, 3, 14, 27, 40}) {
+    const json room = make_room({{"map", "small-dense-room"},
+                                 {"hider", "simulated"},
+                                 {"strategy", "behind-desk"},
+                                 {"step_period_ms", 0},
+                                 {"seed", seed},
+                                 {"step_limit", 60}});
+    const json summary = summary_at_end(room.at("code"));
+    ASSERT_EQ(summary.value("status", ""), "ended") << summary.dump();
+    replay = {"--replay",  (dir_->path() / "sessions.sqlite").string(),
+              "--session", std::to_string(summary.at("session").get<int>()),
+              "--step",    std::to_string(summary.at("step").get<int>())};
+    std::vector<std::string> args = replay;
+    args.insert(args.end(),
+                {"--open", "stay,stay,stay", "--screenshot", tree_png.string(), "--frames", "8"});
+    ASSERT_EQ(run_client(args, "debugger-open", &out), 0);
+    if (out.find("the plan of step") != std::string::npos) break;
+  }
+  ASSERT_NE(out.find("the plan of step"), std::string::npos) << "no seed made a plan: " << out;
+  EXPECT_NE(out.find("the deepest stay,stay,stay"), std::string::npos) << out;
+  expect_picture(tree_png);
+  const fs::path what_if_png = kept_screenshot("desktop-debugger-what-if.png");
+  replay.insert(replay.end(),
+                {"--what-if", "distance", "--screenshot", what_if_png.string(), "--frames", "8"});
+  ASSERT_EQ(run_client(replay, "debugger-what-if", &out), 0);
+  EXPECT_NE(out.find("what if: Baseline 2 would"), std::string::npos) << out;
+  expect_picture(what_if_png);
 }
 
 TEST_F(ClientUnderXvfb, NoServerIsAnErrorInScreenshotMode) {
@@ -354,6 +403,10 @@ TEST(ClientCommandLine, BadFlagsNameWhatIsWrong) {
   expect_error({"--connect", "ws://127.0.0.1:99999/ws", "--role", "hider"}, {"--connect", "99999"});
   expect_error({"--connect", "ws://127.0.0.1:8080/ws", "--role", "thief"}, {"--role", "thief"});
   expect_error({"--frobnicate"}, {"--frobnicate"});
+  expect_error({"--replay", "x.sqlite", "--session", "1", "--open", "N,up"},
+               {"--open", "\"up\" is not an action"});
+  expect_error({"--replay", "x.sqlite", "--session", "1", "--what-if", "greedy"},
+               {"--what-if", "greedy"});
   expect_error({}, {"--connect", "--replay"});
   expect_error({"--replay", "x.sqlite"}, {"--session"});
   expect_error({"--replay", "no-such-file.sqlite", "--session", "1"},

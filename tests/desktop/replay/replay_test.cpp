@@ -90,6 +90,21 @@ LoggedGame play_and_log(session::SessionLog& log, const std::string& map, const 
   return game;
 }
 
+// The game most tests replay: cdp on small-dense-room, the hider behind the desk, seed 5.
+LoggedGame one_game(const fs::path& db) {
+  session::SessionLog log(db);
+  return play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
+}
+
+// Makes the log say the game was played with another seed, so that its replay differs.
+void say_another_seed(const fs::path& db) {
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db.string().c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "UPDATE sessions SET seed = '6'", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+}
+
 TEST(Replay, RebuildsTheGameAndItsPlans) {
   TempDir dir;
   const fs::path db = dir.path() / "sessions.sqlite";
@@ -131,14 +146,93 @@ TEST(Replay, RebuildsTheGameAndItsPlans) {
   EXPECT_EQ(r.snapshot(100000).step(), game.steps);
 }
 
+session::ServerMessage answer_of(const Replay& r, const session::Question& q) {
+  const auto parsed = session::parse_server_message(r.answer(q));
+  EXPECT_TRUE(parsed) << parsed.error().message;
+  return parsed.value();
+}
+
+// The planner debugger in a replay: every replayed decision can be asked about, with the
+// room's answers (the decision is the plan the step showed, a what-if with the room's own
+// settings chooses the room's action, the root opens into the plan's first actions).
+TEST(Replay, AnswersTheDebuggersQuestionsAboutItsDecisions) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  const LoggedGame game = one_game(db);
+  const Replay r(db, game.session, CDP_MAPS_DIR);
+  ASSERT_FALSE(r.diverged_at()) << r.divergence();
+  int asked = 0;
+  for (int f = 1; f < r.frame_count(); ++f) {
+    const ReplayStep& st = r.step(f);
+    session::Question q;
+    q.id = f;
+    q.step = f;
+    if (!st.plan) {
+      const auto m = answer_of(r, q);
+      ASSERT_TRUE(std::holds_alternative<session::ErrorNotice>(m)) << f;
+      EXPECT_EQ(std::get<session::ErrorNotice>(m).error.code, session::ErrorCode::NoDecision);
+      EXPECT_EQ(std::get<session::ErrorNotice>(m).id, f);
+      continue;
+    }
+    ++asked;
+    const auto decision = std::get<session::DecisionReply>(answer_of(r, q));
+    EXPECT_EQ(decision.plan, *st.plan) << f;
+    EXPECT_EQ(decision.seeker.cell, r.step(f - 1).inspect.seeker.cell) << f;
+    q.kind = session::QuestionKind::WhatIf;
+    const auto what_if = std::get<session::WhatIfReply>(answer_of(r, q));
+    EXPECT_EQ(what_if.plan.action, st.plan->action) << f;
+    EXPECT_EQ(what_if.compare.size(), 1u) << f;
+    q.kind = session::QuestionKind::Open;
+    const auto tree = std::get<session::SubtreeReply>(answer_of(r, q));
+    ASSERT_FALSE(tree.tree.nodes.empty());
+    int chosen_children = 0;
+    for (const SubtreeNode& n : tree.tree.nodes) {
+      if (n.depth == 1 && n.chosen) {
+        ++chosen_children;
+        EXPECT_EQ(n.action, st.plan->action) << f;
+      }
+    }
+    EXPECT_EQ(chosen_children, 1) << f;
+  }
+  EXPECT_EQ(asked, game.planned_steps);
+  session::Question later;
+  later.id = 9;
+  later.step = r.frame_count() + 3;
+  const auto none = std::get<session::ErrorNotice>(answer_of(r, later));
+  EXPECT_EQ(none.error.code, session::ErrorCode::NoDecision);
+  EXPECT_NE(none.error.message.find("has not been played"), std::string::npos);
+  // What a room would refuse, the replay refuses with the same words.
+  session::Question heavy;
+  heavy.kind = session::QuestionKind::WhatIf;
+  heavy.id = 10;
+  heavy.step = 1;
+  heavy.seeker["intercept_belief"] = 1.5;
+  const auto refused = std::get<session::ErrorNotice>(answer_of(r, heavy));
+  EXPECT_EQ(refused.error.code, session::ErrorCode::BadField);
+  EXPECT_NE(refused.error.message.find("intercept_belief"), std::string::npos);
+  EXPECT_EQ(refused.id, 10);
+}
+
+TEST(Replay, HasNoDecisionsPastWhereItDiverged) {
+  TempDir dir;
+  const fs::path db = dir.path() / "sessions.sqlite";
+  const LoggedGame game = one_game(db);
+  say_another_seed(db);
+  const Replay r(db, game.session, CDP_MAPS_DIR);
+  ASSERT_TRUE(r.diverged_at());
+  session::Question q;
+  q.id = 4;
+  q.step = *r.diverged_at();
+  const auto m = std::get<session::ErrorNotice>(answer_of(r, q));
+  EXPECT_EQ(m.error.code, session::ErrorCode::NoDecision);
+  EXPECT_NE(m.error.message.find("diverged"), std::string::npos) << m.error.message;
+  EXPECT_EQ(m.id, 4);
+}
+
 TEST(Replay, TheHidersViewHoldsOnlyWhatTheHiderWasSent) {
   TempDir dir;
   const fs::path db = dir.path() / "sessions.sqlite";
-  LoggedGame game;
-  {
-    session::SessionLog log(db);
-    game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
-  }
+  const LoggedGame game = one_game(db);
   const Replay r(db, game.session, CDP_MAPS_DIR);
   const auto env = environment("small-dense-room");
   int in_view = 0;
@@ -177,20 +271,10 @@ TEST(Replay, ClampsTheTimeline) {
 TEST(Replay, SaysWhereALogDiffersFromItsReplay) {
   TempDir dir;
   const fs::path db = dir.path() / "sessions.sqlite";
-  LoggedGame game;
-  {
-    session::SessionLog log(db);
-    game = play_and_log(log, "small-dense-room", "cdp", 2, 5, 100);
-  }
+  const LoggedGame game = one_game(db);
   ASSERT_GE(game.steps, 4);
-  {
-    // The log says the game was played with another seed: the replayed start differs.
-    sqlite3* raw = nullptr;
-    ASSERT_EQ(sqlite3_open(db.string().c_str(), &raw), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(raw, "UPDATE sessions SET seed = '6'", nullptr, nullptr, nullptr),
-              SQLITE_OK);
-    sqlite3_close(raw);
-  }
+  // The log says the game was played with another seed: the replayed start differs.
+  say_another_seed(db);
   const Replay r(db, game.session, CDP_MAPS_DIR);
   ASSERT_TRUE(r.diverged_at());
   EXPECT_NE(r.divergence().find("step"), std::string::npos);

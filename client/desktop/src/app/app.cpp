@@ -13,6 +13,7 @@
 #include "app/screenshot.hpp"
 #include "panels/belief_panel.hpp"
 #include "panels/controls_panel.hpp"
+#include "panels/debugger_panel.hpp"
 #include "panels/first_person_panel.hpp"
 #include "panels/map_panel.hpp"
 #include "panels/replay_panel.hpp"
@@ -32,6 +33,7 @@ struct Panels {
   MapPanel map;
   BeliefPanel belief;
   TreePanel tree;
+  DebuggerPanel debugger;
   TimingsPanel timings;
   ControlsPanel controls;
   ReplayPanel replay;
@@ -44,7 +46,10 @@ struct Panels {
     map.draw(f, {0, 0, left, h - bottom_h});
     belief.draw(f, {left, 0, (w - left) * 0.5f, top});
     timings.draw(f, {left + (w - left) * 0.5f, 0, (w - left) * 0.5f, top});
-    tree.draw(f, {left, top, w - left, h - top});
+    // The plan's bounded tree beside the debugger, which opens any node of the literal one.
+    const float tree_w = (w - left) * 0.42f;
+    tree.draw(f, {left, top, tree_w, h - top});
+    debugger.draw(f, {left + tree_w, top, w - left - tree_w, h - top});
     if (r) {
       replay_moved = replay.draw(*r, dt, {0, h - bottom_h, left, bottom_h * 0.45f});
       controls.draw(f, {0, h - bottom_h * 0.55f, left, bottom_h * 0.55f});
@@ -66,6 +71,39 @@ struct Panels {
     }
   }
 };
+
+// What the planner debugger shows, in words, for the line a screenshot prints.
+std::string debugger_shows(const DebuggerState& d) {
+  std::string s = "; the debugger: decision of step " + std::to_string(d.tree.step) + ", " +
+                  std::to_string(d.tree.nodes.size()) + " nodes opened";
+  std::size_t deepest = 0;
+  std::vector<Action> at;
+  for (const auto& [path, node] : d.tree.nodes) {
+    if (path.size() > deepest) {
+      deepest = path.size();
+      at = path;
+    }
+  }
+  if (deepest > 0) s += ", the deepest " + path_text(at);
+  if (d.what_if) s += "; what if: " + what_if_sentence(*d.what_if, method_label(d.what_if->method));
+  if (d.error) s += "; " + *d.error;
+  return s;
+}
+
+// In a replay the debugger's questions are the replay's to answer (with the room's code), and
+// nothing else the panels ask goes anywhere.
+void answer_in_replay(const Replay& replay, std::vector<Request>& requests, Snapshot& snapshot) {
+  for (const Request& r : requests) {
+    const auto* q = std::get_if<session::Question>(&r);
+    if (!q) continue;
+    const auto answer = session::parse_server_message(replay.answer(*q));
+    if (answer)
+      apply_message(snapshot, answer.value());
+    else
+      note_error(snapshot, answer.error().message);
+  }
+  requests.clear();
+}
 
 }  // namespace
 
@@ -103,6 +141,8 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
   ImGui_ImplOpenGL3_Init("#version 130");
 
   Panels panels;
+  panels.debugger.open_at_start = options.open_node;
+  panels.debugger.what_if_at_start = options.what_if_method;
   std::vector<Request> requests;
   Snapshot replay_snapshot;
   if (replay) {
@@ -142,7 +182,12 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
       panels.draw_hider(frame, window, w, h, replay, dt, replay_moved);
     else
       panels.draw_inspector(frame, w, h, replay, dt, replay_moved);
-    if (replay_moved) replay_snapshot = replay->snapshot(panels.replay.frame, options.replay_role);
+    if (replay) answer_in_replay(*replay, requests, replay_snapshot);
+    if (replay_moved) {
+      auto debugger = replay_snapshot.debugger;
+      replay_snapshot = replay->snapshot(panels.replay.frame, options.replay_role);
+      replay_snapshot.debugger = std::move(debugger);
+    }
 
     ImGui::Render();
     glViewport(0, 0, fb_w, fb_h);
@@ -160,6 +205,7 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
         if (snapshot.state)
           shows += snapshot.state->seeker ? ", the seeker in view" : ", the seeker not in view";
         if (snapshot.plan) shows += ", the plan of step " + std::to_string(snapshot.plan_step);
+        if (snapshot.debugger) shows += debugger_shows(*snapshot.debugger);
         std::cout << "cdp-client: wrote " << options.screenshot->string() << " (" << fb_w << " x "
                   << fb_h << ", frame " << frame_index << "): " << shows << "\n";
       } catch (const std::exception& e) {

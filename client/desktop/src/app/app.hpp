@@ -21,6 +21,9 @@ struct AppOptions {
   int frames = 60;                                  // how many frames screenshot mode renders
   int replay_frame = 0;                             // the replay's first step shown
   Role replay_role = Role::Inspector;               // whose view the replay shows
+  // The planner debugger's start (--open, --what-if): a node to open, a method to compare with.
+  std::optional<std::vector<Action>> open_node;
+  std::optional<std::string> what_if_method;
 };
 
 // Runs until the window closes (or the screenshot is written); returns the exit code. Exactly

@@ -1,8 +1,11 @@
 // cdp-client: the desktop client of cdp-server (Dear ImGui, GLFW, OpenGL 3).
 //
 //   cdp-client --connect ws://127.0.0.1:8080/ws --role hider|inspector|spectator [--room R]
-//   [--token T] cdp-client --replay sessions.sqlite --session N [--step K] [--maps DIR] [--role
-//   hider] either with --screenshot FILE.png --frames N: render N frames, write the last, exit.
+//              [--token T]
+//   cdp-client --replay sessions.sqlite --session N [--step K] [--maps DIR] [--role hider]
+//   either with --open N,NW (the planner debugger opens that node of the decision shown),
+//   --what-if distance (and compares it with that method), --screenshot FILE.png --frames N
+//   (render N frames, write the last, exit).
 //
 // main only reads the flags and wires the connection or the replay into the render loop.
 
@@ -12,6 +15,7 @@
 #include <optional>
 
 #include "app/app.hpp"
+#include "model/debugger_state.hpp"
 #include "net/ws_url.hpp"
 
 #ifndef CDP_MAPS_DIR
@@ -58,6 +62,14 @@ int main(int argc, char** argv) {
   app.add_option("--height", options.height, "Window height")
       ->check(CLI::Range(240, 8192))
       ->capture_default_str();
+  std::string open_path, what_if;
+  app.add_option("--open", open_path,
+                 "The planner debugger opens this node of the decision shown: its actions from "
+                 "the root, e.g. N,NW,W");
+  app.add_option("--what-if", what_if,
+                 "The planner debugger plans the decision shown with this method too, beside "
+                 "the room's")
+      ->check(CLI::IsMember({"cdp", "distance", "cdp-watch"}));
   connect->excludes(replay);
   replay->excludes(connect);
   session_opt->needs(replay);
@@ -75,6 +87,15 @@ int main(int argc, char** argv) {
     std::cerr << "cdp-client: --replay needs --session N (the session's id in the log)\n";
     return 2;
   }
+  if (!open_path.empty()) {
+    const auto path = parse_action_path(open_path);
+    if (const auto* error = std::get_if<std::string>(&path)) {
+      std::cerr << "cdp-client: --open: " << *error << "\n";
+      return 2;
+    }
+    options.open_node = std::get<std::vector<cdp::Action>>(path);
+  }
+  if (!what_if.empty()) options.what_if_method = what_if;
   if (shot->count()) {
     if (!screenshot.ends_with(".png")) {
       std::cerr << "cdp-client: --screenshot: \"" << screenshot << "\" must end in .png\n";

@@ -46,6 +46,15 @@ std::optional<std::string> check_cell(const Snapshot& s, const Cell& c, const st
   return std::nullopt;
 }
 
+// The debugger's state to change: a copy, which the snapshot shares from now on (snapshot.hpp).
+DebuggerState& changed_debugger(Snapshot& s) {
+  auto next =
+      s.debugger ? std::make_shared<DebuggerState>(*s.debugger) : std::make_shared<DebuggerState>();
+  DebuggerState& state = *next;
+  s.debugger = std::move(next);
+  return state;
+}
+
 void record_history(Snapshot& s, StepHistory h) {
   // A client that joins late, or rejoins, may get a step it has; the latest word wins.
   while (!s.history.empty() && s.history.back().step >= h.step) s.history.pop_back();
@@ -133,12 +142,50 @@ std::optional<std::string> apply_one(Snapshot& s, const EndMessage& m) {
 }
 
 std::optional<std::string> apply_one(Snapshot& s, const session::ErrorNotice& m) {
+  // The answer to one of the debugger's questions: said where it was asked, too.
+  if (m.id) apply_question_error(changed_debugger(s), m);
   s.errors.push_back(std::string(session::error_code_name(m.error.code)) + ": " + m.error.message);
   if (s.errors.size() > kMaxErrorsKept) s.errors.erase(s.errors.begin());
   return std::nullopt;
 }
 
 std::optional<std::string> apply_one(Snapshot&, const session::Pong&) { return std::nullopt; }
+
+template <typename Reply>
+std::optional<std::string> apply_debugger(Snapshot& s, const Reply& m) {
+  apply_reply(changed_debugger(s), m);
+  return std::nullopt;
+}
+
+std::optional<std::string> apply_one(Snapshot& s, const DecisionReply& m) {
+  if (!s.strategies.empty() && m.belief.size() != s.strategies.size())
+    return "decision: the belief has " + std::to_string(m.belief.size()) +
+           " strategies, the welcome named " + std::to_string(s.strategies.size());
+  return apply_debugger(s, m);
+}
+
+std::optional<std::string> apply_one(Snapshot& s, const SubtreeReply& m) {
+  for (const SubtreeNode& n : m.tree.nodes) {
+    if (!s.strategies.empty() && n.strategies.size() != s.strategies.size())
+      return "subtree: a node predicts " + std::to_string(n.strategies.size()) +
+             " strategies, the welcome named " + std::to_string(s.strategies.size());
+    if (auto e = check_cell(s, n.seeker.cell, "subtree: the seeker's cell")) return e;
+  }
+  return apply_debugger(s, m);
+}
+
+std::optional<std::string> apply_one(Snapshot& s, const WhatIfReply& m) {
+  return apply_debugger(s, m);
+}
+std::optional<std::string> apply_one(Snapshot& s, const CaseReply& m) {
+  return apply_debugger(s, m);
+}
+std::optional<std::string> apply_one(Snapshot& s, const session::Breakpoints& m) {
+  return apply_debugger(s, m);
+}
+std::optional<std::string> apply_one(Snapshot& s, const BreakNotice& m) {
+  return apply_debugger(s, m);
+}
 
 }  // namespace
 

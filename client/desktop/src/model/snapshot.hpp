@@ -9,11 +9,13 @@
 // true poses, the belief, the plan and the CDP map.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cdp/session/protocol.hpp"
+#include "model/debugger_state.hpp"
 
 namespace cdp::client {
 
@@ -61,6 +63,9 @@ struct Snapshot {
   // The hider's memory of the walls and objects it has seen when the room hides the layout:
   // rows x cols symbols, ' ' for a cell it has not seen. Empty when the layout is known.
   std::vector<std::string> seen_blocked;
+  // The planner debugger's answers to this client's questions (inspector). Shared and never
+  // changed in place (a new answer makes a new one), so that a frame's copy stays cheap.
+  std::shared_ptr<const DebuggerState> debugger;
   std::vector<std::string> errors;  // the latest server errors and bad messages, newest last
   int action_sent_for_step = -1;    // the hider's: the step its last action answered
 

@@ -19,7 +19,10 @@
 
 namespace cdp::client {
 
-using Request = std::variant<session::ActionInput, session::Control>;
+// What the panels ask of the server: the hider's action, the inspector's pause / step / resume,
+// the debugger's questions and breakpoints.
+using Request =
+    std::variant<session::ActionInput, session::Control, session::Question, session::Breakpoints>;
 
 struct ConnectOptions {
   WsUrl url;

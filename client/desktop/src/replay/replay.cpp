@@ -118,6 +118,12 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
   if (cdp) base_.cdp = std::get<CdpMapMessage>(cdp.value());
   if (found->outcome) base_.end = EndMessage{*found->outcome, found->steps};
 
+  // The seeker as make_seeker builds it: the method's settings applied (a log keeps them so
+  // since the room applies them too, but one from by hand may not).
+  SeekerConfig applied = config;
+  apply_method(info.method, applied);
+  maker_ = {env, info.method, applied, info.room};
+
   // The game again, as the room played it: the same runner, so the same draws (the start, then
   // the seeker's choices).
   MatchRunner game(*env, info.method, config, info.seed, info.step_limit);
@@ -198,7 +204,8 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
                           " the seeker, the map says otherwise");
 
     if (!diverged_at_ && !match.over()) {
-      const SeekerDecision d = game.decide();
+      const SeekerObservation seen = match.seeker_observation();
+      const SeekerDecision d = game.decide(seen);
       const Action a = d.action;
       const std::string mode(d.mode);
       if (seeker_action && a != *seeker_action) {
@@ -220,14 +227,39 @@ Replay::Replay(const std::filesystem::path& db, std::int64_t session,
         } else if (worst > 1e-9) {
           diverge(r.step,
                   "the replayed belief differs from the logged one by " + std::to_string(worst));
-        } else if (d.plan && mode == "plan") {
-          s.plan = session::plan_view(*d.plan, *env->bank);
-          s.inspect.plan = s.plan;
+        } else {
+          decisions_.record({r.step, mode, seen.self, seen.hider, r.belief, r.planning_ms, {}});
+          if (d.plan && mode == "plan") {
+            s.plan = session::plan_view(*d.plan, *env->bank);
+            s.inspect.plan = s.plan;
+          }
         }
       }
     }
     steps_.push_back(std::move(s));
   }
+}
+
+std::string Replay::answer(const session::Question& asked) const {
+  // Read as the server reads a question, so that the replay refuses what a room would (a
+  // setting out of its range, a depth past the limit) with the same message.
+  const auto read = session::parse_client_message(session::to_json(asked).dump());
+  if (!read) {
+    json e = session::error_message(read.error());
+    e["id"] = asked.id;
+    return e.dump();
+  }
+  const auto& q = std::get<session::Question>(read.value());
+  if (diverged_at_ && q.step >= *diverged_at_) {
+    json e = session::error_message(
+        session::ErrorCode::NoDecision,
+        "the replay diverged from the log at " + divergence_ + ": no decisions from there");
+    e["id"] = q.id;
+    return e.dump();
+  }
+  auto found = decisions_.find(q);
+  if (const json* error = std::get_if<json>(&found)) return error->dump();
+  return session::answer_question(maker_, q, std::get<session::DecisionInputs>(found)).dump();
 }
 
 const ReplayStep& Replay::step(int frame) const {

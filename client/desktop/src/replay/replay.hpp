@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cdp/planning/seekers.hpp"
+#include "cdp/session/decision_questions.hpp"
 #include "model/snapshot.hpp"
 
 namespace cdp::client {
@@ -63,12 +64,19 @@ class Replay {
   std::optional<int> diverged_at() const { return diverged_at_; }
   const std::string& divergence() const { return divergence_; }
   std::int64_t session() const { return session_; }
+
+  // The planner debugger's answer to a question about a replayed decision, as the room would
+  // have sent it (the same code: cdp/session/decision_questions.hpp), as the JSON text of the
+  // message. A step past the divergence has no decision to ask about.
+  std::string answer(const session::Question& q) const;
   const std::string& title() const { return title_; }
   const std::string& outcome() const { return outcome_; }
 
  private:
   std::int64_t session_;
-  Snapshot base_;  // map, strategies, cdp map, method, settings
+  Snapshot base_;                        // map, strategies, cdp map, method, settings
+  session::DecisionMaker maker_;         // the logged seeker on its map
+  session::DecisionTimeline decisions_;  // every replayed step's, up to the divergence
   std::vector<ReplayStep> steps_;
   std::optional<int> diverged_at_;
   std::string divergence_;
