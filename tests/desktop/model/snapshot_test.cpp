@@ -142,5 +142,39 @@ TEST(Snapshot, EndAndErrorsAreKept) {
   EXPECT_NE(s.errors.back().find("out_of_turn"), std::string::npos);
 }
 
+// The debugger's answers go into a state of their own, shared by the frames' copies and replaced,
+// never changed, by the next answer; one that contradicts the map is refused.
+TEST(Snapshot, DebuggerAnswersAreSharedAndCheckedAgainstTheMap) {
+  const auto env = environment("small-dense-room");
+  Snapshot s = inspector_snapshot(*env);
+  const Pose seeker{env->world->cell_of(1), Heading::W};
+  const Pose hider{env->world->cell_of(0), Heading::E};
+  const Eigen::VectorXd belief =
+      Eigen::VectorXd::Constant(env->bank->size(), 1.0 / env->bank->size());
+  const Subtree tree = RhpPlanner(*env->bank, *env->cdp).subtree(seeker, hider, belief, {});
+  session::Question q;
+  q.kind = session::QuestionKind::Open;
+  q.id = 3;
+  q.step = 4;
+  ASSERT_FALSE(apply_message(s, parsed(session::subtree_message(q, tree, 1.0))));
+  ASSERT_TRUE(s.debugger);
+  const auto first = s.debugger;
+  EXPECT_EQ(first->tree.step, 4);
+  EXPECT_EQ(first->tree.nodes.size(), tree.nodes.size());
+  const Snapshot copy = s;  // a frame's copy shares the state
+  EXPECT_EQ(copy.debugger.get(), first.get());
+  ASSERT_FALSE(apply_message(s, parsed(session::break_message(5, session::BreakWhen::OverBudget,
+                                                              "the decision took 60 ms"))));
+  EXPECT_NE(s.debugger.get(), first.get());
+  EXPECT_TRUE(first->breaks.empty());  // the frame's copy is as it was
+  EXPECT_EQ(s.debugger->breaks.size(), 1u);
+
+  json off = session::subtree_message(q, tree, 1.0);
+  off["nodes"][0]["seeker"]["row"] = 999;
+  const auto error = apply_message(s, parsed(off));
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("subtree: the seeker's cell"), std::string::npos) << *error;
+}
+
 }  // namespace
 }  // namespace cdp::client::test

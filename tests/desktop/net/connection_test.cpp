@@ -2,7 +2,8 @@
 // inspector play through their connections, a connection without a room joins the one pick_room
 // picks, the inspector's controls reach the room, closing leaves the room, and every way of not
 // getting in (no room, a wrong token, no server) ends as a closed connection that says why. And
-// pick_room itself, on GET /api/rooms's answers.
+// pick_room itself, on GET /api/rooms's answers. The debugger's questions are answered into the
+// snapshot.
 
 #include "net/connection.hpp"
 
@@ -13,6 +14,7 @@
 #include <functional>
 #include <thread>
 
+#include "logic/debugger_logic.hpp"
 #include "server/test_server.hpp"
 
 namespace cdp::client::test {
@@ -157,6 +159,48 @@ TEST(Connection, TheInspectorsControlsReachTheRoom) {
   s = sync_until(inspector, [](const Snapshot& x) { return x.status == "running"; });
   EXPECT_EQ(s.status, "running");
   EXPECT_EQ(s.step(), 0);
+}
+
+// The planner debugger over the connection: a late inspector gets the game's decisions with the
+// welcome's history, asks about one and gets the room's answers in its snapshot; the room's
+// breakpoints come back as its whole set.
+TEST(Connection, TheDebuggersQuestionsAreAnsweredIntoTheSnapshot) {
+  TestServer server;
+  const std::string code = room_code(server, {{"map", kMap},
+                                              {"hider", "simulated"},
+                                              {"strategy", "behind-desk"},
+                                              {"step_period_ms", 0},
+                                              {"seed", 9},
+                                              {"step_limit", 60}});
+  ASSERT_TRUE(eventually([&] { return listed(server, code).at("status") == "ended"; }));
+  Connection inspector(options(server.port(), Role::Inspector, code, std::string(kToken)));
+  Snapshot s = sync_until(inspector, [](const Snapshot& x) { return x.end.has_value(); });
+  const auto latest = latest_decision(s);
+  ASSERT_TRUE(latest) << "the seeker of seed 9 plans: pick another seed if it no longer does";
+  QuestionMaker questions;
+  std::vector<Request> requests{questions.decision(*latest), questions.open(*latest, {}),
+                                session::Breakpoints{{{session::BreakWhen::OverBudget, 50}}}};
+  inspector.sync(requests);
+  s = sync_until(inspector, [](const Snapshot& x) {
+    return x.debugger && x.debugger->decision && x.debugger->tree.node({}) &&
+           x.debugger->breakpoints;
+  });
+  ASSERT_TRUE(s.debugger && s.debugger->decision) << s.connection;
+  const DebuggerState& d = *s.debugger;
+  EXPECT_EQ(d.decision->step, *latest);
+  EXPECT_EQ(d.tree.step, *latest);
+  EXPECT_TRUE(d.tree.opened({}));
+  const auto chosen = d.tree.chosen_path();
+  ASSERT_EQ(chosen.size(), 1u);
+  EXPECT_EQ(chosen.front(), d.decision->plan.action);
+  ASSERT_TRUE(d.breakpoints);
+  EXPECT_EQ(d.breakpoints->set.size(), 1u);
+  // A step with no decision: the question's error, said in the debugger.
+  requests = {questions.open(0, {})};
+  inspector.sync(requests);
+  s = sync_until(inspector, [](const Snapshot& x) { return x.debugger && x.debugger->error; });
+  ASSERT_TRUE(s.debugger && s.debugger->error);
+  EXPECT_NE(s.debugger->error->find("no_decision"), std::string::npos) << *s.debugger->error;
 }
 
 TEST(Connection, ClosingTheConnectionLeavesTheRoom) {
