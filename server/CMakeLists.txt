@@ -46,6 +46,8 @@ if(CDP_BUILD_BENCHMARKS)
   add_executable(cdp-debugger-bench bench/debugger_bench.cpp)
   target_link_libraries(cdp-debugger-bench PRIVATE cdp_session benchmark::benchmark cdp_warnings)
   target_compile_definitions(cdp-debugger-bench PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
+  # The situations it times are cdp-bench's (engine/bench/planning_situations.hpp).
+  target_include_directories(cdp-debugger-bench PRIVATE ${CMAKE_SOURCE_DIR}/engine/bench)
   # A pilot of a study with simulated participants (the paper's simulated human in each game).
   add_executable(cdp-study-dry-run bench/study_dry_run.cpp)
   target_link_libraries(cdp-study-dry-run PRIVATE cdp_session Boost::headers nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads

@@ -19,34 +19,14 @@
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
 #include "cdp/planning/rhp_planner.hpp"
+#include "planning_situations.hpp"
 
 namespace {
 
 using namespace cdp;
 
-struct Situation {
-  Pose seeker;
-  Pose hider;
-  Eigen::VectorXd belief;
-};
-
-std::vector<Situation> planning_situations(const Environment& env, int count, std::uint64_t seed) {
-  const World& w = *env.world;
-  Rng rng(seed);
-  std::vector<Situation> out;
-  while (static_cast<int>(out.size()) < count) {
-    const auto pose = [&] {
-      return Pose{w.cell_of(static_cast<int>(rng.uniform_int(0, w.node_count() - 1))),
-                  static_cast<Heading>(rng.uniform_int(0, kHeadingCount - 1))};
-    };
-    const Pose s = pose(), h = pose();
-    if (s.cell == h.cell || !w.sees(s, h.cell)) continue;
-    Eigen::VectorXd b(env.bank->size());
-    for (int i = 0; i < b.size(); ++i) b(i) = 0.05 + rng.uniform01();
-    out.push_back({s, h, b / b.sum()});
-  }
-  return out;
-}
+using bench::planning_situations;
+using bench::Situation;
 
 void register_map(const std::filesystem::path& file) {
   const std::string name = file.stem().string();

@@ -19,33 +19,17 @@
 #include "cdp/planning/rhp_planner.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/session/protocol.hpp"
+#include "planning_situations.hpp"
 
 namespace {
 
 using namespace cdp;
 
-struct Situation {
-  Pose seeker;
-  Pose hider;
-  Eigen::VectorXd belief;
-};
+using bench::Situation;
 
+// The bench's 32 situations per map, drawn as cdp-bench draws its own.
 std::vector<Situation> situations(const Environment& env) {
-  const World& w = *env.world;
-  Rng rng(11);
-  std::vector<Situation> out;
-  while (out.size() < 32) {
-    const auto pose = [&] {
-      return Pose{w.cell_of(static_cast<int>(rng.uniform_int(0, w.node_count() - 1))),
-                  static_cast<Heading>(rng.uniform_int(0, kHeadingCount - 1))};
-    };
-    const Pose s = pose(), h = pose();
-    if (s.cell == h.cell || !w.sees(s, h.cell)) continue;
-    Eigen::VectorXd b(env.bank->size());
-    for (int i = 0; i < b.size(); ++i) b(i) = 0.05 + rng.uniform01();
-    out.push_back({s, h, b / b.sum()});
-  }
-  return out;
+  return bench::planning_situations(env, 32, 11);
 }
 
 // The node a question opens: the root, or `down` levels along the plan's chosen branch.

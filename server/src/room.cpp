@@ -189,7 +189,7 @@ void Room::join(std::shared_ptr<WebsocketSession> session, Hello hello) {
       }
       session->send(self->cdp_map_);
       if (!self->breakpoints_.set.empty())
-        session->send(shared_text(session::breakpoints_message(self->breakpoints_)));
+        session->send(shared_text(session::to_json(self->breakpoints_)));
     }
     if (hello.role == Role::Hider && self->status_ == RoomStatus::Waiting) {
       self->begin_session();  // broadcasts the first state to everyone, the hider included

@@ -83,7 +83,7 @@ void Room::answer_next() {
 void Room::apply_breakpoints(const Breakpoints& b) {
   breakpoints_ = b;
   entropy_was_below_ = false;
-  members_.send_inspectors(shared_text(session::breakpoints_message(b)));
+  members_.send_inspectors(shared_text(session::to_json(b)));
   spdlog::info("room {}: {} breakpoint(s) set", code(), b.set.size());
 }
 

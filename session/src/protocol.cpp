@@ -955,11 +955,6 @@ json case_message(const Question& q, const json& decision_case) {
   return j;
 }
 
-json breakpoints_message(const Breakpoints& b) {
-  json j = to_json(b);
-  return j;
-}
-
 json break_message(int step, BreakWhen when, const std::string& message) {
   return {{"type", "break"},
           {"step", step},
@@ -1055,14 +1050,6 @@ std::optional<ErrorCode> parse_error_code(std::string_view name) {
   for (int i = 0; i <= static_cast<int>(ErrorCode::ServerBusy); ++i) {
     const auto c = static_cast<ErrorCode>(i);
     if (error_code_name(c) == name) return c;
-  }
-  return std::nullopt;
-}
-
-std::optional<Heading> parse_heading(std::string_view name) {
-  for (int i = 0; i < kHeadingCount; ++i) {
-    const auto h = static_cast<Heading>(i);
-    if (heading_name(h) == name) return h;
   }
   return std::nullopt;
 }

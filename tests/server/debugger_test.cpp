@@ -44,6 +44,16 @@ std::vector<int> planned_steps(const json& welcome) {
   return steps;
 }
 
+// A finished cdp game on a server of its own, with its inspector joined after the end (its
+// welcome) and the steps on which the seeker planned.
+struct InspectedGame {
+  TestServer server;
+  FinishedGame game = finished_game(server, "cdp");
+  WsClient inspector{server.port()};
+  json welcome = inspector.hello("inspector", game.code, std::string(kToken));
+  std::vector<int> planned = planned_steps(welcome);
+};
+
 json ask(WsClient& c, const json& question) {
   c.send(question);
   for (;;) {
@@ -53,13 +63,11 @@ json ask(WsClient& c, const json& question) {
 }
 
 TEST(Debugger, EveryPlannedDecisionIsTheOneThatWasPlayed) {
-  TestServer server;
-  const FinishedGame g = finished_game(server, "cdp");
-  WsClient inspector(server.port());
-  const std::vector<int> planned =
-      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  InspectedGame t;
+  WsClient& inspector = t.inspector;
+  const std::vector<int>& planned = t.planned;
   ASSERT_GE(planned.size(), 3u) << "the game planned too little to test";
-  SessionLog log(server.db());
+  SessionLog log(t.server.db());
   const auto sessions = log.sessions();
   ASSERT_FALSE(sessions.empty());
   const auto steps = log.steps(sessions.back().id);
@@ -77,11 +85,9 @@ TEST(Debugger, EveryPlannedDecisionIsTheOneThatWasPlayed) {
 // The subtree the server sends equals the one the decision's case file gives (what cdp-sim plan
 // --case prints), three levels down the chosen branch.
 TEST(Debugger, ASubtreeIsTheOneItsCaseGives) {
-  TestServer server;
-  const FinishedGame g = finished_game(server, "cdp");
-  WsClient inspector(server.port());
-  const std::vector<int> planned =
-      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  InspectedGame t;
+  WsClient& inspector = t.inspector;
+  const std::vector<int>& planned = t.planned;
   ASSERT_FALSE(planned.empty());
   const int step = planned.front();
   const json c = ask(inspector, {{"type", "case"}, {"id", 1}, {"step", step}});
@@ -124,11 +130,9 @@ TEST(Debugger, ASubtreeIsTheOneItsCaseGives) {
 }
 
 TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
-  TestServer server;
-  const FinishedGame g = finished_game(server, "cdp");
-  WsClient inspector(server.port());
-  const std::vector<int> planned =
-      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  InspectedGame t;
+  WsClient& inspector = t.inspector;
+  const std::vector<int>& planned = t.planned;
   ASSERT_FALSE(planned.empty());
   int id = 0;
   for (int step : planned) {
@@ -171,11 +175,9 @@ TEST(Debugger, AWhatIfWithTheRoomsSettingsIsTheRoomsChoice) {
 // Questions sent at once are answered one at a time, in the order asked (the room keeps the
 // planners' pool for the games), and each gets its answer.
 TEST(Debugger, QuestionsAtOnceAreAnsweredInTheOrderAsked) {
-  TestServer server;
-  const FinishedGame g = finished_game(server, "cdp");
-  WsClient inspector(server.port());
-  const std::vector<int> planned =
-      planned_steps(inspector.hello("inspector", g.code, std::string(kToken)));
+  InspectedGame t;
+  WsClient& inspector = t.inspector;
+  const std::vector<int>& planned = t.planned;
   ASSERT_FALSE(planned.empty());
   const std::vector<std::string> kinds = {"open", "what_if", "decision", "case"};
   for (int id = 1; id <= 12; ++id) {
@@ -193,10 +195,9 @@ TEST(Debugger, QuestionsAtOnceAreAnsweredInTheOrderAsked) {
 }
 
 TEST(Debugger, QuestionsItCannotAnswerAreRefusedByName) {
-  TestServer server;
-  const FinishedGame g = finished_game(server, "cdp");
-  WsClient inspector(server.port());
-  const json welcome = inspector.hello("inspector", g.code, std::string(kToken));
+  InspectedGame t;
+  WsClient& inspector = t.inspector;
+  const json& welcome = t.welcome;
   int not_planned = -1;
   for (const json& h : welcome.at("history")) {
     if (h.at("mode") != "plan") not_planned = h.at("step");
@@ -208,14 +209,14 @@ TEST(Debugger, QuestionsItCannotAnswerAreRefusedByName) {
   e = ask(inspector, {{"type", "open"}, {"id", 2}, {"step", 100000}});
   EXPECT_EQ(e.at("code"), "no_decision");
   EXPECT_NE(e.at("message").get<std::string>().find("has not been played"), std::string::npos);
-  const int step = planned_steps(welcome).front();
+  const int step = t.planned.front();
   e = ask(inspector, {{"type", "open"}, {"id", 3}, {"step", step}, {"depth", 9}});
   EXPECT_EQ(e.at("code"), "bad_field");
   EXPECT_EQ(e.at("id"), 3);
   e = ask(inspector, {{"type", "what_if"}, {"id", 4}, {"step", step}, {"method", "random"}});
   EXPECT_EQ(e.at("code"), "bad_field");
-  WsClient spectator(server.port());
-  spectator.hello("spectator", g.code);
+  WsClient spectator(t.server.port());
+  spectator.hello("spectator", t.game.code);
   spectator.send({{"type", "decision"}, {"id", 5}, {"step", step}});
   EXPECT_EQ(spectator.read_until("error").at("code"), "forbidden");
 }

@@ -233,8 +233,8 @@ TEST(DebuggerReplies, BreakpointsRoundTrip) {
                            {BreakWhen::SeesHiderOnCdp, 0},
                            {BreakWhen::OverBudget, 20},
                            {BreakWhen::CatchMissed, 0}}};
-  EXPECT_EQ(parse_as<Breakpoints>(breakpoints_message(every)), every);
-  const auto cleared = parse_as<Breakpoints>(breakpoints_message(Breakpoints{}));
+  EXPECT_EQ(parse_as<Breakpoints>(to_json(every)), every);
+  const auto cleared = parse_as<Breakpoints>(to_json(Breakpoints{}));
   EXPECT_TRUE(cleared.set.empty());
 }
 
@@ -307,7 +307,7 @@ TEST(DebuggerReplies, TheGoldenAnswersParseAndWriteBackToThemselves) {
   const json breakpoints = golden("answer-breakpoints");
   const auto b = parse_as<Breakpoints>(breakpoints);
   EXPECT_EQ(b, (Breakpoints{{{BreakWhen::SeesHiderOnCdp, 0}}}));
-  EXPECT_EQ(breakpoints_message(b), breakpoints);
+  EXPECT_EQ(to_json(b), breakpoints);
 
   const json held = golden("break-entropy");
   const auto h = parse_as<BreakNotice>(held);
@@ -413,7 +413,7 @@ TEST(DebuggerReplies, MalformedBreaksBreakpointsAndErrorsAreRefusedNamingTheFiel
   EXPECT_EQ(bad_field_of(held, [](json& j) { j["message"] = 3; }),
             "field \"message\" must be a string");
 
-  const json set = breakpoints_message(Breakpoints{{{BreakWhen::OverBudget, 20}}});
+  const json set = to_json(Breakpoints{{{BreakWhen::OverBudget, 20}}});
   EXPECT_EQ(bad_field_of(set, [](json& j) { j["set"][0].erase("ms"); }),
             "field \"set[0].ms\" must be a number from 0 to 1e6");
   EXPECT_EQ(bad_field_of(set, [](json& j) { j["set"][0]["when"] = "never"; }),

@@ -250,8 +250,7 @@ TEST(WireGolden, DebuggerAnswers) {
   c.strategy = a.env->bank->strategy(plan.strategy).name();
   c.cost = plan.cost;
   expect_golden("answer-case", case_message(q, decision_case_json(c)));
-  expect_golden("answer-breakpoints",
-                breakpoints_message(Breakpoints{{{BreakWhen::SeesHiderOnCdp, 0}}}));
+  expect_golden("answer-breakpoints", to_json(Breakpoints{{{BreakWhen::SeesHiderOnCdp, 0}}}));
   expect_golden("break-entropy",
                 break_message(14, BreakWhen::EntropyBelow,
                               "the belief's entropy fell to 0.410 nats, below 0.5"));

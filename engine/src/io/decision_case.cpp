@@ -46,14 +46,9 @@ Pose pose_from(const nlohmann::json& j, const std::string& name) {
   p.cell.col = int_field(j, "col", name + ".");
   const auto h = j.find("heading");
   if (h == j.end() || !h->is_string()) wrong(name + ".heading", "must be a heading name");
-  bool found = false;
-  for (int k = 0; k < kHeadingCount; ++k) {
-    if (heading_name(static_cast<Heading>(k)) == h->get<std::string>()) {
-      p.heading = static_cast<Heading>(k);
-      found = true;
-    }
-  }
-  if (!found) wrong(name + ".heading", "\"" + h->get<std::string>() + "\" is not a heading");
+  const auto heading = parse_heading(h->get<std::string>());
+  if (!heading) wrong(name + ".heading", "\"" + h->get<std::string>() + "\" is not a heading");
+  p.heading = *heading;
   return p;
 }
 

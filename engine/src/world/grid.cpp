@@ -14,6 +14,14 @@ constexpr std::array<std::string_view, kActionCount> kActionNames{"stay", "E",  
 std::string_view heading_name(Heading h) { return kHeadingNames[static_cast<std::size_t>(h)]; }
 std::string_view action_name(Action a) { return kActionNames[static_cast<std::size_t>(a)]; }
 
+std::optional<Heading> parse_heading(std::string_view name) {
+  for (int i = 0; i < kHeadingCount; ++i) {
+    const auto h = static_cast<Heading>(i);
+    if (heading_name(h) == name) return h;
+  }
+  return std::nullopt;
+}
+
 std::optional<Action> parse_action(std::string_view name) {
   for (Action a : kAllActions) {
     if (action_name(a) == name) return a;

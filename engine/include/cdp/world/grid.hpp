@@ -36,6 +36,7 @@ constexpr Offset heading_offset(Heading h) {
 }
 constexpr double heading_degrees(Heading h) { return 45.0 * static_cast<int>(h); }
 std::string_view heading_name(Heading h);
+std::optional<Heading> parse_heading(std::string_view name);  // "E", "NE", ... or none
 
 struct Pose {
   Cell cell;

@@ -447,7 +447,7 @@ nlohmann::json what_if_message(const Question& q, const std::string& method,
                                const std::string& config_json, const PlanView& plan,
                                const std::vector<WhatIfRow>& compare);
 nlohmann::json case_message(const Question& q, const nlohmann::json& decision_case);
-nlohmann::json breakpoints_message(const Breakpoints& b);
+// The room's breakpoints go to its inspectors as to_json(Breakpoints): one message both ways.
 nlohmann::json break_message(int step, BreakWhen when, const std::string& message);
 nlohmann::json error_message(const ProtocolError& e);
 nlohmann::json error_message(ErrorCode code, std::string message);
@@ -531,7 +531,6 @@ using ServerMessage = std::variant<WelcomeMessage, StateMessage, InspectMessage,
 Parsed<ServerMessage> parse_server_message(std::string_view text) noexcept;
 
 std::optional<ErrorCode> parse_error_code(std::string_view name);
-std::optional<Heading> parse_heading(std::string_view name);
 
 // A welcome's "map" read back. Checks that the grid has rows x cols symbols, each in the legend,
 // and every cell on the map.
