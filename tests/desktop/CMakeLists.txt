@@ -37,6 +37,8 @@ cdp_client_test(logic/tree_layout_test)
 cdp_client_test(logic/watch_view_test)
 cdp_client_test(logic/heatmap_test)
 cdp_client_test(logic/first_person_test)
+# It reads (and with CDP_UPDATE_GOLDEN=1 writes) tests/clients/first-person-depths.json.
+target_compile_definitions(client_first_person_test PRIVATE CDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 cdp_client_test(logic/hider_input_test)
 cdp_client_test(logic/debugger_logic_test)
 # panel.cpp is part of cdp-client, not of cdp_client_core: its test builds it in.

@@ -4,7 +4,7 @@
 // carries its pose, which it does only while the seeker is in the hider's cone.
 
 import { GridModel, FLOOR, WALL, symbolColour } from "./grid";
-import { castRay, columnAngle, project } from "./raycast";
+import { castColumns, columnRay, focalLength, project, unhiddenColumns } from "./raycast";
 import { headingDegrees } from "./protocol";
 import type { CellRC, FieldOfView, Pose, State } from "./protocol";
 
@@ -39,7 +39,7 @@ export function renderFirstPerson(canvas: HTMLCanvasElement, scene: FirstPersonS
   const range = fov.range;
   const vx = pose.col + 0.5;
   const vy = pose.row + 0.5;
-  const focal = W / 2 / Math.tan(fovRad / 2);
+  const focal = focalLength(fovRad, W);
   const horizon = H / 2;
 
   const inView = new Set<number>(state.view.map(([r, c]) => r * grid.cols + c));
@@ -53,6 +53,10 @@ export function renderFirstPerson(canvas: HTMLCanvasElement, scene: FirstPersonS
   const floorDim = hslToRgb(40, 0.12, 0.42);
   const targetRgb = hslToRgb(140, 0.6, 0.55);
   const ceiling = hslToRgb(220, 0.15, 0.16);
+  const rays = Array.from({ length: W }, (_, x) => {
+    const { angle, offset } = columnRay(heading, fovRad, x, W);
+    return { dx: Math.cos(angle), dy: -Math.sin(angle), perDepth: 1 / Math.cos(offset) };
+  });
   for (let y = 0; y < H; y++) {
     const below = y - horizon + 0.5;
     for (let x = 0; x < W; x++) {
@@ -68,10 +72,10 @@ export function renderFirstPerson(canvas: HTMLCanvasElement, scene: FirstPersonS
       // The floor point this pixel sees: straight-ahead depth from the eye height, then along
       // the pixel's ray.
       const depth = (focal * (WALL_HEIGHT / 2)) / below;
-      const a = columnAngle(heading, fovRad, x, W);
-      const dist = depth / Math.cos(a - heading);
-      const fx = vx + Math.cos(a) * dist;
-      const fy = vy - Math.sin(a) * dist;
+      const ray = rays[x];
+      const dist = depth * ray.perDepth;
+      const fx = vx + ray.dx * dist;
+      const fy = vy + ray.dy * dist;
       let rgb: [number, number, number];
       let k = 1;
       if (dist > range) {
@@ -95,17 +99,12 @@ export function renderFirstPerson(canvas: HTMLCanvasElement, scene: FirstPersonS
   }
   ctx.putImageData(img, 0, 0);
 
-  // Walls and objects, a column at a time, with a depth per column for the seeker's occlusion.
-  const zbuffer = new Float64Array(W).fill(Infinity);
+  // Walls and objects, a column at a time; their depths also hide the seeker behind them.
   const labels = new Map<string, { sum: number; n: number; depth: number; name: string }>();
-  const blocked = (r: number, c: number) => grid.blocked(r, c);
-  for (let x = 0; x < W; x++) {
-    const a = columnAngle(heading, fovRad, x, W);
-    const hit = castRay(blocked, vx, vy, a, range);
-    if (!hit) continue;
-    const perp = hit.distance * Math.cos(a - heading);
-    zbuffer[x] = perp;
-    const h = (focal * WALL_HEIGHT) / perp;
+  const hits = castColumns((r, c) => grid.blocked(r, c), vx, vy, heading, fovRad, range, W);
+  hits.forEach((hit, x) => {
+    if (!hit) return;
+    const h = (focal * WALL_HEIGHT) / hit.depth;
     const sym = grid.symbol(hit.row, hit.col) ?? WALL;
     const light = (hit.side === "x" ? 58 : 46) * (1 - 0.5 * (hit.distance / range)) + 10;
     ctx.fillStyle = symbolColour(sym, light);
@@ -115,10 +114,10 @@ export function renderFirstPerson(canvas: HTMLCanvasElement, scene: FirstPersonS
       const l = labels.get(key) ?? { sum: 0, n: 0, depth: Infinity, name: grid.nameOf(sym) };
       l.sum += x;
       l.n += 1;
-      l.depth = Math.min(l.depth, perp);
+      l.depth = Math.min(l.depth, hit.depth);
       labels.set(key, l);
     }
-  }
+  });
 
   // Object names on their faces, so that "the hiding spot by the plant" can be found.
   ctx.textAlign = "center";
@@ -135,7 +134,8 @@ export function renderFirstPerson(canvas: HTMLCanvasElement, scene: FirstPersonS
     ctx.fillText(l.name, x, horizon);
   }
 
-  if (state.seeker) drawSeeker(ctx, W, H, focal, zbuffer, pose, heading, fovRad, state.seeker);
+  const wallDepths = hits.map((hit) => (hit ? hit.depth : null));
+  if (state.seeker) drawSeeker(ctx, W, H, focal, wallDepths, pose, heading, fovRad, state.seeker);
 }
 
 // The seeker as a robot standing on its cell, column by column behind the walls in front of it.
@@ -145,7 +145,7 @@ function drawSeeker(
   W: number,
   H: number,
   focal: number,
-  zbuffer: Float64Array,
+  wallDepths: readonly (number | null)[],
   viewer: Pose,
   heading: number,
   fovRad: number,
@@ -162,8 +162,7 @@ function drawSeeker(
   const tx = viewer.col - seeker.col;
   const ty = -(viewer.row - seeker.row);
   const facing = Math.cos(sh) * tx + Math.sin(sh) * ty > 0;
-  for (let x = Math.max(0, left); x < Math.min(W, left + size); x++) {
-    if (zbuffer[x] <= p.depth) continue;
+  for (const x of unhiddenColumns(left, left + size, p.depth, wallDepths)) {
     const u = (x - left) / size; // 0..1 across the robot
     const body = Math.abs(u - 0.5) < 0.42;
     if (!body) continue;

@@ -47,14 +47,92 @@ export function castRay(blocked: Blocked, x: number, y: number, angle: number, m
   }
 }
 
-// The angle of screen column i of `width` columns: the left edge of the screen is the
-// counter-clockwise edge of the cone.
-export function columnAngle(heading: number, fov: number, i: number, width: number): number {
-  return heading + fov / 2 - (fov * (i + 0.5)) / width;
+// The view is a flat image plane, as a camera's is, so that straight walls stay straight: the
+// screen's columns are evenly spaced on the plane, not in angle. A plane cannot reach 90 degrees
+// off the heading, so a cone of 180 degrees or more is drawn 179 wide (as the desktop does).
+const MAX_FOV = (179 * Math.PI) / 180;
+
+function halfTan(fov: number): number {
+  return Math.tan(Math.min(fov, MAX_FOV) / 2);
 }
 
-// Where a point lands on screen: its column (may be off screen), and its distance along the
-// view direction (the depth that walls are compared with), or null when it is behind the viewer.
+// The screen-to-plane mapping that walls, floor and sprites all go through. A screen x (pixel i
+// spans [i, i + 1)) is at plane coordinate +1 on the left edge (the cone's counter-clockwise
+// side), 0 in the middle and -1 on the right edge; plane coordinate p looks along
+// heading + atan(p * tan(fov / 2)). Written as the desktop's column_offset writes it, so that
+// both clients round alike.
+export function screenToPlane(screenX: number, width: number): number {
+  return 1 - (2 * screenX) / width;
+}
+
+export function planeToScreen(p: number, width: number): number {
+  return (width / 2) * (1 - p);
+}
+
+// Pixels per cell of lateral offset at depth 1: what walls' and sprites' heights scale by.
+export function focalLength(fov: number, width: number): number {
+  return width / 2 / halfTan(fov);
+}
+
+// The ray through the middle of screen column i of `width`: its angle, and its offset from the
+// heading, whose cosine turns a distance along the ray into a depth along the view direction.
+export function columnRay(heading: number, fov: number, i: number, width: number): { angle: number; offset: number } {
+  const offset = Math.atan(screenToPlane(i + 0.5, width) * halfTan(fov));
+  return { angle: heading + offset, offset };
+}
+
+export interface ColumnHit extends Hit {
+  depth: number; // along the view direction: what the plane scales a wall's height by
+}
+
+// One ray per screen column, left to right, from (x, y). The cone is the paper's: nothing counts
+// beyond `range` cells along the ray, so a ray that reaches no blocked cell within it is null
+// (no wall in that column).
+export function castColumns(
+  blocked: Blocked,
+  x: number,
+  y: number,
+  heading: number,
+  fov: number,
+  range: number,
+  columns: number,
+): (ColumnHit | null)[] {
+  const out: (ColumnHit | null)[] = [];
+  for (let i = 0; i < columns; i++) {
+    const ray = columnRay(heading, fov, i, columns);
+    const hit = castRay(blocked, x, y, ray.angle, range);
+    out.push(hit && { ...hit, depth: hit.distance * Math.cos(ray.offset) });
+  }
+  return out;
+}
+
+// The wall depth per column seen from the centre of cell (row, col): the figures the desktop
+// client's first_person.cpp is held to (tests/clients/first-person-depths.json).
+export function columnDepths(
+  blocked: Blocked,
+  row: number,
+  col: number,
+  headingRad: number,
+  fovRad: number,
+  range: number,
+  columns: number,
+): (number | null)[] {
+  return castColumns(blocked, col + 0.5, row + 0.5, headingRad, fovRad, range, columns).map((h) => h && h.depth);
+}
+
+// Blocked cells of a whole grid by the desktop's rule: '.' (floor) and ' ' (unknown) let sight
+// through, any other symbol blocks it, and outside the grid counts as wall, as in the engine.
+export function gridBlocked(grid: readonly string[]): Blocked {
+  return (row, col) => {
+    const line = grid[row];
+    if (line === undefined || col < 0 || col >= line.length) return true;
+    return line[col] !== "." && line[col] !== " ";
+  };
+}
+
+// Where a point lands on screen: its screen x (may be off screen) by the same plane as the
+// columns' rays, so that a point a column's ray hits lands in that column; and its depth, or
+// null when it is behind the viewer.
 export function project(
   viewX: number,
   viewY: number,
@@ -69,7 +147,22 @@ export function project(
   const depth = ex * Math.cos(heading) + ey * Math.sin(heading);
   if (depth <= 1e-6) return null;
   const lateral = -ex * Math.sin(heading) + ey * Math.cos(heading); // positive: to the left
-  const focal = width / 2 / Math.tan(fov / 2);
-  const column = width / 2 - (lateral / depth) * focal;
+  const column = planeToScreen(lateral / depth / halfTan(fov), width);
   return { column, depth, bearing: Math.atan2(lateral, depth) };
+}
+
+// The screen columns from `left` up to `right` where a sprite at `depth` shows: exactly those
+// whose wall is farther than it, or that have no wall.
+export function unhiddenColumns(
+  left: number,
+  right: number,
+  depth: number,
+  wallDepths: readonly (number | null)[],
+): number[] {
+  const out: number[] = [];
+  for (let i = Math.max(0, Math.ceil(left)); i < Math.min(wallDepths.length, right); i++) {
+    const wall = wallDepths[i];
+    if (wall === null || depth < wall) out.push(i);
+  }
+  return out;
 }

@@ -1,9 +1,22 @@
-// The first-person view's ray cast: rays stop at walls and objects and at the cone's range, and the
-// seeker's sprite is placed only when it is inside the cone.
+// The first-person view's ray cast: rays stop at walls and objects and at the cone's range, a
+// straight wall draws straight, the seeker's sprite is placed by the columns' own projection and
+// only when it is inside the cone, and hidden where a wall is nearer. The depths on every shipped
+// map are the web client's too (tests/clients/first-person-depths.json, which this test writes
+// with CDP_UPDATE_GOLDEN=1 and the web's unit tests read).
 
 #include "logic/first_person.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "cdp/io/map_file.hpp"
+#include "cdp/session/protocol.hpp"
+#include "cdp/util/rng.hpp"
 
 namespace cdp::client::test {
 namespace {
@@ -60,6 +73,113 @@ TEST(FirstPerson, SpriteOnlyInsideTheCone) {
   EXPECT_FALSE(place_sprite(hider, {5, 3}, fov));   // due west: outside
   EXPECT_FALSE(place_sprite(hider, {7, 5}, fov));   // behind
   EXPECT_FALSE(place_sprite(hider, {-5, 5}, fov));  // too far
+}
+
+// Facing a straight wall head-on, every column's depth along the heading is the wall's distance:
+// with columns spaced evenly by angle they would differ, and the wall would bow.
+TEST(FirstPerson, AStraightWallDrawsStraight) {
+  const auto open_room = [](Cell c) { return c.col >= 12 || c.col < 0 || c.row < 0 ? '#' : '.'; };
+  const FieldOfView fov{90.0, 20.0};
+  const auto hits = cast_view(open_room, {{10, 4}, Heading::E}, fov, 40);
+  for (const RayHit& h : hits) {
+    ASSERT_TRUE(h.hit);
+    EXPECT_NEAR(h.distance, 7.5, 1e-9);  // from the centre of column 4 to the face of column 12
+  }
+  // The columns lie evenly on the image plane: tan(offset) steps by the same amount.
+  const double step = std::tan(column_offset(0, 40, fov)) - std::tan(column_offset(1, 40, fov));
+  for (int i = 1; i + 1 < 40; ++i)
+    EXPECT_NEAR(std::tan(column_offset(i, 40, fov)) - std::tan(column_offset(i + 1, 40, fov)), step,
+                1e-12);
+}
+
+// The sprite lands in the column whose ray passes through it, and is hidden where a nearer wall
+// stands in front of it.
+TEST(FirstPerson, TheSpriteIsInItsRaysColumnAndHiddenBehindNearerWalls) {
+  const FieldOfView fov{90.0, 10.0};
+  const Pose hider{{5, 5}, Heading::N};
+  const int columns = 60;
+  const auto place = place_sprite(hider, {2, 7}, fov);  // ahead and to the right
+  ASSERT_TRUE(place);
+  const int column = static_cast<int>(place->x * columns);
+  // That column's ray passes within half a column of the sprite's centre.
+  const double a =
+      heading_degrees(Heading::N) * std::numbers::pi / 180 + column_offset(column, columns, fov);
+  const double bearing = std::atan2(3.0, 2.0);  // up 3 rows, right 2 columns, from east
+  EXPECT_NEAR(a, bearing, (column_offset(0, columns, fov) - column_offset(1, columns, fov)));
+  // A wall nearer than the sprite in columns 20..29, farther elsewhere.
+  std::vector<RayHit> hits(static_cast<std::size_t>(columns));
+  for (int i = 0; i < columns; ++i)
+    hits[static_cast<std::size_t>(i)] = {true, i >= 20 && i < 30 ? 1.0 : 9.0, '#', false};
+  const auto runs = sprite_runs(hits, place->distance, 15, 40);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0], (std::pair<int, int>{15, 19}));
+  EXPECT_EQ(runs[1], (std::pair<int, int>{30, 40}));
+  EXPECT_TRUE(sprite_runs(hits, 0.5, 20, 29).size() == 1u);  // nearer than that wall: shown
+}
+
+// Each shipped map, a few poses drawn from a fixed seed: the depths every column sees, as the web
+// client must see them too.
+nlohmann::json depth_cases() {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const char* name : {"small-dense-room", "medium-dense-room", "large-sparse-room",
+                           "crossroad", "tb3-world", "depot"}) {
+    const Map map = load_map_file(resolve_map(name, CDP_MAPS_DIR));
+    nlohmann::json grid = nlohmann::json::array();
+    for (int r = 0; r < map.grid.rows(); ++r) {
+      std::string row;
+      for (int c = 0; c < map.grid.cols(); ++c) row += session::map_symbol(map, {r, c});
+      grid.push_back(row);
+    }
+    const SymbolAt symbol_at = [&](Cell c) {
+      return map.grid.in_bounds(c) ? session::map_symbol(map, c) : '#';
+    };
+    Rng rng(3);
+    for (int k = 0; k < 6;) {
+      const Cell c{static_cast<int>(rng.uniform_int(0, map.grid.rows() - 1)),
+                   static_cast<int>(rng.uniform_int(0, map.grid.cols() - 1))};
+      if (map.grid.blocked(c)) continue;
+      ++k;
+      const Pose pose{c, static_cast<Heading>(rng.uniform_int(0, kHeadingCount - 1))};
+      nlohmann::json depths = nlohmann::json::array();
+      for (const RayHit& h : cast_view(symbol_at, pose, map.field_of_view, 48))
+        depths.push_back(h.hit ? nlohmann::json(h.distance) : nlohmann::json(nullptr));
+      cases.push_back(
+          {{"map", name},
+           {"grid", grid},
+           {"angle_degrees", map.field_of_view.angle_degrees},
+           {"range_cells", map.field_of_view.range_cells},
+           {"pose",
+            {{"row", c.row}, {"col", c.col}, {"heading", std::string(heading_name(pose.heading))}}},
+           {"depths", depths}});
+    }
+  }
+  return {{"columns", 48}, {"cases", cases}};
+}
+
+TEST(FirstPerson, TheDepthsOnEveryShippedMapAreTheOnesBothClientsDraw) {
+  const std::string file = std::string(CDP_SOURCE_DIR) + "/tests/clients/first-person-depths.json";
+  const nlohmann::json now = depth_cases();
+  if (std::getenv("CDP_UPDATE_GOLDEN")) {
+    std::ofstream out(file);
+    out << now.dump(1) << "\n";
+    ASSERT_TRUE(out) << "cannot write " << file;
+    GTEST_SKIP() << "wrote " << file;
+  }
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file << " is missing; run with CDP_UPDATE_GOLDEN=1 to write it";
+  const nlohmann::json golden = nlohmann::json::parse(in);
+  ASSERT_EQ(golden.at("cases").size(), now.at("cases").size());
+  for (std::size_t k = 0; k < now.at("cases").size(); ++k) {
+    const auto& a = golden["cases"][k]["depths"];
+    const auto& b = now["cases"][k]["depths"];
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].is_null(), b[i].is_null()) << "case " << k << " column " << i;
+      if (!a[i].is_null()) {
+        EXPECT_NEAR(a[i].get<double>(), b[i].get<double>(), 1e-9);
+      }
+    }
+  }
 }
 
 }  // namespace

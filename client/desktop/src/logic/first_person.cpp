@@ -1,5 +1,6 @@
 #include "logic/first_person.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -11,7 +12,16 @@ double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 bool blocks(char s) { return s != '.' && s != ' '; }
 
+double half_angle(const FieldOfView& fov) {
+  return radians(std::min(fov.angle_degrees, 179.0)) / 2;  // a screen shows < 180 degrees
+}
+
 }  // namespace
+
+double column_offset(int i, int columns, const FieldOfView& fov) {
+  const double x = 1.0 - (2.0 * i + 1.0) / columns;  // the image plane, left edge +1
+  return std::atan(x * std::tan(half_angle(fov)));
+}
 
 std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, const FieldOfView& fov,
                               int columns) {
@@ -19,13 +29,10 @@ std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, cons
   if (columns <= 0) return out;
   out.reserve(static_cast<std::size_t>(columns));
   const double heading = radians(heading_degrees(hider.heading));
-  const double half =
-      radians(std::min(fov.angle_degrees, 179.0)) / 2;  // a screen shows < 180 degrees
   const double ox = hider.cell.col + 0.5;
   const double oy = hider.cell.row + 0.5;
   for (int i = 0; i < columns; ++i) {
-    const double offset =
-        half - (i + 0.5) / columns * 2 * half;  // left of the screen: counter-clockwise
+    const double offset = column_offset(i, columns, fov);
     const double a = heading + offset;
     const double dx = std::cos(a);
     const double dy = -std::sin(a);  // rows grow downwards
@@ -75,9 +82,26 @@ std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target,
   double rel = std::atan2(dy, dx) - radians(heading_degrees(hider.heading));
   while (rel > std::numbers::pi) rel -= 2 * std::numbers::pi;
   while (rel < -std::numbers::pi) rel += 2 * std::numbers::pi;
-  const double half = radians(std::min(fov.angle_degrees, 179.0)) / 2;
+  const double half = half_angle(fov);
   if (std::abs(rel) > half + 1e-9 || dist > fov.range_cells + 1e-9) return std::nullopt;
-  return SpritePlace{0.5 - rel / (2 * half), dist * std::cos(rel)};
+  // The flat image plane, as the columns are laid out (column_offset): x = 0.5 at the centre.
+  return SpritePlace{0.5 - std::tan(rel) / (2 * std::tan(half)), dist * std::cos(rel)};
+}
+
+std::vector<std::pair<int, int>> sprite_runs(const std::vector<RayHit>& hits, double distance,
+                                             int first, int last) {
+  std::vector<std::pair<int, int>> runs;
+  first = std::max(first, 0);
+  last = std::min(last, static_cast<int>(hits.size()) - 1);
+  for (int i = first; i <= last; ++i) {
+    const RayHit& h = hits[static_cast<std::size_t>(i)];
+    if (h.hit && h.distance <= distance) continue;  // a wall or an object nearer: hidden
+    if (!runs.empty() && runs.back().second == i - 1)
+      runs.back().second = i;
+    else
+      runs.emplace_back(i, i);
+  }
+  return runs;
 }
 
 }  // namespace cdp::client

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "cdp/world/grid.hpp"
@@ -24,6 +25,13 @@ struct RayHit {
 // A symbol per cell: '.' (or ' ', unknown) lets sight through; anything else blocks it.
 using SymbolAt = std::function<char(Cell)>;
 
+// The columns lie evenly on a flat image plane (not evenly by angle), so that with depths along
+// the heading a straight wall draws straight: column i of `columns` looks at this angle left of the
+// heading (radians, counter-clockwise), atan(x tan(angle / 2)) with x = 1 - (2i + 1) / columns.
+// The web client lays its columns out by the same rule (client/web/src/raycast.ts), and
+// tests/clients/first-person-depths.json holds both to the same depths.
+double column_offset(int i, int columns, const FieldOfView& fov);
+
 // One ray per screen column, left to right.
 std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, const FieldOfView& fov,
                               int columns);
@@ -36,5 +44,11 @@ struct SpritePlace {
 };
 std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target,
                                         const FieldOfView& fov);
+
+// The runs of columns first..last (inclusive, clamped to the screen) in which a sprite at
+// `distance` is in front of what the column's ray hit: where a wall or an object is nearer, the
+// sprite is hidden.
+std::vector<std::pair<int, int>> sprite_runs(const std::vector<RayHit>& hits, double distance,
+                                             int first, int last);
 
 }  // namespace cdp::client

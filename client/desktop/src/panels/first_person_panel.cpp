@@ -144,13 +144,23 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
       const float x = o.x + size.x * static_cast<float>(std::clamp(place_on->x, 0.0, 1.0));
       const float foot = mid + scale * 0.5f / d;
       const float w = height * 0.32f;
-      dl->AddRectFilled(ImVec2(x - w, foot - height * 0.8f), ImVec2(x + w, foot),
-                        IM_COL32(200, 40, 40, 255), w * 0.4f);
-      dl->AddCircleFilled(ImVec2(x, foot - height * 0.88f), w * 0.7f, IM_COL32(230, 80, 70, 255),
-                          24);
-      dl->AddText(ImVec2(x - ImGui::CalcTextSize("seeker").x / 2,
-                         foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2),
-                  IM_COL32(255, 255, 255, 255), "seeker");
+      // Drawn only in the columns where no wall or object is nearer than the seeker.
+      const int first = static_cast<int>(std::floor((x - w - o.x) / col_w));
+      const int last = static_cast<int>(std::floor((x + w - o.x) / col_w));
+      const auto runs = sprite_runs(hits, place_on->distance, first, last);
+      for (const auto& [a, b] : runs) {
+        dl->PushClipRect(ImVec2(o.x + static_cast<float>(a) * col_w, o.y),
+                         ImVec2(o.x + static_cast<float>(b + 1) * col_w, o.y + size.y), true);
+        dl->AddRectFilled(ImVec2(x - w, foot - height * 0.8f), ImVec2(x + w, foot),
+                          IM_COL32(200, 40, 40, 255), w * 0.4f);
+        dl->AddCircleFilled(ImVec2(x, foot - height * 0.88f), w * 0.7f, IM_COL32(230, 80, 70, 255),
+                            24);
+        dl->PopClipRect();
+      }
+      if (!runs.empty())
+        dl->AddText(ImVec2(x - ImGui::CalcTextSize("seeker").x / 2,
+                           foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2),
+                    IM_COL32(255, 255, 255, 255), "seeker");
     }
   }
   // A compass: the heading, with north up.
