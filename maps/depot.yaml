@@ -1,6 +1,6 @@
 # Imported with cdp-sim import-ros from the ROS map_server map depot.yaml:
 #   image depot.pgm, 604 x 307 pixels of 0.05 m, mode trinary, negate 0, occupied_thresh 0.65, free_thresh 0.25, origin [0, 0, 0]
-#   cells of 0.8 m; kept 529 free cells, dropped 0 other free regions (0 cells)
+#   cells of 0.8 m; kept 529 free cells, dropped 0 other free regions (0 cells); 0 of all the regions touch the image's edge (the outside)
 name: depot
 description: >
   Imported from the ROS map_server map depot.yaml (604 x 307 pixels of 0.05 m) with 0.8 m cells.
@@ -8,6 +8,8 @@ description: >
   The map has no labels: every blocked cell is wall, the start areas are far apart and the
   hiding spots were chosen where few cells see them. Move them or add objects by hand.
 cell_size: 0.8
+# 4 times the steps from the seeker's start to the farthest cell, at least the paper's 100
+step_limit: 150
 connectivity: 8
 field_of_view:
   angle: 90

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,7 @@ struct PlayOptions {
   std::string strategy = "0";
   std::string method = "random";
   std::uint64_t seed = 1;
-  int step_limit = 100;
+  std::optional<int> step_limit;  // none: the map's (its file's step_limit, else the paper's 100)
   int delay_ms = 0;
   bool quiet = false;  // print only the outcome
   bool tree = false;  // print the plan behind each planning decision, and Baseline 2's action there
@@ -132,11 +133,13 @@ int merge(const std::filesystem::path& out, const std::vector<std::string>& shar
 
 // cdp-sim import-ros: a ROS map_server yaml imported as a map file of our format.
 struct ImportRosOptions {
-  std::string ros_yaml;     // the map_server yaml
-  std::string out;          // the map file to write; its stem is the map's name
-  double cell_m = 0.3;      // game cell side, metres
-  std::string keep_around;  // "X,Y" in metres, or empty for the largest free region
-  int spots = 7;            // hiding spots to choose
+  std::string ros_yaml;       // the map_server yaml
+  std::string out;            // the map file to write; its stem is the map's name
+  double cell_m = 0.3;        // game cell side, metres
+  std::string keep_around;    // "X,Y" in metres, or empty for the largest free region
+  std::string crop;           // "X0,Y0,X1,Y1" in metres, or empty for the whole image
+  bool keep_outside = false;  // may the region kept touch the image's edge
+  int spots = 7;              // hiding spots to choose
   double fov_angle = 90;
   double fov_range = 8;
 };

@@ -36,6 +36,33 @@ std::pair<double, double> parse_point(const std::string& text) {
   }
 }
 
+// "X0,Y0,X1,Y1" in metres.
+RosCrop parse_crop(const std::string& text) {
+  const auto bad = [&]() {
+    return std::invalid_argument(
+        "--crop '" + text +
+        "': expected X0,Y0,X1,Y1 in metres of the map frame with X0 < X1 and Y0 < Y1, e.g. "
+        "-5,-3.5,12,8");
+  };
+  std::vector<double> v;
+  std::size_t from = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t comma = text.find(',', from);
+    if ((k < 3) != (comma != std::string::npos)) throw bad();
+    const std::string part = text.substr(from, comma == std::string::npos ? comma : comma - from);
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      if (used != part.size() || !std::isfinite(v.back())) throw bad();
+    } catch (const std::logic_error&) {
+      throw bad();
+    }
+    from = comma + 1;
+  }
+  if (!(v[0] < v[2] && v[1] < v[3])) throw bad();
+  return {v[0], v[1], v[2], v[3]};
+}
+
 bool valid_map_name(const std::string& s) {
   if (s.empty() || s.front() == '-') return false;
   for (char ch : s) {
@@ -67,8 +94,13 @@ int import_ros(const ImportRosOptions& o) {
   options.field_of_view.range_cells = o.fov_range;
   options.name = name;
   if (!o.keep_around.empty()) options.keep_around = parse_point(o.keep_around);
+  if (!o.crop.empty()) options.crop = parse_crop(o.crop);
+  options.keep_outside = o.keep_outside;
 
   const RosImport imported = import_ros_map(o.ros_yaml, options);
+  if (!imported.occupancy.info.image_fallback.empty())
+    std::cerr << "cdp-sim: warning: " << o.ros_yaml << ": "
+              << imported.occupancy.info.image_fallback << "\n";
   {
     std::ofstream f(out, std::ios::binary);
     f << imported.yaml;
@@ -84,11 +116,16 @@ int import_ros(const ImportRosOptions& o) {
   std::cout << "wrote " << out.string() << ": " << m.grid.rows() << "x" << m.grid.cols()
             << " cells of " << m.cell_size_m << " m (about " << imported.pixels_per_cell_side
             << " pixels a side), " << world.node_count() << " playable; "
-            << (options.keep_around ? "kept the free region around the point"
-                                    : "kept the largest free region")
+            << (options.keep_around     ? "kept the free region around the point"
+                : imported.kept_outside ? "kept the largest free region"
+                                        : "kept the largest free region inside the building")
             << ", dropped " << imported.other_regions << " other"
             << (imported.other_regions == 1 ? "" : "s") << " (" << imported.dropped_cells
-            << " cells)\n";
+            << " cells)";
+  if (imported.outside_regions > 0)
+    std::cout << "; " << imported.outside_regions << " of the regions touch the image's edge"
+              << (imported.kept_outside ? ", the one kept among them" : " (the outside)");
+  std::cout << "\n";
   std::cout << "start areas: hider " << m.hider_spawn.size() << " cells, seeker "
             << m.seeker_spawn.size() << " cells\n";
   std::cout << "hiding spots (by occlusion):\n";

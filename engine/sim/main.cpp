@@ -156,7 +156,9 @@ int main(int argc, char** argv) {
                    "watching the hider at CDPs and intercepting a learned strategy)")
       ->check(CLI::IsMember(cdp::seeker_methods()));
   play_cmd->add_option("--seed", play.seed, "Seed of the game: one seed, one game");
-  play_cmd->add_option("--step-limit", play.step_limit, "Steps before the hider has escaped")
+  play_cmd
+      ->add_option("--step-limit", play.step_limit,
+                   "Steps before the hider has escaped (default: the map's, else 100)")
       ->check(CLI::Range(1, 100000));
   play_cmd->add_option("--delay-ms", play.delay_ms, "Pause between frames, for watching")
       ->check(CLI::Range(0, 10000));
@@ -287,6 +289,13 @@ int main(int argc, char** argv) {
   ros_cmd->add_option(
       "--keep-around", ros.keep_around,
       "X,Y in metres of the map frame: keep the free region there (default: the largest one)");
+  ros_cmd->add_option("--crop", ros.crop,
+                      "X0,Y0,X1,Y1 in metres of the map frame: only this rectangle of the map "
+                      "counts (the rest is unknown)");
+  ros_cmd->add_flag("--keep-outside", ros.keep_outside,
+                    "Without --keep-around, keep the largest free region even if it touches the "
+                    "image's edge (by default the outside, a yard or the free value painted "
+                    "around a building, is dropped when there is free space inside)");
   ros_cmd->add_option("--spots", ros.spots, "Hiding spots to choose by occlusion")
       ->capture_default_str()
       ->check(CLI::Range(1, 26));

@@ -61,8 +61,9 @@ int play(const std::filesystem::path& map_file, const PlayOptions& o) {
     }
     std::cout << std::endl;
   };
+  const int step_limit = o.step_limit.value_or(world.map().step_limit.value_or(kPaperStepLimit));
   const EpisodeResult r = run_episode(*env, o.method, k, o.seed, o.method_options.seeker,
-                                      episode_design(o.study, o.step_limit), frame);
+                                      episode_design(o.study, step_limit), frame);
   if (r.caught) {
     std::cout << "caught at step " << r.steps;
   } else {

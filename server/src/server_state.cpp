@@ -259,6 +259,9 @@ Parsed<std::shared_ptr<Room>> ServerState::create_room(const RoomRequest& reques
   auto env = environment(request.map);
   RoomSetup setup;
   setup.request = request;
+  // No step limit asked for: the map's own (an imported building's fits its size), else 100.
+  if (request.step_limit < 1)
+    setup.request.step_limit = env->world->map().step_limit.value_or(kPaperStepLimit);
   if (!request.strategy.empty()) {
     try {
       setup.strategy = find_strategy(*env->world, request.strategy);

@@ -601,9 +601,9 @@ json to_json(const RoomRequest& r) {
             {"hider", std::string(hider_kind_name(r.hider))},
             {"participant", r.participant},
             {"step_period_ms", r.period_ms()},
-            {"step_limit", r.step_limit},
             {"show_map", r.show_map},
             {"seeker", to_json(r.seeker)}};
+  if (r.step_limit > 0) j["step_limit"] = r.step_limit;
   if (!r.strategy.empty()) j["strategy"] = r.strategy;
   if (r.seed) j["seed"] = *r.seed;
   return j;

@@ -216,6 +216,19 @@ TEST(ParseMap, OptionalFieldsTakeTheDocumentedDefaults) {
   // No spawn symbol in the grid: the file marks no spawn cells (World then allows any cell).
   EXPECT_TRUE(m.hider_spawn.empty());
   EXPECT_TRUE(m.seeker_spawn.empty());
+  EXPECT_FALSE(m.step_limit);  // the game's default, the paper's 100
+}
+
+TEST(ParseMap, AStepLimitOfItsOwn) {
+  const Map m = parse_map(
+      replace_once(kGood, "cell_size: 0.25\n", "cell_size: 0.25\nstep_limit: 250\n"), "x.yaml");
+  EXPECT_EQ(m.step_limit, 250);
+  for (const char* bad : {"0", "10001", "many", "2.5"}) {
+    EXPECT_TRUE(FailsAt(replace_once(kGood, "cell_size: 0.25\n",
+                                     "cell_size: 0.25\nstep_limit: " + std::string(bad) + "\n"),
+                        4, 13, {"step_limit"}))
+        << bad;
+  }
 }
 
 TEST(ParseMap, ConnectivityFourAndTheWidestFieldOfView) {
@@ -300,6 +313,18 @@ TEST(ParseMapErrors, EmptyGrid) {
       replace_once(kGood, "grid: |\n  #######\n  #h..T.#\n  #...T.#\n  #....s#\n  #######\n",
                    "grid: \"\"\n"),
       12, 7, {"grid has no rows"}));
+}
+
+// A map larger than the World's tables take is refused at its grid, with the count and the limit.
+TEST(ParseMapErrors, TooManyPlayableCellsAtTheGrid) {
+  std::string grid = "grid: |\n";
+  for (int r = 0; r < 150; ++r) grid += "  " + std::string(150, '.') + "\n";
+  const std::string text = replace_once(
+      replace_once(kGood, "grid: |\n  #######\n  #h..T.#\n  #...T.#\n  #....s#\n  #######\n", grid),
+      "  - {name: by-table, cell: [1, 5], object: table}\n", "");
+  EXPECT_TRUE(FailsAt(
+      text, 12, 7,
+      {"the map has 22500 playable cells, more than the 20000 a map may have", "larger --cell"}));
 }
 
 // ---------------------------------------------------------------------------------------------

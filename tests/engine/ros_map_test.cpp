@@ -189,6 +189,30 @@ TEST(RosMapInfo, BadValuesArePlacedAtTheirLine) {
   EXPECT_TRUE(contains(err("image: [a\n"), "m.yaml:2:1: not valid YAML"));
 }
 
+// A map shared from another machine names its image by that machine's absolute path; the image
+// beside the yaml under its base name is read instead, and the info says so for a warning.
+TEST(RosMapImage, AnAbsoluteImagePathFromElsewhereFallsBackToTheImageBesideTheYaml) {
+  TempDir dir;
+  write_pgm(dir, "lab.pgm", 4, 3, std::vector<std::uint8_t>(12, 254));
+  const fs::path y = dir.write("lab.yaml", yaml_text("/home/someone/maps/lab.pgm"));
+  const RosOccupancy occ = load_ros_occupancy(y);
+  EXPECT_EQ(occ.info.image, dir.path() / "lab.pgm");
+  EXPECT_EQ(occ.width, 4);
+  EXPECT_TRUE(contains(occ.info.image_fallback,
+                       "image '/home/someone/maps/lab.pgm' does not exist here; read '" +
+                           (dir.path() / "lab.pgm").string() + "' beside the yaml instead"))
+      << occ.info.image_fallback;
+  // A relative path, or an absolute one that exists, is read as given, with no note.
+  EXPECT_TRUE(
+      load_ros_occupancy(dir.write("rel.yaml", yaml_text("lab.pgm"))).info.image_fallback.empty());
+  const fs::path abs = dir.write("abs.yaml", yaml_text((dir.path() / "lab.pgm").string()));
+  EXPECT_TRUE(load_ros_occupancy(abs).info.image_fallback.empty());
+  // Nothing beside the yaml either: the error names the path the yaml gave.
+  const fs::path gone = dir.write("gone.yaml", yaml_text("/home/someone/maps/gone.pgm"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(gone); }),
+                       "image '/home/someone/maps/gone.pgm' does not exist"));
+}
+
 TEST(RosMapImage, MissingOrUnreadableImagesAreNamed) {
   TempDir dir;
   const fs::path y = dir.write("m.yaml", yaml_text("nowhere.pgm"));
@@ -571,9 +595,97 @@ TEST(RosMapImport, ARegionOfTooManyCellsIsRefusedBeforeItsWorldIsBuilt) {
   const fs::path y = dir.write("wide.yaml", yaml_text("wide.pgm", "", 0.196, 0.65, 0, 0.1));
   RosImportOptions o;
   o.cell_m = 0.1;
+  const std::string error = error_of([&] { import_ros_map(y, o); });
+  EXPECT_TRUE(contains(error,
+                       "the playable region has 22500 game cells of 0.1 m, more than the "
+                       "20000 a map may have"))
+      << error;
+  // A cell that fits: 0.15 m gives 100 x 100 cells.
+  EXPECT_TRUE(contains(error, "try cells of 0.15 m (cdp-sim import-ros --cell 0.15)")) << error;
+  o.cell_m = 0.15;
+  EXPECT_EQ(import_ros_map(y, o).region_cells, 10000);
+}
+
+// A building drawn on free ground: 60 x 60 free pixels of 0.1 m with a one-pixel wall ring from
+// pixel 10 to 49, so the yard outside (2000 cells at 0.1 m) is larger than the building (1444).
+fs::path building_on_free_ground(const TempDir& dir) {
+  std::vector<std::uint8_t> px(60 * 60, 254);
+  for (int i = 10; i <= 49; ++i) {
+    for (int k : {10, 49}) {
+      px[static_cast<std::size_t>(k * 60 + i)] = 0;
+      px[static_cast<std::size_t>(i * 60 + k)] = 0;
+    }
+  }
+  write_pgm(dir, "yard.pgm", 60, 60, px);
+  return dir.write("yard.yaml", yaml_text("yard.pgm", "", 0.196, 0.65, 0, 0.1));
+}
+
+TEST(RosMapImport, TheOutsideIsDroppedWhenThereIsABuildingInside) {
+  TempDir dir;
+  const fs::path y = building_on_free_ground(dir);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  const RosImport inside = import_ros_map(y, o);
+  EXPECT_EQ(inside.region_cells, 38 * 38);
+  EXPECT_EQ(inside.outside_regions, 1);
+  EXPECT_FALSE(inside.kept_outside);
+  EXPECT_EQ(inside.other_regions, 1);
+  EXPECT_TRUE(contains(inside.yaml, "1 of all the regions touch the image's edge (the outside)"));
+  o.keep_outside = true;
+  const RosImport yard = import_ros_map(y, o);
+  EXPECT_EQ(yard.region_cells, 60 * 60 - 40 * 40);
+  EXPECT_TRUE(yard.kept_outside);
+  // A map that is all outside keeps it: there is nothing else.
+  write_pgm(dir, "open.pgm", 30, 30, std::vector<std::uint8_t>(30 * 30, 254));
+  o.keep_outside = false;
+  const RosImport open =
+      import_ros_map(dir.write("open.yaml", yaml_text("open.pgm", "", 0.196, 0.65, 0, 0.1)), o);
+  EXPECT_EQ(open.region_cells, 900);
+  EXPECT_TRUE(open.kept_outside);
+}
+
+// The step limit fits the map: four crossings from the seeker's start to the farthest cell, at
+// least the paper's 100. A corridor 298 cells long takes about 4 x 297 steps; a small room 100.
+TEST(RosMapImport, TheStepLimitFitsTheMapsSize) {
+  TempDir dir;
+  std::vector<std::uint8_t> px(300 * 3, 0);
+  for (int c = 1; c < 299; ++c) px[static_cast<std::size_t>(300 + c)] = 254;
+  write_pgm(dir, "corridor.pgm", 300, 3, px);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 3;
+  const RosImport corridor = import_ros_map(
+      dir.write("corridor.yaml", yaml_text("corridor.pgm", "", 0.196, 0.65, 0, 0.1)), o);
+  ASSERT_TRUE(corridor.map.step_limit);
+  // The seeker starts within kSpawnRadius of one end (its centre is the cell farthest from the
+  // hider's), so the farthest cell is 297 - 2 * kSpawnRadius to 297 steps away.
+  EXPECT_GE(*corridor.map.step_limit, 4 * (297 - 2 * kSpawnRadius));
+  EXPECT_LE(*corridor.map.step_limit, 4 * 297 + 10);
+  EXPECT_EQ(*corridor.map.step_limit % 10, 0);
+  EXPECT_TRUE(contains(corridor.yaml, "step_limit: " + std::to_string(*corridor.map.step_limit)));
+  // 20 x 20 cells: nothing is more than 19 steps from the seeker, so the paper's 100.
+  write_pgm(dir, "room.pgm", 20, 20, std::vector<std::uint8_t>(20 * 20, 254));
+  const RosImport room =
+      import_ros_map(dir.write("room.yaml", yaml_text("room.pgm", "", 0.196, 0.65, 0, 0.1)), o);
+  EXPECT_EQ(room.map.step_limit, 100);
+}
+
+TEST(RosMapImport, ACropKeepsOnlyItsRectangleOfTheMapFrame) {
+  TempDir dir;
+  const fs::path y = building_on_free_ground(dir);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.keep_outside = true;                 // the crop alone must take the yard away
+  o.crop = RosCrop{1.0, 1.0, 5.0, 5.0};  // pixels 10..49: the ring and what it holds
+  const RosImport cropped = import_ros_map(y, o);
+  EXPECT_EQ(cropped.region_cells, 38 * 38);
+  EXPECT_EQ(cropped.outside_regions, 0);
+  EXPECT_EQ(cropped.other_regions, 0);
+  o.crop = RosCrop{20, 20, 30, 30};
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }),
-                       "the playable region has 22500 game cells, more than the 20000 a map may "
-                       "have"));
+                       "the crop (20, 20) to (30, 30) holds no pixel of the map"));
+  o.crop = RosCrop{5, 1, 1, 5};
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(y, o); }), "with X0 < X1 and Y0 < Y1"));
 }
 
 TEST(RosMapImport, WritesAValidMapWithSpawnAreasAndNamedSpots) {

@@ -248,7 +248,7 @@ TEST(Protocol, RoomRequestDefaultsAndChecks) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.value().method, "cdp");
   EXPECT_EQ(r.value().hider, HiderKind::Person);
-  EXPECT_EQ(r.value().step_limit, 100);
+  EXPECT_EQ(r.value().step_limit, -1);  // the map's, which the server looks up
   EXPECT_EQ(r.value().period_ms(), 0);
   EXPECT_TRUE(r.value().show_map);
   EXPECT_FALSE(r.value().seed);

@@ -271,6 +271,7 @@ TEST(WireGolden, RoomMade) {
   r.request.map = "small-dense-room";
   r.request.method = "cdp-watch";
   r.request.participant = "P07";
+  r.request.step_limit = 100;  // the answer's is the one the room plays: the map's when none asked
   r.strategy = "behind-cabinet";
   r.seed = 42;
   r.seeker = seeker_settings_of(SeekerConfig{});  // the paper's, every setting

@@ -296,6 +296,20 @@ case_import_ros_errors() {
   run import-ros "$tmp/ros/lab.yaml" --keep-around 1.5 --out "$tmp/maps/x.yaml"
   expect_rc 1
   expect_in "$tmp/err" "--keep-around '1.5': expected X,Y in metres"
+  run import-ros "$tmp/ros/lab.yaml" --crop 0,0,3 --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "--crop '0,0,3': expected X0,Y0,X1,Y1 in metres"
+  run import-ros "$tmp/ros/lab.yaml" --crop 3,0,1,2 --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "with X0 < X1 and Y0 < Y1"
+  run import-ros "$tmp/ros/lab.yaml" --crop 50,50,60,60 --out "$tmp/maps/x.yaml"
+  expect_rc 1
+  expect_in "$tmp/err" "holds no pixel of the map"
+  # An absolute image path from another machine: the image beside the yaml, with a warning.
+  sed 's|^image: .*|image: /home/someone/maps/lab.pgm|' "$tmp/ros/lab.yaml" >"$tmp/ros/moved.yaml"
+  run import-ros "$tmp/ros/moved.yaml" --cell 0.25 --out "$tmp/maps/moved.yaml"
+  expect_rc 0
+  expect_in "$tmp/err" "warning: $tmp/ros/moved.yaml: image '/home/someone/maps/lab.pgm' does not exist here"
   run import-ros "$tmp/ros/lab.yaml" --keep-around=-0.99,-1.99 --out "$tmp/maps/x.yaml"
   expect_rc 1
   expect_in "$tmp/err" "the point (-0.99, -1.99) is in a blocked game cell"

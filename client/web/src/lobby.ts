@@ -50,9 +50,11 @@ async function createRoom(ev: SubmitEvent): Promise<void> {
     strategy: String(form.get("strategy")),
     participant: String(form.get("participant") ?? "").trim(),
     step_period_ms: Number(form.get("step_period_ms")),
-    step_limit: Number(form.get("step_limit")),
     show_map: form.get("show_map") === "on",
   };
+  // Empty: the map's own step limit (an imported building's fits its size; 100 on the paper's).
+  const limit = String(form.get("step_limit") ?? "").trim();
+  if (limit !== "") req.step_limit = Number(limit);
   const seed = String(form.get("seed") ?? "").trim();
   if (seed !== "") req.seed = Number(seed);
   const seeker: SeekerSettings = {};

@@ -28,7 +28,7 @@ namespace {
 
 const std::set<std::string> kTopLevelFields{"name",         "description",   "cell_size",
                                             "connectivity", "field_of_view", "legend",
-                                            "grid",         "hiding_spots"};
+                                            "grid",         "hiding_spots",  "step_limit"};
 
 struct LegendEntry {
   CellKind kind = CellKind::Floor;
@@ -113,7 +113,8 @@ class Reader {
             .hiding_spots = {},
             .hider_spawn = {},
             .seeker_spawn = {},
-            .object_symbols = {}};
+            .object_symbols = {},
+            .step_limit = std::nullopt};
     map.name = scalar_string(required("name"), "name");
     if (!valid_name(map.name)) {
       fail(root["name"], "name " + quote(map.name) + " must be lowercase letters, digits and '-'");
@@ -123,6 +124,13 @@ class Reader {
       map.cell_size_m = number(root["cell_size"], "cell_size");
       if (!(map.cell_size_m > 0))
         fail(root["cell_size"], "cell_size must be a positive number of metres");
+    }
+    if (root["step_limit"]) {
+      const int limit = integer(root["step_limit"], "step_limit");
+      if (limit < 1 || limit > kMaxStepLimit)
+        fail(root["step_limit"],
+             "step_limit must be 1 to " + std::to_string(kMaxStepLimit) + " steps");
+      map.step_limit = limit;
     }
     Connectivity connectivity = Connectivity::Eight;
     if (root["connectivity"]) {
@@ -153,6 +161,7 @@ class Reader {
 
     const auto legend = read_legend(required("legend"));
     read_grid(required("grid"), legend, connectivity, map);
+    check_size(required("grid"), map);
     read_hiding_spots(required("hiding_spots"), map);
     check_connected(map);
     return map;
@@ -359,6 +368,18 @@ class Reader {
   }
 
   // Every hiding spot and spawn cell must be reachable from the first hiding spot.
+  void check_size(const YAML::Node& grid, const Map& map) {
+    int playable = 0;
+    for (int i = 0; i < map.grid.size(); ++i)
+      playable += map.grid.blocked(map.grid.cell(i)) ? 0 : 1;
+    if (playable <= kMaxPlayableCells) return;
+    fail(grid, "the map has " + std::to_string(playable) + " playable cells, more than the " +
+                   std::to_string(kMaxPlayableCells) +
+                   " a map may have (the seeker's distance and visibility tables grow with the "
+                   "square of the count); draw it with larger cells, or import it again with a "
+                   "larger --cell");
+  }
+
   void check_connected(const Map& map) {
     const Grid& g = map.grid;
     std::vector<char> seen(static_cast<std::size_t>(g.size()), 0);

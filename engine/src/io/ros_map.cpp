@@ -70,6 +70,17 @@ class InfoReader {
   InfoReader(std::string_view text, std::filesystem::path yaml)
       : text_(text), yaml_(std::move(yaml)) {}
 
+  // An absolute `image` from another machine: the image beside the yaml under its base name, if
+  // the path does not exist here and that file does (a departure from map_server, which fails).
+  void use_image_beside_yaml(RosMapInfo& info, const std::filesystem::path& given) const {
+    std::error_code ec;
+    const std::filesystem::path beside = yaml_.parent_path() / given.filename();
+    if (std::filesystem::exists(given, ec) || !std::filesystem::is_regular_file(beside, ec)) return;
+    info.image = beside;
+    info.image_fallback = "image " + quote(given.string()) + " does not exist here; read " +
+                          quote(beside.string()) + " beside the yaml instead";
+  }
+
   RosMapInfo read() {
     try {
       root_ = YAML::Load(std::string(text_));
@@ -90,6 +101,7 @@ class InfoReader {
     // Relative to the yaml's folder, as map_server resolves it (not to the working directory).
     const std::filesystem::path image_path(image.Scalar());
     info.image = image_path.is_absolute() ? image_path : yaml_.parent_path() / image_path;
+    if (image_path.is_absolute()) use_image_beside_yaml(info, image_path);
 
     info.resolution = number("resolution");
     if (!(info.resolution > 0 && std::isfinite(info.resolution)))
@@ -490,6 +502,72 @@ std::vector<int> label_regions(const Grid& grid, std::vector<int>& sizes) {
   return label;
 }
 
+// The regions that touch the raster's edge: the outside (RosImportOptions::keep_outside).
+std::vector<char> touches_edge(const Grid& grid, const std::vector<int>& label, int regions) {
+  std::vector<char> edge(static_cast<std::size_t>(regions), 0);
+  for (int i = 0; i < grid.size(); ++i) {
+    const int l = label[static_cast<std::size_t>(i)];
+    const Cell c = grid.cell(i);
+    if (l >= 0 &&
+        (c.row == 0 || c.col == 0 || c.row == grid.rows() - 1 || c.col == grid.cols() - 1))
+      edge[static_cast<std::size_t>(l)] = 1;
+  }
+  return edge;
+}
+
+// The region kept without a point: the largest (the first in row-major order among equals) of
+// those inside the building, or of all when every region is outside or the outside is kept.
+int largest_region(const std::vector<int>& sizes, const std::vector<char>& edge, bool outside) {
+  int best = -1;
+  for (int pass = 0; pass < 2 && best < 0; ++pass) {
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+      if (pass == 0 && !outside && edge[k]) continue;
+      if (best < 0 || sizes[k] > sizes[static_cast<std::size_t>(best)]) best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+// Makes every pixel whose centre lies outside `crop` (map frame) unknown, as if the robot had
+// never seen it. Throws MapError when no pixel is left inside.
+void crop_occupancy(RosOccupancy& occ, const RosCrop& crop, const std::string& file) {
+  const RosMapInfo& info = occ.info;
+  const double c = std::cos(info.origin_yaw), s = std::sin(info.origin_yaw);
+  long inside = 0;
+  for (int r = 0; r < occ.height; ++r) {
+    for (int col = 0; col < occ.width; ++col) {
+      // The pixel's centre in the origin's axes, then in the map frame.
+      const double u = (col + 0.5) * info.resolution, v = (occ.height - r - 0.5) * info.resolution;
+      const double x = info.origin_x + c * u - s * v, y = info.origin_y + s * u + c * v;
+      const bool in = x >= crop.x0 && x <= crop.x1 && y >= crop.y0 && y <= crop.y1;
+      inside += in ? 1 : 0;
+      if (!in)
+        occ.data[static_cast<std::size_t>(r) * static_cast<std::size_t>(occ.width) +
+                 static_cast<std::size_t>(col)] = kRosUnknown;
+    }
+  }
+  if (inside == 0) {
+    throw MapError(file, 0, 0,
+                   "the crop (" + number_text(crop.x0) + ", " + number_text(crop.y0) + ") to (" +
+                       number_text(crop.x1) + ", " + number_text(crop.y1) +
+                       ") holds no pixel of the map");
+  }
+}
+
+// The step limit an imported map gets (docs/maps.md, "A step limit that fits"): four times the
+// steps from the seeker's start to the farthest playable cell, rounded up to ten, and never below
+// the paper's 100. On the paper's four maps that distance is 17 to 30 steps, so its 100 steps let
+// the seeker cross the map 3.3 to 5.9 times; a building gets about the middle of that.
+constexpr int kCrossingsPerGame = 4;
+
+int fitting_step_limit(const World& world, Cell seeker_centre) {
+  int farthest = 0;
+  for (int n = 0; n < world.node_count(); ++n)
+    farthest = std::max(farthest, world.distance(seeker_centre, world.cell_of(n)));
+  const int limit = (kCrossingsPerGame * farthest + 9) / 10 * 10;
+  return std::clamp(limit, 100, kMaxStepLimit);
+}
+
 // A point of the map frame in the origin's axes (the image's, rotated by yaw).
 std::pair<double, double> to_image_axes(const RosMapInfo& info, double x, double y) {
   const double dx = x - info.origin_x, dy = y - info.origin_y;
@@ -522,9 +600,20 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     RosOccupancy occupancy;
     std::string yaml;
     int region_cells = 0, other_regions = 0, dropped_cells = 0, pixels_per_cell_side = 0;
+    int outside_regions = 0;
+    bool kept_outside = false;
     std::vector<int> spot_scores;
   } out;
   out.occupancy = std::move(occupancy);
+  if (options.crop) {
+    const RosCrop& k = *options.crop;
+    if (!(k.x0 < k.x1 && k.y0 < k.y1) || !std::isfinite(k.x0 + k.y0 + k.x1 + k.y1)) {
+      throw MapError(file, 0, 0,
+                     "the crop must be X0,Y0,X1,Y1 in metres of the map frame with X0 < X1 and "
+                     "Y0 < Y1");
+    }
+    crop_occupancy(out.occupancy, k, file);
+  }
   const RosOccupancy& occ = out.occupancy;
   const RosMapInfo& info = occ.info;
   const std::string name = options.name.empty() ? ros_map_default_name(yaml) : options.name;
@@ -561,6 +650,7 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
                    "no playable area: none of the " + std::to_string(full.size()) +
                        " game cells is free " + rule);
   }
+  const std::vector<char> edge = touches_edge(full, label, static_cast<int>(sizes.size()));
   int keep = 0;
   if (options.keep_around) {
     const auto [x, y] = *options.keep_around;
@@ -578,9 +668,10 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     }
     keep = label[static_cast<std::size_t>(full.index(at))];
   } else {
-    // The largest region; the first in row-major order among equals.
-    keep = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+    keep = largest_region(sizes, edge, options.keep_outside);
   }
+  out.outside_regions = static_cast<int>(std::count(edge.begin(), edge.end(), 1));
+  out.kept_outside = edge[static_cast<std::size_t>(keep)] != 0;
   out.region_cells = sizes[static_cast<std::size_t>(keep)];
   out.other_regions = static_cast<int>(sizes.size()) - 1;
   out.dropped_cells = 0;
@@ -588,12 +679,19 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     if (static_cast<int>(k) != keep) out.dropped_cells += sizes[k];
   }
 
-  if (out.region_cells > kRosMaxGameCells) {
+  if (out.region_cells > kMaxPlayableCells) {
+    // The count goes with the square of the cell's side: a side this much larger fits, rounded
+    // up to 5 cm and with 5% to spare for the cells that the coarser grid keeps whole.
+    const double fits =
+        std::ceil(cell * std::sqrt(1.05 * out.region_cells / kMaxPlayableCells) * 20.0) / 20.0;
     throw MapError(file, 0, 0,
                    "the playable region has " + std::to_string(out.region_cells) +
-                       " game cells, more than the " + std::to_string(kRosMaxGameCells) +
-                       " a map may have (the seeker's tables grow with their square); use larger "
-                       "cells");
+                       " game cells of " + number_text(cell) + " m, more than the " +
+                       std::to_string(kMaxPlayableCells) +
+                       " a map may have (the seeker's tables grow with the square of the count); "
+                       "try cells of " +
+                       number_text(fits) + " m (cdp-sim import-ros --cell " + number_text(fits) +
+                       "), or keep a part of the map (--keep-around X,Y)");
   }
 
   // Crop to the region, with one cell of wall around it.
@@ -640,7 +738,8 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
             .hiding_spots = {HidingSpot{"probe", first, ""}},
             .hider_spawn = {},
             .seeker_spawn = {},
-            .object_symbols = {}};
+            .object_symbols = {},
+            .step_limit = std::nullopt};
   const World world(std::move(probe));
   SpawnAreas spawns;
   try {
@@ -648,6 +747,7 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
   } catch (const std::invalid_argument& e) {
     throw MapError(file, 0, 0, std::string("no playable area big enough for a game: ") + e.what());
   }
+  const int step_limit = fitting_step_limit(world, spawns.seeker_centre);
   for (const Cell& c : spawns.hider)
     grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 'h';
   for (const Cell& c : spawns.seeker)
@@ -679,7 +779,9 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     << number_text(info.origin_yaw) << "]\n"
     << "#   cells of " << number_text(cell) << " m; kept " << out.region_cells
     << " free cells, dropped " << out.other_regions << " other free region"
-    << (out.other_regions == 1 ? "" : "s") << " (" << out.dropped_cells << " cells)\n"
+    << (out.other_regions == 1 ? "" : "s") << " (" << out.dropped_cells << " cells); "
+    << out.outside_regions << " of all the regions touch the image's edge (the outside)"
+    << (out.kept_outside ? ", the one kept among them" : "") << "\n"
     << "name: " << name << "\n"
     << "description: >\n"
     << "  Imported from the ROS map_server map " << yaml.filename().string() << " (" << occ.width
@@ -693,6 +795,9 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
        "the\n"
     << "  hiding spots were chosen where few cells see them. Move them or add objects by hand.\n"
     << "cell_size: " << number_text(cell) << "\n"
+    << "# " << kCrossingsPerGame
+    << " times the steps from the seeker's start to the farthest cell, at least the paper's 100\n"
+    << "step_limit: " << step_limit << "\n"
     << "connectivity: 8\n"
     << "field_of_view:\n"
     << "  angle: " << number_text(options.field_of_view.angle_degrees) << "\n"
@@ -723,10 +828,16 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
   }
   out.yaml = y.str();
   Map map = parse_map(out.yaml, file);
-  return RosImport{std::move(out.occupancy), std::move(map),
-                   std::move(out.yaml),      out.region_cells,
-                   out.other_regions,        out.dropped_cells,
-                   out.pixels_per_cell_side, std::move(out.spot_scores)};
+  return RosImport{.occupancy = std::move(out.occupancy),
+                   .map = std::move(map),
+                   .yaml = std::move(out.yaml),
+                   .region_cells = out.region_cells,
+                   .other_regions = out.other_regions,
+                   .dropped_cells = out.dropped_cells,
+                   .outside_regions = out.outside_regions,
+                   .kept_outside = out.kept_outside,
+                   .pixels_per_cell_side = out.pixels_per_cell_side,
+                   .spot_scores = std::move(out.spot_scores)};
 }
 
 }  // namespace cdp

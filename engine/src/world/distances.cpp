@@ -1,13 +1,21 @@
 #include "cdp/world/distances.hpp"
 
 #include <stdexcept>
+#include <string>
+
+#include "cdp/world/map.hpp"
 
 namespace cdp {
 
 DistanceTable::DistanceTable(const Grid& grid, const std::vector<Cell>& nodes,
                              const std::vector<int>& node_of)
     : n_(static_cast<int>(nodes.size())) {
-  if (nodes.size() >= kUnreachable) throw std::invalid_argument("DistanceTable: too many cells");
+  if (nodes.size() >= kUnreachable) {
+    throw std::invalid_argument("the distance table holds at most " +
+                                std::to_string(kUnreachable - 1) + " cells, not " +
+                                std::to_string(nodes.size()) + " (maps are limited to " +
+                                std::to_string(kMaxPlayableCells) + " playable cells)");
+  }
   const auto n = static_cast<std::size_t>(n_);
   table_.assign(n * n, kUnreachable);
   // Neighbour lists once, so that the n breadth-first searches touch only node indices.

@@ -37,6 +37,10 @@ struct RosMapInfo {
   RosMapMode mode = RosMapMode::Trinary;
   int image_line = 0;  // where `image` is in the yaml (from 1), for the messages about the image
   int image_column = 0;
+  // Set when `image` was an absolute path that does not exist here and the image was taken from
+  // beside the yaml under its base name instead (maps shared from another machine often name
+  // their image so; map_server would fail): what was done, for a warning.
+  std::string image_fallback;
 };
 
 // The occupancy values of nav_msgs/OccupancyGrid.
@@ -84,11 +88,22 @@ RosOccupancy decode_ros_occupancy(const RosMapInfo& info, std::string_view image
 enum class PixelClass : std::uint8_t { Free, Occupied, Unknown };
 PixelClass classify(std::int8_t occupancy);
 
+// A rectangle of the map frame, in metres: x0 < x1, y0 < y1.
+struct RosCrop {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 struct RosImportOptions {
   double cell_m = 0.3;  // the game cell's side in metres, >= the map's resolution
   // Keep the connected free region holding this point of the map frame (metres), instead of the
   // largest one.
   std::optional<std::pair<double, double>> keep_around;
+  // Only the pixels whose centres lie in this rectangle count; the others are unknown.
+  std::optional<RosCrop> crop;
+  // The outside: free regions that touch the image's edge (a yard, a car park, the free value
+  // painted around a building). Without keep_around, the largest region that does not touch the
+  // edge is kept, unless every region does; with keep_outside, the largest of all.
+  bool keep_outside = false;
   int spot_count = 7;  // hiding spots to choose, 1..26
   FieldOfView field_of_view;
   std::string name;  // the map's name; empty: made from the yaml's file name
@@ -102,16 +117,16 @@ struct RosImport {
   int region_cells = 0;          // playable cells kept
   int other_regions = 0;         // free regions dropped
   int dropped_cells = 0;         // their cells
+  int outside_regions = 0;       // of all the regions, those touching the image's edge
+  bool kept_outside = false;     // the region kept touches the image's edge
   int pixels_per_cell_side = 0;  // rounded, for the report
   std::vector<int> spot_scores;  // each hiding spot's visibility score, in spot order
 };
 
 // The import's bounds, each refused with an error that names it: a game cell at most this many
-// pixels a side (map_saver's 5 cm pixels and the default 0.3 m cells make 6), and at most this
-// many game cells in the region kept (the shipped maps have up to 815; the World's distance and
-// visibility tables take 3 bytes per pair of cells, 1.2 GB at the limit).
+// pixels a side (map_saver's 5 cm pixels and the default 0.3 m cells make 6), and at most
+// kMaxPlayableCells game cells in the region kept (map.hpp).
 inline constexpr int kRosMaxPixelsPerCellSide = 1000;
-inline constexpr int kRosMaxGameCells = 20'000;
 
 // Imports `yaml` with `options`. Errors (bad yaml, unreadable image, no playable area, a
 // --keep-around point outside the free space) are MapError naming the file and what is wrong.

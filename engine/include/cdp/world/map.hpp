@@ -2,6 +2,7 @@
 // A map as its file describes it: the grid, the named hiding spots that make the hider's
 // strategies, where each side may start, and the field of view both agents have.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ struct FieldOfView {
   friend bool operator==(const FieldOfView&, const FieldOfView&) = default;
 };
 
+// The most playable cells a map may have. The World keeps all-pairs distance and visibility
+// tables (about 3 bytes per pair of cells: 1.2 GB at this limit) and builds them in time that
+// grows with the square of the count; the shipped maps have at most 815.
+inline constexpr int kMaxPlayableCells = 20'000;
+// The longest game a map, a room or a study may ask for.
+inline constexpr int kMaxStepLimit = 10'000;
+
 struct Map {
   std::string name;
   std::string description;
@@ -38,6 +46,9 @@ struct Map {
   std::vector<Cell> seeker_spawn;
   // Each object's symbol in the file's grid, for text output that looks like the file.
   std::vector<char> object_symbols;  // indexed like grid.object_names()
+  // Steps before the hider has escaped, when the file says (`step_limit`, 1..kMaxStepLimit); none:
+  // the game's default, the paper's 100. An imported building gets one that fits its size.
+  std::optional<int> step_limit;
 };
 
 }  // namespace cdp

@@ -213,7 +213,7 @@ struct RoomRequest {
   std::string strategy;     // required for a simulated hider; what a person is asked to follow
   std::string participant;  // the participant id
   int step_period_ms = -1;  // 0: lock-step; -1 (absent): 0 for a person, 200 for a simulated hider
-  int step_limit = kPaperStepLimit;
+  int step_limit = -1;      // -1 (absent): the map's (its file's step_limit, else the paper's 100)
   std::optional<std::uint64_t> seed;  // absent: drawn from std::random_device (and logged)
   bool show_map = true;               // may the hider see the static top-down layout?
   SeekerSettings seeker;              // the seeker's settings for this room
@@ -224,7 +224,7 @@ struct RoomRequest {
 };
 
 inline constexpr int kMaxStepPeriodMs = 60'000;
-inline constexpr int kMaxStepLimit = 10'000;
+using cdp::kMaxStepLimit;  // map.hpp
 
 // Parses and checks the fields (not whether the map or the strategy exist: the server does that),
 // by the rules of parse_client_message: no key twice, no unknown field, integers as integers.
