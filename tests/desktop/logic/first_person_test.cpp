@@ -117,6 +117,21 @@ TEST(FirstPerson, TheSpriteIsInItsRaysColumnAndHiddenBehindNearerWalls) {
   EXPECT_TRUE(sprite_runs(hits, 0.5, 20, 29).size() == 1u);  // nearer than that wall: shown
 }
 
+// The object names go over the runs of columns that see one object; walls get none.
+TEST(FirstPerson, ObjectsInViewAreTheRunsOfColumnsThatSeeThem) {
+  const std::vector<RayHit> hits{{true, 3, '#', false},  {true, 2.5, 'D', false},
+                                 {true, 2.0, 'D', true}, {false, 8, '#', false},
+                                 {true, 4, 'D', false},  {true, 4, 'T', false}};
+  const auto runs = object_runs(hits);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].first, 1);
+  EXPECT_EQ(runs[0].last, 2);
+  EXPECT_EQ(runs[0].symbol, 'D');
+  EXPECT_DOUBLE_EQ(runs[0].nearest, 2.0);
+  EXPECT_EQ(runs[1].first, 4);  // the same object past a gap is a run of its own
+  EXPECT_EQ(runs[2].symbol, 'T');
+}
+
 // Each shipped map, a few poses drawn from a fixed seed: the depths every column sees, as the web
 // client must see them too.
 nlohmann::json depth_cases() {

@@ -88,6 +88,21 @@ std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target,
   return SpritePlace{0.5 - std::tan(rel) / (2 * std::tan(half)), dist * std::cos(rel)};
 }
 
+std::vector<ObjectRun> object_runs(const std::vector<RayHit>& hits) {
+  std::vector<ObjectRun> runs;
+  for (int i = 0; i < static_cast<int>(hits.size()); ++i) {
+    const RayHit& h = hits[static_cast<std::size_t>(i)];
+    if (!h.hit || h.symbol == '#') continue;
+    if (!runs.empty() && runs.back().last == i - 1 && runs.back().symbol == h.symbol) {
+      runs.back().last = i;
+      runs.back().nearest = std::min(runs.back().nearest, h.distance);
+    } else {
+      runs.push_back({i, i, h.symbol, h.distance});
+    }
+  }
+  return runs;
+}
+
 std::vector<std::pair<int, int>> sprite_runs(const std::vector<RayHit>& hits, double distance,
                                              int first, int last) {
   std::vector<std::pair<int, int>> runs;

@@ -45,6 +45,15 @@ struct SpritePlace {
 std::optional<SpritePlace> place_sprite(const Pose& hider, const Cell& target,
                                         const FieldOfView& fov);
 
+// The runs of neighbouring columns whose rays hit the same object (any symbol but a wall's '#'):
+// where the view writes the object's name, over the run's middle, sized by its nearest depth.
+struct ObjectRun {
+  int first = 0, last = 0;
+  char symbol = '#';
+  double nearest = 0;
+};
+std::vector<ObjectRun> object_runs(const std::vector<RayHit>& hits);
+
 // The runs of columns first..last (inclusive, clamped to the screen) in which a sprite at
 // `distance` is in front of what the column's ray hit: where a wall or an object is nearer, the
 // sprite is hidden.

@@ -20,6 +20,27 @@ ImU32 shade(ImU32 colour, float f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x * f, c.y * f, c.z * f, 1.0f));
 }
 
+// Each object in view named over the columns that see it, as the web's view does: a participant
+// is told to hide behind the desk, and must know which block is the desk.
+void label_objects(ImDrawList* dl, const Snapshot& s, const std::vector<RayHit>& hits,
+                   const ImVec2& o, const ImVec2& size, float col_w) {
+  if (!s.map) return;
+  for (const ObjectRun& run : object_runs(hits)) {
+    const auto obj =
+        std::find_if(s.map->objects.begin(), s.map->objects.end(),
+                     [&](const MapLayout::Object& m) { return m.symbol == run.symbol; });
+    if (obj == s.map->objects.end()) continue;
+    const float width = static_cast<float>(run.last - run.first + 1) * col_w;
+    const ImVec2 text = ImGui::CalcTextSize(obj->name.c_str());
+    if (text.x > width + 24) continue;  // too narrow a sliver to name
+    const float cx = o.x + (static_cast<float>(run.first) * col_w + width / 2);
+    const float x = std::clamp(cx - text.x / 2, o.x + 2, o.x + size.x - text.x - 2);
+    const float y = o.y + size.y / 2 - text.y / 2;
+    dl->AddText(ImVec2(x + 1, y + 1), IM_COL32(0, 0, 0, 200), obj->name.c_str());
+    dl->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, 255), obj->name.c_str());
+  }
+}
+
 }  // namespace
 
 void FirstPersonPanel::send(Frame& frame, Action a) {
@@ -99,10 +120,11 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
   const FieldOfView& fov = s.map->field_of_view;
   ImGui::Text("step %d / %d   facing %s   %s", st.step, st.step_limit,
               std::string(heading_name(st.hider.heading)).c_str(),
-              st.seeker ? "THE SEEKER IS IN VIEW" : "the seeker is not in view");
-  if (s.your_strategy) {
+              st.seeker ? "THE ROBOT IS IN VIEW" : "the robot is not in view");
+  if (s.your_strategy) {  // the task, as legible as the rest (the web's instruction line)
     ImGui::SameLine();
-    ImGui::TextDisabled("   your task: hide at %s", s.your_strategy->c_str());
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "   your task: reach the hiding spot %s",
+                       s.your_strategy->c_str());
   }
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -137,6 +159,7 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
                       ImVec2(x0 + col_w + 0.5f, mid + height * 0.5f),
                       shade(symbol_colour(h.symbol), f));
   }
+  label_objects(dl, s, hits, o, size, col_w);
   if (st.seeker) {
     if (const auto place_on = place_sprite(st.hider, st.seeker->cell, fov)) {
       const float d = static_cast<float>(std::max(0.3, place_on->distance));
@@ -157,10 +180,14 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
                             24);
         dl->PopClipRect();
       }
-      if (!runs.empty())
-        dl->AddText(ImVec2(x - ImGui::CalcTextSize("seeker").x / 2,
-                           foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2),
-                    IM_COL32(255, 255, 255, 255), "seeker");
+      // The participant's word for it, kept whole inside the view even at the cone's edge.
+      if (!runs.empty()) {
+        const float tw = ImGui::CalcTextSize("robot").x;
+        const float tx = std::clamp(x - tw / 2, o.x + 2, o.x + size.x - tw - 2);
+        const float ty =
+            std::max(o.y + 2, foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2);
+        dl->AddText(ImVec2(tx, ty), IM_COL32(255, 255, 255, 255), "robot");
+      }
     }
   }
   // A compass: the heading, with north up.
