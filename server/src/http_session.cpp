@@ -7,6 +7,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "percent_decode.hpp"
 #include "room.hpp"
 #include "server_state.hpp"
 #include "session_names.hpp"
@@ -23,29 +24,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::optional<std::string> percent_decode(std::string_view s) {
-  auto hex = [](char c) -> int {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    return -1;
-  };
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] != '%') {
-      out += s[i];
-      continue;
-    }
-    if (i + 2 >= s.size()) return std::nullopt;
-    const int hi = hex(s[i + 1]);
-    const int lo = hex(s[i + 2]);
-    if (hi < 0 || lo < 0) return std::nullopt;
-    out += static_cast<char>(hi * 16 + lo);
-    i += 2;
-  }
-  return out;
-}
 
 bool under(const fs::path& root, const fs::path& p) {
   auto r = root.begin();
@@ -369,14 +347,14 @@ void HttpSession::answer_study(const http::request<http::string_body>& req,
   if (!study)
     return send(error_response(req, http::status::not_found, ErrorCode::NotFound,
                                "this server runs no study (start it with --study FILE)"));
-  const auto decoded = percent_decode(path);
-  if (!decoded)
+  if (!percent_decode(path))
     return send(error_response(req, http::status::bad_request, ErrorCode::BadRequest,
                                "the address has a bad percent escape"));
   const std::string target(req.target());
   const auto q = target.find('?');
   const std::string query = q == std::string::npos ? "" : target.substr(q + 1);
-  const auto answer = study->handle(std::string(req.method_string()), *decoded, query, req.body(),
+  // As sent: the study splits it at its slashes before it decodes a participant's ID.
+  const auto answer = study->handle(std::string(req.method_string()), path, query, req.body(),
                                     operator_authorized(req, *state_));
   if (!answer.text)
     return send(json_response(req, static_cast<http::status>(answer.status), answer.body));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "percent_decode.hpp"
 #include "room.hpp"
 #include "server_state.hpp"
 
@@ -214,14 +215,17 @@ StudyAnswer StudyRunner::handle(std::string_view method, std::string_view path,
       return {404, error_message(ErrorCode::NotFound, "no such endpoint: " + std::string(path))};
     std::string rest(path.substr(kPrefix.size()));
     const auto slash = rest.rfind('/');
-    std::string pid = rest, action;
+    std::string pid_sent = rest, action;
     static const std::vector<std::string> kActions{
         "consent", "instructions", "check", "trial", "questionnaire", "debrief", "abort"};
     if (slash != std::string::npos &&
         std::find(kActions.begin(), kActions.end(), rest.substr(slash + 1)) != kActions.end()) {
-      pid = rest.substr(0, slash);
+      pid_sent = rest.substr(0, slash);
       action = rest.substr(slash + 1);
     }
+    const auto decoded = percent_decode(pid_sent);
+    if (!decoded) return bad("the address has a bad percent escape");
+    const std::string& pid = *decoded;
     if (!valid_participant(pid))
       return bad("the participant ID must be 1 to 128 printable characters");
     if (action.empty()) {

@@ -43,9 +43,11 @@ class StudyRunner {
 
   const session::StudyPlan& plan() const { return plan_; }
 
-  // GET and POST under /api/study: `path` percent-decoded, from "/api/study" on, and `query`
-  // what followed its "?"; `operator_` whether the request carried the operator token (for the
-  // status, the export and aborting a trial).
+  // GET and POST under /api/study: `path` as sent (not decoded), from "/api/study" on, and
+  // `query` what followed its "?"; `operator_` whether the request carried the operator token
+  // (for the status, the export and aborting a trial). A participant's ID is decoded only after
+  // the path is split at its slashes, so that an ID such as "x/abort" (sent as x%2Fabort) is an
+  // ID and not a request to abort x's trial.
   StudyAnswer handle(std::string_view method, std::string_view path, std::string_view query,
                      std::string_view body, bool operator_);
 

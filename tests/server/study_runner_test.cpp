@@ -145,6 +145,13 @@ TEST(StudyRunner, AStepOutOfTurnIsRefusedAndChangesNothing) {
   EXPECT_EQ(s.post("P2", "consent", {{"agree", false}}).body_json().at("stage"), "declined");
   EXPECT_EQ(s.post("P2", "consent", {{"agree", true}}).status, 400);  // declined stays declined
   EXPECT_EQ(http_request(s.port(), http::verb::get, "/api/study/participants/%ZZ").status, 400);
+  // An ID with a slash, sent encoded as the pages send it, is an ID: "x/abort" is not a request
+  // to abort x's trial, and its own steps are its own.
+  EXPECT_EQ(s.get("x%2Fabort").at("stage"), "consent");
+  EXPECT_EQ(s.post("x%2Fabort", "consent", {{"agree", true}}).body_json().at("stage"),
+            "instructions");
+  EXPECT_EQ(s.get("x%2Fabort").at("stage"), "instructions");
+  EXPECT_EQ(s.get("x").at("stage"), "consent");
 }
 
 TEST(StudyRunner, NothingAParticipantGetsNamesTheCondition) {
