@@ -58,10 +58,10 @@ nlohmann::json request_body(const RoomRequest& r) {
                       {"hider", std::string(cdp::session::hider_kind_name(r.hider))},
                       {"strategy", r.strategy},
                       {"participant", r.participant},
-                      {"step_limit", r.step_limit},
                       {"show_map", r.show_map},
                       {"seeker", cdp::session::to_json(r.seeker)}};
   if (r.step_period_ms >= 0) j["step_period_ms"] = r.step_period_ms;
+  if (r.step_limit >= 1) j["step_limit"] = r.step_limit;  // -1: absent, the map's
   if (r.seed) j["seed"] = *r.seed;
   return j;
 }
@@ -93,7 +93,8 @@ void room_request(std::string_view text) {
     return;
   }
   const RoomRequest& r = parsed.value();
-  if (r.step_limit < 1 || r.step_limit > cdp::session::kMaxStepLimit)
+  // -1 when absent (the map's, which the server looks up), else in range.
+  if (r.step_limit != -1 && (r.step_limit < 1 || r.step_limit > cdp::session::kMaxStepLimit))
     fail("step_limit out of range", std::to_string(r.step_limit));
   if (r.period_ms() < 0 || r.period_ms() > cdp::session::kMaxStepPeriodMs)
     fail("step period out of range", std::to_string(r.period_ms()));
