@@ -169,13 +169,19 @@ std::vector<std::string> parts_that_differ(const CostParts& a, const CostParts& 
   return out;
 }
 
+std::string part_value_text(std::string_view name, const CostParts& p) {
+  if (name == "caught") return p.caught ? "yes" : "no";
+  if (name == "intercept") return p.intercept ? "yes" : "no";
+  if (name == "entropy") return short_number(p.entropy / 1000.0) + " nats";
+  for (const PartField& f : kParts)
+    if (name == f.name) return short_number(f.get(p));
+  return "";
+}
+
 std::string part_text(std::string_view name, const CostParts& p) {
   if (name == "caught") return p.caught ? "caught" : "not caught";
   if (name == "intercept") return p.intercept ? "intercept" : "no intercept";
-  if (name == "entropy") return "entropy " + short_number(p.entropy / 1000.0) + " nats";
-  for (const PartField& f : kParts)
-    if (name == f.name) return std::string(name) + " " + short_number(f.get(p));
-  return std::string(name);
+  return std::string(name) + " " + part_value_text(name, p);
 }
 
 std::string method_label(const std::string& method) {

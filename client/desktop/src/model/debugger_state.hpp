@@ -74,8 +74,10 @@ std::string path_text(const std::vector<Action>& path);
 // The names of the cost parts (Eq. 2's, and cdp-watch's) in which a and b differ, in the order
 // the plan lists them.
 std::vector<std::string> parts_that_differ(const CostParts& a, const CostParts& b);
-// One part as text: "task 4", "caught", "entropy 0.41 nats".
+// One part as text: "task 4", "caught", "entropy 0.41 nats"; and its value alone, for a table's
+// cell: "4", "yes", "0.41 nats".
 std::string part_text(std::string_view name, const CostParts& p);
+std::string part_value_text(std::string_view name, const CostParts& p);
 
 // Why the two seekers part, in the what-if seeker's terms: its best branch under the room's first
 // action against its best under its own ("Baseline 2 would have gone NW: its best branch under N

@@ -340,8 +340,7 @@ void compare_table(const WhatIfReply& w) {
         ImGui::TableNextColumn();
         const bool marked = std::find(differ.begin(), differ.end(), part) != differ.end();
         if (marked) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(kDiffers));
-        ImGui::TextUnformatted(
-            part_text(part, side->parts).substr(std::string(part).size() + 1).c_str());
+        ImGui::TextUnformatted(part_value_text(part, side->parts).c_str());
         if (marked) ImGui::PopStyleColor();
       }
     }
