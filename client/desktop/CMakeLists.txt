@@ -14,8 +14,17 @@ add_library(cdp_imgui INTERFACE)
 target_include_directories(cdp_imgui SYSTEM INTERFACE ${IMGUI_BACKENDS_DIR})
 target_link_libraries(cdp_imgui INTERFACE PkgConfig::IMGUI PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS})
 
+# The one look both clients share (assets/README.md): assets/style.json compiled in, read again
+# whenever it changes.
+set(CDP_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CDP_ASSETS_DIR}/style.json)
+file(READ ${CDP_ASSETS_DIR}/style.json CDP_STYLE_JSON)
+configure_file(src/model/style_json.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/style_json.cpp @ONLY)
+
 add_library(cdp_client_core
   src/model/snapshot.cpp
+  src/model/style.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/style_json.cpp
   src/model/debugger_state.cpp
   src/net/ws_url.cpp
   src/net/connection.cpp
@@ -24,6 +33,7 @@ add_library(cdp_client_core
   src/logic/watch_view.cpp
   src/logic/heatmap.cpp
   src/logic/first_person.cpp
+  src/logic/plan_marks.cpp
   src/logic/hider_input.cpp
   src/logic/debugger_logic.cpp
 )
@@ -47,7 +57,8 @@ add_executable(cdp-client
   src/panels/controls_panel.cpp
   src/panels/replay_panel.cpp
   src/panels/first_person_panel.cpp
+  src/panels/first_person_scene.cpp
   src/panels/debugger_panel.cpp
 )
 target_link_libraries(cdp-client PRIVATE cdp_client_core cdp_imgui cdp_opencv CLI11::CLI11 cdp_warnings)
-target_compile_definitions(cdp-client PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
+target_compile_definitions(cdp-client PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}" CDP_ASSETS_DIR="${CDP_ASSETS_DIR}")

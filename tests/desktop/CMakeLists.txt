@@ -5,12 +5,13 @@
 # the LIBRARYs given for a test that needs more. Each GoogleTest case is its own ctest entry.
 #   model/snapshot_test      model/snapshot: the messages applied, what contradicts the map refused
 #   model/debugger_state_test  model/debugger_state: the debugger's answers merged, paths read
+#   model/style_test         model/style: assets/style.json compiled in, read, refused naming the field
 #   net/ws_url_test          net/ws_url: --connect's URL
 #   net/connection_test      net/connection: pick_room, and the live link against an in-process
 #                            cdp-server (tests/server/test_server.hpp)
 #   replay/replay_test       replay/replay: a logged session rebuilt, plans included
-#   logic/*_test             logic/tree_layout, watch_view, heatmap, first_person, hider_input,
-#                            debugger_logic
+#   logic/*_test             logic/tree_layout, watch_view, heatmap, first_person, plan_marks,
+#                            hider_input, debugger_logic
 #   panels/panel_test        panels/panel: the colours the panels share (built with imgui, no
 #                            context); the other panels only draw, and are tested under Xvfb
 # client_xvfb_test runs the client itself (app/: main, app, screenshot) under Xvfb with Mesa's
@@ -30,6 +31,9 @@ endfunction()
 
 cdp_client_test(model/snapshot_test)
 cdp_client_test(model/debugger_state_test)
+cdp_client_test(model/style_test)
+# It compares the style compiled in with assets/style.json.
+target_compile_definitions(client_style_test PRIVATE CDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 cdp_client_test(net/ws_url_test)
 cdp_client_test(net/connection_test cdp_server)
 cdp_client_test(replay/replay_test)
@@ -39,6 +43,7 @@ cdp_client_test(logic/heatmap_test)
 cdp_client_test(logic/first_person_test)
 # It reads (and with CDP_UPDATE_GOLDEN=1 writes) tests/clients/first-person-depths.json.
 target_compile_definitions(client_first_person_test PRIVATE CDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+cdp_client_test(logic/plan_marks_test)
 cdp_client_test(logic/hider_input_test)
 cdp_client_test(logic/debugger_logic_test)
 # panel.cpp is part of cdp-client, not of cdp_client_core: its test builds it in.
@@ -72,7 +77,8 @@ endif()
 target_compile_definitions(client_xvfb_test PRIVATE CDP_CLIENT="$<TARGET_FILE:cdp-client>"
                                                     CDP_SERVER="$<TARGET_FILE:cdp-server>" XVFB_RUN="${XVFB_RUN}"
                                                     GL_DRIVER_TO_KEEP="${GL_DRIVER_TO_KEEP}"
-                                                    CDP_SCREENSHOTS_DIR="${CMAKE_BINARY_DIR}/screenshots")
+                                                    CDP_SCREENSHOTS_DIR="${CMAKE_BINARY_DIR}/screenshots"
+                                                    CDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(client_xvfb_test cdp-client cdp-server)
 # Mesa, GLFW and X allocate for the process's life and leave it to the exit; LeakSanitizer is
 # told so for those libraries only (lsan.supp), never for ours. One X server at a time: xvfb-run

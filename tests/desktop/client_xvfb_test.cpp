@@ -207,6 +207,19 @@ class ClientUnderXvfb : public ::testing::Test {
     }
     return summary;
   }
+  // A lock-step game on small-dense-room with a simulated hider, played to its end: the room's
+  // summary then (its session and its last step).
+  static json simulated_game(const std::string& strategy, int seed, int step_limit) {
+    const json room = make_room({{"map", "small-dense-room"},
+                                 {"hider", "simulated"},
+                                 {"strategy", strategy},
+                                 {"step_period_ms", 0},
+                                 {"seed", seed},
+                                 {"step_limit", step_limit}});
+    const json summary = summary_at_end(room.at("code"));
+    EXPECT_EQ(summary.value("status", ""), "ended") << summary.dump();
+    return summary;
+  }
   static json room_summary(const std::string& code) {
     const json rooms = json::parse(http_request(port_, http::verb::get, "/api/rooms").body);
     for (const json& r : rooms)
@@ -292,14 +305,8 @@ TEST_F(ClientUnderXvfb, HiderScreenshotJoinsTheRoom) {
 }
 
 TEST_F(ClientUnderXvfb, ReplayOfTheServersLog) {
-  const json room = make_room({{"map", "small-dense-room"},
-                               {"hider", "simulated"},
-                               {"strategy", "behind-cabinet"},
-                               {"step_period_ms", 0},
-                               {"seed", 9},
-                               {"step_limit", 60}});
-  const json summary = summary_at_end(room.at("code"));
-  ASSERT_EQ(summary.value("status", ""), "ended") << summary.dump();
+  const json summary = simulated_game("behind-cabinet", 9, 60);
+  ASSERT_EQ(summary.value("status", ""), "ended");
   const int session = summary.at("session").get<int>();
   const int steps = summary.at("step").get<int>();
   const fs::path png = dir_->path() / "replay.png";
@@ -330,14 +337,8 @@ TEST_F(ClientUnderXvfb, DebuggerOpensANodeThreeLevelsDownAndShowsBaseline2) {
   std::string out;
   const fs::path tree_png = kept_screenshot("desktop-debugger-open.png");
   for (int seed : {9, 21, 3, 14, 27, 40}) {
-    const json room = make_room({{"map", "small-dense-room"},
-                                 {"hider", "simulated"},
-                                 {"strategy", "behind-desk"},
-                                 {"step_period_ms", 0},
-                                 {"seed", seed},
-                                 {"step_limit", 60}});
-    const json summary = summary_at_end(room.at("code"));
-    ASSERT_EQ(summary.value("status", ""), "ended") << summary.dump();
+    const json summary = simulated_game("behind-desk", seed, 60);
+    ASSERT_EQ(summary.value("status", ""), "ended");
     replay = {"--replay",  (dir_->path() / "sessions.sqlite").string(),
               "--session", std::to_string(summary.at("session").get<int>()),
               "--step",    std::to_string(summary.at("step").get<int>())};
@@ -356,6 +357,130 @@ TEST_F(ClientUnderXvfb, DebuggerOpensANodeThreeLevelsDownAndShowsBaseline2) {
   ASSERT_EQ(run_client(replay, "debugger-what-if", &out), 0);
   EXPECT_NE(out.find("what if: Baseline 2 would"), std::string::npos) << out;
   expect_picture(what_if_png);
+}
+
+// The session log's steps, as `cdp-server export --format jsonl` writes them.
+std::vector<json> exported_steps(const fs::path& db, int session, const fs::path& dir) {
+  Child exporter({CDP_SERVER, "export", "--db", db.string(), "--session", std::to_string(session),
+                  "--format", "jsonl"},
+                 dir / "export.out", dir / "export.err");
+  EXPECT_EQ(exporter.wait(60s), 0) << exporter.err();
+  std::vector<json> steps;
+  std::istringstream lines(exporter.out());
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) steps.push_back(json::parse(line));
+  return steps;
+}
+
+// The moments of a simulated hider's game worth a picture: the robot in view before the end, the
+// hider settled on a cell for five steps or more (its hiding spot, as the client confirms), and
+// a catch at the end.
+struct Moments {
+  int seen = -1, settled = -1, last = 0;
+  bool caught = false;
+};
+Moments moments(const std::vector<json>& steps) {
+  Moments m;
+  int run = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const json& s = steps[i];
+    const int step = s.at("step").get<int>();
+    m.last = step;
+    if (m.seen < 0 && s.at("hider_sees_seeker").get<bool>() && i + 1 < steps.size()) m.seen = step;
+    const bool same = i > 0 && s.at("hider_row") == steps[i - 1].at("hider_row") &&
+                      s.at("hider_col") == steps[i - 1].at("hider_col");
+    run = same ? run + 1 : 0;
+    if (m.settled < 0 && run == 4) m.settled = step - 4;
+  }
+  m.caught = !steps.empty() && steps.back().value("outcome", "") == "caught";
+  return m;
+}
+
+// The hider's view at each moment a participant meets, in the shared style, from a logged game
+// replayed as the hider saw it: the start, mid-game, the robot seen, the spot reached, caught.
+TEST_F(ClientUnderXvfb, TheHidersViewAtEachMomentOfAGame) {
+  const fs::path db = dir_->path() / "sessions.sqlite";
+  int session = -1;
+  Moments m;
+  for (int seed : {5, 1, 4, 6, 2, 3}) {  // the first game with all of the moments
+    const json summary = simulated_game("behind-desk", seed, 60);
+    ASSERT_EQ(summary.value("status", ""), "ended");
+    session = summary.at("session").get<int>();
+    m = moments(exported_steps(db, session, dir_->path()));
+    if (m.caught && m.seen > 0 && m.settled > 0) break;
+  }
+  ASSERT_TRUE(m.caught && m.seen > 0 && m.settled > 0) << "no seed gave every moment";
+  const struct {
+    const char* name;
+    int step;
+    const char* shows;
+  } shots[] = {{"start", 0, "the seeker not in view"},
+               {"mid", m.last / 2, "status running"},
+               {"seen", m.seen, "the seeker in view"},
+               {"spot", m.settled, "the hider at its hiding spot"},
+               {"caught", m.last, "the game over: caught"}};
+  for (const auto& shot : shots) {
+    const fs::path png = kept_screenshot(std::string("desktop-hider-") + shot.name + ".png");
+    std::string out;
+    ASSERT_EQ(run_client({"--replay", db.string(), "--session", std::to_string(session), "--role",
+                          "hider", "--step", std::to_string(shot.step), "--screenshot",
+                          png.string(), "--frames", "5"},
+                         std::string("hider-") + shot.name, &out),
+              0);
+    EXPECT_NE(out.find(shot.shows), std::string::npos) << shot.name << ": " << out;
+    expect_picture(png);
+  }
+}
+
+// The palette drives the client: a style file with one colour changed (the walls') gives
+// another picture of the same moment, changed where the walls are.
+TEST_F(ClientUnderXvfb, AnotherStyleFileChangesThePicture) {
+  std::ifstream in(std::string(CDP_SOURCE_DIR) + "/assets/style.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  json style = json::parse(text.str());
+  style["terrain"]["wall"]["colour"] = "#ff00ff";
+  const fs::path other = dir_->path() / "magenta-walls.json";
+  std::ofstream(other) << style.dump(1);
+  const json summary = simulated_game("behind-desk", 9, 10);
+  ASSERT_EQ(summary.value("status", ""), "ended");
+  const std::vector<std::string> replay{
+      "--replay",    (dir_->path() / "sessions.sqlite").string(),
+      "--session",   std::to_string(summary.at("session").get<int>()),
+      "--role",      "hider",
+      "--frames",    "5",
+      "--screenshot"};
+  auto shot = [&](const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = extra;
+    args.insert(args.end(), replay.begin(), replay.end());
+    args.push_back((dir_->path() / name).string());
+    EXPECT_EQ(run_client(args, name), 0);
+    return cv::imread((dir_->path() / name).string(), cv::IMREAD_COLOR);
+  };
+  const cv::Mat built_in = shot("built-in.png", {});
+  const cv::Mat magenta = shot("magenta.png", {"--style", other.string()});
+  ASSERT_FALSE(built_in.empty());
+  ASSERT_EQ(built_in.size(), magenta.size());
+  // Pure magenta (BGR 255, 0, 255) shaded: where the style's walls are drawn.
+  int changed = 0, magenta_like = 0;
+  for (int r = 0; r < magenta.rows; ++r) {
+    for (int c = 0; c < magenta.cols; ++c) {
+      const auto a = built_in.at<cv::Vec3b>(r, c), b = magenta.at<cv::Vec3b>(r, c);
+      if (a != b) ++changed;
+      if (b[1] < 20 && b[0] > 60 && std::abs(int(b[0]) - int(b[2])) < 8) ++magenta_like;
+    }
+  }
+  EXPECT_GT(changed, 2000) << "the wall colour changed almost nothing";
+  EXPECT_GT(magenta_like, 2000) << "no magenta walls in the picture";
+  // A style file that is not one is refused, naming the file and the field.
+  std::ofstream(dir_->path() / "broken.json") << R"({"terrain": {}})";
+  std::string err;
+  Child broken({CDP_CLIENT, "--style", (dir_->path() / "broken.json").string(), "--replay", "x",
+                "--session", "1"},
+               dir_->path() / "broken.out", dir_->path() / "broken.err");
+  EXPECT_EQ(broken.wait(20s), 2);
+  EXPECT_NE(broken.err().find("broken.json: terrain: missing \"wall\""), std::string::npos)
+      << broken.err();
 }
 
 TEST_F(ClientUnderXvfb, NoServerIsAnErrorInScreenshotMode) {

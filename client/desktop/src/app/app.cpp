@@ -7,6 +7,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -26,6 +27,35 @@ namespace {
 
 void glfw_error(int code, const char* text) {
   std::cerr << "cdp-client: GLFW error " << code << ": " << text << "\n";
+}
+
+// The hider on the hiding spot its task names.
+bool hider_at_spot(const Snapshot& s) {
+  if (!s.state || !s.map || !s.your_strategy) return false;
+  for (const auto& spot : s.map->hiding_spots)
+    if (spot.name == *s.your_strategy) return spot.cell == s.state->hider.cell;
+  return false;
+}
+
+// The fonts of assets/ (style.json's "fonts"), the web client's too; imgui's own where a file
+// cannot be read, said once. The first font loaded is imgui's default.
+UiFonts load_fonts(const std::filesystem::path& assets) {
+  ImGuiIO& io = ImGui::GetIO();
+  // Latin-1, the dashes and quotes, and the arrows the cues use.
+  static const ImWchar ranges[] = {0x0020, 0x00FF, 0x2010, 0x2027, 0x2190, 0x2193, 0};
+  auto load = [&](const std::string& file, float px) -> ImFont* {
+    const std::filesystem::path path = assets / file;
+    ImFont* font = std::filesystem::exists(path)
+                       ? io.Fonts->AddFontFromFileTTF(path.string().c_str(), px, nullptr, ranges)
+                       : nullptr;
+    if (!font) std::cerr << "cdp-client: cannot read the font " << path << "; using imgui's\n";
+    return font;
+  };
+  UiFonts fonts;
+  fonts.text = load(style().text_font, 15.0f);
+  if (!fonts.text) io.Fonts->AddFontDefault();
+  fonts.bold = load(style().bold_font, 19.0f);
+  return fonts;
 }
 
 // The panels of one window, and where they sit at first (in shares of the window's size).
@@ -133,6 +163,7 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is the program's: a screenshot always looks the same
   io.FontGlobalScale = 1.0f;
+  set_ui_fonts(load_fonts(options.assets_dir));
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 3;
@@ -204,6 +235,8 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
                             (snapshot.status.empty() ? "-" : snapshot.status);
         if (snapshot.state)
           shows += snapshot.state->seeker ? ", the seeker in view" : ", the seeker not in view";
+        if (hider_at_spot(snapshot)) shows += ", the hider at its hiding spot";
+        if (snapshot.end) shows += ", the game over: " + snapshot.end->outcome;
         if (snapshot.plan) shows += ", the plan of step " + std::to_string(snapshot.plan_step);
         if (snapshot.debugger) shows += debugger_shows(*snapshot.debugger);
         std::cout << "cdp-client: wrote " << options.screenshot->string() << " (" << fb_w << " x "

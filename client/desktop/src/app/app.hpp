@@ -24,6 +24,7 @@ struct AppOptions {
   // The planner debugger's start (--open, --what-if): a node to open, a method to compare with.
   std::optional<std::vector<Action>> open_node;
   std::optional<std::string> what_if_method;
+  std::filesystem::path assets_dir;  // where style.json's "fonts" are (main sets the source's)
 };
 
 // Runs until the window closes (or the screenshot is written); returns the exit code. Exactly

@@ -16,10 +16,14 @@
 
 #include "app/app.hpp"
 #include "model/debugger_state.hpp"
+#include "model/style.hpp"
 #include "net/ws_url.hpp"
 
 #ifndef CDP_MAPS_DIR
 #define CDP_MAPS_DIR "maps"
+#endif
+#ifndef CDP_ASSETS_DIR
+#define CDP_ASSETS_DIR "assets"
 #endif
 
 int main(int argc, char** argv) {
@@ -29,6 +33,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> room, token;
   std::optional<std::int64_t> session;
   AppOptions options;
+  options.assets_dir = CDP_ASSETS_DIR;
   auto* connect = app.add_option("--connect", url, "The server's WebSocket, ws://HOST:PORT/ws")
                       ->check(CLI::Validator(
                           [](std::string& s) {
@@ -61,6 +66,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--height", options.height, "Window height")
       ->check(CLI::Range(240, 8192))
+      ->capture_default_str();
+  std::string style_file;
+  app.add_option("--style", style_file,
+                 "Draw with this style file instead of the built-in assets/style.json "
+                 "(assets/README.md says its fields)");
+  app.add_option("--assets", options.assets_dir, "The assets folder the fonts are read from")
       ->capture_default_str();
   std::string open_path, what_if;
   app.add_option("--open", open_path,
@@ -102,6 +113,15 @@ int main(int argc, char** argv) {
       return 2;
     }
     options.screenshot = screenshot;
+  }
+
+  if (!style_file.empty()) {
+    try {
+      use_style(load_style(style_file));
+    } catch (const StyleError& e) {
+      std::cerr << "cdp-client: --style: " << e.what() << "\n";
+      return 2;
+    }
   }
 
   try {

@@ -64,6 +64,10 @@ std::vector<RayHit> cast_view(const SymbolAt& symbol_at, const Pose& hider, cons
         hit.distance = std::max(1e-3, t * std::cos(offset));
         hit.symbol = s;
         hit.vertical_face = vertical;
+        hit.cell = {cy, cx};
+        // A face running north-south is crossed at a y, one running east-west at an x.
+        const double at = vertical ? oy + dy * t : ox + dx * t;
+        hit.along = at - std::floor(at);
         break;
       }
     }
@@ -117,6 +121,74 @@ std::vector<std::pair<int, int>> sprite_runs(const std::vector<RayHit>& hits, do
       runs.emplace_back(i, i);
   }
   return runs;
+}
+
+Camera camera(const Pose& viewer, const FieldOfView& fov) {
+  const double a = radians(heading_degrees(viewer.heading));
+  return {viewer.cell.col + 0.5, viewer.cell.row + 0.5, std::cos(a), -std::sin(a),
+          std::tan(half_angle(fov))};
+}
+
+std::vector<std::pair<double, double>> clip_in_front(
+    const std::vector<std::pair<double, double>>& polygon, const Camera& cam, double near) {
+  // One plane of Sutherland-Hodgman: keep what is at depth >= near.
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto [ax, ay] = polygon[i];
+    const auto [bx, by] = polygon[(i + 1) % polygon.size()];
+    const double da = cam.depth(ax, ay), db = cam.depth(bx, by);
+    if (da >= near) out.emplace_back(da, cam.left(ax, ay));
+    if ((da >= near) != (db >= near)) {
+      const double u = (near - da) / (db - da);
+      const double x = ax + (bx - ax) * u, y = ay + (by - ay) * u;
+      out.emplace_back(near, cam.left(x, y));
+    }
+  }
+  return out;
+}
+
+bool view_blocked(const std::vector<RayHit>& hits) {
+  return !hits.empty() && std::all_of(hits.begin(), hits.end(), [](const RayHit& h) {
+    return h.hit && h.distance < kBlockedDepth;
+  });
+}
+
+SideLook look_along(const SymbolAt& symbol_at, const Cell& from, Heading h, int max_cells) {
+  const Offset d = heading_offset(h);
+  SideLook look;
+  for (int k = 1; k <= max_cells; ++k) {
+    const char s = symbol_at({from.row + k * d.drow, from.col + k * d.dcol});
+    if (s != '.') {
+      look.then = s;
+      return look;
+    }
+    ++look.open;
+  }
+  return look;
+}
+
+SideLooks side_looks(const SymbolAt& symbol_at, const Pose& viewer, const FieldOfView& fov) {
+  const int reach = static_cast<int>(std::floor(fov.range_cells));
+  auto turned = [&](int steps) {  // steps of 45 degrees counter-clockwise
+    return static_cast<Heading>(
+        ((static_cast<int>(viewer.heading) + steps) % kHeadingCount + kHeadingCount) %
+        kHeadingCount);
+  };
+  return {look_along(symbol_at, viewer.cell, turned(2), reach),
+          look_along(symbol_at, viewer.cell, turned(-2), reach)};
+}
+
+std::string side_text(const SideLook& look, const std::function<std::string(char)>& name_of) {
+  auto what = [&](char s) {
+    if (s == '#') return std::string("wall");
+    if (s == ' ') return std::string("not seen yet");
+    return name_of(s);
+  };
+  if (look.open == 0) return what(look.then);
+  const std::string open = "open for " + std::to_string(look.open);
+  if (look.then == '.') return open + "+ cells";
+  return open + (look.open == 1 ? " cell" : " cells") + ", then " +
+         (look.then == '#' || look.then == ' ' ? "" : "the ") + what(look.then);
 }
 
 }  // namespace cdp::client

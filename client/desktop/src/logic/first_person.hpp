@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct RayHit {
   double distance = 0;         // along the heading (no fish-eye), in cells
   char symbol = '#';           // what it hit
   bool vertical_face = false;  // hit a face running north-south (shaded darker)
+  Cell cell;                   // the cell hit
+  double along = 0;            // where on the cell's face, 0..1 (the wall seams' place)
 };
 
 // A symbol per cell: '.' (or ' ', unknown) lets sight through; anything else blocks it.
@@ -59,5 +62,50 @@ std::vector<ObjectRun> object_runs(const std::vector<RayHit>& hits);
 // sprite is hidden.
 std::vector<std::pair<int, int>> sprite_runs(const std::vector<RayHit>& hits, double distance,
                                              int first, int last);
+
+// The flat image plane that walls, floor and sprites all go through, for a viewer's pose: a
+// point of the floor (x east, y south, in cells) as its depth along the heading and its offset
+// to the left, and where that lands across the screen (0 the left edge, 1 the right; outside
+// when out of the cone).
+struct Camera {
+  double ox = 0, oy = 0;  // the eye, the viewer's cell centre
+  double fx = 1, fy = 0;  // the heading as a unit vector
+  double half_tan = 1;    // tan of half the cone's angle (at most 179 degrees)
+  double depth(double x, double y) const { return (x - ox) * fx + (y - oy) * fy; }
+  double left(double x, double y) const { return (x - ox) * fy - (y - oy) * fx; }
+  double screen_x(double depth, double left) const { return 0.5 - left / (2 * depth * half_tan); }
+};
+Camera camera(const Pose& viewer, const FieldOfView& fov);
+
+// A convex floor polygon (x, y points) cut to what lies at least `near` in front of the eye, as
+// (depth, left) points; empty when it is all behind.
+std::vector<std::pair<double, double>> clip_in_front(
+    const std::vector<std::pair<double, double>>& polygon, const Camera& cam, double near);
+
+// Facing a wall: every column's ray stopped within kBlockedDepth cells of the eye. Then the
+// view shows what lies to the left and the right, so that a participant knows which way to
+// turn. The web client does the same (client/web/src/first_person.ts), held to it by
+// tests/clients/first-person-depths.json.
+inline constexpr double kBlockedDepth = 1.5;
+bool view_blocked(const std::vector<RayHit>& hits);
+
+// From `from`, the cells of floor in a row along heading `h` (at most `max_cells`), and what
+// ends the row: '#', an object's symbol, ' ' (not seen yet), or '.' when it runs past max_cells.
+struct SideLook {
+  int open = 0;
+  char then = '.';
+  friend bool operator==(const SideLook&, const SideLook&) = default;
+};
+SideLook look_along(const SymbolAt& symbol_at, const Cell& from, Heading h, int max_cells);
+
+// What lies 90 degrees to the left and to the right of the viewer, as far as its cone reaches.
+struct SideLooks {
+  SideLook left, right;
+};
+SideLooks side_looks(const SymbolAt& symbol_at, const Pose& viewer, const FieldOfView& fov);
+
+// The words for one side: "wall", "desk", "open for 4 cells, then the desk", "open for 8+
+// cells"; `name_of` names an object's symbol.
+std::string side_text(const SideLook& look, const std::function<std::string(char)>& name_of);
 
 }  // namespace cdp::client

@@ -7,12 +7,9 @@
 
 #include <cstdint>
 
-namespace cdp::client {
+#include "model/rgba.hpp"
 
-struct Rgba {
-  std::uint8_t r = 0, g = 0, b = 0, a = 0;
-  friend bool operator==(const Rgba&, const Rgba&) = default;
-};
+namespace cdp::client {
 
 // `max_divergence` is the map's largest (at least 1); `theta` the CDP threshold.
 Rgba heat_colour(int divergence, int max_divergence, int theta);

@@ -7,38 +7,23 @@
 #include <cmath>
 #include <string>
 
-#include "logic/first_person.hpp"
 #include "logic/hider_input.hpp"
+#include "panels/first_person_scene.hpp"
 
 namespace cdp::client {
 
 namespace {
 
-ImU32 shade(ImU32 colour, float f) {
-  ImVec4 c = ImGui::ColorConvertU32ToFloat4(colour);
-  f = std::clamp(f, 0.0f, 1.0f);
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x * f, c.y * f, c.z * f, 1.0f));
-}
-
-// Each object in view named over the columns that see it, as the web's view does: a participant
-// is told to hide behind the desk, and must know which block is the desk.
-void label_objects(ImDrawList* dl, const Snapshot& s, const std::vector<RayHit>& hits,
-                   const ImVec2& o, const ImVec2& size, float col_w) {
-  if (!s.map) return;
-  for (const ObjectRun& run : object_runs(hits)) {
-    const auto obj =
-        std::find_if(s.map->objects.begin(), s.map->objects.end(),
-                     [&](const MapLayout::Object& m) { return m.symbol == run.symbol; });
-    if (obj == s.map->objects.end()) continue;
-    const float width = static_cast<float>(run.last - run.first + 1) * col_w;
-    const ImVec2 text = ImGui::CalcTextSize(obj->name.c_str());
-    if (text.x > width + 24) continue;  // too narrow a sliver to name
-    const float cx = o.x + (static_cast<float>(run.first) * col_w + width / 2);
-    const float x = std::clamp(cx - text.x / 2, o.x + 2, o.x + size.x - text.x - 2);
-    const float y = o.y + size.y / 2 - text.y / 2;
-    dl->AddText(ImVec2(x + 1, y + 1), IM_COL32(0, 0, 0, 200), obj->name.c_str());
-    dl->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, 255), obj->name.c_str());
-  }
+// A compass in the view's corner: the heading, with north up.
+void draw_compass(ImDrawList* dl, const ImVec2& o, const ImVec2& size, Heading h) {
+  const ImVec2 cc(o.x + size.x - 40, o.y + 40);
+  dl->AddCircleFilled(cc, 28, IM_COL32(0, 0, 0, 140), 24);
+  const double a = heading_degrees(h) * 3.14159265358979 / 180.0;
+  dl->AddLine(cc,
+              ImVec2(cc.x + 22 * static_cast<float>(std::cos(a)),
+                     cc.y - 22 * static_cast<float>(std::sin(a))),
+              packed(style().hider.colour), 3);
+  dl->AddText(ImVec2(cc.x - 4, cc.y - 27), IM_COL32(255, 255, 255, 255), "N");
 }
 
 }  // namespace
@@ -123,8 +108,8 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
               st.seeker ? "THE ROBOT IS IN VIEW" : "the robot is not in view");
   if (s.your_strategy) {  // the task, as legible as the rest (the web's instruction line)
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "   your task: reach the hiding spot %s",
-                       s.your_strategy->c_str());
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(packed(style().target_spot)),
+                       "   your task: reach the hiding spot %s", s.your_strategy->c_str());
   }
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -132,74 +117,9 @@ void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& 
   const ImVec2 size(avail.x, std::max(80.0f, avail.y - hud));
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("view", size);
+  draw_first_person_scene(s, o, size);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->PushClipRect(o, ImVec2(o.x + size.x, o.y + size.y), true);
-  const float mid = o.y + size.y / 2;
-  // Ceiling and floor fade into the dark beyond the cone's range.
-  dl->AddRectFilledMultiColor(o, ImVec2(o.x + size.x, mid), IM_COL32(70, 76, 92, 255),
-                              IM_COL32(70, 76, 92, 255), IM_COL32(12, 12, 16, 255),
-                              IM_COL32(12, 12, 16, 255));
-  dl->AddRectFilledMultiColor(ImVec2(o.x, mid), ImVec2(o.x + size.x, o.y + size.y),
-                              IM_COL32(12, 12, 12, 255), IM_COL32(12, 12, 12, 255),
-                              IM_COL32(150, 140, 120, 255), IM_COL32(150, 140, 120, 255));
-  const int columns = std::clamp(static_cast<int>(size.x / 2), 16, 1024);
-  const auto hits = cast_view([&](Cell c) { return s.symbol_at(c); }, st.hider, fov, columns);
-  const float col_w = size.x / static_cast<float>(columns);
-  const float scale = size.y * 0.9f;
-  for (int i = 0; i < columns; ++i) {
-    const RayHit& h = hits[static_cast<std::size_t>(i)];
-    if (!h.hit) continue;
-    const float height = std::min(size.y * 4, scale / static_cast<float>(h.distance));
-    const float f =
-        (h.vertical_face ? 0.78f : 1.0f) * (1.0f / (1.0f + 0.18f * static_cast<float>(h.distance)));
-    // Objects are lower than walls: a desk or a cabinet, not the room's height.
-    const float top_share = h.symbol == '#' ? 0.5f : 0.1f;
-    const float x0 = o.x + static_cast<float>(i) * col_w;
-    dl->AddRectFilled(ImVec2(x0, mid - height * top_share),
-                      ImVec2(x0 + col_w + 0.5f, mid + height * 0.5f),
-                      shade(symbol_colour(h.symbol), f));
-  }
-  label_objects(dl, s, hits, o, size, col_w);
-  if (st.seeker) {
-    if (const auto place_on = place_sprite(st.hider, st.seeker->cell, fov)) {
-      const float d = static_cast<float>(std::max(0.3, place_on->distance));
-      const float height = std::min(size.y * 1.5f, scale * 0.85f / d);
-      const float x = o.x + size.x * static_cast<float>(std::clamp(place_on->x, 0.0, 1.0));
-      const float foot = mid + scale * 0.5f / d;
-      const float w = height * 0.32f;
-      // Drawn only in the columns where no wall or object is nearer than the seeker.
-      const int first = static_cast<int>(std::floor((x - w - o.x) / col_w));
-      const int last = static_cast<int>(std::floor((x + w - o.x) / col_w));
-      const auto runs = sprite_runs(hits, place_on->distance, first, last);
-      for (const auto& [a, b] : runs) {
-        dl->PushClipRect(ImVec2(o.x + static_cast<float>(a) * col_w, o.y),
-                         ImVec2(o.x + static_cast<float>(b + 1) * col_w, o.y + size.y), true);
-        dl->AddRectFilled(ImVec2(x - w, foot - height * 0.8f), ImVec2(x + w, foot),
-                          IM_COL32(200, 40, 40, 255), w * 0.4f);
-        dl->AddCircleFilled(ImVec2(x, foot - height * 0.88f), w * 0.7f, IM_COL32(230, 80, 70, 255),
-                            24);
-        dl->PopClipRect();
-      }
-      // The participant's word for it, kept whole inside the view even at the cone's edge.
-      if (!runs.empty()) {
-        const float tw = ImGui::CalcTextSize("robot").x;
-        const float tx = std::clamp(x - tw / 2, o.x + 2, o.x + size.x - tw - 2);
-        const float ty =
-            std::max(o.y + 2, foot - height * 0.88f - w * 0.7f - ImGui::GetTextLineHeight() - 2);
-        dl->AddText(ImVec2(tx, ty), IM_COL32(255, 255, 255, 255), "robot");
-      }
-    }
-  }
-  // A compass: the heading, with north up.
-  const ImVec2 cc(o.x + size.x - 40, o.y + 40);
-  dl->AddCircleFilled(cc, 28, IM_COL32(0, 0, 0, 140), 24);
-  const double a = heading_degrees(st.hider.heading) * 3.14159265358979 / 180.0;
-  dl->AddLine(cc,
-              ImVec2(cc.x + 22 * static_cast<float>(std::cos(a)),
-                     cc.y - 22 * static_cast<float>(std::sin(a))),
-              IM_COL32(120, 230, 120, 255), 3);
-  dl->AddText(ImVec2(cc.x - 4, cc.y - 27), IM_COL32(255, 255, 255, 255), "N");
-  dl->PopClipRect();
+  draw_compass(dl, o, size, st.hider.heading);
   char cone[96];
   std::snprintf(cone, sizeof cone, "cone %.0f degrees, %.0f cells", fov.angle_degrees,
                 fov.range_cells);

@@ -3,7 +3,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <array>
 
 namespace cdp::client {
 
@@ -13,45 +12,54 @@ void place_next_window(const PanelPlace& p) {
 }
 
 namespace {
-
-ImU32 scaled(int r, int g, int b, float shade) {
-  auto s = [&](int v) {
-    return static_cast<int>(std::clamp(static_cast<float>(v) * shade, 0.0f, 255.0f));
-  };
-  return IM_COL32(s(r), s(g), s(b), 255);
+UiFonts& fonts() {
+  static UiFonts f;
+  return f;
 }
-
 }  // namespace
 
-unsigned int symbol_colour(char symbol, float shade) {
-  if (symbol == '#') return scaled(120, 124, 132, shade);
-  if (symbol == '.') return scaled(226, 222, 210, shade);
-  if (symbol == ' ') return scaled(60, 60, 64, shade);
-  // Objects: a fixed muted hue per letter, so a bookshelf looks the same in every view and no
-  // object is mistaken for the heatmap's colours.
-  static constexpr std::array<std::array<int, 3>, 8> hues{{{139, 101, 72},
-                                                           {105, 117, 96},
-                                                           {122, 98, 118},
-                                                           {150, 132, 96},
-                                                           {96, 110, 128},
-                                                           {128, 88, 80},
-                                                           {92, 124, 122},
-                                                           {118, 118, 92}}};
-  const auto& h = hues[static_cast<std::size_t>(static_cast<unsigned char>(symbol)) % hues.size()];
-  return scaled(h[0], h[1], h[2], shade);
+void set_ui_fonts(UiFonts f) { fonts() = f; }
+ImFont* bold_font() { return fonts().bold ? fonts().bold : ImGui::GetFont(); }
+
+unsigned int packed(const Rgba& c, float shade, int alpha) {
+  auto s = [&](std::uint8_t v) {
+    return static_cast<int>(std::clamp(static_cast<float>(v) * shade, 0.0f, 255.0f));
+  };
+  return IM_COL32(s(c.r), s(c.g), s(c.b), alpha < 0 ? c.a : std::clamp(alpha, 0, 255));
 }
 
-unsigned int strategy_colour(int i, int alpha) {
-  static constexpr std::array<std::array<int, 3>, 8> colours{{{31, 119, 180},
-                                                              {255, 127, 14},
-                                                              {44, 160, 44},
-                                                              {214, 39, 40},
-                                                              {148, 103, 189},
-                                                              {140, 86, 75},
-                                                              {227, 119, 194},
-                                                              {23, 190, 207}}};
-  const auto& c = colours[static_cast<std::size_t>(std::max(i, 0)) % colours.size()];
-  return IM_COL32(c[0], c[1], c[2], alpha);
+unsigned int symbol_colour(const MapLayout* map, char symbol, float shade) {
+  return packed(symbol_style(style(), map, symbol).colour, shade, 255);
+}
+
+unsigned int strategy_colour(int i, int alpha) { return packed(style().strategy(i), 1.0f, alpha); }
+
+void draw_shapes(ImDrawList* dl, const Drawing& shapes, const ImVec2& corner, const ImVec2& size,
+                 const Rgba& ink, bool facing) {
+  auto at = [&](float x, float y) { return ImVec2(corner.x + x * size.x, corner.y + y * size.y); };
+  const float unit = std::min(size.x, size.y);
+  for (const Primitive& p : shapes) {
+    if (p.facing && !facing) continue;
+    const ImU32 c = packed(p.colour.value_or(ink));
+    const float stroke = std::max(1.0f, p.width * unit);
+    switch (p.shape) {
+      case Primitive::Shape::Rect:
+        if (p.fill)
+          dl->AddRectFilled(at(p.x, p.y), at(p.x + p.w, p.y + p.h), c, p.r * unit);
+        else
+          dl->AddRect(at(p.x, p.y), at(p.x + p.w, p.y + p.h), c, p.r * unit, 0, stroke);
+        break;
+      case Primitive::Shape::Circle:
+        if (p.fill)
+          dl->AddCircleFilled(at(p.x, p.y), p.r * unit, c, 24);
+        else
+          dl->AddCircle(at(p.x, p.y), p.r * unit, c, 24, stroke);
+        break;
+      case Primitive::Shape::Line:
+        dl->AddLine(at(p.x, p.y), at(p.x1, p.y1), c, stroke);
+        break;
+    }
+  }
 }
 
 }  // namespace cdp::client
