@@ -294,13 +294,12 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
     }
   }
   draw_legend(s, inspector);
-  if (inspector) {
-    ImGui::TextDisabled(
-        "numbers: the hiding spots (green: the one asked); heat: strategy divergence, CDPs "
-        "outlined; lines: planned seeker, predicted hider");
-  } else {
-    ImGui::TextDisabled("the robot shows only when you see it; tinted: your cone");
-  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", inspector ? "numbers: the hiding spots (green: the one asked); heat: "
+                                       "strategy divergence, CDPs outlined; lines: planned "
+                                       "seeker, predicted hider"
+                                     : "the robot shows only when you see it; tinted: your cone");
+  ImGui::PopStyleColor();
   ImGui::End();
 }
 
