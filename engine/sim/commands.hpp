@@ -10,6 +10,7 @@
 
 #include "cdp/inference/cdp_map.hpp"
 #include "cdp/inference/environment.hpp"
+#include "cdp/io/ros_map.hpp"
 #include "cdp/planning/seekers.hpp"
 #include "cdp/study/episode.hpp"
 #include "cdp/study/experiment.hpp"
@@ -139,7 +140,10 @@ struct ImportRosOptions {
   std::string keep_around;    // "X,Y" in metres, or empty for the largest free region
   std::string crop;           // "X0,Y0,X1,Y1" in metres, or empty for the whole image
   bool keep_outside = false;  // may the region kept touch the image's edge
-  int spots = 7;              // hiding spots to choose
+  bool no_clean = false;      // keep SLAM noise as the image has it
+  double speckle_m = RosCleanup{}.speckle_m;
+  double streak_m = RosCleanup{}.streak_m;
+  int spots = 7;  // hiding spots to choose
   double fov_angle = 90;
   double fov_range = 8;
 };

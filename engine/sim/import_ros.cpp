@@ -96,6 +96,8 @@ int import_ros(const ImportRosOptions& o) {
   if (!o.keep_around.empty()) options.keep_around = parse_point(o.keep_around);
   if (!o.crop.empty()) options.crop = parse_crop(o.crop);
   options.keep_outside = o.keep_outside;
+  options.clean =
+      o.no_clean ? std::nullopt : std::optional<RosCleanup>(RosCleanup{o.speckle_m, o.streak_m});
 
   const RosImport imported = import_ros_map(o.ros_yaml, options);
   if (!imported.occupancy.info.image_fallback.empty())
@@ -126,6 +128,12 @@ int import_ros(const ImportRosOptions& o) {
     std::cout << "; " << imported.outside_regions << " of the regions touch the image's edge"
               << (imported.kept_outside ? ", the one kept among them" : " (the outside)");
   std::cout << "\n";
+  if (options.clean) {
+    const RosCleanupReport& c = imported.cleaned;
+    std::cout << "cleaned: " << c.speckles << " speck" << (c.speckles == 1 ? "" : "s") << " of "
+              << "occupied pixels made free (" << c.speckle_pixels << " pixels), "
+              << c.streak_pixels << " pixels of streaks made unknown (--no-clean keeps them)\n";
+  }
   std::cout << "start areas: hider " << m.hider_spawn.size() << " cells, seeker "
             << m.seeker_spawn.size() << " cells\n";
   std::cout << "hiding spots (by occlusion):\n";

@@ -296,6 +296,20 @@ int main(int argc, char** argv) {
                     "Without --keep-around, keep the largest free region even if it touches the "
                     "image's edge (by default the outside, a yard or the free value painted "
                     "around a building, is dropped when there is free space inside)");
+  ros_cmd
+      ->add_option("--speckle", ros.speckle_m,
+                   "Metres: a lone occupied blob this wide or less, ringed by free space, is "
+                   "laser speckle and becomes free")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  ros_cmd
+      ->add_option("--streak", ros.streak_m,
+                   "Metres: free space narrower than this is a laser streak and becomes "
+                   "unknown (a morphological opening)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  ros_cmd->add_flag("--no-clean", ros.no_clean,
+                    "Keep the map's speckle and streaks as the image has them");
   ros_cmd->add_option("--spots", ros.spots, "Hiding spots to choose by occlusion")
       ->capture_default_str()
       ->check(CLI::Range(1, 26));

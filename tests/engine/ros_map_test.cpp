@@ -453,6 +453,7 @@ TEST(RosMapImport, TheDownSamplingRule) {
   RosImportOptions o;
   o.cell_m = 0.1;
   o.spot_count = 4;
+  o.clean = std::nullopt;  // the rule itself: the lone pixel would be cleaned as speckle
   const RosImport im = import_ros_map(dir.write("d.yaml", yaml_text("d.pgm")), o);
   // The border cells hold a wall pixel, so the region is cells 1..20 of the raster; with one cell
   // of wall around it after cropping, raster cell (r, c) is grid cell (r, c).
@@ -501,6 +502,112 @@ fs::path two_rooms(const TempDir& dir) {
   return dir.write("two.yaml",
                    "image: two.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+}
+
+// The occupancy as text, a character a pixel (as write_ascii_pgm's pictures).
+std::vector<std::string> occupancy_text(const RosOccupancy& o) {
+  std::vector<std::string> rows;
+  for (int r = 0; r < o.height; ++r) {
+    std::string row;
+    for (int c = 0; c < o.width; ++c)
+      row += o.at(r, c) == kRosFree ? '.' : o.at(r, c) == kRosOccupied ? '#' : '?';
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Speckle and streaks: a lone occupied blob in free space is cleared, one touching a wall or the
+// unknown stays; free space narrower than the streak width becomes unknown.
+TEST(RosMapCleaning, SpeckleInFreeSpaceIsClearedAndWallsStay) {
+  TempDir dir;
+  const std::vector<std::string> px{
+      "##########",  //
+      "#........#",  //
+      "#.#......#",  // a lone pixel: speckle
+      "#.....##.#",  // a blob of 2 x 2: speckle at 0.1 m (2 pixels)
+      "#.....##.#",  //
+      "#........#",  //
+      "#..###...#",  // three pixels wide: an obstacle
+      "#.......##",  // touching the wall: part of it
+      "##########",
+  };
+  write_ascii_pgm(dir, "s.pgm", px);
+  RosOccupancy o = load_ros_occupancy(dir.write("s.yaml", yaml_text("s.pgm")));
+  const RosCleanupReport report = clean_ros_occupancy(o, {0.1, 0.0});
+  EXPECT_EQ(report.speckles, 2);
+  EXPECT_EQ(report.speckle_pixels, 5);
+  EXPECT_EQ(report.streak_pixels, 0);
+  std::vector<std::string> want = px;
+  want[2][2] = '.';
+  want[3][6] = want[3][7] = want[4][6] = want[4][7] = '.';
+  EXPECT_EQ(occupancy_text(o), want);
+  // At 0.05 m the 2 x 2 blob is wider than the speckle: only the lone pixel goes.
+  RosOccupancy again = load_ros_occupancy(dir.path() / "s.yaml");
+  EXPECT_EQ(clean_ros_occupancy(again, {0.05, 0.0}).speckles, 1);
+}
+
+TEST(RosMapCleaning, ASpeckNextToTheUnknownStays) {
+  TempDir dir;
+  write_ascii_pgm(dir, "u.pgm", {"?????", "?#...", "?....", "....."});
+  RosOccupancy o = load_ros_occupancy(dir.write("u.yaml", yaml_text("u.pgm")));
+  EXPECT_EQ(clean_ros_occupancy(o, {0.1, 0.0}).speckles, 0);
+  EXPECT_EQ(o.at(1, 1), kRosOccupied);
+}
+
+TEST(RosMapCleaning, AStreakOutThroughAGapBecomesUnknown) {
+  TempDir dir;
+  // A room of free space, and a laser streak one pixel wide out through a gap in its east wall
+  // into the unknown; a corridor three pixels wide stays.
+  const std::vector<std::string> px{
+      "#########?????????",  //
+      "#.......#?????????",  //
+      "#.......#?????????",  //
+      "#...............??",  // the streak, one pixel wide
+      "#.......#?????????",  //
+      "#.......##########",  //
+      "#................#",  // a corridor three pixels wide
+      "#................#",  //
+      "#................#",  //
+      "##################",
+  };
+  write_ascii_pgm(dir, "t.pgm", px);
+  RosOccupancy o = load_ros_occupancy(dir.write("t.yaml", yaml_text("t.pgm")));
+  // 0.05 m pixels, a streak width of 0.15 m: 3 pixels.
+  const RosCleanupReport report = clean_ros_occupancy(o, {0.0, 0.15});
+  const auto text = occupancy_text(o);
+  EXPECT_EQ(text[3].substr(8), std::string(10, '?')) << text[3];  // the streak and the gap
+  EXPECT_EQ(report.streak_pixels, 8);
+  EXPECT_EQ(text[7], px[7]);  // the corridor
+  EXPECT_EQ(text[2], px[2]);  // the room
+}
+
+// The import cleans by default: the speck no longer blocks its game cell, and the streak makes
+// no cells.
+TEST(RosMapCleaning, TheImportCleansAndSaysSo) {
+  TempDir dir;
+  auto px = room_pixels(44, 44);
+  px[10][10] = '#';  // a lone speck in the room
+  px[20][43] = '.';  // a gap in the east wall, and a streak out through it to the image's edge
+  for (std::size_t r = 0; r < px.size(); ++r) px[r].append(16, r == 20 ? '.' : '?');
+  write_ascii_pgm(dir, "c.pgm", px);
+  const fs::path yaml = dir.write("c.yaml", yaml_text("c.pgm"));
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 4;
+  o.keep_outside = true;
+  const RosImport cleaned = import_ros_map(yaml, o);
+  o.clean = std::nullopt;
+  const RosImport raw = import_ros_map(yaml, o);
+  EXPECT_EQ(cleaned.cleaned.speckles, 1);
+  EXPECT_GT(cleaned.cleaned.streak_pixels, 16);
+  EXPECT_EQ(raw.cleaned.speckles, 0);
+  // Cleaned: the room whole, and no streak. Raw: the speck's cell blocked, and the streak's
+  // cells (half free, half unknown) a region of their own.
+  EXPECT_EQ(cleaned.region_cells, 20 * 20);
+  EXPECT_EQ(cleaned.other_regions, 0);
+  EXPECT_EQ(raw.region_cells, 20 * 20 - 1);
+  EXPECT_EQ(raw.other_regions, 1);
+  EXPECT_EQ(raw.dropped_cells, 8);
 }
 
 TEST(RosMapImport, KeepsTheLargestRegionOrTheOneAroundAPoint) {
@@ -906,6 +1013,7 @@ TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
     RosImportOptions o;
     o.cell_m = s.cell;
     o.name = s.name;
+    o.clean = std::nullopt;  // both were imported before the cleaning (docs/maps.md)
     const RosImport im = import_ros_map(y, o);
     std::ifstream in(ours, std::ios::binary);
     std::ostringstream text;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
 
@@ -382,6 +383,90 @@ RosOccupancy decode_ros_occupancy(const RosMapInfo& info, std::string_view image
   return out;
 }
 
+namespace {
+
+// The pixels of one class as an 8-bit mask (255 where they are), in image order.
+cv::Mat class_mask(const RosOccupancy& occ, PixelClass which) {
+  cv::Mat mask(occ.height, occ.width, CV_8U, cv::Scalar(0));
+  for (int r = 0; r < occ.height; ++r) {
+    auto* row = mask.ptr<std::uint8_t>(r);
+    for (int c = 0; c < occ.width; ++c)
+      if (classify(occ.at(r, c)) == which) row[c] = 255;
+  }
+  return mask;
+}
+
+std::int8_t& pixel(RosOccupancy& occ, int r, int c) {
+  return occ.data[static_cast<std::size_t>(r) * static_cast<std::size_t>(occ.width) +
+                  static_cast<std::size_t>(c)];
+}
+
+// Does every pixel 8-adjacent to blob `id` (and not in it) lie inside the image and free?
+bool ringed_by_free(const RosOccupancy& occ, const cv::Mat& labels, int id, const cv::Rect& box) {
+  for (int r = box.y - 1; r <= box.y + box.height; ++r) {
+    for (int c = box.x - 1; c <= box.x + box.width; ++c) {
+      const bool outside = r < 0 || c < 0 || r >= occ.height || c >= occ.width;
+      if (!outside && labels.at<int>(r, c) == id) continue;
+      bool next_to_blob = false;
+      for (int dr = -1; dr <= 1 && !next_to_blob; ++dr)
+        for (int dc = -1; dc <= 1 && !next_to_blob; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          next_to_blob = rr >= 0 && cc >= 0 && rr < occ.height && cc < occ.width &&
+                         labels.at<int>(rr, cc) == id;
+        }
+      if (!next_to_blob) continue;
+      if (outside || classify(occ.at(r, c)) != PixelClass::Free) return false;
+    }
+  }
+  return true;
+}
+
+// Lone occupied blobs no wider than `side` pixels, ringed by free space, become free.
+void clear_speckle(RosOccupancy& occ, int side, RosCleanupReport& report) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(class_mask(occ, PixelClass::Occupied), labels,
+                                                 stats, centroids, 8, CV_32S);
+  for (int id = 1; id < n; ++id) {
+    const cv::Rect box(stats.at<int>(id, cv::CC_STAT_LEFT), stats.at<int>(id, cv::CC_STAT_TOP),
+                       stats.at<int>(id, cv::CC_STAT_WIDTH), stats.at<int>(id, cv::CC_STAT_HEIGHT));
+    if (box.width > side || box.height > side || !ringed_by_free(occ, labels, id, box)) continue;
+    ++report.speckles;
+    for (int r = box.y; r < box.y + box.height; ++r)
+      for (int c = box.x; c < box.x + box.width; ++c)
+        if (labels.at<int>(r, c) == id) pixel(occ, r, c) = kRosFree, ++report.speckle_pixels;
+  }
+}
+
+// Free pixels that no `side` x `side` square of free pixels covers become unknown: the
+// morphological opening of the free space (OpenCV's erode, then dilate).
+void clear_streaks(RosOccupancy& occ, int side, RosCleanupReport& report) {
+  const cv::Mat free = class_mask(occ, PixelClass::Free);
+  cv::Mat opened;
+  // Outside the image counts as not free, so that a streak running off the edge goes too.
+  cv::morphologyEx(free, opened, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side)),
+                   cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  for (int r = 0; r < occ.height; ++r) {
+    const auto* was = free.ptr<std::uint8_t>(r);
+    const auto* kept = opened.ptr<std::uint8_t>(r);
+    for (int c = 0; c < occ.width; ++c)
+      if (was[c] && !kept[c]) pixel(occ, r, c) = kRosUnknown, ++report.streak_pixels;
+  }
+}
+
+}  // namespace
+
+RosCleanupReport clean_ros_occupancy(RosOccupancy& occ, const RosCleanup& c) {
+  RosCleanupReport report;
+  if (occ.width <= 0 || occ.height <= 0) return report;
+  const double res = occ.info.resolution;
+  const int speckle = static_cast<int>(std::floor(c.speckle_m / res + 1e-9));
+  const int streak = static_cast<int>(std::floor(c.streak_m / res + 1e-9));
+  if (speckle >= 1) clear_speckle(occ, speckle, report);
+  if (streak >= 2) clear_streaks(occ, streak, report);
+  return report;
+}
+
 std::string ros_map_default_name(const std::filesystem::path& yaml) {
   std::string name;
   for (char ch : yaml.stem().string()) {
@@ -603,6 +688,7 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     int outside_regions = 0;
     bool kept_outside = false;
     std::vector<int> spot_scores;
+    RosCleanupReport cleaned;
   } out;
   out.occupancy = std::move(occupancy);
   if (options.crop) {
@@ -636,6 +722,7 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
   if (options.spot_count < 1 || options.spot_count > 26)
     throw MapError(file, 0, 0, "the number of hiding spots must be 1 to 26");
   const double cell = options.cell_m;
+  if (options.clean) out.cleaned = clean_ros_occupancy(out.occupancy, *options.clean);
   const CellRaster raster = down_sample(occ, cell);
   const Grid full = raster_grid(raster);
   out.pixels_per_cell_side = static_cast<int>(std::lround(cell / info.resolution));
@@ -837,7 +924,8 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
                    .outside_regions = out.outside_regions,
                    .kept_outside = out.kept_outside,
                    .pixels_per_cell_side = out.pixels_per_cell_side,
-                   .spot_scores = std::move(out.spot_scores)};
+                   .spot_scores = std::move(out.spot_scores),
+                   .cleaned = out.cleaned};
 }
 
 }  // namespace cdp

@@ -93,6 +93,33 @@ struct RosCrop {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
+// SLAM noise cleared from the occupancy before it is down-sampled (docs/maps.md, "Cleaning SLAM
+// noise"). A lone occupied speck in free space would block a whole game cell (any occupied pixel
+// blocks one), and a laser streak, free pixels in a thin line out through a gap into the unknown,
+// would become a corridor of one-cell tips where hiding spots land.
+struct RosCleanup {
+  // An occupied blob (8-connected) that fits in a square this wide and has only free pixels
+  // around it is a lone return, and becomes free. 0.05 m is one pixel at map_saver's 5 cm: laser
+  // speckle. Not more by default: the nav2 depot's shelf posts, 10 cm wide, are 2 pixels, and
+  // they are there.
+  double speckle_m = 0.05;
+  // Free pixels that no square this wide of free pixels covers (a morphological opening of the
+  // free space) are streaks, and become unknown. 0.15 m is half a person's width: no one passes
+  // there, and the 0.3 m cells would not keep it either.
+  double streak_m = 0.15;
+};
+
+// What the cleaning changed, for the import's report.
+struct RosCleanupReport {
+  int speckles = 0;        // occupied blobs made free
+  int speckle_pixels = 0;  // their pixels
+  int streak_pixels = 0;   // free pixels made unknown
+};
+
+// Clears `occ` of speckle and streaks as `c` says. The widths are floored to whole pixels: a
+// speckle width under one pixel, or a streak width under two, clears nothing.
+RosCleanupReport clean_ros_occupancy(RosOccupancy& occ, const RosCleanup& c);
+
 struct RosImportOptions {
   double cell_m = 0.3;  // the game cell's side in metres, >= the map's resolution
   // Keep the connected free region holding this point of the map frame (metres), instead of the
@@ -105,6 +132,8 @@ struct RosImportOptions {
   // edge is kept, unless every region does; with keep_outside, the largest of all.
   bool keep_outside = false;
   int spot_count = 7;  // hiding spots to choose, 1..26
+  // SLAM noise cleared before down-sampling; nullopt keeps the occupancy as the image gives it.
+  std::optional<RosCleanup> clean = RosCleanup{};
   FieldOfView field_of_view;
   std::string name;  // the map's name; empty: made from the yaml's file name
 };
@@ -121,6 +150,7 @@ struct RosImport {
   bool kept_outside = false;     // the region kept touches the image's edge
   int pixels_per_cell_side = 0;  // rounded, for the report
   std::vector<int> spot_scores;  // each hiding spot's visibility score, in spot order
+  RosCleanupReport cleaned;      // what the cleaning changed (all 0 without it)
 };
 
 // The import's bounds, each refused with an error that names it: a game cell at most this many
