@@ -26,11 +26,15 @@ add_custom_command(
 file(GLOB_RECURSE WEB_SOURCES CONFIGURE_DEPENDS ${WEB_DIR}/src/*.ts ${WEB_DIR}/src/*.css)
 set(WEB_PAGES ${WEB_DIR}/index.html ${WEB_DIR}/play/index.html ${WEB_DIR}/inspect/index.html
               ${WEB_DIR}/study/index.html ${WEB_DIR}/dashboard/index.html)
+# The look both clients share (assets/README.md): style.json is imported by src/style.ts, and the
+# fonts and sounds are bundled, so a change to any of them builds the web client again.
+get_filename_component(ASSETS_DIR ${WEB_DIR}/../../assets ABSOLUTE)
+file(GLOB WEB_ASSETS CONFIGURE_DEPENDS ${ASSETS_DIR}/style.json ${ASSETS_DIR}/fonts/* ${ASSETS_DIR}/sounds/*)
 add_custom_command(
   OUTPUT ${WEB_OUT}/index.html
   COMMAND ${CMAKE_COMMAND} -E env CDP_WEB_OUT_DIR=${WEB_OUT} ${NPM} run --silent build
-  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/npm-ci.stamp ${WEB_SOURCES} ${WEB_PAGES} ${WEB_DIR}/vite.config.ts
-          ${WEB_DIR}/tsconfig.json
+  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/npm-ci.stamp ${WEB_SOURCES} ${WEB_PAGES} ${WEB_ASSETS}
+          ${WEB_DIR}/vite.config.ts ${WEB_DIR}/tsconfig.json
   WORKING_DIRECTORY ${WEB_DIR}
   COMMENT "Building the web client (tsc + vite)"
   VERBATIM)

@@ -1,5 +1,7 @@
 // The participant's side in a real browser: the lobby makes a room, the hider plays a whole game
-// with the keyboard, and the hider's page never shows the seeker while it is out of view.
+// with the keyboard, and the hider's page never shows the seeker while it is out of view; and the
+// cues of the look in assets/style.json (the plan's key, the spot reached, the robot in sight, a
+// catch) at the moments they happen, in the screenshots web-hider-*.png.
 
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
@@ -295,4 +297,179 @@ test("a refused join says why, and a spectator's page speaks of the hider", asyn
   assert.equal(await page.isVisible(".keys"), false, "a spectator has no keys");
   await page.screenshot({ path: join(screenshots, "web-play-spectator.png") });
   await Promise.all([page.close(), hider.close(), second.close()]);
+});
+
+// The game's rule (docs/game.md): onto floor, and no cutting corners.
+const OFFSETS = { E: [0, 1], NE: [-1, 1], N: [-1, 0], NW: [-1, -1], W: [0, -1], SW: [1, -1], S: [1, 0], SE: [1, 1] };
+const COMPASS_KEYS = { N: "KeyW", NE: "KeyE", E: "KeyD", SE: "KeyC", S: "KeyS", SW: "KeyZ", W: "KeyA", NW: "KeyQ" };
+
+function legalMove(grid, r, c, d) {
+  const free = (rr, cc) => grid[rr]?.[cc] === ".";
+  const [dr, dc] = OFFSETS[d];
+  return free(r + dr, c + dc) && (dr === 0 || dc === 0 || (free(r + dr, c) && free(r, c + dc)));
+}
+
+// The first move of a shortest legal path from `from` to `to` (breadth first), or null there.
+function firstMove(grid, from, to) {
+  const key = ([r, c]) => `${r},${c}`;
+  const first = new Map([[key(from), null]]);
+  const queue = [from];
+  while (queue.length > 0) {
+    const [r, c] = queue.shift();
+    if (r === to[0] && c === to[1]) return first.get(key([r, c]));
+    for (const d of Object.keys(OFFSETS)) {
+      if (!legalMove(grid, r, c, d)) continue;
+      const next = [r + OFFSETS[d][0], c + OFFSETS[d][1]];
+      if (first.has(key(next))) continue;
+      first.set(key(next), first.get(key([r, c])) ?? d);
+      queue.push(next);
+    }
+  }
+  return null;
+}
+
+// A scripted person in a lock-step game, so that every moment waits for the test: first walks up
+// to a wall (the view blocked, the hints of what lies left and right), then to the spot it was
+// asked to reach, waits there a few steps, then walks up to the robot (which the test knows from
+// the inspector, its god view) until caught. Each moment is photographed as the page shows it: the
+// start, the wall, a step on the way, the spot reached, the robot in sight, the catch.
+// Lock-step and seeded, the game is the same every run: with seed 1 the hider faces the wall at
+// step 1, reaches its spot at step 12, sees the robot at 19 and is caught at 32.
+test("the hider's cues: the plan's key, the spot reached, the robot in sight, the catch", async () => {
+  const room = await createRoom(server.url, {
+    map: "small-dense-room", method: "cdp", hider: "person", strategy: "behind-desk", seed: 1, step_limit: 100,
+    show_map: true, step_period_ms: 0,
+  });
+  const inspector = await browser.newPage();
+  const truth = new Map(); // step -> the seeker's pose
+  inspector.on("websocket", (ws) =>
+    ws.on("framereceived", ({ payload }) => {
+      const m = JSON.parse(payload);
+      if (m.type === "inspect") truth.set(m.step, m.seeker);
+    }),
+  );
+  await inspector.goto(`${server.url}inspect/?room=${room.code}&token=${TOKEN}`);
+
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  let welcome = null;
+  const states = new Map(); // step -> the state the page was sent
+  page.on("websocket", (ws) =>
+    ws.on("framereceived", ({ payload }) => {
+      const m = JSON.parse(payload);
+      if (m.type === "welcome") welcome = m;
+      if (m.type === "state") states.set(m.step, m);
+    }),
+  );
+  await page.goto(`${server.url}play/?room=${room.code}`);
+  await page.waitForSelector('#view[data-step="0"]');
+  await page.check("#compass");
+  const grid = welcome.map.grid;
+  const spot = welcome.map.hiding_spots.find((h) => h.name === welcome.your_strategy).cell;
+
+  // The plan's key: the kinds on this map by the style's names, the spot, you and the robot.
+  const legend = await page.$$eval("#plan-legend li", (lis) => lis.map((li) => [li.dataset.kind, li.textContent]));
+  assert.deepEqual(legend.slice(-3), [["spot", "your hiding spot: behind desk"], ["hider", "you"], ["seeker", "robot"]]);
+  for (const name of ["desk", "coffee table", "bookshelf", "sofa"]) assert.ok(legend.some(([, t]) => t === name), `key has ${name}`);
+  assert.equal(await page.isChecked("#sound"), true, "sound is on by default");
+
+  const shown = () =>
+    page.$eval("#view", (v) => ({
+      step: Number(v.dataset.step), seen: v.dataset.seekerVisible === "true", atSpot: v.dataset.atSpot === "true",
+      status: v.dataset.status, cues: v.dataset.cues ?? "",
+    }));
+  const shots = new Set();
+  const shoot = async (name) => {
+    shots.add(name);
+    await page.screenshot({ path: join(screenshots, `web-hider-${name}.png`) });
+  };
+  await shoot("start");
+
+  // Up to the wall next to the start: a move that ends facing a wall right in front.
+  const start = states.get(0).hider;
+  const toWall = Object.keys(OFFSETS).find(
+    (d) => legalMove(grid, start.row, start.col, d) && grid[start.row + 2 * OFFSETS[d][0]]?.[start.col + 2 * OFFSETS[d][1]] === "#",
+  );
+  assert.ok(toWall, "a wall two cells from the start");
+  await page.keyboard.press(COMPASS_KEYS[toWall]);
+  await page.waitForSelector('#view[data-step="1"]');
+  assert.equal(await page.$eval("#view", (v) => v.dataset.blocked), "true", "facing the wall blocks the view");
+  await shoot("wall");
+
+  let waited = 0;
+  for (let guard = 0; guard < 120; guard++) {
+    const v = await shown();
+    if (v.status === "ended") break;
+    for (let i = 0; i < 100 && !(truth.has(v.step) && states.has(v.step)); i++) await page.waitForTimeout(10);
+    const seeker = truth.get(v.step);
+    const me = states.get(v.step).hider;
+    if (v.step === 4 && !shots.has("mid")) await shoot("mid");
+    if (v.atSpot && !shots.has("spot")) {
+      assert.equal(await page.isVisible("#spot-banner"), true, "the spot's banner shows on the spot");
+      assert.match(await page.textContent("#spot-banner"), /You reached the hiding spot/);
+      await shoot("spot");
+    }
+    if (v.seen && !shots.has("seen") && !(seeker.row === me.row && seeker.col === me.col)) {
+      assert.equal(await page.isVisible("#seeker-alert"), true);
+      await shoot("seen");
+    }
+    // To the spot, a few steps' wait there, then up to the robot; next to it, wait for it.
+    let d = null;
+    if (!shots.has("spot")) d = firstMove(grid, [me.row, me.col], spot);
+    else if (waited++ >= 3 && Math.max(Math.abs(seeker.row - me.row), Math.abs(seeker.col - me.col)) > 1)
+      d = firstMove(grid, [me.row, me.col], [seeker.row, seeker.col]);
+    const before = v.step;
+    await page.keyboard.press(d ? COMPASS_KEYS[d] : "Space");
+    await page.waitForFunction((b) => {
+      const el = document.getElementById("view");
+      return Number(el.dataset.step) > b || el.dataset.status === "ended";
+    }, before, { timeout: 10000 });
+  }
+  await page.waitForSelector("#end:not([hidden])");
+  assert.equal(await page.$eval("#view", (v) => v.dataset.outcome), "caught", "the robot caught the hider");
+  assert.match(await page.textContent("#end-title"), /^Caught at step \d+$/);
+  assert.match(await page.textContent("#end-text"), /You were caught by the robot after \d+ steps\./);
+  // The title and the text centred over the view, the title in the style's caught colour.
+  const layout = await page.evaluate(() => {
+    const centre = (r) => r.left + r.width / 2;
+    const text = (id) => {
+      const range = document.createRange();
+      range.selectNodeContents(document.getElementById(id));
+      return centre(range.getBoundingClientRect());
+    };
+    return {
+      view: centre(document.getElementById("view").getBoundingClientRect()), title: text("end-title"), text: text("end-text"),
+      colour: getComputedStyle(document.getElementById("end-title")).color,
+    };
+  });
+  assert.ok(Math.abs(layout.title - layout.view) < 3, `the title is centred (${layout.title} vs ${layout.view})`);
+  assert.ok(Math.abs(layout.text - layout.view) < 3, `the text is centred (${layout.text} vs ${layout.view})`);
+  assert.equal(layout.colour, "rgb(255, 90, 78)", "the caught colour of style.json's marks.caught");
+  await shoot("caught");
+  for (const name of ["mid", "spot", "seen"]) assert.ok(shots.has(name), `a moment for web-hider-${name}.png came`);
+  // The cues in the order they came, each once per arrival: the page's own record of them.
+  const cues = (await shown()).cues.split(" ");
+  assert.ok(cues.includes("spot_reached") && cues.includes("robot_seen"), `cues ${cues}`);
+  assert.equal(cues.filter((c) => c === "spot_reached").length, 1, "the spot reached once");
+  assert.equal(cues.at(-1), "caught");
+  assert.deepEqual(errors, []);
+  await Promise.all([page.close(), inspector.close()]);
+});
+
+// A spectator is not told the hider's strategy (docs/protocol.md), so its key has no spot.
+test("the sound box is remembered, and a spectator's key names the hider", async () => {
+  const room = await createRoom(server.url, { map: "small-dense-room", hider: "person", seed: 3, strategy: "behind-desk" });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  await page.goto(`${server.url}play/?room=${room.code}&role=spectator`);
+  await page.waitForSelector('#view[data-status]:not([data-status="connecting"])');
+  assert.equal(await page.isChecked("#sound"), true);
+  await page.uncheck("#sound");
+  await page.reload();
+  await page.waitForSelector("#plan-legend li");
+  assert.equal(await page.isChecked("#sound"), false, "the box is remembered");
+  const legend = await page.$$eval("#plan-legend li", (lis) => lis.map((li) => [li.dataset.kind, li.textContent]));
+  assert.deepEqual(legend.slice(-2), [["hider", "hider"], ["seeker", "robot"]]);
+  assert.ok(!legend.some(([kind]) => kind === "spot"));
+  await page.close();
 });

@@ -4,6 +4,8 @@
 // (`blocked_in_view`) — the person remembers what they have seen, and so does this model.
 
 import type { MapInfo } from "./protocol";
+import { objectStyle, style } from "./style";
+import type { Style } from "./style";
 
 export const FLOOR = ".";
 export const WALL = "#";
@@ -58,12 +60,30 @@ export class GridModel {
   }
 }
 
-// A colour per symbol: walls grey, floor light, each object its own hue, stable across pages.
-const OBJECT_HUES = [28, 200, 120, 280, 340, 50, 170, 230, 0, 90, 310, 150, 260, 20, 190, 70];
+// A symbol's colour and the name a participant reads for it, from the style (assets/style.json):
+// terrain for walls and floor, the object's kind (by the legend's name for the symbol) for the
+// rest; a kind the style does not list is object_default under the legend's name.
+export function symbolColour(grid: GridModel, symbol: string | undefined, s: Style = style()): string {
+  if (symbol === undefined) return s.terrain.unknown.colour;
+  if (symbol === WALL) return s.terrain.wall.colour;
+  if (symbol === FLOOR) return s.terrain.floor.colour;
+  return objectStyle(grid.nameOf(symbol), s).colour;
+}
 
-export function symbolColour(symbol: string, lightness = 50): string {
-  if (symbol === WALL) return `hsl(220 8% ${lightness}%)`;
-  if (symbol === FLOOR) return `hsl(40 20% ${Math.min(95, lightness + 40)}%)`;
-  const hue = OBJECT_HUES[symbol.charCodeAt(0) % OBJECT_HUES.length];
-  return `hsl(${hue} 55% ${lightness}%)`;
+export function displayName(grid: GridModel, symbol: string, s: Style = style()): string {
+  if (symbol === WALL) return s.terrain.wall.name;
+  if (symbol === FLOOR) return s.terrain.floor.name;
+  return objectStyle(grid.nameOf(symbol), s).name;
+}
+
+// The object symbols of the layout known so far, in the order they first appear (row by row).
+export function objectSymbols(grid: GridModel): string[] {
+  const out: string[] = [];
+  for (let r = 0; r < grid.rows; r++) {
+    for (let c = 0; c < grid.cols; c++) {
+      const sym = grid.symbol(r, c);
+      if (sym !== undefined && sym !== WALL && sym !== FLOOR && !out.includes(sym)) out.push(sym);
+    }
+  }
+  return out;
 }

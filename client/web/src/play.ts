@@ -1,17 +1,24 @@
 // The hider's page (and a spectator's, who sees exactly what the hider sees): the first-person
 // view, the step and its timer, the keyboard and gamepad, the top-down plan when the room shows
-// it, and the end screen. Everything drawn comes from the server's `state` messages; this page
-// never learns more than the hider may know.
+// it with its key, the end screen, and the cues (the robot in sight, the spot reached, a catch: a
+// banner and, unless switched off, a sound). Everything drawn comes from the server's `state`
+// messages; this page never learns more than the hider may know. Its look is the style's
+// (assets/style.json).
 
 import "./style.css";
 import { Connection, param } from "./connection";
 import { GridModel, FLOOR } from "./grid";
 import { renderFirstPerson } from "./first_person";
-import { drawMap } from "./map_view";
+import { drawMap, legendEntries, renderLegend } from "./map_view";
+import type { Agent } from "./map_view";
+import { endCue, momentOf, stateCues } from "./cues";
+import type { Cue, Moment } from "./cues";
+import { SoundPlayer } from "./sound";
+import { style } from "./style";
 import { HeldMove, actionForKey, readGamepad } from "./controls";
 import { instructionsFor } from "./instructions";
 import { playStudyMode } from "./study_flow";
-import type { Action, CellRC, End, Role, ServerMessage, State, Welcome } from "./protocol";
+import type { Action, CellRC, End, Outcome, Role, ServerMessage, State, Welcome } from "./protocol";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const view = $<HTMLCanvasElement>("view");
@@ -33,6 +40,9 @@ let welcome: Welcome | null = null;
 let grid: GridModel | null = null;
 let state: State | null = null;
 let target: CellRC | undefined;
+let spotName = ""; // the target's place, "behind desk"
+let moment: Moment | null = null; // the latest state's cues, to tell what changed
+let outcome: Outcome | null = null;
 let sentForStep = -1; // lock-step: one action per step
 let lastSent: Action | null = null;
 let stateArrived = 0; // performance.now() of the latest state, for the step timer
@@ -40,6 +50,42 @@ let stateShown = 0; // performance.now() once the latest state was drawn: logged
 let ended = false;
 
 const say = (text: string) => ($("message").textContent = text);
+// The hider's word for itself on the plan and its key: "you", or "hider" to a spectator.
+const hiderName = () => (role === "spectator" ? "hider" : style().agents.hider.name);
+
+// The style's colours for what the stylesheet draws (the end's outcome, the banners).
+function applyStyleColours(): void {
+  const s = style();
+  const root = document.documentElement.style;
+  root.setProperty("--hider", s.agents.hider.colour);
+  root.setProperty("--seeker", s.agents.seeker.colour);
+  root.setProperty("--spot", s.marks.target_spot);
+  root.setProperty("--caught", s.marks.caught);
+  root.setProperty("--escaped", s.marks.escaped);
+}
+applyStyleColours();
+
+const sound = new SoundPlayer(storageOrNull());
+const soundBox = $<HTMLInputElement>("sound");
+soundBox.checked = sound.enabled;
+soundBox.addEventListener("change", () => {
+  sound.setEnabled(soundBox.checked);
+  soundBox.blur(); // the keys are the game's again (Space would tick the box)
+});
+
+function storageOrNull(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null; // storage blocked: the box still works for this page
+  }
+}
+
+// A cue as it happens; the page's data attributes list them for whoever drives the page (a test).
+function cue(c: Cue): void {
+  view.dataset.cues = [view.dataset.cues, c].filter(Boolean).join(" ");
+  if (sound.play(c)) view.dataset.soundsPlayed = String(Number(view.dataset.soundsPlayed ?? 0) + 1);
+}
 
 const conn = new Connection({
   role,
@@ -106,6 +152,9 @@ function onWelcome(w: Welcome): void {
   $("room-label").textContent = `Room ${w.room} · ${w.map.name}${role === "spectator" ? " · watching" : ""}`;
   const spot = w.map.hiding_spots?.find((s) => s.name === w.your_strategy);
   target = spot?.cell;
+  // Only the hider is told its spot (a spectator's welcome has no your_strategy): the spot's cues
+  // are the hider's.
+  spotName = spot ? spot.name.replace(/-/g, " ") : "";
   // A spectator watches the hider's view; the instruction to the hider is not theirs.
   $("instructions").textContent =
     role === "spectator"
@@ -114,6 +163,12 @@ function onWelcome(w: Welcome): void {
         ? instructionsFor(w.your_strategy, spot)
         : "Stay out of the robot's sight.";
   plan.hidden = !w.show_map;
+  $("plan-legend").hidden = !w.show_map;
+  if (w.show_map) {
+    const names = { hiderName: hiderName(), seekerName: style().agents.seeker.name };
+    const spotText = spotName ? `your hiding spot: ${spotName}` : undefined;
+    renderLegend($("plan-legend"), legendEntries(grid, { spotName: spotText, ...names }));
+  }
   $("timer").hidden = w.step_period_ms <= 0;
   view.dataset.status = w.status;
   say(w.status === "waiting" ? "Waiting for the game to start..." : "");
@@ -128,8 +183,13 @@ function onState(s: State): void {
   $("step-label").textContent = `step ${s.step} / ${s.step_limit}`;
   $("heading-label").textContent = role === "spectator" ? `The hider faces ${s.hider.heading}.` : `You face ${s.hider.heading}.`;
   $("seeker-alert").hidden = !s.seeker;
+  const now = momentOf(s, target);
+  for (const c of stateCues(moment, now)) cue(c);
+  moment = now;
+  $("spot-banner").hidden = !now.atSpot;
   view.dataset.step = String(s.step);
   view.dataset.seekerVisible = String(Boolean(s.seeker));
+  view.dataset.atSpot = String(now.atSpot);
   view.dataset.status = s.status;
   if (s.status === "paused") say("The researcher paused the game.");
   else if (s.status === "hider_away") say("The hider's connection dropped; the game waits for them.");
@@ -142,6 +202,9 @@ function onState(s: State): void {
 
 function onEnd(e: End): void {
   ended = true;
+  outcome = e.outcome;
+  const c = endCue(e);
+  if (c) cue(c);
   const box = $("end");
   box.hidden = false;
   box.className = e.outcome;
@@ -157,6 +220,9 @@ function onEnd(e: End): void {
   view.dataset.status = "ended";
   view.dataset.outcome = e.outcome;
   $("timer").hidden = true;
+  $("spot-banner").hidden = true;
+  $("seeker-alert").hidden = true;
+  draw(); // a catch: the robot close up under the overlay
 }
 
 function showGone(): void {
@@ -170,15 +236,19 @@ function showGone(): void {
 function draw(): void {
   if (!grid || !welcome || !state) return;
   const t0 = performance.now();
-  renderFirstPerson(view, { grid, fov: welcome.map.field_of_view, state, target });
+  const targetLabel = spotName ? `your spot: ${spotName}` : undefined;
+  const caught = outcome === "caught";
+  const drawn = renderFirstPerson(view, { grid, fov: welcome.map.field_of_view, state, target, targetLabel, caught });
+  view.dataset.blocked = String(drawn.blocked); // facing a wall: the left and right hints show
   // How long the view took to draw, for the render benchmark (bench/render_bench.mjs).
   view.dataset.renderMs = (performance.now() - t0).toFixed(3);
   if (welcome.show_map) {
-    const agents = [
-      { pose: state.hider, colour: "#3cc0ff", label: role === "spectator" ? "hider" : "you", coneCells: state.view },
-      ...(state.seeker ? [{ pose: state.seeker, colour: "#ff5a4e", label: "robot" }] : []),
+    const { hider, seeker } = style().agents;
+    const agents: Agent[] = [
+      { pose: state.hider, colour: hider.colour, label: hiderName(), role: "hider", coneCells: state.view },
+      ...(state.seeker ? [{ pose: state.seeker, colour: seeker.colour, label: seeker.name, role: "seeker" as const }] : []),
     ];
-    drawMap(plan, { grid, agents, target, labels: true });
+    drawMap(plan, { grid, agents, target, targetName: spotName || undefined, labels: true });
   }
 }
 
@@ -258,3 +328,8 @@ if (!room) {
   conn.open();
   requestAnimationFrame(frame);
 }
+
+// The canvases' text is in the page's font (style.css's @font-face): drawn again once it is in.
+document.fonts?.ready.then(draw).catch(() => undefined);
+for (const weight of ["normal", "bold"])
+  document.fonts?.load(`${weight} 16px "DejaVu Sans"`).then(draw).catch(() => undefined);

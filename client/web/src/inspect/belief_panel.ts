@@ -3,6 +3,7 @@
 // bar's colour, with a key naming them and the axes named (step, probability).
 
 import type { BeliefEntry, Welcome } from "../protocol";
+import { font } from "../style";
 import { $, colourOf, fitCanvas } from "./panel";
 import type { BeliefSample, Room } from "./state";
 
@@ -96,7 +97,7 @@ interface Axes {
 }
 
 function drawAxes(ctx: CanvasRenderingContext2D, W: number, H: number, span: number, { x, y }: Axes): void {
-  ctx.font = "11px system-ui, sans-serif";
+  ctx.font = font(11);
   ctx.fillStyle = "#9aa1ae";
   ctx.lineWidth = 1;
   // Probability: a line at every quarter, the half and the ends brighter.

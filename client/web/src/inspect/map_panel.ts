@@ -12,11 +12,12 @@
 // out on the light floor, the heatmap and the walls alike.
 
 import { GridModel } from "../grid";
-import { cellPixels, drawMap } from "../map_view";
+import { arrowPath, cellPixels, drawMap } from "../map_view";
 import type { Agent } from "../map_view";
 import { headingDegrees } from "../protocol";
 import type { CdpMapMessage, CellRC, Plan } from "../protocol";
 import { chosenPath } from "../tree_layout";
+import { font, style } from "../style";
 import { $, colourOf } from "./panel";
 import type { Room } from "./state";
 
@@ -54,7 +55,8 @@ function addPlan(scene: Scene, plan: Plan, strategies: string[]): void {
   scene.paths.push({ cells: chosen.map((n) => [n.seeker.row, n.seeker.col]), colour: "#f0a030" });
   // The hider's predicted path under the strategy the plan was made for.
   const k = strategies.indexOf(plan.strategy);
-  if (k >= 0) scene.paths.push({ cells: chosen.map((n) => [n.hider[k].row, n.hider[k].col]), colour: "#3cc0ff99" });
+  const hider = style().agents.hider.colour.slice(0, 7);
+  if (k >= 0) scene.paths.push({ cells: chosen.map((n) => [n.hider[k].row, n.hider[k].col]), colour: `${hider}99` });
   const last = chosen[chosen.length - 1];
   last?.hider.forEach((pose, i) =>
     scene.agents.push({ pose, colour: colourOf(i), label: strategies[i] ?? "", ghost: true }),
@@ -69,8 +71,10 @@ export function mapScene(room: Room, layers: Layers): Scene {
   const plan = room.lastPlan?.plan;
   if (layers.plan && plan) addPlan(scene, plan, strategies);
   const cone = layers.cones ? room.welcome.map.field_of_view : undefined;
-  scene.agents.push({ pose: m.hider, colour: "#3cc0ff", label: "hider", cone });
-  scene.agents.push({ pose: m.seeker, colour: "#ff5a4e", label: "seeker", cone });
+  // The agents in the style's colours; named as the researcher names them, not the participant.
+  const { hider, seeker } = style().agents;
+  scene.agents.push({ pose: m.hider, colour: hider.colour, label: "hider", role: "hider", cone });
+  scene.agents.push({ pose: m.seeker, colour: seeker.colour, label: "seeker", role: "seeker", cone });
   return scene;
 }
 
@@ -168,13 +172,7 @@ function drawAgent(ctx: CanvasRenderingContext2D, a: Agent, px: number): void {
   const r = Math.max(7, px * (a.ghost ? 0.45 : 0.58));
   ctx.save();
   ctx.translate((a.pose.col + 0.5) * px, (a.pose.row + 0.5) * px);
-  ctx.rotate(-h);
-  ctx.beginPath();
-  ctx.moveTo(r, 0);
-  ctx.lineTo(-r * 0.7, r * 0.75);
-  ctx.lineTo(-r * 0.35, 0);
-  ctx.lineTo(-r * 0.7, -r * 0.75);
-  ctx.closePath();
+  arrowPath(ctx, h, r);
   ctx.lineJoin = "round";
   if (a.ghost) {
     ctx.strokeStyle = CASING;
@@ -198,7 +196,7 @@ function drawAgent(ctx: CanvasRenderingContext2D, a: Agent, px: number): void {
 
 // Above the agent, or below it on the top row, where above is off the map.
 function drawLabel(ctx: CanvasRenderingContext2D, a: Agent, px: number): void {
-  ctx.font = `600 ${Math.max(10, px * 0.55)}px system-ui, sans-serif`;
+  ctx.font = font(Math.max(10, px * 0.55), true);
   ctx.textAlign = "center";
   ctx.textBaseline = "middle";
   ctx.fillStyle = "#fff";
@@ -252,7 +250,7 @@ function drawHeatKey(cdp: CdpMapMessage): void {
   const ctx = canvas.getContext("2d");
   if (!ctx) return;
   strokeOutline(ctx, cdpOutline(critical), KEY_CELL);
-  ctx.font = "600 12px system-ui, sans-serif";
+  ctx.font = font(12, true);
   ctx.textAlign = "center";
   ctx.textBaseline = "middle";
   ctx.lineWidth = 3;

@@ -1,11 +1,16 @@
 // What the inspector's panels share: the page's elements by id, and one colour per strategy so
 // that a strategy looks the same in the belief bars, their history and the map's predicted poses.
 
+import { style } from "../style";
+
 export const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 
-// A colour per strategy, in the belief's order (distinct on the dark background).
-const PALETTE = ["#3cc0ff", "#f0a030", "#38d070", "#e36bd8", "#ffd84a", "#8f7dff", "#ff7b6b", "#5fe0c8", "#c0c0c0"];
-export const colourOf = (i: number) => PALETTE[i % PALETTE.length];
+// A colour per strategy, in the belief's order: the style's strategies (assets/style.json), which
+// the desktop client's panels use too; more strategies than colours start the list again.
+export const colourOf = (i: number) => {
+  const palette = style().strategies;
+  return palette[i % palette.length];
+};
 
 // A chart's canvas drawn at the size it is shown and at the screen's pixel density, so that its
 // lines and text are sharp rather than its width attribute's pixels stretched to the card. The

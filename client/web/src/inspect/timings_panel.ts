@@ -3,6 +3,7 @@
 // queue; below, every decision's time as a bar (red: an overrun).
 
 import type { Inspect } from "../protocol";
+import { font } from "../style";
 import { $, fitCanvas } from "./panel";
 import type { Room, Timing } from "./state";
 
@@ -56,7 +57,7 @@ function drawBars(timings: readonly Timing[]): void {
     ctx.fillRect(5 + i * bw, H - 2 - h, Math.max(1, bw - 1), h);
   });
   ctx.fillStyle = "#9aa1ae";
-  ctx.font = "11px system-ui, sans-serif";
+  ctx.font = font(11);
   ctx.textBaseline = "top";
   ctx.fillText(`decision time per step · full height ${max.toFixed(2)} ms · red: overrun`, 6, 3);
 }
