@@ -415,7 +415,7 @@ TEST_F(ClientUnderXvfb, TheHidersViewAtEachMomentOfAGame) {
     int step;
     const char* shows;
   } shots[] = {{"start", 0, "the seeker not in view"},
-               {"mid", m.last / 2, "status running"},
+               {"mid", m.settled / 2, "status running"},  // on the way to the spot
                {"seen", m.seen, "the seeker in view"},
                {"spot", m.settled, "the hider at its hiding spot"},
                {"caught", m.last, "the game over: caught"}};

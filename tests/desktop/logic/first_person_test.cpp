@@ -112,11 +112,35 @@ TEST(FirstPerson, TheSpriteIsInItsRaysColumnAndHiddenBehindNearerWalls) {
   std::vector<RayHit> hits(static_cast<std::size_t>(columns));
   for (int i = 0; i < columns; ++i)
     hits[static_cast<std::size_t>(i)] = {true, i >= 20 && i < 30 ? 1.0 : 9.0, '#', false, {}, 0};
-  const auto runs = sprite_runs(hits, place->distance, 15, 40);
+  const auto runs = sprite_runs(hits, hits, place->distance, 15, 40);
   ASSERT_EQ(runs.size(), 2u);
-  EXPECT_EQ(runs[0], (std::pair<int, int>{15, 19}));
-  EXPECT_EQ(runs[1], (std::pair<int, int>{30, 40}));
-  EXPECT_TRUE(sprite_runs(hits, 0.5, 20, 29).size() == 1u);  // nearer than that wall: shown
+  EXPECT_EQ(runs[0], (SpriteRun{15, 19, std::nullopt}));
+  EXPECT_EQ(runs[1], (SpriteRun{30, 40, std::nullopt}));
+  EXPECT_TRUE(sprite_runs(hits, hits, 0.5, 20, 29).size() == 1u);  // nearer than that wall
+}
+
+// An object nearer than the sprite hides only its lower part: the run says how near the object
+// is. A wall behind the object but nearer than the sprite hides it all.
+TEST(FirstPerson, TheSpriteRisesOverANearerObjectButNotOverAWall) {
+  std::vector<RayHit> hits(10, RayHit{true, 9.0, '#', false, {}, 0});
+  std::vector<RayHit> walls = hits;
+  for (int i = 2; i < 5; ++i) hits[static_cast<std::size_t>(i)] = {true, 2.0, 'D', false, {}, 0};
+  hits[7] = {true, 2.0, 'D', false, {}, 0};
+  walls[7] = {true, 3.0, '#', false, {}, 0};  // a wall just behind that object, before the sprite
+  const auto runs = sprite_runs(hits, walls, 5.0, 0, 9);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0], (SpriteRun{0, 1, std::nullopt}));
+  EXPECT_EQ(runs[1], (SpriteRun{2, 4, 2.0}));
+  EXPECT_EQ(runs[2], (SpriteRun{5, 6, std::nullopt}));
+  EXPECT_EQ(runs[3], (SpriteRun{8, 9, std::nullopt}));
+}
+
+TEST(FirstPerson, TheWallsBehindObjectsAreCastThroughThem) {
+  const FieldOfView fov{90.0, 10.0};
+  const auto walls = cast_walls(corridor(true), {{1, 2}, Heading::E}, fov, 9);
+  EXPECT_EQ(walls[4].symbol, '#');
+  EXPECT_NEAR(walls[4].distance, 6.5, 1e-9);  // past the object at column 6, the wall at 9
+  EXPECT_EQ(cast_view(corridor(true), {{1, 2}, Heading::E}, fov, 9)[4].symbol, 'B');
 }
 
 // The object names go over the runs of columns that see one object; walls get none.

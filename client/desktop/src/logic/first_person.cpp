@@ -107,18 +107,34 @@ std::vector<ObjectRun> object_runs(const std::vector<RayHit>& hits) {
   return runs;
 }
 
-std::vector<std::pair<int, int>> sprite_runs(const std::vector<RayHit>& hits, double distance,
-                                             int first, int last) {
-  std::vector<std::pair<int, int>> runs;
+std::vector<RayHit> cast_walls(const SymbolAt& symbol_at, const Pose& hider, const FieldOfView& fov,
+                               int columns) {
+  const SymbolAt walls_only = [&](Cell c) {
+    const char s = symbol_at(c);
+    return s == '#' || s == ' ' ? s : '.';
+  };
+  return cast_view(walls_only, hider, fov, columns);
+}
+
+std::vector<SpriteRun> sprite_runs(const std::vector<RayHit>& hits,
+                                   const std::vector<RayHit>& walls, double distance, int first,
+                                   int last) {
+  std::vector<SpriteRun> runs;
   first = std::max(first, 0);
   last = std::min(last, static_cast<int>(hits.size()) - 1);
   for (int i = first; i <= last; ++i) {
     const RayHit& h = hits[static_cast<std::size_t>(i)];
-    if (h.hit && h.distance <= distance) continue;  // a wall or an object nearer: hidden
-    if (!runs.empty() && runs.back().second == i - 1)
-      runs.back().second = i;
+    const RayHit* w =
+        static_cast<std::size_t>(i) < walls.size() ? &walls[static_cast<std::size_t>(i)] : nullptr;
+    std::optional<double> object;
+    if (h.hit && h.distance <= distance) {
+      if (h.symbol == '#' || (w && w->hit && w->distance <= distance)) continue;  // hidden
+      object = h.distance;
+    }
+    if (!runs.empty() && runs.back().last == i - 1 && runs.back().object_in_front == object)
+      runs.back().last = i;
     else
-      runs.emplace_back(i, i);
+      runs.push_back({i, i, object});
   }
   return runs;
 }

@@ -57,11 +57,23 @@ struct ObjectRun {
 };
 std::vector<ObjectRun> object_runs(const std::vector<RayHit>& hits);
 
+// The view cast again with objects let through: each column's wall behind what it hit. Objects
+// are lower than walls, so the wall behind shows above them (and the web's view does the same).
+std::vector<RayHit> cast_walls(const SymbolAt& symbol_at, const Pose& hider, const FieldOfView& fov,
+                               int columns);
+
 // The runs of columns first..last (inclusive, clamped to the screen) in which a sprite at
-// `distance` is in front of what the column's ray hit: where a wall or an object is nearer, the
-// sprite is hidden.
-std::vector<std::pair<int, int>> sprite_runs(const std::vector<RayHit>& hits, double distance,
-                                             int first, int last);
+// `distance` shows: hidden where a wall is nearer (the column's hit, or its wall behind an
+// object); where only an object is nearer, shown above the object, whose depth the run carries
+// (objects are lower than walls, and the robot's top rises over a desk).
+struct SpriteRun {
+  int first = 0, last = 0;
+  std::optional<double> object_in_front;  // the depth of the nearer object it stands behind
+  friend bool operator==(const SpriteRun&, const SpriteRun&) = default;
+};
+std::vector<SpriteRun> sprite_runs(const std::vector<RayHit>& hits,
+                                   const std::vector<RayHit>& walls, double distance, int first,
+                                   int last);
 
 // The flat image plane that walls, floor and sprites all go through, for a viewer's pose: a
 // point of the floor (x east, y south, in cells) as its depth along the heading and its offset

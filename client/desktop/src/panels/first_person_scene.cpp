@@ -23,6 +23,7 @@ struct Screen {
   float col_w = 1;
   Camera cam;
   std::vector<RayHit> hits;
+  std::vector<RayHit> walls;  // each column's wall behind what it hit (cast_walls)
 
   float x_at(double screen_x) const { return o.x + size.x * static_cast<float>(screen_x); }
   ImVec2 floor_point(double depth, double left) const {
@@ -49,7 +50,9 @@ Screen make_screen(const Snapshot& s, const ImVec2& o, const ImVec2& size) {
   v.focal = size.x / (2.0f * static_cast<float>(v.cam.half_tan));
   v.columns = std::clamp(static_cast<int>(size.x / 2), 16, 1024);
   v.col_w = size.x / static_cast<float>(v.columns);
-  v.hits = cast_view([&](Cell c) { return s.symbol_at(c); }, s.state->hider, fov, v.columns);
+  const SymbolAt at = [&](Cell c) { return s.symbol_at(c); };
+  v.hits = cast_view(at, s.state->hider, fov, v.columns);
+  v.walls = cast_walls(at, s.state->hider, fov, v.columns);
   return v;
 }
 
@@ -116,26 +119,43 @@ void draw_floor(ImDrawList* dl, const Snapshot& s, const Screen& v, std::optiona
   }
 }
 
-// Walls and objects a column at a time, objects lower than walls, with a darker seam at each
-// cell's edge so that a long wall's steps can be counted.
-void draw_walls(ImDrawList* dl, const Snapshot& s, const Screen& v) {
+// The screen rows a face at `depth` spans, from its top to the floor: a wall the whole height,
+// an object first_person.object_height of it.
+std::pair<float, float> face_span(const Screen& v, double depth, bool wall) {
+  const float height = std::min(v.size.y * 4, v.wall_height(depth));
+  const float share = wall ? 1.0f : static_cast<float>(style().first_person.object_height);
+  const float bottom = v.mid + height * 0.5f;
+  return {bottom - height * share, bottom};
+}
+
+// One column's face, shaded by its side and distance, darker on a cell's edge (the seams, so
+// that a long wall's steps can be counted).
+void draw_face(ImDrawList* dl, const Screen& v, int i, const RayHit& h, const Rgba& colour) {
   const auto& fp = style().first_person;
+  const bool seam = std::min(h.along, 1 - h.along) < fp.wall_seam.width;
+  const float f = static_cast<float>((h.vertical_face ? fp.side_face_shade : 1.0) *
+                                     (seam ? fp.wall_seam.shade : 1.0)) /
+                  (1.0f + 0.18f * static_cast<float>(h.distance));
+  const auto [top, bottom] = face_span(v, h.distance, h.symbol == '#');
+  const float x0 = v.o.x + static_cast<float>(i) * v.col_w;
+  dl->AddRectFilled(ImVec2(x0, top), ImVec2(x0 + v.col_w + 0.5f, bottom), packed(colour, f, 255));
+}
+
+// Walls and objects a column at a time; over an object, the wall behind it.
+void draw_walls(ImDrawList* dl, const Snapshot& s, const Screen& v) {
   std::map<char, Rgba> colours;  // one look-up per symbol, not per column
+  auto colour = [&](char symbol) -> const Rgba& {
+    auto [it, fresh] = colours.try_emplace(symbol);
+    if (fresh) it->second = symbol_style(style(), &*s.map, symbol).colour;
+    return it->second;
+  };
   for (int i = 0; i < v.columns; ++i) {
     const RayHit& h = v.hits[static_cast<std::size_t>(i)];
     if (!h.hit) continue;
-    auto [it, fresh] = colours.try_emplace(h.symbol);
-    if (fresh) it->second = symbol_style(style(), &*s.map, h.symbol).colour;
-    const float height = std::min(v.size.y * 4, v.wall_height(h.distance));
-    const bool seam = std::min(h.along, 1 - h.along) < fp.wall_seam.width;
-    const float f = static_cast<float>((h.vertical_face ? fp.side_face_shade : 1.0) *
-                                       (seam ? fp.wall_seam.shade : 1.0)) /
-                    (1.0f + 0.18f * static_cast<float>(h.distance));
-    const float share = h.symbol == '#' ? 1.0f : static_cast<float>(fp.object_height);
-    const float x0 = v.o.x + static_cast<float>(i) * v.col_w;
-    const float bottom = v.mid + height * 0.5f;
-    dl->AddRectFilled(ImVec2(x0, bottom - height * share), ImVec2(x0 + v.col_w + 0.5f, bottom),
-                      packed(it->second, f, 255));
+    const RayHit& behind = v.walls[static_cast<std::size_t>(i)];
+    if (h.symbol != '#' && behind.hit && behind.symbol == '#')
+      draw_face(dl, v, i, behind, colour('#'));
+    draw_face(dl, v, i, h, colour(h.symbol));
   }
 }
 
@@ -201,11 +221,14 @@ void draw_robot(ImDrawList* dl, const Snapshot& s, const Screen& v) {
   const float left = std::clamp(centre - box / 2, v.o.x, std::max(v.o.x, v.o.x + v.size.x - box));
   const int first = static_cast<int>(std::floor((left - v.o.x) / v.col_w));
   const int last = static_cast<int>(std::floor((left + box - v.o.x) / v.col_w));
-  const auto runs = sprite_runs(v.hits, depth, first, last);
+  const auto runs = sprite_runs(v.hits, v.walls, depth, first, last);
   const bool facing = faces(robot, s.state->hider.cell);
-  for (const auto& [a, b] : runs) {
-    dl->PushClipRect(ImVec2(v.o.x + static_cast<float>(a) * v.col_w, v.o.y),
-                     ImVec2(v.o.x + static_cast<float>(b + 1) * v.col_w, v.o.y + v.size.y), true);
+  for (const SpriteRun& run : runs) {
+    // Behind a nearer object, only what rises above the object's top shows.
+    const float clip_bottom =
+        run.object_in_front ? face_span(v, *run.object_in_front, false).first : v.o.y + v.size.y;
+    dl->PushClipRect(ImVec2(v.o.x + static_cast<float>(run.first) * v.col_w, v.o.y),
+                     ImVec2(v.o.x + static_cast<float>(run.last + 1) * v.col_w, clip_bottom), true);
     draw_shapes(dl, style().robot.parts, ImVec2(left, bottom - box), ImVec2(box, box),
                 style().seeker.colour, facing);
     dl->PopClipRect();
