@@ -32,4 +32,20 @@ Action relative_move(Heading heading, int turn) {
   return move_at(static_cast<int>(heading) + turn);
 }
 
+Action HeldMove::press(int source, Action a, double now_ms) {
+  source_ = source;
+  held_ = a;
+  next_ms_ = now_ms + kKeyRepeatDelayMs;
+  return a;
+}
+
+void HeldMove::release(int source) {
+  if (source == source_) held_.reset();
+}
+
+std::optional<Action> HeldMove::due(double now_ms) const {
+  if (held_ && now_ms >= next_ms_) return held_;
+  return std::nullopt;
+}
+
 }  // namespace cdp::client

@@ -20,4 +20,30 @@ std::optional<Action> action_from_pad(bool up, bool down, bool left, bool right)
 // forward-right; returns the move in that direction.
 Action relative_move(Heading heading, int turn);
 
+// How a held key or stick repeats, as the web's play page does (HeldMove in
+// client/web/src/controls.ts, the same numbers): the press plays one step at once; held past the
+// delay it plays another, then one each interval, 5 steps a second at most, and never more than
+// one a step (the caller sends only what the step allows). A tap of any length under the delay
+// is one step. The move is fixed at the press, so a relative key held across a turn keeps the
+// direction it meant when it went down, and the system's own key repeat is ignored.
+inline constexpr double kKeyRepeatDelayMs = 300;
+inline constexpr double kKeyRepeatIntervalMs = 200;
+
+class HeldMove {
+ public:
+  // A key goes down (or the stick leaves its rest): the move to send now.
+  Action press(int source, Action a, double now_ms);
+  // That key comes up; another key's release changes nothing.
+  void release(int source);
+  bool holding() const { return held_.has_value(); }
+  // The repeat due at `now_ms`, if any; call repeated() once it was sent.
+  std::optional<Action> due(double now_ms) const;
+  void repeated(double now_ms) { next_ms_ = now_ms + kKeyRepeatIntervalMs; }
+
+ private:
+  int source_ = 0;
+  std::optional<Action> held_;
+  double next_ms_ = 0;
+};
+
 }  // namespace cdp::client

@@ -28,43 +28,56 @@ void draw_compass(ImDrawList* dl, const ImVec2& o, const ImVec2& size, Heading h
 
 }  // namespace
 
-void FirstPersonPanel::send(Frame& frame, Action a) {
+bool FirstPersonPanel::send(Frame& frame, Action a) {
   const Snapshot& s = frame.snapshot;
-  if (!frame.live || s.role != Role::Hider || !s.state || s.status != "running") return;
+  if (!frame.live || s.role != Role::Hider || !s.state || s.status != "running") return false;
   // In lock-step the game moves on as soon as the action arrives: a second one for the same
   // step would come out of turn.
-  if (s.step_period_ms == 0 && s.action_sent_for_step == s.state->step) return;
+  if (s.step_period_ms == 0 && s.action_sent_for_step == s.state->step) return false;
   frame.requests.push_back(session::ActionInput{s.state->step, a, {}, {}});
+  return true;
+}
+
+// The keys: a press sends its move at once, and a key held repeats as the web's page does
+// (HeldMove). The move is fixed at the press.
+void FirstPersonPanel::read_keys(Frame& frame) {
+  const Snapshot& s = frame.snapshot;
+  const Heading h = s.state->hider.heading;
+  if (ImGui::IsKeyPressed(GLFW_KEY_TAB, false)) relative = !relative;
+  struct Key {
+    int key;   // GLFW's key code, imgui 1.86's key index with the GLFW backend
+    int turn;  // relative: 0 forward, 2 left, -2 right, 4 back, ...; kMap: map directions only
+    Action absolute;
+  };
+  constexpr int kMap = 100;
+  static constexpr Key keys[] = {
+      {GLFW_KEY_W, 0, Action::N},           {GLFW_KEY_UP, 0, Action::N},
+      {GLFW_KEY_S, 4, Action::S},           {GLFW_KEY_DOWN, 4, Action::S},
+      {GLFW_KEY_A, 2, Action::W},           {GLFW_KEY_LEFT, 2, Action::W},
+      {GLFW_KEY_D, -2, Action::E},          {GLFW_KEY_RIGHT, -2, Action::E},
+      {GLFW_KEY_Q, 1, Action::NW},          {GLFW_KEY_E, -1, Action::NE},
+      {GLFW_KEY_Z, 3, Action::SW},          {GLFW_KEY_C, -3, Action::SE},
+      {GLFW_KEY_KP_7, kMap, Action::NW},    {GLFW_KEY_KP_9, kMap, Action::NE},
+      {GLFW_KEY_KP_1, kMap, Action::SW},    {GLFW_KEY_KP_3, kMap, Action::SE},
+      {GLFW_KEY_KP_8, kMap, Action::N},     {GLFW_KEY_KP_2, kMap, Action::S},
+      {GLFW_KEY_KP_4, kMap, Action::W},     {GLFW_KEY_KP_6, kMap, Action::E},
+      {GLFW_KEY_SPACE, kMap, Action::Stay}, {GLFW_KEY_X, kMap, Action::Stay},
+      {GLFW_KEY_KP_5, kMap, Action::Stay},
+  };
+  const double now = ImGui::GetTime() * 1000.0;
+  for (const Key& k : keys) {
+    if (ImGui::IsKeyReleased(k.key)) held_key.release(k.key);
+    if (!ImGui::IsKeyPressed(k.key, false)) continue;
+    const Action a = relative && k.turn != kMap ? relative_move(h, k.turn) : k.absolute;
+    send(frame, held_key.press(k.key, a, now));
+  }
+  if (const auto repeat = held_key.due(now); repeat && send(frame, *repeat)) held_key.repeated(now);
 }
 
 void FirstPersonPanel::read_input(Frame& frame, GLFWwindow* window) {
   const Snapshot& s = frame.snapshot;
   if (!s.state) return;
-  const Heading h = s.state->hider.heading;
-  if (ImGui::IsKeyPressed(GLFW_KEY_TAB, false)) relative = !relative;
-  struct Key {
-    int a, b;  // two keys for one move
-    int turn;  // relative: 0 forward, 2 left, -2 right, 4 back, ...
-    Action absolute;
-  };
-  static constexpr Key keys[] = {
-      {GLFW_KEY_W, GLFW_KEY_UP, 0, Action::N},    {GLFW_KEY_S, GLFW_KEY_DOWN, 4, Action::S},
-      {GLFW_KEY_A, GLFW_KEY_LEFT, 2, Action::W},  {GLFW_KEY_D, GLFW_KEY_RIGHT, -2, Action::E},
-      {GLFW_KEY_Q, GLFW_KEY_KP_7, 1, Action::NW}, {GLFW_KEY_E, GLFW_KEY_KP_9, -1, Action::NE},
-      {GLFW_KEY_Z, GLFW_KEY_KP_1, 3, Action::SW}, {GLFW_KEY_C, GLFW_KEY_KP_3, -3, Action::SE},
-  };
-  for (const Key& k : keys) {
-    if (ImGui::IsKeyPressed(k.a, false) || ImGui::IsKeyPressed(k.b, false))
-      send(frame, relative ? relative_move(h, k.turn) : k.absolute);
-  }
-  // The numeric keypad is always in map directions (8 north, 2 south, 5 stay).
-  if (ImGui::IsKeyPressed(GLFW_KEY_KP_8, false)) send(frame, Action::N);
-  if (ImGui::IsKeyPressed(GLFW_KEY_KP_2, false)) send(frame, Action::S);
-  if (ImGui::IsKeyPressed(GLFW_KEY_KP_4, false)) send(frame, Action::W);
-  if (ImGui::IsKeyPressed(GLFW_KEY_KP_6, false)) send(frame, Action::E);
-  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false) ||
-      ImGui::IsKeyPressed(GLFW_KEY_KP_5, false))
-    send(frame, Action::Stay);
+  read_keys(frame);
 
   // The gamepad: the left stick or the d-pad in map directions (up is north), A to stay. A held
   // direction moves once per step.

@@ -5,6 +5,7 @@
 // has seen). The seeker is drawn only when the server's state says it is in view. Keys and the
 // gamepad move the hider (see docs/desktop-client.md).
 
+#include "logic/hider_input.hpp"
 #include "panels/panel.hpp"
 
 struct GLFWwindow;
@@ -16,11 +17,13 @@ struct FirstPersonPanel {
       true;  // keys relative to the hider's heading (W forward), else map directions (W north)
   std::optional<Action> gamepad_held;  // the move the stick or pad holds, sent once per step
   int gamepad_step = -1;
+  HeldMove held_key;  // the key held down, and when it repeats (logic/hider_input)
   void draw(Frame& frame, GLFWwindow* window, const PanelPlace& place);
 
  private:
   void read_input(Frame& frame, GLFWwindow* window);
-  void send(Frame& frame, Action a);
+  bool send(Frame& frame, Action a);  // false when the step does not take a move now
+  void read_keys(Frame& frame);
 };
 
 }  // namespace cdp::client
