@@ -143,7 +143,8 @@ struct ImportRosOptions {
   bool no_clean = false;      // keep SLAM noise as the image has it
   double speckle_m = RosCleanup{}.speckle_m;
   double streak_m = RosCleanup{}.streak_m;
-  int spots = 7;  // hiding spots to choose
+  int spots = 7;           // hiding spots to choose
+  int spot_keep_off = -1;  // steps off the start centres; -1: a quarter of the way between
   double fov_angle = 90;
   double fov_range = 8;
 };

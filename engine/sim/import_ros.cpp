@@ -96,6 +96,7 @@ int import_ros(const ImportRosOptions& o) {
   if (!o.keep_around.empty()) options.keep_around = parse_point(o.keep_around);
   if (!o.crop.empty()) options.crop = parse_crop(o.crop);
   options.keep_outside = o.keep_outside;
+  if (o.spot_keep_off >= 0) options.spot_keep_off = o.spot_keep_off;
   options.clean =
       o.no_clean ? std::nullopt : std::optional<RosCleanup>(RosCleanup{o.speckle_m, o.streak_m});
 

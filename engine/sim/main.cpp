@@ -310,6 +310,11 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   ros_cmd->add_flag("--no-clean", ros.no_clean,
                     "Keep the map's speckle and streaks as the image has them");
+  ros_cmd
+      ->add_option("--spot-keep-off", ros.spot_keep_off,
+                   "Steps the hiding spots keep off both start centres (default: a quarter of "
+                   "the way between the two starts, at least 3)")
+      ->check(CLI::Range(0, 10000));
   ros_cmd->add_option("--spots", ros.spots, "Hiding spots to choose by occlusion")
       ->capture_default_str()
       ->check(CLI::Range(1, 26));

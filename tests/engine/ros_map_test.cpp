@@ -834,6 +834,41 @@ TEST(RosMapImport, WritesAValidMapWithSpawnAreasAndNamedSpots) {
   EXPECT_EQ(import_ros_map(y, o).yaml, im.yaml);
 }
 
+// The least distance in steps from `c` to any cell of `area`.
+int steps_to(const World& w, Cell c, const std::vector<Cell>& area) {
+  int best = 1 << 30;
+  for (const Cell& a : area) best = std::min(best, w.distance(c, a));
+  return best;
+}
+
+// A hall 60 cells long and 6 wide: the starts at its two ends, 50-odd steps apart. The spots keep
+// a quarter of that off both start centres (the areas reach 2 steps from them); told to keep only
+// 3 steps off, the most hidden corner cells, by the starts, are taken.
+TEST(RosMapImport, HidingSpotsKeepAQuarterOfTheWayOffBothStarts) {
+  TempDir dir;
+  write_ascii_pgm(dir, "hall.pgm", room_pixels(62 * 2, 8 * 2));
+  const fs::path y = dir.write("hall.yaml", yaml_text("hall.pgm"));
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 4;
+  const RosImport im = import_ros_map(y, o);
+  const World w(im.map);
+  const int apart = steps_to(w, im.map.hider_spawn.front(), im.map.seeker_spawn);
+  ASSERT_GT(apart, 40);
+  for (const auto& s : im.map.hiding_spots) {
+    SCOPED_TRACE(s.name);
+    EXPECT_GE(steps_to(w, s.cell, im.map.hider_spawn), apart / 4 - 2 * kSpawnRadius);
+    EXPECT_GE(steps_to(w, s.cell, im.map.seeker_spawn), apart / 4 - 2 * kSpawnRadius);
+  }
+  o.spot_keep_off = kSpawnRadius + 1;
+  const RosImport near = import_ros_map(y, o);
+  int nearest = 1 << 30;
+  for (const auto& s : near.map.hiding_spots)
+    nearest = std::min({nearest, steps_to(w, s.cell, near.map.hider_spawn),
+                        steps_to(w, s.cell, near.map.seeker_spawn)});
+  EXPECT_LT(nearest, apart / 4 - 2 * kSpawnRadius);
+}
+
 TEST(RosMapImport, NoPlayableAreaAndTooSmallAreasAreErrors) {
   TempDir dir;
   write_ascii_pgm(dir, "u.pgm", std::vector<std::string>(20, std::string(20, '?')));
@@ -1013,7 +1048,10 @@ TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
     RosImportOptions o;
     o.cell_m = s.cell;
     o.name = s.name;
-    o.clean = std::nullopt;  // both were imported before the cleaning (docs/maps.md)
+    // Both were imported before the cleaning and the spots' distance from the starts
+    // (docs/maps.md): as then, without the one and with the spots 3 steps off the starts.
+    o.clean = std::nullopt;
+    o.spot_keep_off = kSpawnRadius + 1;
     const RosImport im = import_ros_map(y, o);
     std::ifstream in(ours, std::ios::binary);
     std::ostringstream text;

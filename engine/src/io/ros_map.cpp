@@ -839,10 +839,14 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 'h';
   for (const Cell& c : spawns.seeker)
     grid[static_cast<std::size_t>(c.row)][static_cast<std::size_t>(c.col)] = 's';
-  // Spots keep one step more than the start areas off their centres: outside them, and not on
-  // their edge, where a strategy would be over before it began.
-  const auto spots = choose_hiding_spots(
-      world, options.spot_count, {spawns.hider_centre, spawns.seeker_centre}, kSpawnRadius + 1);
+  // Spots keep off the start centres by a quarter of the way between the two, and at least one
+  // step more than the start areas reach: a spot a few steps from the hider's start is a strategy
+  // over before it begins (no decision on the way to tell it from the others), and one by the
+  // seeker's start is found at once.
+  const int apart = world.distance(spawns.hider_centre, spawns.seeker_centre);
+  const int keep_off = options.spot_keep_off.value_or(std::max(kSpawnRadius + 1, apart / 4));
+  const auto spots = choose_hiding_spots(world, options.spot_count,
+                                         {spawns.hider_centre, spawns.seeker_centre}, keep_off);
   if (static_cast<int>(spots.size()) < options.spot_count) {
     throw MapError(file, 0, 0,
                    "the playable region (" + std::to_string(world.node_count()) +

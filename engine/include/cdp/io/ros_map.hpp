@@ -132,6 +132,10 @@ struct RosImportOptions {
   // edge is kept, unless every region does; with keep_outside, the largest of all.
   bool keep_outside = false;
   int spot_count = 7;  // hiding spots to choose, 1..26
+  // How many steps the spots keep off the two start centres. Default: a quarter of the way
+  // between the two starts, and at least kSpawnRadius + 1 (outside the start areas and off their
+  // edge), so that no strategy is over before it begins.
+  std::optional<int> spot_keep_off;
   // SLAM noise cleared before down-sampling; nullopt keeps the occupancy as the image gives it.
   std::optional<RosCleanup> clean = RosCleanup{};
   FieldOfView field_of_view;
