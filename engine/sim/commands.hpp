@@ -97,6 +97,9 @@ struct ExperimentOptions {
   std::string shard = "1/1";  // i/N: run every N-th episode, from the i-th
   int jobs = 0;               // threads; 0: one per hardware thread
   int step_limit = 100;
+  // Each map to its own file's step_limit (step_limit above where a file has none), instead of
+  // one limit for every map.
+  bool map_step_limits = false;
   MethodOptions method_options;
   StudyOptions study;
 };

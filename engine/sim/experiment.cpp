@@ -76,21 +76,27 @@ void print_report(const report::OutputReport& outputs, const std::filesystem::pa
 }
 
 // settings.json: what produced this folder's numbers, so that a run can be repeated exactly.
-void write_settings(const ExperimentOptions& o, const std::vector<std::string>& methods) {
+void write_settings(const ExperimentOptions& o, const std::vector<std::string>& methods,
+                    const std::vector<StudyMap>& maps) {
   const SeekerConfig c = o.method_options.seeker;
+  nlohmann::json limits = nlohmann::json::object();
+  for (const StudyMap& m : maps) limits[m.name] = m.step_limit.value_or(o.step_limit);
   const nlohmann::json settings = {
       {"maps", o.maps},
       {"methods", methods},
       {"episodes", o.episodes},
       {"seed", o.seed},
       {"shard", o.shard},
-      {"step_limit", o.step_limit},
+      {"step_limit",
+       o.map_step_limits ? nlohmann::json("each map's own") : nlohmann::json(o.step_limit)},
       {"theta", o.method_options.theta},
       {"seeker", nlohmann::json::parse(seeker_config_json(c))},
       {"rules", nlohmann::json::parse(rules_json(study_rules(o.study)))},
       {"design", nlohmann::json::parse(episode_design_json(episode_design(o.study, o.step_limit)))},
   };
-  report::write_text(std::filesystem::path(o.out) / "settings.json", settings.dump(2) + "\n");
+  nlohmann::json all = settings;
+  all["step_limits"] = limits;
+  report::write_text(std::filesystem::path(o.out) / "settings.json", all.dump(2) + "\n");
 }
 
 }  // namespace
@@ -138,8 +144,11 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
       throw std::invalid_argument("map '" + map.name + "' given twice in --maps");
     const auto tb = Clock::now();
     std::string name = map.name;
+    const std::optional<int> own = o.map_step_limits
+                                       ? std::optional<int>(map.step_limit.value_or(o.step_limit))
+                                       : std::nullopt;
     maps.push_back(
-        StudyMap{name, Environment::build(std::move(map), bank, o.method_options.theta)});
+        StudyMap{name, Environment::build(std::move(map), bank, o.method_options.theta), own});
     std::cerr << "experiment: built " << name << " (" << maps.back().env->bank->size()
               << " strategies) in " << clock_text(seconds_since(tb)) << "\n";
   }
@@ -158,8 +167,10 @@ int experiment(const std::filesystem::path& maps_dir, const ExperimentOptions& o
 
   const ProgressCallback progress = progress_printer("experiment");
   auto rows = run_work(maps, items, run, progress);
-  const report::OutputReport outputs = report::write_outputs(o.out, std::move(rows), o.step_limit);
-  write_settings(o, methods);
+  // With each map's own limit, the report names none (step_limit_of finds one if all agree).
+  const report::OutputReport outputs = report::write_outputs(
+      o.out, std::move(rows), o.map_step_limits ? std::nullopt : std::optional<int>(o.step_limit));
+  write_settings(o, methods, maps);
   print_report(outputs, o.out);
   std::cerr << "experiment: done in " << clock_text(seconds_since(t0)) << "\n";
   return 0;

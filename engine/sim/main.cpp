@@ -219,6 +219,9 @@ int main(int argc, char** argv) {
                    "Steps before the hider has escaped (the paper: 100)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  exp_cmd->add_flag("--map-step-limits", exp.map_step_limits,
+                    "Play each map to its own file's step_limit (an imported floor's fits its "
+                    "size; --step-limit where a file has none)");
 
   cdp::sim::SweepOptions sw;
   auto* sweep_cmd = app.add_subcommand("sweep",

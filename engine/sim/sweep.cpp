@@ -82,7 +82,7 @@ Environments build_environments(const std::vector<Map>& maps, const std::vector<
     const Bank& bank = banks[b];
     auto env = std::make_shared<Environment>(*bank.env);
     if (theta != bank.theta) env->cdp = std::make_shared<const CdpMap>(*env->bank, theta);
-    e.envs.push_back(StudyMap{maps[bank.map].name, std::move(env)});
+    e.envs.push_back(StudyMap{maps[bank.map].name, std::move(env), std::nullopt});
   }
   return e;
 }

@@ -42,8 +42,8 @@ std::shared_ptr<const Environment> tiny_env(const std::string& name) {
 class Experiment : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    maps_ =
-        new std::vector<StudyMap>{{"room-a", tiny_env("room-a")}, {"room-b", tiny_env("room-b")}};
+    maps_ = new std::vector<StudyMap>{{"room-a", tiny_env("room-a"), std::nullopt},
+                                      {"room-b", tiny_env("room-b"), std::nullopt}};
   }
   static void TearDownTestSuite() { delete maps_; }
   static const std::vector<StudyMap>& maps() { return *maps_; }
@@ -190,6 +190,26 @@ TEST_F(Experiment, ThreadCountChangesNothing) {
   auto sorted = two;
   sort_rows(sorted);
   expect_same_rows(two, sorted);
+}
+
+// A map with its own step limit plays to it, whatever the design's: every game on room-b ends
+// by step 6, while room-a's go on to the design's 30.
+TEST_F(Experiment, AMapsOwnStepLimitOverridesTheDesigns) {
+  std::vector<StudyMap> own = maps();
+  own[1].step_limit = 6;
+  const auto rows = run_work(own, make_work_list(own, {"random"}, 3, 5), options(2));
+  int longest_a = 0;
+  for (const auto& r : rows) {
+    if (r.map == "room-b") {
+      EXPECT_LE(r.result.steps, 6);
+      if (!r.result.caught) {
+        EXPECT_EQ(r.result.steps, 6);
+      }
+    } else {
+      longest_a = std::max(longest_a, r.result.steps);
+    }
+  }
+  EXPECT_GT(longest_a, 6);
 }
 
 TEST_F(Experiment, AnEpisodeErrorIsRethrown) {

@@ -17,6 +17,7 @@ set(cdp_cli_cases
   sweep_merge_other_seed
   sweep_bad_axis
   experiment_rules
+  experiment_map_step_limits
   experiment_shards_merge
   play_paper_rules
   switching_help

@@ -425,6 +425,19 @@ case_sweep_bad_axis() {
   [ ! -e "$tmp/bad" ] || fail "a refused sweep wrote $tmp/bad"
 }
 
+# --map-step-limits: each map to its own file's step_limit (depot's 150), 100 where a file has
+# none; settings.json lists them, and the random seeker's escapes on depot end at 150.
+case_experiment_map_step_limits() {
+  run experiment --maps small-dense-room,depot --methods random --episodes 1 --jobs 2 \
+    --map-step-limits --out "$tmp/limits"
+  expect_rc 0
+  expect_in "$tmp/limits/settings.json" '"step_limit": "each map'"'"'s own"'
+  expect_match "$tmp/limits/settings.json" '"depot": 150,?$'
+  expect_match "$tmp/limits/settings.json" '"small-dense-room": 100,?$'
+  grep -q '^depot,random,.*,150,0,' "$tmp/limits/episodes.csv" ||
+    fail "no escape on depot ended at its step limit 150: $(grep -c '^depot' "$tmp/limits/episodes.csv") rows"
+}
+
 case_experiment_rules() {
   local rules
   for rules in paper project; do
@@ -614,7 +627,7 @@ case_plan_case_errors() {
 cases="validate_shipped validate_bad maps render play_deterministic play_seed_matters play_tree"
 cases="$cases play_bad_strategy play_bad_map import_ros import_ros_errors"
 cases="$cases sweep_shards_join sweep_merge_wrong_flags sweep_merge_other_seed sweep_bad_axis"
-cases="$cases experiment_rules experiment_shards_merge"
+cases="$cases experiment_rules experiment_map_step_limits experiment_shards_merge"
 cases="$cases play_paper_rules switching_help seeker_flags"
 cases="$cases plan_cases plan_case_differs plan_case_errors"
 if [ "$case_name" = all ]; then

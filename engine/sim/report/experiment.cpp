@@ -204,12 +204,15 @@ std::string write_figure(const std::filesystem::path& dir, const std::vector<Sum
   return draw_figure(dir, "fig5", gnuplot);
 }
 
-// The step limit the escapes ended at (all end at it), when `given` is not.
+// The step limit the escapes ended at (all end at it), when `given` is not; none when they ended
+// at different steps (each map played to its own limit).
 std::optional<int> step_limit_of(const std::vector<EpisodeRow>& rows, std::optional<int> given) {
   if (given) return given;
   std::optional<int> limit;
   for (const auto& r : rows) {
-    if (!r.result.caught) limit = std::max(limit.value_or(0), r.result.steps);
+    if (r.result.caught) continue;
+    if (limit && *limit != r.result.steps) return std::nullopt;
+    limit = r.result.steps;
   }
   return limit;
 }

@@ -186,7 +186,9 @@ EpisodeRow play_item(const std::vector<StudyMap>& maps, const WorkItem& it,
   row.strategy_name = env.bank->strategy(it.strategy).name();
   row.episode = it.episode;
   row.seed = it.seed;
-  row.result = run_episode(env, it.method, it.strategy, it.seed, config, design);
+  EpisodeDesign own = design;
+  if (maps[it.map].step_limit) own.step_limit = *maps[it.map].step_limit;
+  row.result = run_episode(env, it.method, it.strategy, it.seed, config, own);
   // Microseconds are all a wall-clock time here can tell, and the CSV stays readable.
   row.result.planning_ms = std::round(row.result.planning_ms * 1000.0) / 1000.0;
   return row;

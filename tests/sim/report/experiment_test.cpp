@@ -122,6 +122,22 @@ TEST(ExperimentOutputs, WithoutGnuplot) {
       << dat;  // m0 has no random rows
 }
 
+// Each map played to its own step limit: the escapes end at different steps, and the report
+// names no single limit (the study's settings.json lists them per map).
+TEST(ExperimentOutputs, EscapesAtDifferentLimitsNameNoSingleLimit) {
+  const TempDir tmp;
+  const std::vector<EpisodeRow> rows{episode_row("m0", "random", 0, 0, 100, false),
+                                     episode_row("m1", "random", 0, 0, 150, false),
+                                     episode_row("m1", "cdp", 0, 0, 12, true)};
+  FigureOptions missing;
+  missing.gnuplot = "/nonexistent/gnuplot";
+  write_outputs(tmp.path(), rows, std::nullopt, missing);
+  const std::string md = read_text(tmp.path() / "summary.md");
+  EXPECT_NE(md.find("an escape counts as the step limit."), std::string::npos) << md;
+  EXPECT_EQ(md.find("step limit, 1"), std::string::npos) << md;
+  EXPECT_EQ(read_text(tmp.path() / "fig5.gp").find("step limit, 1"), std::string::npos);
+}
+
 TEST(ExperimentOutputs, FigureWithGnuplot) {
   if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "gnuplot is not installed";

@@ -55,6 +55,9 @@ std::uint64_t episode_seed(std::uint64_t base_seed, std::string_view map, int st
 struct StudyMap {
   std::string name;
   std::shared_ptr<const Environment> env;
+  // The map's own step limit, for a study that plays each map to its file's (a real floor's
+  // start areas can be farther apart than the paper's 100 steps); unset: the design's.
+  std::optional<int> step_limit;
 };
 
 // One episode to play.
