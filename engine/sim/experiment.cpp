@@ -96,6 +96,7 @@ void write_settings(const ExperimentOptions& o, const std::vector<std::string>& 
   };
   nlohmann::json all = settings;
   all["step_limits"] = limits;
+  if (o.map_step_limits) all["design"]["step_limit"] = "each map's own";
   report::write_text(std::filesystem::path(o.out) / "settings.json", all.dump(2) + "\n");
 }
 

@@ -304,13 +304,13 @@ int main(int argc, char** argv) {
                    "Metres: a lone occupied blob this wide or less, ringed by free space, is "
                    "laser speckle and becomes free")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 10.0));
   ros_cmd
       ->add_option("--streak", ros.streak_m,
                    "Metres: free space narrower than this is a laser streak and becomes "
                    "unknown (a morphological opening)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 10.0));
   ros_cmd->add_flag("--no-clean", ros.no_clean,
                     "Keep the map's speckle and streaks as the image has them");
   ros_cmd

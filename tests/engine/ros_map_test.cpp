@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
@@ -579,6 +580,19 @@ TEST(RosMapCleaning, AStreakOutThroughAGapBecomesUnknown) {
   EXPECT_EQ(report.streak_pixels, 8);
   EXPECT_EQ(text[7], px[7]);  // the corridor
   EXPECT_EQ(text[2], px[2]);  // the room
+
+  // 0.2 m is 4 pixels, taken as 5: the corridor, 3 wide, goes too, but the room (5 by 7) keeps
+  // every pixel, its top-left ones included (an even square would have shifted the opening).
+  RosOccupancy wide = load_ros_occupancy(dir.path() / "t.yaml");
+  clean_ros_occupancy(wide, {0.0, 0.2});
+  const auto w = occupancy_text(wide);
+  for (int r = 1; r <= 4; ++r) EXPECT_EQ(w[r].substr(0, 8), px[r].substr(0, 8)) << "row " << r;
+  EXPECT_EQ(w[7].substr(9, 8), std::string(8, '?')) << w[7];
+  // A width that is not a number clears nothing.
+  RosOccupancy odd = load_ros_occupancy(dir.path() / "t.yaml");
+  const RosCleanupReport none = clean_ros_occupancy(
+      odd, {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()});
+  EXPECT_EQ(none.speckles + none.streak_pixels, 0);
 }
 
 // The import cleans by default: the speck no longer blocks its game cell, and the streak makes

@@ -460,8 +460,16 @@ RosCleanupReport clean_ros_occupancy(RosOccupancy& occ, const RosCleanup& c) {
   RosCleanupReport report;
   if (occ.width <= 0 || occ.height <= 0) return report;
   const double res = occ.info.resolution;
-  const int speckle = static_cast<int>(std::floor(c.speckle_m / res + 1e-9));
-  const int streak = static_cast<int>(std::floor(c.streak_m / res + 1e-9));
+  // Whole pixels, at most the image's larger side (a width that is not a number clears nothing).
+  const double most = std::max(occ.width, occ.height);
+  const auto pixels = [&](double m) {
+    const double p = std::floor(m / res + 1e-9);
+    return std::isfinite(p) && p > 0 ? static_cast<int>(std::min(p, most)) : 0;
+  };
+  const int speckle = pixels(c.speckle_m);
+  // An odd side, rounded up: OpenCV's opening uses one anchor for the erosion and the dilation,
+  // so an even square would shift what it keeps by a pixel.
+  const int streak = pixels(c.streak_m) | 1;
   if (speckle >= 1) clear_speckle(occ, speckle, report);
   if (streak >= 2) clear_streaks(occ, streak, report);
   return report;
@@ -851,8 +859,10 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     throw MapError(file, 0, 0,
                    "the playable region (" + std::to_string(world.node_count()) +
                        " cells) has room for only " + std::to_string(spots.size()) +
-                       " hiding spots apart from the start areas, not " +
-                       std::to_string(options.spot_count) + "; ask for fewer or use smaller cells");
+                       " hiding spots more than " + std::to_string(keep_off) +
+                       " steps from both start centres, not " + std::to_string(options.spot_count) +
+                       "; ask for fewer (--spots), keep them nearer the starts (--spot-keep-off) "
+                       "or use smaller cells");
   }
 
   // The file. Positions in metres let a researcher find a cell on the original map.

@@ -124,7 +124,9 @@ TEST(FirstPerson, TheSpriteIsInItsRaysColumnAndHiddenBehindNearerWalls) {
 TEST(FirstPerson, TheSpriteRisesOverANearerObjectButNotOverAWall) {
   std::vector<RayHit> hits(10, RayHit{true, 9.0, '#', false, {}, 0});
   std::vector<RayHit> walls = hits;
-  for (int i = 2; i < 5; ++i) hits[static_cast<std::size_t>(i)] = {true, 2.0, 'D', false, {}, 0};
+  // An object face at a slant: 2.0, 2.1 and 2.2 deep in three columns, one run at its nearest.
+  for (int i = 2; i < 5; ++i)
+    hits[static_cast<std::size_t>(i)] = {true, 2.0 + 0.1 * (i - 2), 'D', false, {}, 0};
   hits[7] = {true, 2.0, 'D', false, {}, 0};
   walls[7] = {true, 3.0, '#', false, {}, 0};  // a wall just behind that object, before the sprite
   const auto runs = sprite_runs(hits, walls, 5.0, 0, 9);

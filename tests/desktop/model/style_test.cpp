@@ -117,6 +117,16 @@ TEST(Style, ABrokenFileIsRefusedNamingTheField) {
   expect_refused("\"height\": 0.8", "\"height\": \"tall\"", "robot.height");
   expect_refused("\"ceiling\"", "\"sky\"", "first_person: missing \"ceiling\"");
   expect_refused("{", "[", "not JSON");
+  // At the top level the message names no field, only the file and what is wrong.
+  for (const auto& [text, message] : {std::pair{"[1, 2]", "list.json: expected an object"},
+                                      std::pair{"{}", "list.json: missing \"terrain\""}}) {
+    try {
+      parse_style(text, "list.json");
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const StyleError& e) {
+      EXPECT_STREQ(e.what(), message);
+    }
+  }
   EXPECT_THROW(load_style("/nonexistent/style.json"), StyleError);
 }
 

@@ -131,10 +131,17 @@ std::vector<SpriteRun> sprite_runs(const std::vector<RayHit>& hits,
       if (h.symbol == '#' || (w && w->hit && w->distance <= distance)) continue;  // hidden
       object = h.distance;
     }
-    if (!runs.empty() && runs.back().last == i - 1 && runs.back().object_in_front == object)
-      runs.back().last = i;
-    else
+    // Columns behind one object see it at depths that differ a little: one run, clipped at its
+    // nearest (the highest top), rather than a run and a redraw of the sprite per column.
+    SpriteRun* last_run = runs.empty() || runs.back().last != i - 1 ? nullptr : &runs.back();
+    const bool same = last_run && last_run->object_in_front.has_value() == object.has_value() &&
+                      (!object || std::abs(*last_run->object_in_front - *object) < 0.25);
+    if (same) {
+      last_run->last = i;
+      if (object) last_run->object_in_front = std::min(*last_run->object_in_front, *object);
+    } else {
       runs.push_back({i, i, object});
+    }
   }
   return runs;
 }

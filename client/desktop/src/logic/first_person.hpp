@@ -65,7 +65,8 @@ std::vector<RayHit> cast_walls(const SymbolAt& symbol_at, const Pose& hider, con
 // The runs of columns first..last (inclusive, clamped to the screen) in which a sprite at
 // `distance` shows: hidden where a wall is nearer (the column's hit, or its wall behind an
 // object); where only an object is nearer, shown above the object, whose depth the run carries
-// (objects are lower than walls, and the robot's top rises over a desk).
+// (objects are lower than walls, and the robot's top rises over a desk). Neighbouring columns
+// behind objects within a quarter cell in depth make one run, carrying the nearest depth.
 struct SpriteRun {
   int first = 0, last = 0;
   std::optional<double> object_in_front;  // the depth of the nearer object it stands behind

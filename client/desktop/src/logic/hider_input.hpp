@@ -36,6 +36,7 @@ class HeldMove {
   // That key comes up; another key's release changes nothing.
   void release(int source);
   bool holding() const { return held_.has_value(); }
+  int source() const { return source_; }  // the key held, when holding()
   // The repeat due at `now_ms`, if any; call repeated() once it was sent.
   std::optional<Action> due(double now_ms) const;
   void repeated(double now_ms) { next_ms_ = now_ms + kKeyRepeatIntervalMs; }

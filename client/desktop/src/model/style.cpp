@@ -20,10 +20,11 @@ class Reader {
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw StyleError(source_ + ": " + field + ": " + what);
+    throw StyleError(source_ + ": " + (field.empty() ? "" : field + ": ") + what);
   }
   const json& at(const json& j, const std::string& field, const char* key) const {
-    if (!j.is_object() || !j.contains(key)) fail(field, std::string("missing \"") + key + "\"");
+    if (!j.is_object()) fail(field, "expected an object");
+    if (!j.contains(key)) fail(field, std::string("missing \"") + key + "\"");
     return j.at(key);
   }
   std::string text(const json& j, const std::string& field) const {

@@ -34,7 +34,11 @@ bool FirstPersonPanel::send(Frame& frame, Action a) {
   // In lock-step the game moves on as soon as the action arrives: a second one for the same
   // step would come out of turn.
   if (s.step_period_ms == 0 && s.action_sent_for_step == s.state->step) return false;
+  // In a timed step the latest move counts: another one is sent, the same one again is not.
+  if (last_sent_step == s.state->step && last_sent == a) return false;
   frame.requests.push_back(session::ActionInput{s.state->step, a, {}, {}});
+  last_sent = a;
+  last_sent_step = s.state->step;
   return true;
 }
 
@@ -103,6 +107,9 @@ void FirstPersonPanel::read_input(Frame& frame, GLFWwindow* window) {
 
 void FirstPersonPanel::draw(Frame& frame, GLFWwindow* window, const PanelPlace& place) {
   const Snapshot& s = frame.snapshot;
+  // A key let go while the panel was folded or between games must not go on repeating.
+  if (held_key.holding() && !ImGui::IsKeyDown(held_key.source()))
+    held_key.release(held_key.source());
   place_next_window(place);
   if (!ImGui::Begin("First-person view")) {
     ImGui::End();

@@ -18,6 +18,9 @@ struct FirstPersonPanel {
   std::optional<Action> gamepad_held;  // the move the stick or pad holds, sent once per step
   int gamepad_step = -1;
   HeldMove held_key;  // the key held down, and when it repeats (logic/hider_input)
+  // The last move sent and its step: a timed step takes a change of mind, not the same move again.
+  std::optional<Action> last_sent;
+  int last_sent_step = -1;
   void draw(Frame& frame, GLFWwindow* window, const PanelPlace& place);
 
  private:

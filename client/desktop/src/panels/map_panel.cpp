@@ -64,9 +64,11 @@ void draw_agent(ImDrawList* dl, const Grid2Screen& g, const Pose& p, const Rgba&
 
 // Both agents, the hider last and smaller when they share a cell (a catch), so both show.
 void draw_agents(ImDrawList* dl, const Grid2Screen& g, const Pose& hider,
-                 const std::optional<Pose>& seeker, bool inspector) {
+                 const std::optional<Pose>& seeker, Role role) {
   const Style& st = style();
-  const std::string hider_name = inspector ? "hider" : st.hider.name;
+  // The hider's own map says "you" and "robot"; a spectator watches "the hider".
+  const bool inspector = role == Role::Inspector;
+  const std::string hider_name = role == Role::Hider ? st.hider.name : "hider";
   const std::string seeker_name = inspector ? "seeker" : st.seeker.name;
   if (!seeker) return draw_agent(dl, g, hider, st.hider.colour, hider_name, false);
   const LabelSides sides = label_sides(hider.cell, seeker->cell);
@@ -102,7 +104,7 @@ std::vector<LegendEntry> legend_entries(const Snapshot& s, bool inspector) {
     ObjectStyle o = symbol_style(style(), &*s.map, symbol);
     out.push_back({o.name, o.colour, std::move(o.icon)});
   }
-  out.push_back({inspector ? "hider" : style().hider.name, style().hider.colour, {}});
+  out.push_back({s.role == Role::Hider ? style().hider.name : "hider", style().hider.colour, {}});
   out.push_back({inspector ? "seeker" : style().seeker.name, style().seeker.colour, {}});
   if (s.your_strategy) out.push_back({"your spot: " + *s.your_strategy, style().target_spot, {}});
   return out;
@@ -268,9 +270,9 @@ void MapPanel::draw(Frame& frame, const PanelPlace& place) {
       for (const Cell& c : p.critical_in_radius)
         dl->AddCircle(g.centre(c), cell * 0.45f, IM_COL32(255, 255, 255, alpha), 16, 2.0f);
     }
-    draw_agents(dl, g, in.hider, in.seeker, true);
+    draw_agents(dl, g, in.hider, in.seeker, s.role);
   } else if (s.state) {
-    draw_agents(dl, g, s.state->hider, s.state->seeker, false);
+    draw_agents(dl, g, s.state->hider, s.state->seeker, s.role);
   }
 
   if (hovered) {

@@ -116,8 +116,9 @@ struct RosCleanupReport {
   int streak_pixels = 0;   // free pixels made unknown
 };
 
-// Clears `occ` of speckle and streaks as `c` says. The widths are floored to whole pixels: a
-// speckle width under one pixel, or a streak width under two, clears nothing.
+// Clears `occ` of speckle and streaks as `c` says. The widths are floored to whole pixels (the
+// streak's then rounded up to an odd number, so that its square has a centre): a speckle width
+// under one pixel, or a streak width under two, clears nothing.
 RosCleanupReport clean_ros_occupancy(RosOccupancy& occ, const RosCleanup& c);
 
 struct RosImportOptions {
