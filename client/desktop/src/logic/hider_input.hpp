@@ -20,12 +20,13 @@ std::optional<Action> action_from_pad(bool up, bool down, bool left, bool right)
 // forward-right; returns the move in that direction.
 Action relative_move(Heading heading, int turn);
 
-// How a held key or stick repeats, as the web's play page does (HeldMove in
-// client/web/src/controls.ts, the same numbers): the press plays one step at once; held past the
-// delay it plays another, then one each interval, 5 steps a second at most, and never more than
-// one a step (the caller sends only what the step allows). A tap of any length under the delay
-// is one step. The move is fixed at the press, so a relative key held across a turn keeps the
-// direction it meant when it went down, and the system's own key repeat is ignored.
+// How a held key repeats, as the web's play page does (HeldMove in client/web/src/controls.ts,
+// the same numbers; the gamepad keeps its move once a step instead): the press plays one step at
+// once; held past the delay it plays another, then one each interval, 5 a second at most. The
+// panel sends a move only when the step takes it (one per step in lock-step, never the same one
+// twice in a timed step). A tap of any length under the delay is one step. The move is fixed at
+// the press, so a relative key held across a turn keeps the direction it meant when it went down,
+// and the system's own key repeat is ignored.
 inline constexpr double kKeyRepeatDelayMs = 300;
 inline constexpr double kKeyRepeatIntervalMs = 200;
 
