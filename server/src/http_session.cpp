@@ -46,6 +46,10 @@ const char* mime_type(const fs::path& p) {
   if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
   if (ext == ".ico") return "image/x-icon";
   if (ext == ".wasm") return "application/wasm";
+  // The web client's fonts and sound cues (assets/), bundled by Vite.
+  if (ext == ".ttf") return "font/ttf";
+  if (ext == ".woff2") return "font/woff2";
+  if (ext == ".wav") return "audio/wav";
   if (ext == ".txt" || ext == ".md") return "text/plain; charset=utf-8";
   return "application/octet-stream";
 }

@@ -299,6 +299,8 @@ TEST(HttpSession, StaticFilesComeFromTheWebRoot) {
   EXPECT_EQ(get("/").content_type, "text/html; charset=utf-8");
   EXPECT_EQ(get("/index.html?x=1").body, "<html>the lobby</html>");
   EXPECT_EQ(get("/app.js").content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(get("/font.ttf").content_type, "font/ttf");
+  EXPECT_EQ(get("/cue.wav").content_type, "audio/wav");
   EXPECT_EQ(get("/sub/").body, "<html>sub</html>");
   EXPECT_EQ(get("/sub").body, "<html>sub</html>");
   EXPECT_EQ(get("/%61pp.js").status, 200);

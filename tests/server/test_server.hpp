@@ -63,7 +63,7 @@ inline void write_file(const fs::path& p, const std::string& text) {
 }
 
 // A server on 127.0.0.1, port 0, with the repo's maps, a fresh database and a web root holding
-// index.html, app.js, sub/index.html, and a link to a file outside the root.
+// index.html, app.js, font.ttf, cue.wav, sub/index.html, and a link to a file outside the root.
 class TestServer {
  public:
   // Clients in tests send as fast as the loopback carries them: the rate limit is raised unless
@@ -93,6 +93,9 @@ class TestServer {
     config.limits = limits;
     write_file(dir_.path() / "web" / "index.html", "<html>the lobby</html>");
     write_file(dir_.path() / "web" / "app.js", "console.log('app');");
+    // The bundle's fonts and sound cues (from assets/), by their own types.
+    write_file(dir_.path() / "web" / "font.ttf", "ttf");
+    write_file(dir_.path() / "web" / "cue.wav", "RIFF");
     write_file(dir_.path() / "web" / "sub" / "index.html", "<html>sub</html>");
     write_file(dir_.path() / "secret.txt", "SECRET outside the web root");
     fs::create_symlink(dir_.path() / "secret.txt", dir_.path() / "web" / "link.txt");
