@@ -29,14 +29,6 @@ void glfw_error(int code, const char* text) {
   std::cerr << "cdp-client: GLFW error " << code << ": " << text << "\n";
 }
 
-// The hider on the hiding spot its task names.
-bool hider_at_spot(const Snapshot& s) {
-  if (!s.state || !s.map || !s.your_strategy) return false;
-  for (const auto& spot : s.map->hiding_spots)
-    if (spot.name == *s.your_strategy) return spot.cell == s.state->hider.cell;
-  return false;
-}
-
 // The fonts of assets/ (style.json's "fonts"), the web client's too; imgui's own where a file
 // cannot be read, said once. The first font loaded is imgui's default.
 UiFonts load_fonts(const std::filesystem::path& assets) {
@@ -235,7 +227,8 @@ int run_app(const AppOptions& options, Connection* connection, const Replay* rep
                             (snapshot.status.empty() ? "-" : snapshot.status);
         if (snapshot.state)
           shows += snapshot.state->seeker ? ", the seeker in view" : ", the seeker not in view";
-        if (hider_at_spot(snapshot)) shows += ", the hider at its hiding spot";
+        if (snapshot.state && snapshot.target_spot() == snapshot.state->hider.cell)
+          shows += ", the hider at its hiding spot";
         if (snapshot.end) shows += ", the game over: " + snapshot.end->outcome;
         if (snapshot.plan) shows += ", the plan of step " + std::to_string(snapshot.plan_step);
         if (snapshot.debugger) shows += debugger_shows(*snapshot.debugger);

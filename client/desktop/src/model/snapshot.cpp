@@ -15,6 +15,13 @@ bool Snapshot::on_map(Cell c) const {
   return map && c.row >= 0 && c.col >= 0 && c.row < map->rows && c.col < map->cols;
 }
 
+std::optional<Cell> Snapshot::target_spot() const {
+  if (!map || !your_strategy) return std::nullopt;
+  for (const auto& spot : map->hiding_spots)
+    if (spot.name == *your_strategy) return spot.cell;
+  return std::nullopt;
+}
+
 char Snapshot::symbol_at(Cell c) const {
   if (!on_map(c)) return '#';  // outside the map counts as blocked, as in the engine
   const auto r = static_cast<std::size_t>(c.row);

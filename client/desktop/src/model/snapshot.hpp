@@ -74,6 +74,8 @@ struct Snapshot {
   // The symbol at a cell as this client knows it: the layout's, else the hider's memory, else ' '.
   char symbol_at(Cell c) const;
   bool on_map(Cell c) const;
+  // The hiding spot the hider's task names (its cell on the map), if the role has one.
+  std::optional<Cell> target_spot() const;
 };
 
 inline constexpr std::size_t kMaxErrorsKept = 8;

@@ -56,13 +56,6 @@ Screen make_screen(const Snapshot& s, const ImVec2& o, const ImVec2& size) {
   return v;
 }
 
-std::optional<Cell> target_cell(const Snapshot& s) {
-  if (!s.your_strategy) return std::nullopt;
-  for (const auto& spot : s.map->hiding_spots)
-    if (spot.name == *s.your_strategy) return spot.cell;
-  return std::nullopt;
-}
-
 std::string display_name(const Snapshot& s, char symbol) {
   return symbol_style(style(), &*s.map, symbol).name;
 }
@@ -304,7 +297,7 @@ void draw_first_person_scene(const Snapshot& s, const ImVec2& o, const ImVec2& s
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(o, ImVec2(o.x + size.x, o.y + size.y), true);
   const Screen v = make_screen(s, o, size);
-  const std::optional<Cell> target = target_cell(s);
+  const std::optional<Cell> target = s.target_spot();
   draw_floor(dl, s, v, target);
   draw_walls(dl, s, v);
   label_objects(dl, s, v);

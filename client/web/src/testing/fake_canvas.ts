@@ -28,30 +28,6 @@ export function fakeCanvas(width: number, height: number): FakeCanvas {
   const record = (op: string, args: unknown[], text?: string) =>
     ops.push({ op, args: args.filter((a): a is number => typeof a === "number"), text, ...state });
   const ctx = {
-    get fillStyle() {
-      return state.fillStyle;
-    },
-    set fillStyle(v: string) {
-      state.fillStyle = v;
-    },
-    get strokeStyle() {
-      return state.strokeStyle;
-    },
-    set strokeStyle(v: string) {
-      state.strokeStyle = v;
-    },
-    get lineWidth() {
-      return state.lineWidth;
-    },
-    set lineWidth(v: number) {
-      state.lineWidth = v;
-    },
-    get font() {
-      return state.font;
-    },
-    set font(v: string) {
-      state.font = v;
-    },
     textAlign: "start",
     textBaseline: "alphabetic",
     lineJoin: "miter",
@@ -73,6 +49,15 @@ export function fakeCanvas(width: number, height: number): FakeCanvas {
     fillText: (text: string, ...args: number[]) => record("fillText", args, text),
     strokeText: (text: string, ...args: number[]) => record("strokeText", args, text),
   } as Record<string, unknown>;
+  // The drawing state in force: what record() copies into each op and save()/restore() keep.
+  for (const key of Object.keys(state) as (keyof typeof state)[]) {
+    Object.defineProperty(ctx, key, {
+      get: () => state[key],
+      set: (v: never) => {
+        state[key] = v;
+      },
+    });
+  }
   for (const name of ["fillRect", "strokeRect", "clearRect", "beginPath", "closePath", "moveTo", "lineTo", "arc", "arcTo",
                       "rect", "fill", "stroke", "clip", "translate", "rotate", "setTransform"]) {
     ctx[name] = (...args: unknown[]) => record(name, args);
