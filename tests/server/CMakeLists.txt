@@ -8,13 +8,20 @@
 # room.cpp); main by cli_test.sh against the built cdp-server.
 find_package(Threads REQUIRED)
 
+# cdp_server_test(NAME [SERIAL] LIBRARY...): SERIAL runs its cases alone, not beside the suite's
+# other tests on the two cores.
 function(cdp_server_test name)
+  cmake_parse_arguments(ARG "SERIAL" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} cdp_session nlohmann_json::nlohmann_json Threads::Threads
-                                        GTest::gtest_main cdp_warnings)
+  target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} cdp_session nlohmann_json::nlohmann_json
+                                        Threads::Threads GTest::gtest_main cdp_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_definitions(${name} PRIVATE CDP_MAPS_DIR="${CDP_MAPS_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 cdp_server_test(http_session_test cdp_server)
@@ -26,7 +33,9 @@ cdp_server_test(step_pacing_test cdp_server)
 cdp_server_test(room_members_test cdp_server)
 cdp_server_test(listener_test cdp_server)
 cdp_server_test(rate_limits_test cdp_server)
-cdp_server_test(soak_test cdp_server)
+# The soak test's hiders wait at most 20 s for a message; beside the desktop client's Xvfb tests
+# (software OpenGL) under the sanitizers, one waited that long once. Alone it takes 4.5 s.
+cdp_server_test(soak_test SERIAL cdp_server)
 cdp_server_test(log_writer_test cdp_server)
 cdp_server_test(study_runner_test cdp_server)
 cdp_server_test(debugger_test cdp_server)
