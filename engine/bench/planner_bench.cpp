@@ -2,6 +2,7 @@
 //
 //   build/bin/cdp-bench                          every benchmark
 //   build/bin/cdp-bench --benchmark_filter=Plan/crossroad/D5
+//   build/bin/cdp-bench --map FILE.yaml          the same on another map too (any number of them)
 //
 // Plan/<map>/D<horizon>/<search>: one planning decision (RhpPlanner::search_merged or the literal
 // tree of Alg. 1, search_tree; `watch` is cdp-watch's search, search_merged with the watch terms)
@@ -9,10 +10,15 @@
 // which the seeker plans. 64 situations per map, drawn once from a fixed seed, with random
 // beliefs; the benchmark cycles through them. The literal tree at D = 8 is left out: 9^8 = 43
 // million leaves per strategy take seconds per decision (see docs/performance.md).
-// Environment/<map>: loading a map with its distances, visibility, policy bank and CDP map.
+// Environment/<map>: loading a map with its distances, visibility, policy bank and CDP map;
+// its counters: the playable cells, the tables' bytes and the process's peak resident memory.
+// Plan's counters: the states expanded per decision, and whether the map keeps all pairs of
+// distances (else each decision searches its own, world/distances.hpp).
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -28,11 +34,29 @@ using namespace cdp;
 using bench::planning_situations;
 using bench::Situation;
 
+// The process's peak resident memory so far (VmHWM), in MB.
+double peak_resident_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0;
+}
+
 void register_map(const std::filesystem::path& file) {
   const std::string name = file.stem().string();
   benchmark::RegisterBenchmark(("Environment/" + name).c_str(), [file](benchmark::State& state) {
     const Map map = load_map_file(file);
-    for (auto _ : state) benchmark::DoNotOptimize(Environment::build(map));
+    std::shared_ptr<const Environment> env;
+    for (auto _ : state) {
+      env = Environment::build(map);
+      benchmark::DoNotOptimize(env);
+    }
+    const World& w = *env->world;
+    state.counters["cells"] = w.node_count();
+    state.counters["table_MB"] =
+        static_cast<double>(w.distances().bytes() + w.visibility().bytes()) / 1e6;
+    state.counters["peak_MB"] = peak_resident_mb();
   })->Unit(benchmark::kMillisecond);
 
   // Shared by this map's planning benchmarks, built on first use.
@@ -63,6 +87,7 @@ void register_map(const std::filesystem::path& file) {
         }
         state.counters["nodes"] = benchmark::Counter(static_cast<double>(expanded) /
                                                      static_cast<double>(state.iterations()));
+        state.counters["all_pairs"] = e.world->distances().all_pairs() ? 1 : 0;
       })->Unit(benchmark::kMillisecond);
     }
   }
@@ -72,6 +97,24 @@ void register_map(const std::filesystem::path& file) {
 
 int main(int argc, char** argv) {
   for (const auto& f : list_map_files(CDP_MAPS_DIR)) register_map(f);
+  // --map FILE (our flag, taken out before Google Benchmark reads the rest).
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--map" && i + 1 < argc) {
+      const std::filesystem::path file = argv[++i];
+      try {
+        load_map_file(file);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "cdp-bench: --map %s: %s\n", file.c_str(), e.what());
+        return 2;
+      }
+      register_map(file);
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

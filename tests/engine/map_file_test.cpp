@@ -318,13 +318,13 @@ TEST(ParseMapErrors, EmptyGrid) {
 // A map larger than the World's tables take is refused at its grid, with the count and the limit.
 TEST(ParseMapErrors, TooManyPlayableCellsAtTheGrid) {
   std::string grid = "grid: |\n";
-  for (int r = 0; r < 150; ++r) grid += "  " + std::string(150, '.') + "\n";
+  for (int r = 0; r < 1001; ++r) grid += "  " + std::string(1000, '.') + "\n";
   const std::string text = replace_once(
       replace_once(kGood, "grid: |\n  #######\n  #h..T.#\n  #...T.#\n  #....s#\n  #######\n", grid),
       "  - {name: by-table, cell: [1, 5], object: table}\n", "");
-  EXPECT_TRUE(FailsAt(
-      text, 12, 7,
-      {"the map has 22500 playable cells, more than the 20000 a map may have", "larger --cell"}));
+  EXPECT_TRUE(FailsAt(text, 12, 7,
+                      {"the map has 1001000 playable cells, more than the 1000000 a map may have",
+                       "larger --cell"}));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -53,8 +53,10 @@ TEST(PolicyBank, OneStrategyPerSpotInTheMapsOrder) {
       EXPECT_EQ(bank.strategy(i).name(), w->map().hiding_spots[static_cast<std::size_t>(i)].name);
     }
     EXPECT_EQ(&bank.world(), w.get());
-    EXPECT_EQ(bank.visits().rows(), w->node_count() * kHeadingCount);
-    EXPECT_EQ(bank.visits().cols(), bank.size());
+    EXPECT_EQ(bank.state_count(), w->node_count() * kHeadingCount);
+    EXPECT_EQ(bank.visit_totals().size(), bank.size());
+    EXPECT_GT(bank.reached_states(), 0);
+    EXPECT_LE(bank.reached_states(), bank.state_count());
   }
 }
 
@@ -121,8 +123,8 @@ TEST(PolicyBank, VisitsConcentrateOnEachStrategysOwnPath) {
     SCOPED_TRACE("column " + std::to_string(col));
     const int west_bound = bank.state_index({{1, col}, Heading::W});
     const int east_bound = bank.state_index({{1, col}, Heading::E});
-    EXPECT_GT(bank.visits()(west_bound, kWest), bank.visits()(west_bound, kEast));
-    EXPECT_GT(bank.visits()(east_bound, kEast), bank.visits()(east_bound, kWest));
+    EXPECT_GT(bank.visits(west_bound, kWest), bank.visits(west_bound, kEast));
+    EXPECT_GT(bank.visits(east_bound, kEast), bank.visits(east_bound, kWest));
     // And so the likelihoods: a hider seen heading west is more likely going west.
     EXPECT_GT(bank.log_state_likelihood({{1, col}, Heading::W})(kWest),
               bank.log_state_likelihood({{1, col}, Heading::W})(kEast));
@@ -132,17 +134,18 @@ TEST(PolicyBank, VisitsConcentrateOnEachStrategysOwnPath) {
   // Each strategy spends most of its time at its own spot, facing the way it came in.
   const int at_west = bank.state_index({{1, 0}, Heading::W});
   const int at_east = bank.state_index({{1, 13}, Heading::E});
-  EXPECT_GT(bank.visits()(at_west, kWest), 10 * bank.visits()(at_west, kEast) + 10);
-  EXPECT_GT(bank.visits()(at_east, kEast), 10 * bank.visits()(at_east, kWest) + 10);
+  EXPECT_GT(bank.visits(at_west, kWest), 10 * bank.visits(at_west, kEast) + 10);
+  EXPECT_GT(bank.visits(at_east, kEast), 10 * bank.visits(at_east, kWest) + 10);
   // Diagonal headings are impossible in a one-wide corridor away from the ends (where a hider
   // that starts facing north may stay): no visits at all.
   for (int col = 1; col <= 12; ++col) {
     for (Heading h : {Heading::NE, Heading::N, Heading::NW, Heading::SW, Heading::S, Heading::SE}) {
-      EXPECT_EQ(bank.visits().row(bank.state_index({{1, col}, h})).sum(), 0.0);
+      for (int i = 0; i < bank.size(); ++i)
+        EXPECT_EQ(bank.visits(bank.state_index({{1, col}, h}), i), 0.0);
     }
   }
   // Every step of every rollout is counted once.
-  const Eigen::RowVectorXd totals = bank.visits().colwise().sum();
+  const Eigen::RowVectorXd totals = bank.visit_totals();
   for (int i = 0; i < bank.size(); ++i) {
     EXPECT_GT(totals(i), 0);
     EXPECT_LE(totals(i),
@@ -161,17 +164,17 @@ TEST(PolicyBank, WithTheDefaultSightTheCountsStillFavourTheOwnWayOverall) {
   const PolicyBank bank(w);
   double west_w = 0, west_e = 0, east_e = 0, east_w = 0;
   for (int col = 1; col <= 12; ++col) {
-    west_w += bank.visits()(bank.state_index({{1, col}, Heading::W}), kWest);
-    west_e += bank.visits()(bank.state_index({{1, col}, Heading::W}), kEast);
-    east_e += bank.visits()(bank.state_index({{1, col}, Heading::E}), kEast);
-    east_w += bank.visits()(bank.state_index({{1, col}, Heading::E}), kWest);
+    west_w += bank.visits(bank.state_index({{1, col}, Heading::W}), kWest);
+    west_e += bank.visits(bank.state_index({{1, col}, Heading::W}), kEast);
+    east_e += bank.visits(bank.state_index({{1, col}, Heading::E}), kEast);
+    east_w += bank.visits(bank.state_index({{1, col}, Heading::E}), kWest);
   }
   EXPECT_GT(west_w, west_e);
   EXPECT_GT(east_e, east_w);
   const int at_west = bank.state_index({{1, 0}, Heading::W});
   const int at_east = bank.state_index({{1, 13}, Heading::E});
-  EXPECT_GT(bank.visits()(at_west, kWest), 2 * bank.visits()(at_west, kEast));
-  EXPECT_GT(bank.visits()(at_east, kEast), 2 * bank.visits()(at_east, kWest));
+  EXPECT_GT(bank.visits(at_west, kWest), 2 * bank.visits(at_west, kEast));
+  EXPECT_GT(bank.visits(at_east, kEast), 2 * bank.visits(at_east, kWest));
 }
 
 TEST(PolicyBank, StateActionCountsFollowTheStrategy) {
@@ -240,11 +243,11 @@ TEST(PolicyBank, AdditiveSmoothingByThePseudoCount) {
     const PolicyBank bank(w, c);
     const int states = w->node_count() * kHeadingCount;
     for (int i = 0; i < bank.size(); ++i) {
-      const double total = bank.visits().col(i).sum();
+      const double total = bank.visit_totals()(i);
       for (int v = 0; v < w->node_count(); ++v) {
         for (int h = 0; h < kHeadingCount; ++h) {
           const Pose p{w->cell_of(v), static_cast<Heading>(h)};
-          const double count = bank.visits()(bank.state_index(p), i);
+          const double count = bank.visits(bank.state_index(p), i);
           EXPECT_NEAR(bank.log_state_likelihood(p)(i), std::log((count + a) / (total + a * states)),
                       1e-12);
         }
@@ -256,19 +259,28 @@ TEST(PolicyBank, AdditiveSmoothingByThePseudoCount) {
   }
 }
 
+// Every state's counts, states x strategies.
+PolicyBank::Table all_visits(const PolicyBank& bank) {
+  PolicyBank::Table t(bank.state_count(), bank.size());
+  for (int st = 0; st < bank.state_count(); ++st) {
+    for (int i = 0; i < bank.size(); ++i) t(st, i) = bank.visits(st, i);
+  }
+  return t;
+}
+
 TEST(PolicyBank, OneSeedOneBank) {
   const auto w = World::build(load_map_file(std::string(CDP_MAPS_DIR) + "/small-dense-room.yaml"));
   const PolicyBank a(w, small_config(1)), b(w, small_config(1)), c(w, small_config(2));
-  EXPECT_EQ(a.visits(), b.visits());
-  EXPECT_NE(a.visits(), c.visits());
+  EXPECT_EQ(all_visits(a), all_visits(b));
+  EXPECT_NE(all_visits(a), all_visits(c));
   const Pose p{w->cell_of(w->node_count() / 2), Heading::N};
   EXPECT_EQ(a.log_state_likelihood(p), b.log_state_likelihood(p));
   // A bank built on another copy of the same map is the same bank.
   const auto w2 = World::build(load_map_file(std::string(CDP_MAPS_DIR) + "/small-dense-room.yaml"));
-  EXPECT_EQ(PolicyBank(w2, small_config(1)).visits(), a.visits());
+  EXPECT_EQ(all_visits(PolicyBank(w2, small_config(1))), all_visits(a));
   // The default seed is fixed: two default banks agree.
   const auto tiny = corridor();
-  EXPECT_EQ(PolicyBank(tiny).visits(), PolicyBank(tiny).visits());
+  EXPECT_EQ(all_visits(PolicyBank(tiny)), all_visits(PolicyBank(tiny)));
   EXPECT_EQ(PolicyBank(tiny).config().seed, PolicyBankConfig{}.seed);
 }
 

@@ -403,6 +403,35 @@ TEST_P(TreeAndMerged, SamePlanWithTheWatchTerms) {
   EXPECT_GT(intercepted, compared / 20);
 }
 
+// A map too large for the table of all pairs of distances keeps rows on demand, and its leaves
+// search their own (rhp_merged.hpp, (7)): the same bank, the same plans. Forced here on every
+// shipped map, under both rule sets, at D = 3 and 5.
+TEST_P(TreeAndMerged, SamePlanWithRowsOnDemand) {
+  Rng rng(0x0d15);
+  for (const bool paper : {false, true}) {
+    const Environment& full = paper ? shipped_paper(GetParam().path) : shipped(GetParam().path);
+    Map map = load_map_file(GetParam().path);
+    map.field_of_view = full.world->map().field_of_view;
+    const auto world = World::build(map, 0);
+    ASSERT_FALSE(world->distances().all_pairs());
+    const auto bank = std::make_shared<const PolicyBank>(world, full.bank->config());
+    const CdpMap cdp(*bank);
+    ASSERT_EQ(cdp.critical_nodes(), full.cdp->critical_nodes());
+    for (int k = 0; k < 30 / kScale + 2; ++k) {
+      const Situation s = random_situation(*world, bank->size(), rng);
+      ASSERT_EQ(bank->log_state_likelihood(s.hider), full.bank->log_state_likelihood(s.hider));
+      for (int D : {3, 5}) {
+        const RhpConfig config = random_config(D, k % 2 == 0, rng);
+        const Plan a =
+            RhpPlanner(*full.bank, *full.cdp, config).search_merged(s.seeker, s.hider, s.belief);
+        const Plan b = RhpPlanner(*bank, cdp, config).search_merged(s.seeker, s.hider, s.belief);
+        ASSERT_TRUE(same_plan(a, b)) << "paper " << paper << " D " << D << " situation " << k;
+        ASSERT_EQ(a.critical_in_radius, b.critical_in_radius);
+      }
+    }
+  }
+}
+
 // (a) The paper's horizon, D = 5, on a few hundred situations of one map.
 TEST(TreeAndMergedAtThePapersHorizon, SamePlanOnTheSmallRoom) {
   const Environment& env = shipped(std::string(CDP_MAPS_DIR) + "/small-dense-room.yaml");

@@ -711,19 +711,20 @@ TEST(RosMapImport, ACellOfTooManyPixelsAndNonFiniteNumbersAreRefused) {
 
 TEST(RosMapImport, ARegionOfTooManyCellsIsRefusedBeforeItsWorldIsBuilt) {
   TempDir dir;
-  // 150 x 150 free pixels of 0.1 m in 0.1 m cells: 22500 cells, whose World would take 1.5 GB.
-  write_pgm(dir, "wide.pgm", 150, 150, std::vector<std::uint8_t>(150 * 150, 254));
+  // 1001 x 1000 free pixels of 0.1 m in 0.1 m cells: 1 001 000 cells, one region too many.
+  write_pgm(dir, "wide.pgm", 1000, 1001, std::vector<std::uint8_t>(1000 * 1001, 254));
   const fs::path y = dir.write("wide.yaml", yaml_text("wide.pgm", "", 0.196, 0.65, 0, 0.1));
   RosImportOptions o;
   o.cell_m = 0.1;
   const std::string error = error_of([&] { import_ros_map(y, o); });
   EXPECT_TRUE(contains(error,
-                       "the playable region has 22500 game cells of 0.1 m, more than the "
-                       "20000 a map may have"))
+                       "the playable region has 1001000 game cells of 0.1 m, more than the "
+                       "1000000 a map may have"))
       << error;
-  // A cell that fits: 0.15 m gives 100 x 100 cells.
+  // A cell that fits: 0.15 m, whose side is more than the square root of 1.001 times 0.1 m.
   EXPECT_TRUE(contains(error, "try cells of 0.15 m (cdp-sim import-ros --cell 0.15)")) << error;
-  o.cell_m = 0.15;
+  // The same image in metre cells imports (100 x 100 cells).
+  o.cell_m = 1.0;
   EXPECT_EQ(import_ros_map(y, o).region_cells, 10000);
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cdp/game/rules.hpp"
 #include "cdp/io/map_file.hpp"
 #include "tiny_map.hpp"
 
@@ -134,6 +135,45 @@ TEST(Visibility, ScoreCountsTheCellsThatSeeACell) {
       ".......",
   });
   EXPECT_LT(w->visibility().score(w->node_of({1, 6})), w->visibility().score(w->node_of({3, 3})));
+}
+
+// The table keeps each node's window; what it answers is still the direct computation, on
+// every shipped map, with the maps' own range and with the paper's unlimited one, and so are
+// the lists of visible nodes and the runs the planner reads.
+TEST(Visibility, WindowedTableMatchesTheDirectComputationOnEveryMap) {
+  for (const auto& file : list_map_files(CDP_MAPS_DIR)) {
+    for (const double range : {-1.0, kUnlimitedRange}) {
+      Map map = load_map_file(file);
+      if (range > 0) map.field_of_view.range_cells = range;
+      SCOPED_TRACE(file.stem().string() + " range " +
+                   std::to_string(map.field_of_view.range_cells));
+      const World w(map);
+      const auto& fov = w.map().field_of_view;
+      for (int a = 0; a < w.node_count(); a += 5) {
+        for (int h = 0; h < kHeadingCount; h += 3) {
+          const Pose viewer{w.cell_of(a), static_cast<Heading>(h)};
+          std::vector<int> direct;
+          for (int b = 0; b < w.node_count(); ++b) {
+            if (in_cone(viewer, w.cell_of(b), fov) &&
+                (a == b || line_of_sight(w.grid(), viewer.cell, w.cell_of(b))))
+              direct.push_back(b);
+          }
+          const NodeSet seen = w.visibility().visible(a, viewer.heading);
+          ASSERT_EQ(seen.nodes(), direct) << "viewer node " << a << " heading " << h;
+          ASSERT_EQ(seen.count(), static_cast<int>(direct.size()));
+          // A run of seven cells of a row through the viewer and two rows below.
+          for (int dr : {0, 2}) {
+            const int row = viewer.cell.row + dr, col0 = viewer.cell.col - 3;
+            const std::uint64_t run = w.visibility().sees_run(a, viewer.heading, row, col0, 7);
+            for (int k = 0; k < 7; ++k) {
+              const int b = w.node_of({row, col0 + k});
+              ASSERT_EQ((run >> k) & 1u, b >= 0 && seen.contains(b) ? 1u : 0u) << k;
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "cdp/hider/strategy.hpp"
 
+#include <array>
 #include <charconv>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -10,25 +12,43 @@ Action evasive_action(const World& world, Cell hider, const Pose& seeker) {
   return evasive_action(world, world.node_of(hider), world.node_of(seeker.cell), seeker.heading);
 }
 
-Action evasive_action(const World& world, int hider, int seeker, Heading seeker_heading) {
+EvasionMoves evasion_moves(const World& world, int hider, int seeker) {
+  EvasionMoves m;
+  for (Action a : kAllActions) {
+    const int n = world.neighbor(hider, a);
+    if (!is_move(a) || n < 0 || n == seeker) continue;
+    m.moves[m.count] = a;
+    m.to[m.count++] = n;
+  }
+  // The distances from the seeker to the hider's neighbours, all at once: near the seeker, a
+  // search that stops there costs little even on a map without all pairs.
+  world.distances().to_few(seeker, std::span<const int>(m.to.data(), m.count),
+                           std::span<std::uint16_t>(m.distance.data(), m.count));
+  return m;
+}
+
+// Out of the seeker's sight first, then the farthest, the first in action order among equals.
+Action evasive_action(const World& world, int seeker, Heading seeker_heading,
+                      const EvasionMoves& m) {
   const VisibilityTable& vis = world.visibility();
   Action best = Action::Stay;
   bool best_hidden = false;
   int best_distance = -1;
-  for (Action a : kAllActions) {
-    if (!is_move(a)) continue;
-    const int to = world.neighbor(hider, a);
-    if (to < 0 || to == seeker) continue;
-    const bool hidden = !vis.sees(seeker, seeker_heading, to);
-    const int distance = world.distances().between(to, seeker);
+  for (std::size_t k = 0; k < m.count; ++k) {
+    const bool hidden = !vis.sees(seeker, seeker_heading, m.to[k]);
+    const int d = m.distance[k];
     if (best == Action::Stay || (hidden && !best_hidden) ||
-        (hidden == best_hidden && distance > best_distance)) {
-      best = a;
+        (hidden == best_hidden && d > best_distance)) {
+      best = m.moves[k];
       best_hidden = hidden;
-      best_distance = distance;
+      best_distance = d;
     }
   }
   return best;
+}
+
+Action evasive_action(const World& world, int hider, int seeker, Heading seeker_heading) {
+  return evasive_action(world, seeker, seeker_heading, evasion_moves(world, hider, seeker));
 }
 
 void update_memory(const World& world, const HiderObservation& obs, HiderMemory& memory) {

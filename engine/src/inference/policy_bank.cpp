@@ -34,10 +34,11 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
   // evasive_step's table: a byte per (hider node, seeker cell of its square, heading), built
   // when it stays under 64 MiB (a view range of 8 gives 2 312 bytes a node); with a wider view
   // on a large map the steps are computed when asked. Only the cells within the range itself
-  // (the disk inside the square: the hider sees no farther, nor is seen from farther) are
-  // filled; the others hold kNoEvasion, and are computed if ever asked. A range wider than
-  // the grid (the paper's rules: unlimited) is cut to the grid's rows and columns: the
-  // rectangle then holds the whole grid from every cell.
+  // (the disk inside the square: the hider sees no farther, nor is seen from farther) and in
+  // line of sight one way or the other are filled (a seeker behind a wall may be a long way
+  // round, whose distances would cost a search of the map); the others hold kNoEvasion, and are
+  // computed if ever asked. A range wider than the grid (the paper's rules: unlimited) is cut to
+  // the grid's rows and columns: the rectangle then holds the whole grid from every cell.
   constexpr std::size_t kMaxEvasionBytes = std::size_t{64} << 20;
   const double range = world_->map().field_of_view.range_cells;
   if (range >= 0) {
@@ -59,10 +60,15 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
             const double dr = r - reach_r, dc = c - reach_c;
             if (dr * dr + dc * dc > range * range) continue;
             const int seeker = world_->node_of(Cell{h.row + r - reach_r, h.col + c - reach_c});
-            if (seeker < 0) continue;
+            // Only where one of the two is in sight of the other: a hider evades a seeker it
+            // sees, or remembers while that pose sees it. (The rest is computed if ever asked.)
+            if (seeker < 0 || !(world_->visibility().in_sight(v, seeker) ||
+                                world_->visibility().in_sight(seeker, v)))
+              continue;
+            const EvasionMoves moves = evasion_moves(*world_, v, seeker);
             for (int hd = 0; hd < kHeadingCount; ++hd) {
               evasion_[evasion_index(v, r, c, static_cast<Heading>(hd))] =
-                  evasive_action(*world_, v, seeker, static_cast<Heading>(hd));
+                  evasive_action(*world_, seeker, static_cast<Heading>(hd), moves);
             }
           }
         }
@@ -70,8 +76,20 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
     }
   }
 
-  visits_ = Table::Zero(states, n);
-  Table action_visits = Table::Zero(static_cast<Eigen::Index>(states) * kActionCount, n);
+  // The counts, a row per state reached (row 0 for every state never reached), grown as the
+  // rollouts reach new states.
+  row_of_state_.assign(static_cast<std::size_t>(states), 0);
+  std::vector<double> visits(static_cast<std::size_t>(n), 0.0);
+  std::vector<double> action_visits(static_cast<std::size_t>(n) * kActionCount, 0.0);
+  const auto row = [&](int state) {
+    int& r = row_of_state_[static_cast<std::size_t>(state)];
+    if (r == 0) {
+      r = static_cast<int>(visits.size() / static_cast<std::size_t>(n));
+      visits.resize(visits.size() + static_cast<std::size_t>(n), 0.0);
+      action_visits.resize(action_visits.size() + static_cast<std::size_t>(n) * kActionCount, 0.0);
+    }
+    return static_cast<std::size_t>(r);
+  };
   Rng rng(config_.seed);
   for (int i = 0; i < n; ++i) {
     for (int r = 0; r < config_.rollouts_per_strategy; ++r) {
@@ -97,28 +115,32 @@ PolicyBank::PolicyBank(std::shared_ptr<const World> world, const PolicyBankConfi
         const Action ha = hider.act(m.hider_observation());
         const Action sa = seeker.act(m.seeker_observation(), rng);
         m.step(ha, sa);
-        visits_(state_index(m.state().hider), i) += 1;
-        action_visits(
-            static_cast<Eigen::Index>(state_index(before)) * kActionCount + static_cast<int>(ha),
-            i) += 1;
+        const std::size_t from = row(state_index(before));
+        const std::size_t to = row(state_index(m.state().hider));
+        visits[to * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)] += 1;
+        action_visits[(from * kActionCount + static_cast<std::size_t>(ha)) *
+                          static_cast<std::size_t>(n) +
+                      static_cast<std::size_t>(i)] += 1;
       }
     }
   }
+  const auto rows = static_cast<Eigen::Index>(visits.size() / static_cast<std::size_t>(n));
+  visits_ = Eigen::Map<const Table>(visits.data(), rows, n);
+  const Table action_table = Eigen::Map<const Table>(action_visits.data(), rows * kActionCount, n);
 
   const double a = config_.pseudo_count;
   const Eigen::RowVectorXd totals = visits_.colwise().sum();
-  log_state_.resize(states, n);
+  log_state_.resize(rows, n);
   for (int i = 0; i < n; ++i) {
     log_state_.col(i) = ((visits_.col(i).array() + a) / (totals(i) + a * states)).log().matrix();
   }
-  log_action_.resize(action_visits.rows(), n);
-  for (int st = 0; st < states; ++st) {
-    const auto block =
-        action_visits.middleRows(static_cast<Eigen::Index>(st) * kActionCount, kActionCount);
+  log_action_.resize(action_table.rows(), n);
+  for (Eigen::Index st = 0; st < rows; ++st) {
+    const auto block = action_table.middleRows(st * kActionCount, kActionCount);
     const Eigen::RowVectorXd per_state = block.colwise().sum();
     for (int act = 0; act < kActionCount; ++act) {
-      const Eigen::Index row = static_cast<Eigen::Index>(st) * kActionCount + act;
-      log_action_.row(row) =
+      const Eigen::Index at = st * kActionCount + act;
+      log_action_.row(at) =
           ((block.row(act).array() + a) / (per_state.array() + a * kActionCount)).log().matrix();
     }
   }

@@ -375,9 +375,8 @@ class Reader {
     if (playable <= kMaxPlayableCells) return;
     fail(grid, "the map has " + std::to_string(playable) + " playable cells, more than the " +
                    std::to_string(kMaxPlayableCells) +
-                   " a map may have (the seeker's distance and visibility tables grow with the "
-                   "square of the count); draw it with larger cells, or import it again with a "
-                   "larger --cell");
+                   " a map may have (the exact-state search numbers a cell's poses in 23 bits); "
+                   "draw it with larger cells, or import it again with a larger --cell");
   }
 
   void check_connected(const Map& map) {

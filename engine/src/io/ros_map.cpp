@@ -779,14 +779,14 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     // up to 5 cm and with 5% to spare for the cells that the coarser grid keeps whole.
     const double fits =
         std::ceil(cell * std::sqrt(1.05 * out.region_cells / kMaxPlayableCells) * 20.0) / 20.0;
-    throw MapError(file, 0, 0,
-                   "the playable region has " + std::to_string(out.region_cells) +
-                       " game cells of " + number_text(cell) + " m, more than the " +
-                       std::to_string(kMaxPlayableCells) +
-                       " a map may have (the seeker's tables grow with the square of the count); "
-                       "try cells of " +
-                       number_text(fits) + " m (cdp-sim import-ros --cell " + number_text(fits) +
-                       "), or keep a part of the map (--keep-around X,Y)");
+    throw MapError(
+        file, 0, 0,
+        "the playable region has " + std::to_string(out.region_cells) + " game cells of " +
+            number_text(cell) + " m, more than the " + std::to_string(kMaxPlayableCells) +
+            " a map may have (the exact-state search numbers a cell's poses in 23 bits); "
+            "try cells of " +
+            number_text(fits) + " m (cdp-sim import-ros --cell " + number_text(fits) +
+            "), or keep a part of the map (--keep-around X,Y)");
   }
 
   // Crop to the region, with one cell of wall around it.

@@ -81,7 +81,7 @@ CostParts ExactSearch::end_parts(const Pose& s, const Pose& h) {
   }
   p.task = p.intercept
                ? watch_.intercept_time(strategy_, world_.node_of(s.cell), world_.node_of(h.cell))
-               : world_.distance(s.cell, h.cell);
+               : world_.distance(h.cell, s.cell);  // the hider first: its row serves many seekers
   p.end_depth = horizon_;
   return p;
 }

@@ -12,20 +12,17 @@
 namespace cdp {
 
 struct RhpPlanner::Context {
-  std::vector<int> critical;         // CDP nodes within the radius of the hider's current cell
-  mutable std::vector<int> to_crit;  // lazily: node -> distance to the nearest of them (-1 unknown)
+  std::vector<int> critical;  // CDP nodes within the radius of the hider's current cell
   const World* world = nullptr;
+  // The nodes whose distance to the critical ones a search asks about lie within the horizon of
+  // the hider's cell: the square of side 2 reach + 1 around it. Their distances come from one
+  // breadth-first search from all the critical nodes at once, run when first asked.
+  Cell hider_cell;
+  int reach = 0;
+  mutable std::vector<int> near_critical;  // per cell of that square, -1 where not playable
 
-  int distance_to_critical(int node) const {
-    int& d = to_crit[static_cast<std::size_t>(node)];
-    if (d < 0) {
-      int best = std::numeric_limits<int>::max();
-      for (int c : critical)
-        best = std::min(best, static_cast<int>(world->distances().between(node, c)));
-      d = best;
-    }
-    return d;
-  }
+  // The distance from a node to the nearest critical node (the largest int without one).
+  int distance_to_critical(int node) const;
 };
 
 namespace detail {

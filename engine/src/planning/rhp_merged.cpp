@@ -62,9 +62,10 @@ MergedSearch::MergedSearch(const PolicyBank& bank, const RhpConfig& config,
       root_hider_{w_.node_of(hider.cell), hider.heading, -1},
       root_heading_(seeker.heading),
       root_node_(w_.node_of(seeker.cell)),
+      root_cell_(seeker.cell),
       side_(2 * D_ - 1),
       root_local_((D_ - 1) * side_ + (D_ - 1)),
-      words_((static_cast<std::size_t>(w_.node_count()) + 63) / 64),
+      words_((static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_) + 63) / 64),
       per_chain_(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_) * kCodes),
       lambda_cdp_(config.lambda_cdp),
       lambda_task_(config.lambda_task),
@@ -84,6 +85,46 @@ MergedSearch::MergedSearch(const PolicyBank& bank, const RhpConfig& config,
           w_.node_of(Cell{seeker.cell.row + r - (D_ - 1), seeker.cell.col + c - (D_ - 1)});
     }
   }
+  // Its cells at depth D, one step farther: where the leaves read distances (7).
+  buf_.leaf_targets.clear();
+  for (int r = -D_; r <= D_; ++r) {
+    for (int c = -D_; c <= D_; ++c) {
+      const int v = w_.node_of(Cell{seeker.cell.row + r, seeker.cell.col + c});
+      if (v >= 0) buf_.leaf_targets.push_back(v);
+    }
+  }
+  buf_.leaf_row_of.clear();
+  buf_.leaf_rows_used = 0;
+}
+
+// The distances from a hider's node at D to the seeker's cells at depths D - 1 and D (7): the
+// table's row on a map that keeps all pairs; else a search from the node that stops once it has
+// reached them all, into a row of this thread's pool, once per node and decision.
+const std::uint16_t* MergedSearch::leaf_row(int node) {
+  if (dist_.all_pairs()) return dist_.from(node).data();
+  if (const int* k = buf_.leaf_row_of.find(static_cast<std::uint64_t>(node)))
+    return buf_.leaf_rows[static_cast<std::size_t>(*k)].data();
+  const std::size_t k = buf_.leaf_rows_used++;
+  if (buf_.leaf_rows.size() <= k) buf_.leaf_rows.emplace_back();
+  auto& row = buf_.leaf_rows[k];
+  row.resize(static_cast<std::size_t>(w_.node_count()));
+  std::uint32_t& stamp = buf_.leaf_target_stamp;
+  if (buf_.leaf_target_mark.size() != row.size()) {
+    buf_.leaf_target_mark.assign(row.size(), 0);
+    stamp = 0;
+  }
+  if (++stamp == 0) {
+    std::fill(buf_.leaf_target_mark.begin(), buf_.leaf_target_mark.end(), 0);
+    stamp = 1;
+  }
+  for (int v : buf_.leaf_targets) buf_.leaf_target_mark[static_cast<std::size_t>(v)] = stamp;
+  std::size_t left = buf_.leaf_targets.size();
+  dist_.search(std::span<const int>(&node, 1), DistanceTable::kUnreachable - 1, [&](int v, int d) {
+    row[static_cast<std::size_t>(v)] = static_cast<std::uint16_t>(d);
+    return buf_.leaf_target_mark[static_cast<std::size_t>(v)] != stamp || --left > 0;
+  });
+  buf_.leaf_row_of.insert(static_cast<std::uint64_t>(node), static_cast<int>(k));
+  return row.data();
 }
 
 // Sizes the thread's buffers for this decision, keeping their capacity.
@@ -280,14 +321,37 @@ int MergedSearch::chain_at(int depth, const Hider& h) {
   return id;
 }
 
+// What the hider in `state` sees of the seeker's reach (4), as bits by local number: a row of
+// the square at a time where its side allows, else cell by cell.
+void MergedSearch::see_reach(const Hider& state, std::vector<std::uint64_t>& bits) const {
+  const auto side = static_cast<std::size_t>(side_);
+  if (side_ > 57) {
+    for (std::size_t k = 0; k < buf_.box_node.size(); ++k) {
+      const int v = buf_.box_node[k];
+      if (v >= 0 && vis_.sees(state.node, state.heading, v))
+        bits[k >> 6] |= std::uint64_t{1} << (k & 63);
+    }
+    return;
+  }
+  for (std::size_t r = 0; r < side; ++r) {
+    const std::uint64_t run =
+        vis_.sees_run(state.node, state.heading, root_cell_.row + static_cast<int>(r) - (D_ - 1),
+                      root_cell_.col - (D_ - 1), side_);
+    if (run == 0) continue;
+    const std::size_t at = r * side, w = at >> 6, off = at & 63;
+    bits[w] |= run << off;
+    if (off + side > 64) bits[w + 1] |= run >> (64 - off);
+  }
+}
+
 // Numbers a new chain of depth t: its pose is that of `state`, its rest chain `next`.
 int MergedSearch::new_chain(int depth, const Hider& state, int next) {
   const auto u = static_cast<std::size_t>(depth);
   const int id = static_cast<int>(buf_.chains[u].size());
   const std::size_t at = buf_.chain_bits.size();
-  if (depth < D_) {  // the union of what the hider sees from depth t to D - 1
+  if (depth < D_) {  // the union of what the hider sees from depth t to D - 1, over the reach
     std::fill(buf_.view.begin(), buf_.view.end(), 0);
-    vis_.visible(state.node, state.heading).add_to(buf_.view);
+    see_reach(state, buf_.view);
     buf_.chain_bits.insert(buf_.chain_bits.end(), buf_.view.begin(), buf_.view.end());
     if (depth + 1 < D_) {
       const std::size_t rest = buf_.chains[u + 1][static_cast<std::size_t>(next)].sees;
@@ -403,11 +467,12 @@ template <bool Root>
     const Hider h1 =
         respond(strategy_, here.hider, static_cast<int>(pose_code(here.seeker, here.heading)));
     return LeafHider{h1, cdp_term_ ? ctx_.distance_to_critical(h1.node) : 0,
-                     cdp_term_ && ctx_.distance_to_critical(h1.node) <= config_.approach_distance};
+                     cdp_term_ && ctx_.distance_to_critical(h1.node) <= config_.approach_distance,
+                     leaf_row(h1.node)};
   }
   const Chain& end =
       buf_.chains[static_cast<std::size_t>(D_)][static_cast<std::size_t>(here.chain->next)];
-  return LeafHider{end.hider, end.cdp, end.near};
+  return LeafHider{end.hider, end.cdp, end.near, leaf_row(end.hider.node)};
 }
 
 // The least leaf key (6) when the seeker is at least two steps from the hider's pose at D: the
@@ -416,13 +481,12 @@ template <bool Root>
 [[gnu::always_inline]] inline int MergedSearch::first_gaining_move(const Here& here,
                                                                    const LeafHider& leaf) const {
   const Hider& h1 = leaf.hider;
-  if (const int gap = dist_.between(here.seeker, h1.node); gap >= 2) {
+  if (const int gap = leaf.to[here.seeker]; gap >= 2) {
     const bool avoid_cone = leaf.near && cone_penalty_ > 0;  // a penalty of 0 costs nothing
     for (std::uint32_t moves = here.legal; moves != 0; moves &= moves - 1) {
       const int a = std::countr_zero(moves);
       const int s1 = here.neighbors[a];
-      if (dist_.between(s1, h1.node) == gap - 1 &&
-          !(avoid_cone && vis_.sees(h1.node, h1.heading, s1))) {
+      if (leaf.to[s1] == gap - 1 && !(avoid_cone && vis_.sees(h1.node, h1.heading, s1))) {
         return (gap - 1) * 16 + a;
       }
     }
@@ -443,7 +507,7 @@ template <bool Root>
                               : here.seeker;  // an illegal move reads a real node, and is dropped
     const bool caught = is_catch(catch_rule_, here.seeker, s1, here.hider.node, h1.node);
     const bool cone = leaf.near & vis_.sees(h1.node, h1.heading, s1);  // the cone penalty
-    const int task = dist_.between(s1, h1.node) + (cone ? cone_penalty_ : 0);
+    const int task = leaf.to[s1] + (cone ? cone_penalty_ : 0);
     const int key = (caught ? 0 : task * 16) + static_cast<int>(a);
     least = legal_move ? std::min(least, key) : least;
   }
@@ -464,7 +528,7 @@ template <bool Root>
       continue;
     }
     const bool cone = leaf.near && vis_.sees(h1.node, h1.heading, s1);  // the cone penalty
-    const int t = dist_.between(s1, h1.node) + (cone ? cone_penalty_ : 0);
+    const int t = leaf.to[s1] + (cone ? cone_penalty_ : 0);
     consider<Root>(choice, a, eq2_value(false, leaf.cdp, t), pack(t, leaf.cdp, cone, D_, false),
                    kEnd);
   }
@@ -486,7 +550,8 @@ template <bool Root>
     }
     const Heading heading1 = is_move(a) ? action_heading(a) : here.heading;
     const int local1 = here.local + local_step_[static_cast<std::size_t>(a)];
-    const int c = child_state(d, next, local1, s1, heading1, seeker_code(d, next, s1, heading1));
+    const int c =
+        child_state(d, next, local1, s1, heading1, seeker_code(d, next, local1, s1, heading1));
     const Best& b = buf_.layers[static_cast<std::size_t>(d) + 1][static_cast<std::size_t>(c)].in;
     consider<Root>(choice, a, b.value, b.info, c);
   }
@@ -517,9 +582,11 @@ template <bool Root>
 // the evasive step from the seeker's pose there (9 .. 17) when m is D - 1, and the heading
 // (0 .. 7) otherwise.
 [[gnu::always_inline]] inline std::size_t MergedSearch::seeker_code(int depth,
-                                                                    const NextChain& next, int s1,
+                                                                    const NextChain& next,
+                                                                    int local1, int s1,
                                                                     Heading heading1) const {
-  if (!((buf_.chain_bits[next.sees + (static_cast<std::size_t>(s1) >> 6)] >> (s1 & 63)) & 1u))
+  if (!((buf_.chain_bits[next.sees + (static_cast<std::size_t>(local1) >> 6)] >> (local1 & 63)) &
+        1u))
     return kHeadingCount;
   int m = depth + 1, cm = next.id;
   for (;;) {

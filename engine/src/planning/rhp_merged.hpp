@@ -49,7 +49,8 @@
 // number of its rest at depth t + 1, and at depth D its pose alone, so two hider states get the
 // same number exactly when their chains are the same sequence. Each chain keeps one hider state
 // that has it (any does, by the above), the number of its rest, and the union of what the hider
-// sees from its poses at depths t .. D - 1 (where the hider still decides), as bits over nodes.
+// sees from its poses at depths t .. D - 1 (where the hider still decides), as bits over the
+// seeker's reach (4): the only cells the search asks it about.
 //
 // (4) The seeker's reach, numbered locally. A move changes the row and the column by at most
 // one, so the seeker's cells at depths 0 .. D - 1 (the states' depths) lie in the square of side
@@ -85,6 +86,12 @@
 // of the first move in action order that gains a step without drawing a cone penalty, when there
 // is one, and the search for it stops there (most leaf states end after a few moves instead of
 // nine).
+//
+// (7) The leaves' distances. A leaf reads the distance from the hider's pose at D to the seeker's
+// cell at D - 1 and at D, which lie in the square of side 2D + 1 around the seeker's cell. On a
+// map that keeps all pairs these are the table's; on a larger one each hider node at D gets a
+// breadth-first search of its own that stops as soon as it has reached every cell of that
+// square, so a decision costs what lies between the two, not the map's size.
 //
 // cdp-watch does not use this search: it scores the seeker's own view, so the seeker's heading
 // always counts against (2), and its branches add a term per step; it has its own exact search
@@ -181,6 +188,14 @@ class MergedSearch {
     std::vector<std::uint64_t> view;           // one pose's sight, as bits over nodes
     // The seeker's reach (4): local number -> node, -1 where no playable cell.
     std::vector<int> box_node;
+    // The leaves' distances (7): the seeker's nodes at depths D - 1 and D, marked per search,
+    // and the rows of the hider's nodes at D, per node.
+    std::vector<int> leaf_targets;
+    std::vector<std::uint32_t> leaf_target_mark;
+    std::uint32_t leaf_target_stamp = 0;
+    StampedMap<int> leaf_row_of;
+    std::vector<std::vector<std::uint16_t>> leaf_rows;
+    std::size_t leaf_rows_used = 0;
     // The states, per depth, and their dense index.
     std::vector<std::vector<State>> layers;
     std::vector<Slot> slots;
@@ -223,6 +238,7 @@ class MergedSearch {
     Hider hider;
     int cdp;
     bool near;
+    const std::uint16_t* to;  // the distances from its node, by node (7)
   };
 
   void reset_buffers();
@@ -241,6 +257,7 @@ class MergedSearch {
   // The chains (3).
   int chain_at(int depth, const Hider& h);
   int new_chain(int depth, const Hider& state, int next);
+  void see_reach(const Hider& state, std::vector<std::uint64_t>& bits) const;
 
   // Eq. 2's numerator for a branch: lambda1 * cdp + lambda2 * task, 0 for a catch.
   double eq2_value(bool caught, int cdp, int task) const {
@@ -269,7 +286,9 @@ class MergedSearch {
   template <bool Root>
   void expand_children(const Here& here, Choice& choice);
   NextChain next_chain(const Here& here);
-  std::size_t seeker_code(int depth, const NextChain& next, int s1, Heading heading1) const;
+  std::size_t seeker_code(int depth, const NextChain& next, int local1, int s1,
+                          Heading heading1) const;
+  const std::uint16_t* leaf_row(int node);  // (7)
   int child_state(int depth, const NextChain& next, int local1, int s1, Heading heading1,
                   std::size_t code);
 
@@ -288,6 +307,7 @@ class MergedSearch {
   const Hider root_hider_;
   const Heading root_heading_;
   const int root_node_;
+  const Cell root_cell_;
   const int side_;                              // of the seeker's reach (4)
   const int root_local_;                        // the root's local number
   std::array<int, kActionCount> local_step_{};  // the change of local number a move makes

@@ -58,14 +58,58 @@ void RhpPlanner::check_exact_limits() const {
 RhpPlanner::Context RhpPlanner::context(const Pose& hider) const {
   Context ctx;
   ctx.world = &bank_.world();
+  ctx.hider_cell = hider.cell;
+  ctx.reach = config_.horizon;
   const int h = ctx.world->node_of(hider.cell);
   if (config_.influence) {
-    for (int c : cdp_.critical_nodes()) {
-      if (ctx.world->distances().between(h, c) <= config_.cdp_radius) ctx.critical.push_back(c);
-    }
+    ctx.world->distances().search(std::span<const int>(&h, 1), config_.cdp_radius, [&](int v, int) {
+      if (cdp_.critical(v)) ctx.critical.push_back(v);
+      return true;
+    });
+    std::sort(ctx.critical.begin(),
+              ctx.critical.end());  // in node order, as the CDP map lists them
   }
-  ctx.to_crit.assign(static_cast<std::size_t>(ctx.world->node_count()), -1);
   return ctx;
+}
+
+int RhpPlanner::Context::distance_to_critical(int node) const {
+  if (critical.empty()) return std::numeric_limits<int>::max();
+  const DistanceTable& dist = world->distances();
+  const int side = 2 * reach + 1;
+  const Cell c = world->cell_of(node);
+  const int dr = c.row - hider_cell.row + reach, dc = c.col - hider_cell.col + reach;
+  if (dr < 0 || dr >= side || dc < 0 || dc >= side) {  // not asked by the searches: on its own
+    int found = std::numeric_limits<int>::max();
+    dist.search(std::span<const int>(&node, 1), DistanceTable::kUnreachable - 1, [&](int v, int d) {
+      if (!std::binary_search(critical.begin(), critical.end(), v)) return true;
+      found = d;
+      return false;
+    });
+    return found;
+  }
+  if (near_critical.empty()) {
+    // Every node of the square, reached from the nearest critical node first.
+    near_critical.assign(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), -1);
+    std::size_t left = 0;
+    const auto place = [&](int v) -> int* {
+      const Cell at = world->cell_of(v);
+      const int r = at.row - hider_cell.row + reach, k = at.col - hider_cell.col + reach;
+      if (r < 0 || r >= side || k < 0 || k >= side) return nullptr;
+      return &near_critical[static_cast<std::size_t>(r * side + k)];
+    };
+    for (int r = 0; r < side; ++r) {
+      for (int k = 0; k < side; ++k)
+        left += world->playable({hider_cell.row + r - reach, hider_cell.col + k - reach}) ? 1 : 0;
+    }
+    dist.search(critical, DistanceTable::kUnreachable - 1, [&](int v, int d) {
+      if (int* slot = place(v); slot && *slot < 0) {
+        *slot = d;
+        --left;
+      }
+      return left > 0;
+    });
+  }
+  return near_critical[static_cast<std::size_t>(dr * side + dc)];
 }
 
 void RhpPlanner::walk_predicted(int strategy, const Pose& hider, const std::vector<Pose>& seekers,
@@ -146,7 +190,7 @@ Plan RhpPlanner::search_tree(const Pose& seeker, const Pose& hider,
         const bool intercept = watch.intercepts(i);
         acc.cdp_distance = cdp_term && !intercept ? ctx.distance_to_critical(w.node_of(h.cell)) : 0;
         acc.task += intercept ? watch.intercept_time(i, w.node_of(s.cell), w.node_of(h.cell))
-                              : w.distance(s.cell, h.cell);
+                              : w.distance(h.cell, s.cell);  // the hider's row, reused
         acc.intercept = intercept;
         acc.end_depth = D;
         acc.value = watch.value(acc);

@@ -118,8 +118,8 @@ int PlanningSeeker::choose_among(const std::vector<int>& tied, const Cell& at, R
   const World& w = bank_.world();
   int best = tied.front();
   for (int i : tied) {
-    if (w.distance(at, bank_.strategy(i).spot().cell) <
-        w.distance(at, bank_.strategy(best).spot().cell))
+    if (w.distance(bank_.strategy(i).spot().cell, at) <  // the spot's row, as paths use
+        w.distance(bank_.strategy(best).spot().cell, at))
       best = i;
   }
   return best;

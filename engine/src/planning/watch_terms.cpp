@@ -77,10 +77,11 @@ int WatchTerms::intercept_time(int strategy, int seeker, int hider) const {
   const std::vector<int>& way = this->way(strategy, hider);
   const auto& dist = bank_.world().distances();
   for (std::size_t k = 0; k + 1 < way.size(); ++k) {
-    if (dist.between(seeker, way[k]) <= static_cast<int>(k)) return static_cast<int>(k);
+    // The hider's way first: its nodes' rows serve every seeker cell of the search.
+    if (dist.between(way[k], seeker) <= static_cast<int>(k)) return static_cast<int>(k);
   }
   return std::max(static_cast<int>(way.size()) - 1,
-                  static_cast<int>(dist.between(seeker, way.back())));
+                  static_cast<int>(dist.between(way.back(), seeker)));
 }
 
 double WatchTerms::value(const CostParts& p) const {

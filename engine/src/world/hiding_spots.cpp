@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -12,9 +13,10 @@ namespace {
 // The node farthest from `from` by path; ties go to the lower visibility score (a corner rather
 // than the middle of a wall), then to the lower node number, so the choice is reproducible.
 int farthest_from(const World& w, int from) {
+  const DistanceRow row = w.distances().from(from);
   int best = from;
   for (int v = 0; v < w.node_count(); ++v) {
-    const int d = w.distances().between(from, v), bd = w.distances().between(from, best);
+    const int d = row[v], bd = row[best];
     if (d == DistanceTable::kUnreachable) continue;
     if (d > bd || (d == bd && w.visibility().score(v) < w.visibility().score(best))) best = v;
   }
@@ -22,27 +24,75 @@ int farthest_from(const World& w, int from) {
 }
 
 std::vector<Cell> area_around(const World& w, int centre) {
+  std::vector<int> nodes;
+  w.distances().search(std::span<const int>(&centre, 1), kSpawnRadius, [&](int v, int) {
+    nodes.push_back(v);
+    return true;
+  });
+  std::sort(nodes.begin(), nodes.end());  // in node order: row-major
   std::vector<Cell> area;
-  for (int v = 0; v < w.node_count(); ++v) {
-    if (w.distances().between(centre, v) <= kSpawnRadius) area.push_back(w.cell_of(v));
-  }
+  for (int v : nodes) area.push_back(w.cell_of(v));
   return area;
+}
+
+// The node of least eccentricity (the first such in node order). With the table of all pairs,
+// exactly: O(n^2) lookups, which the table already cost. On a larger map that would take hours,
+// so the centre is taken between the two ends of a double sweep (the node farthest from the
+// first node, and the node farthest from that, nearly a diameter's ends): the node whose larger
+// distance to the two is least. That is the exact centre on a path or a corridor, and near it on
+// a floor.
+int centre_of(const World& w) {
+  const int n = w.node_count();
+  int centre = 0, best_ecc = -1;
+  if (w.distances().all_pairs()) {
+    for (int v = 0; v < n; ++v) {
+      int ecc = 0;
+      for (int u = 0; u < n; ++u)
+        ecc = std::max(ecc, static_cast<int>(w.distances().between(v, u)));
+      if (best_ecc < 0 || ecc < best_ecc) {
+        best_ecc = ecc;
+        centre = v;
+      }
+    }
+    return centre;
+  }
+  const int a = farthest_from(w, 0);
+  const DistanceRow from_a = w.distances().from(a);
+  const DistanceRow from_b = w.distances().from(farthest_from(w, a));
+  for (int v = 0; v < n; ++v) {
+    const int ecc = std::max(from_a[v], from_b[v]);
+    if (best_ecc < 0 || ecc < best_ecc) {
+      best_ecc = ecc;
+      centre = v;
+    }
+  }
+  return centre;
+}
+
+// At least the longest distance between two nodes, from which the spots' separation counts
+// down: the exact diameter with the table of all pairs, else twice the eccentricity of node 0
+// (no two nodes are farther apart than that). Both give the same spots: at a separation above
+// the diameter no two nodes are apart enough, so the count-down only starts higher.
+int diameter_bound(const World& w) {
+  const int n = w.node_count();
+  int diameter = 0;
+  if (w.distances().all_pairs()) {
+    for (int v = 0; v < n; ++v) {
+      for (int u = v + 1; u < n; ++u)
+        diameter = std::max(diameter, static_cast<int>(w.distances().between(v, u)));
+    }
+    return diameter;
+  }
+  const DistanceRow row = w.distances().from(0);
+  for (int v = 0; v < n; ++v) diameter = std::max(diameter, static_cast<int>(row[v]));
+  return 2 * diameter;
 }
 
 }  // namespace
 
 SpawnAreas choose_spawn_areas(const World& w) {
   const int n = w.node_count();
-  // The centre: the smallest eccentricity. O(n^2) lookups, which the distance table already cost.
-  int centre = 0, best_ecc = -1;
-  for (int v = 0; v < n; ++v) {
-    int ecc = 0;
-    for (int u = 0; u < n; ++u) ecc = std::max(ecc, static_cast<int>(w.distances().between(v, u)));
-    if (best_ecc < 0 || ecc < best_ecc) {
-      best_ecc = ecc;
-      centre = v;
-    }
-  }
+  const int centre = centre_of(w);
   const int hider = farthest_from(w, centre);
   const int seeker = farthest_from(w, hider);
   // Two areas of kSpawnRadius steps are disjoint only when their centres are farther apart than
@@ -61,12 +111,19 @@ SpawnAreas choose_spawn_areas(const World& w) {
 std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count,
                                             const std::vector<Cell>& avoid, int keep_off) {
   const int n = w.node_count();
+  // The nodes within keep_off steps of an avoided cell, by one search from them all.
+  std::vector<char> near(static_cast<std::size_t>(n), 0);
+  std::vector<int> avoided;
+  for (Cell c : avoid) avoided.push_back(w.node_of(c));
+  if (keep_off >= 0) {
+    w.distances().search(avoided, keep_off, [&](int v, int) {
+      near[static_cast<std::size_t>(v)] = 1;
+      return true;
+    });
+  }
   std::vector<int> candidates;
   for (int v = 0; v < n; ++v) {
-    const bool near = std::any_of(avoid.begin(), avoid.end(), [&](Cell c) {
-      return w.distances().between(v, w.node_of(c)) <= keep_off;
-    });
-    if (!near) candidates.push_back(v);
+    if (!near[static_cast<std::size_t>(v)]) candidates.push_back(v);
   }
   // Most occluded first; std::stable_sort keeps row-major order among equal scores.
   std::stable_sort(candidates.begin(), candidates.end(),
@@ -75,20 +132,20 @@ std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count,
   // Greedy: walk the candidates in that order and take each one far enough from those taken.
   const auto pick = [&](std::size_t pool, int separation) {
     std::vector<int> taken;
+    std::vector<DistanceRow> rows;  // from each taken node
     for (std::size_t k = 0; k < pool && static_cast<int>(taken.size()) < count; ++k) {
       const int v = candidates[k];
-      const bool apart = std::all_of(taken.begin(), taken.end(), [&](int t) {
-        return static_cast<int>(w.distances().between(v, t)) >= separation;
+      const bool apart = std::all_of(rows.begin(), rows.end(), [&](const DistanceRow& row) {
+        return static_cast<int>(row[v]) >= separation;
       });
-      if (apart) taken.push_back(v);
+      if (apart) {
+        taken.push_back(v);
+        rows.push_back(w.distances().from(v));
+      }
     }
     return taken;
   };
-  int diameter = 0;
-  for (int v = 0; v < n; ++v) {
-    for (int u = v + 1; u < n; ++u)
-      diameter = std::max(diameter, static_cast<int>(w.distances().between(v, u)));
-  }
+  const int diameter = diameter_bound(w);
   // The more occluded half first, so that spreading the spots does not push them into the open;
   // all candidates when that half is too small to hold them at any separation.
   const std::size_t half = std::max(static_cast<std::size_t>(count), (candidates.size() + 1) / 2);

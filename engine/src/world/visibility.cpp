@@ -1,6 +1,6 @@
 #include "cdp/world/visibility.hpp"
 
-#include <bit>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -58,34 +58,71 @@ bool in_cone(const Pose& viewer, Cell to, const FieldOfView& fov) {
   return cos_between >= cos_half - 1e-9;
 }
 
-int NodeSet::count() const {
-  int n = 0;
-  for (std::size_t w = 0; w < (static_cast<std::size_t>(size_) + 63) / 64; ++w)
-    n += std::popcount(words_[w]);
-  return n;
+bool NodeSet::contains(int node) const { return table_->sees(from_, h_, node); }
+
+std::vector<int> NodeSet::nodes() const {
+  const VisibilityTable& t = *table_;
+  const Cell at = t.cells_[static_cast<std::size_t>(from_)];
+  std::vector<int> out;
+  for (int r = std::max(0, at.row - t.reach_rows_);
+       r <= std::min(t.rows_ - 1, at.row + t.reach_rows_); ++r) {
+    for (int c = std::max(0, at.col - t.reach_cols_);
+         c <= std::min(t.cols_ - 1, at.col + t.reach_cols_); ++c) {
+      const int n = t.node_of_[static_cast<std::size_t>(r * t.cols_ + c)];
+      if (n >= 0 && t.sees(from_, h_, n)) out.push_back(n);
+    }
+  }
+  return out;
 }
 
+int NodeSet::count() const { return static_cast<int>(nodes().size()); }
+
 VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov,
-                                 const std::vector<Cell>& nodes)
-    : nodes_(static_cast<int>(nodes.size())), words_((nodes.size() + 63) / 64) {
-  const int n = nodes_;
-  bits_.assign(static_cast<std::size_t>(n) * kHeadingCount * words_, 0);
-  score_.assign(static_cast<std::size_t>(n), 0);
+                                 const std::vector<Cell>& nodes, const std::vector<int>& node_of)
+    : rows_(grid.rows()), cols_(grid.cols()), node_of_(node_of), cells_(nodes) {
+  // The window: the range rounded down, cut to the grid (an unlimited range holds the grid from
+  // every cell).
+  const double range = std::max(0.0, fov.range_cells);
+  reach_rows_ = static_cast<int>(std::min<double>(std::floor(range), grid.rows() - 1));
+  reach_cols_ = static_cast<int>(std::min<double>(std::floor(range), grid.cols() - 1));
+  side_cols_ = 2 * reach_cols_ + 1;
+  const auto bits =
+      static_cast<std::size_t>(2 * reach_rows_ + 1) * static_cast<std::size_t>(side_cols_);
+  words_ = (bits + 63) / 64;
   const double range2 = fov.range_cells * fov.range_cells + 1e-9;
-  for (int a = 0; a < n; ++a) {
-    const Cell from = nodes[static_cast<std::size_t>(a)];
-    for (int b = 0; b < n; ++b) {
-      const Cell to = nodes[static_cast<std::size_t>(b)];
-      const double dr = to.row - from.row, dc = to.col - from.col;
-      if (dr * dr + dc * dc > range2) continue;
-      if (a != b && !line_of_sight(grid, from, to)) continue;
-      if (a != b) ++score_[static_cast<std::size_t>(b)];
-      for (int h = 0; h < kHeadingCount; ++h) {
-        if (in_cone({from, static_cast<Heading>(h)}, to, fov)) {
-          bits_[(static_cast<std::size_t>(a) * kHeadingCount + static_cast<std::size_t>(h)) *
-                    words_ +
-                (static_cast<std::size_t>(b) >> 6)] |= std::uint64_t{1} << (b & 63);
-        }
+  const auto set = [](std::uint64_t* words, std::size_t bit) {
+    words[bit >> 6] |= std::uint64_t{1} << (bit & 63);
+  };
+  // The cone per heading, from a viewer at the window's centre.
+  cone_.assign(kHeadingCount * words_, 0);
+  for (int h = 0; h < kHeadingCount; ++h) {
+    for (int r = 0; r <= 2 * reach_rows_; ++r) {
+      for (int c = 0; c < side_cols_; ++c) {
+        const Pose viewer{{reach_rows_, reach_cols_}, static_cast<Heading>(h)};
+        if (in_cone(viewer, {r, c}, fov))
+          set(&cone_[static_cast<std::size_t>(h) * words_],
+              static_cast<std::size_t>(r * side_cols_ + c));
+      }
+    }
+  }
+  // Line of sight within the range, per node.
+  const std::size_t n = nodes.size();
+  los_.assign(n * words_, 0);
+  score_.assign(n, 0);
+  for (std::size_t a = 0; a < n; ++a) {
+    const Cell from = nodes[a];
+    for (int r = std::max(0, from.row - reach_rows_);
+         r <= std::min(rows_ - 1, from.row + reach_rows_); ++r) {
+      for (int c = std::max(0, from.col - reach_cols_);
+           c <= std::min(cols_ - 1, from.col + reach_cols_); ++c) {
+        const int b = node_of_[static_cast<std::size_t>(r * cols_ + c)];
+        if (b < 0) continue;
+        const double dr = r - from.row, dc = c - from.col;
+        if (dr * dr + dc * dc > range2) continue;
+        if (b != static_cast<int>(a) && !line_of_sight(grid, from, {r, c})) continue;
+        if (b != static_cast<int>(a)) ++score_[static_cast<std::size_t>(b)];
+        set(&los_[a * words_], static_cast<std::size_t>((r - from.row + reach_rows_) * side_cols_ +
+                                                        (c - from.col + reach_cols_)));
       }
     }
   }

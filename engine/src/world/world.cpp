@@ -52,12 +52,12 @@ std::vector<int> index_nodes(const Grid& g, const std::vector<Cell>& nodes) {
 
 }  // namespace
 
-World::World(Map map)
+World::World(Map map, std::size_t all_pairs_bytes)
     : map_(std::move(map)),
       nodes_(playable_cells(map_)),
       node_of_(index_nodes(map_.grid, nodes_)),
-      distances_(map_.grid, nodes_, node_of_),
-      visibility_(map_.grid, map_.field_of_view, nodes_) {
+      distances_(map_.grid, nodes_, node_of_, all_pairs_bytes),
+      visibility_(map_.grid, map_.field_of_view, nodes_, node_of_) {
   neighbor_.assign(nodes_.size() * kActionCount, -1);
   for (std::size_t v = 0; v < nodes_.size(); ++v) {
     for (Action a : kAllActions) {
@@ -90,7 +90,8 @@ World::World(Map map)
 Action World::step_towards(Cell from, Cell to) const {
   const int target = node_of(to);
   const int here = node_of(from);
-  const int d = distances_.between(here, target);
+  const DistanceRow to_target = distances_.from(target);  // paths lead to a few goals: cached
+  const int d = to_target[here];
   if (d == 0 || d == DistanceTable::kUnreachable) return Action::Stay;
   Action best = Action::Stay;
   long best_line = 0;
@@ -98,7 +99,7 @@ Action World::step_towards(Cell from, Cell to) const {
     if (!is_move(a) || !map_.grid.is_legal(from, a)) continue;
     const Cell next = Grid::apply({from, Heading::E}, a).cell;
     const int n = node_of(next);
-    if (n < 0 || distances_.between(n, target) != d - 1) continue;
+    if (n < 0 || to_target[n] != d - 1) continue;
     // Straight moves before diagonal ones, then the end nearest to the goal in a straight line.
     const Offset o = heading_offset(action_heading(a));
     const long diagonal = o.drow != 0 && o.dcol != 0 ? 1 : 0;

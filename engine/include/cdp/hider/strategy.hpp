@@ -24,6 +24,8 @@
 // "while navigating to a pre-defined location": the evade condition also asks that it is away
 // from its spot (evades()), so a hider at its spot stays hidden whatever it sees.
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +40,19 @@ namespace cdp {
 Action evasive_action(const World& world, Cell hider, const Pose& seeker);
 // The same on nodes, for the planner's inner loop.
 Action evasive_action(const World& world, int hider, int seeker, Heading seeker_heading);
+// The hider's moves from one node away from a seeker on another, with each one's distance to
+// the seeker: what the evasive step reads whatever the seeker's heading.
+struct EvasionMoves {
+  std::array<Action, kActionCount> moves{};
+  std::array<int, kActionCount> to{};
+  std::array<std::uint16_t, kActionCount> distance{};
+  std::size_t count = 0;
+};
+EvasionMoves evasion_moves(const World& world, int hider, int seeker);
+// The evasive step from those moves, for a seeker with this heading (so that a table of the
+// steps for every heading finds the distances once).
+Action evasive_action(const World& world, int seeker, Heading seeker_heading,
+                      const EvasionMoves& moves);
 
 // Brings the memory up to date with what the hider sees now: a seen seeker replaces the
 // estimate; an estimate whose field of view no longer holds the hider is forgotten.

@@ -10,7 +10,10 @@
 // which is what gives a strategy away at a Critical Decision Point.
 //
 // Counts are smoothed with a pseudo-count (additive smoothing), so that a state never seen
-// under a strategy lowers that strategy's belief without zeroing it.
+// under a strategy lowers that strategy's belief without zeroing it. The tables hold a row per
+// state the rollouts reached, and one shared by every state they never reached (all of whose
+// counts are 0): the rollouts reach a bounded number of states, so a large map's tables do not
+// grow with its size.
 //
 // Departure from the paper: the paper clones each behaviour tree into an LSTM policy by
 // behavioural cloning; our trees are deterministic and cheap, so the bank predicts actions with
@@ -57,12 +60,13 @@ class PolicyBank {
 
   // log P(s | pi_i) for every strategy i: one row of the visitation table.
   Eigen::VectorXd log_state_likelihood(const Pose& hider) const {
-    return log_state_.row(state_index(hider)).transpose();
+    return log_state_.row(row_of(state_index(hider))).transpose();
   }
   // log P(a | s, pi_i) for every strategy i, from the same rollouts: how often strategy i took
   // action a in state s (smoothed over the 9 actions).
   Eigen::VectorXd log_action_likelihood(const Pose& hider, Action a) const {
-    return log_action_.row(state_index(hider) * kActionCount + static_cast<int>(a)).transpose();
+    return log_action_.row(row_of(state_index(hider)) * kActionCount + static_cast<int>(a))
+        .transpose();
   }
 
   // What strategy i does on a node when it neither sees the seeker nor remembers one (Eq. 1's
@@ -91,16 +95,25 @@ class PolicyBank {
     }
     return evasive_action(*world_, hider, seeker, heading);
   }
-  // Raw visit counts (states x strategies), for inspection and tests.
-  const Table& visits() const { return visits_; }
+  // Raw visit counts, for inspection and tests: of a state (state_index) under strategy i, and
+  // per strategy over all states.
+  double visits(int state, int strategy) const { return visits_(row_of(state), strategy); }
+  Eigen::RowVectorXd visit_totals() const { return visits_.colwise().sum(); }
+  int state_count() const { return world_->node_count() * kHeadingCount; }
+  // The states the rollouts reached (the tables' rows but the shared one).
+  int reached_states() const { return static_cast<int>(visits_.rows()) - 1; }
 
  private:
   std::shared_ptr<const World> world_;
   PolicyBankConfig config_;
   std::vector<HiderStrategy> strategies_;
-  Table visits_;
-  Table log_state_;
-  Table log_action_;
+  // A state's row in the tables: its own when the rollouts reached it, else row 0, whose counts
+  // are all 0.
+  int row_of(int state) const { return row_of_state_[static_cast<std::size_t>(state)]; }
+  std::vector<int> row_of_state_;
+  Table visits_;      // per row, the times each strategy was in the state after a step
+  Table log_state_;   // per row, log P(s | pi_i)
+  Table log_action_;  // per row, 9 rows: log P(a | s, pi_i)
   std::vector<Action> unseen_;
   static constexpr Action kNoEvasion = static_cast<Action>(kActionCount);  // not in the table
   // The place in evasion_ of a hider node, a seeker cell (row and column in its rectangle) and a

@@ -26,10 +26,11 @@ struct FieldOfView {
   friend bool operator==(const FieldOfView&, const FieldOfView&) = default;
 };
 
-// The most playable cells a map may have. The World keeps all-pairs distance and visibility
-// tables (about 3 bytes per pair of cells: 1.2 GB at this limit) and builds them in time that
-// grows with the square of the count; the shipped maps have at most 815.
-inline constexpr int kMaxPlayableCells = 20'000;
+// The most playable cells a map may have: what the exact-state search packs in a state (a hider
+// pose code in 23 bits, see RhpPlanner). The World's tables grow with the count (visibility by
+// a window per cell, distances by rows on demand on a large map: world/distances.hpp), about
+// 150 bytes a cell at the default view range; the shipped maps have at most 815.
+inline constexpr int kMaxPlayableCells = 1'000'000;
 // The longest game a map, a room or a study may ask for.
 inline constexpr int kMaxStepLimit = 10'000;
 

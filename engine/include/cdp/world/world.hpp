@@ -18,9 +18,12 @@ class World {
  public:
   // Precondition: the map passed validation (see io/map_file.hpp), so every hiding spot and
   // spawn cell lies in one connected region.
-  explicit World(Map map);
-  static std::shared_ptr<const World> build(Map map) {
-    return std::make_shared<const World>(std::move(map));
+  // all_pairs_bytes: the most the table of all pairs of distances may take, beyond which the
+  // world keeps rows on demand (world/distances.hpp); tests set 0 to try that on small maps.
+  explicit World(Map map, std::size_t all_pairs_bytes = DistanceTable::kAllPairsBytes);
+  static std::shared_ptr<const World> build(
+      Map map, std::size_t all_pairs_bytes = DistanceTable::kAllPairsBytes) {
+    return std::make_shared<const World>(std::move(map), all_pairs_bytes);
   }
 
   const Map& map() const { return map_; }
