@@ -1,6 +1,6 @@
 # Imported with cdp-sim import-ros from the ROS map_server map depot.yaml:
 #   image depot.pgm, 604 x 307 pixels of 0.05 m, mode trinary, negate 0, occupied_thresh 0.65, free_thresh 0.25, origin [0, 0, 0]
-#   cells of 0.8 m; kept 529 free cells, dropped 0 other free regions (0 cells); 0 of all the regions touch the image's edge (the outside)
+#   cells of 0.8 m; kept 529 free cells, dropped 0 other free regions (0 cells); 0 of all the regions line a quarter of the image's edge (the outside)
 name: depot
 description: >
   Imported from the ROS map_server map depot.yaml (604 x 307 pixels of 0.05 m) with 0.8 m cells.

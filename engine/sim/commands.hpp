@@ -142,7 +142,7 @@ struct ImportRosOptions {
   double cell_m = 0.3;        // game cell side, metres
   std::string keep_around;    // "X,Y" in metres, or empty for the largest free region
   std::string crop;           // "X0,Y0,X1,Y1" in metres, or empty for the whole image
-  bool keep_outside = false;  // may the region kept touch the image's edge
+  bool keep_outside = false;  // may the region kept be the outside
   bool no_clean = false;      // keep SLAM noise as the image has it
   double speckle_m = RosCleanup{}.speckle_m;
   double streak_m = RosCleanup{}.streak_m;

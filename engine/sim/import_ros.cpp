@@ -126,7 +126,8 @@ int import_ros(const ImportRosOptions& o) {
             << (imported.other_regions == 1 ? "" : "s") << " (" << imported.dropped_cells
             << " cells)";
   if (imported.outside_regions > 0)
-    std::cout << "; " << imported.outside_regions << " of the regions touch the image's edge"
+    std::cout << "; " << imported.outside_regions
+              << " of the regions line a quarter of the image's edge"
               << (imported.kept_outside ? ", the one kept among them" : " (the outside)");
   std::cout << "\n";
   if (options.clean) {

@@ -296,9 +296,10 @@ int main(int argc, char** argv) {
                       "X0,Y0,X1,Y1 in metres of the map frame: only this rectangle of the map "
                       "counts (the rest is unknown)");
   ros_cmd->add_flag("--keep-outside", ros.keep_outside,
-                    "Without --keep-around, keep the largest free region even if it touches the "
-                    "image's edge (by default the outside, a yard or the free value painted "
-                    "around a building, is dropped when there is free space inside)");
+                    "Without --keep-around, keep the largest free region even if it is the "
+                    "outside (a region lining a quarter of the image's edge: a yard or the free "
+                    "value painted around a building, by default dropped when there is free "
+                    "space inside)");
   ros_cmd
       ->add_option("--speckle", ros.speckle_m,
                    "Metres: a lone occupied blob this wide or less, ringed by free space, is "

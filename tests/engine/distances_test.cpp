@@ -101,6 +101,28 @@ TEST(Distances, RowsOnDemandAreTheTableOfAllPairs) {
   }
 }
 
+// Far targets: a search that would pass its budget (a sixteenth of the map, at least 1024
+// nodes) takes the whole row instead, with the same answers. A 70 x 70 floor with a long wall.
+TEST(Distances, FarTargetsOfAFewTakeTheWholeRow) {
+  std::vector<std::string> rows(70, std::string(70, '.'));
+  for (int r = 0; r < 66; ++r) rows[static_cast<std::size_t>(r)][35] = '#';
+  const Map map = parse_map(testing::tiny_map_yaml(rows, {{"spot", 0, 0}}), "floor.yaml");
+  const World full(map);
+  const World rows_only(map, 0);
+  ASSERT_TRUE(full.distances().all_pairs());
+  const int n = full.node_count();
+  for (int a = 0; a < n; a += 97) {
+    const std::vector<int> far{n - 1, (a + n / 2) % n, (a + 1) % n};
+    std::vector<std::uint16_t> out(far.size());
+    rows_only.distances().to_few(a, far, out);
+    for (std::size_t k = 0; k < far.size(); ++k)
+      ASSERT_EQ(out[k], full.distances().between(a, far[k])) << a << " to " << far[k];
+    for (int steps : {1, 5, 40, 200})
+      ASSERT_EQ(rows_only.distances().closer_than(a, far[0], steps),
+                full.distances().between(a, far[0]) < steps);
+  }
+}
+
 // The cache keeps at most its share of rows, and a row handed out stays whole after the cache
 // has let it go; threads asking at once get the same rows.
 TEST(Distances, TheRowCacheIsBoundedAndRowsOutliveIt) {

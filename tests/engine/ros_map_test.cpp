@@ -752,7 +752,8 @@ TEST(RosMapImport, TheOutsideIsDroppedWhenThereIsABuildingInside) {
   EXPECT_EQ(inside.outside_regions, 1);
   EXPECT_FALSE(inside.kept_outside);
   EXPECT_EQ(inside.other_regions, 1);
-  EXPECT_TRUE(contains(inside.yaml, "1 of all the regions touch the image's edge (the outside)"));
+  EXPECT_TRUE(contains(inside.yaml,
+                       "1 of all the regions line a quarter of the image's edge (the outside)"));
   o.keep_outside = true;
   const RosImport yard = import_ros_map(y, o);
   EXPECT_EQ(yard.region_cells, 60 * 60 - 40 * 40);
@@ -764,6 +765,41 @@ TEST(RosMapImport, TheOutsideIsDroppedWhenThereIsABuildingInside) {
       import_ros_map(dir.write("open.yaml", yaml_text("open.pgm", "", 0.196, 0.65, 0, 0.1)), o);
   EXPECT_EQ(open.region_cells, 900);
   EXPECT_TRUE(open.kept_outside);
+}
+
+// A floor that reaches the image's edge only through a doorway in its outer wall (a map cropped
+// tightly, or a wall drawn on the image's last row) is the building, not the outside: it lines
+// less than a quarter of the edge. A closed room beside it, which the rule "no region touching
+// the edge" would have kept, is the smaller one.
+TEST(RosMapImport, AFloorOpenToTheEdgeAtADoorIsNotTheOutside) {
+  TempDir dir;
+  std::vector<std::uint8_t> px(50 * 40, 205);  // 50 wide, 40 high, unknown around
+  const auto at = [&](int r, int c) -> std::uint8_t& {
+    return px[static_cast<std::size_t>(r * 50 + c)];
+  };
+  // The hall: walls from row 5 to the last row 39, columns 2 to 32, free inside, and a doorway
+  // of three pixels in the bottom wall, on the image's last row.
+  for (int r = 5; r <= 39; ++r) {
+    for (int c = 2; c <= 32; ++c) {
+      const bool wall = r == 5 || r == 39 || c == 2 || c == 32;
+      at(r, c) = wall ? 0 : 254;
+    }
+  }
+  for (int c = 15; c <= 17; ++c) at(39, c) = 254;
+  // A closed room to the east: walls from 36 to 47, rows 10 to 21.
+  for (int r = 10; r <= 21; ++r) {
+    for (int c = 36; c <= 47; ++c) at(r, c) = (r == 10 || r == 21 || c == 36 || c == 47) ? 0 : 254;
+  }
+  write_pgm(dir, "hall.pgm", 50, 40, px);
+  RosImportOptions o;
+  o.cell_m = 0.1;
+  o.spot_count = 3;
+  o.clean = std::nullopt;
+  const RosImport hall =
+      import_ros_map(dir.write("hall.yaml", yaml_text("hall.pgm", "", 0.196, 0.65, 0, 0.1)), o);
+  EXPECT_EQ(hall.region_cells, 29 * 33 + 3);  // the hall's floor and its doorway
+  EXPECT_EQ(hall.outside_regions, 0);
+  EXPECT_EQ(hall.other_regions, 1);  // the room
 }
 
 // The step limit fits the map: four crossings from the seeker's start to the farthest cell, at

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "tiny_map.hpp"
 
 namespace cdp {
@@ -34,6 +37,38 @@ TEST(World, SpawnDefaultsToEveryPlayableCell) {
   const auto marked = tiny_world({"hh.", "..s"});
   EXPECT_EQ(marked->hider_spawn(), (std::vector<Cell>{{0, 0}, {0, 1}}));
   EXPECT_EQ(marked->seeker_spawn(), (std::vector<Cell>{{1, 2}}));
+}
+
+// A large map whose cells lie farther apart than its 16-bit distances count is refused with
+// the distance and what to do: a corridor of 33 000 cells.
+TEST(World, PathsLongerThanDistancesCountAreRefused) {
+  const std::vector<std::string> rows{std::string(33'000, '.')};
+  try {
+    tiny_world(rows);
+    FAIL() << "a 33 000-step corridor was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("has cells 32999 steps apart, more than distances are counted to (32767)"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("larger cells"), std::string::npos) << what;
+  }
+  // 30 000 cells pass.
+  EXPECT_EQ(tiny_world({std::string(30'000, '.')})->node_count(), 30'000);
+}
+
+// A view range with no end on a large map would fill the memory with visibility windows: it is
+// refused before, naming the range, the cells and the memory.
+TEST(World, AnUnlimitedViewOverAVeryLargeMapIsRefused) {
+  const std::vector<std::string> rows(400, std::string(400, '.'));
+  try {
+    tiny_world(rows, {}, 90, 1e6);
+    FAIL() << "an unlimited view over 160 000 cells was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("over 160000 playable cells would need"), std::string::npos) << what;
+    EXPECT_NE(what.find("use a shorter range or larger cells"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

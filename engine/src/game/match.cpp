@@ -67,7 +67,9 @@ std::pair<Pose, Pose> draw_start(const World& world, Rng& rng, const StartRule& 
     // The same draws either way, so the rest of a seeded game's randomness is unchanged.
     if (start.hider_faces_open) h.heading = most_open(world, h.cell, h.heading);
     if (h.cell == s.cell) continue;
-    if (strict && world.distance(h.cell, s.cell) < start.min_distance) continue;
+    if (strict && world.distances().closer_than(world.node_of(h.cell), world.node_of(s.cell),
+                                                start.min_distance))
+      continue;
     if (attempt < tries && (world.sees(h, s.cell) || world.sees(s, h.cell))) continue;
     return {h, s};
   }

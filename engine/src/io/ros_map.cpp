@@ -595,17 +595,25 @@ std::vector<int> label_regions(const Grid& grid, std::vector<int>& sizes) {
   return label;
 }
 
-// The regions that touch the raster's edge: the outside (RosImportOptions::keep_outside).
-std::vector<char> touches_edge(const Grid& grid, const std::vector<int>& label, int regions) {
-  std::vector<char> edge(static_cast<std::size_t>(regions), 0);
+// The outside (RosImportOptions::keep_outside): the regions that run along at least a quarter of
+// the raster's edge, as much as one whole side. The free space around a building surrounds it, so
+// it lines most of the edge (a track or a floor plan drawn on free ground: all of it); a floor
+// that the image cuts off, or whose outer wall has its doorways on the image's last row, touches
+// the edge only there (Willow Garage's SLAM map: 1% of the edge's pixels; nav2's warehouse: 10%).
+std::vector<char> outside_regions(const Grid& grid, const std::vector<int>& label, int regions) {
+  std::vector<int> on_edge(static_cast<std::size_t>(regions), 0);
+  int edge_cells = 0;
   for (int i = 0; i < grid.size(); ++i) {
-    const int l = label[static_cast<std::size_t>(i)];
     const Cell c = grid.cell(i);
-    if (l >= 0 &&
-        (c.row == 0 || c.col == 0 || c.row == grid.rows() - 1 || c.col == grid.cols() - 1))
-      edge[static_cast<std::size_t>(l)] = 1;
+    if (!(c.row == 0 || c.col == 0 || c.row == grid.rows() - 1 || c.col == grid.cols() - 1))
+      continue;
+    ++edge_cells;
+    if (const int l = label[static_cast<std::size_t>(i)]; l >= 0)
+      ++on_edge[static_cast<std::size_t>(l)];
   }
-  return edge;
+  std::vector<char> outside(static_cast<std::size_t>(regions), 0);
+  for (std::size_t k = 0; k < outside.size(); ++k) outside[k] = 4 * on_edge[k] >= edge_cells;
+  return outside;
 }
 
 // The region kept without a point: the largest (the first in row-major order among equals) of
@@ -655,8 +663,9 @@ constexpr int kCrossingsPerGame = 4;
 
 int fitting_step_limit(const World& world, Cell seeker_centre) {
   int farthest = 0;
+  const DistanceRow from_seeker = world.distances().from(world.node_of(seeker_centre));
   for (int n = 0; n < world.node_count(); ++n)
-    farthest = std::max(farthest, world.distance(seeker_centre, world.cell_of(n)));
+    farthest = std::max(farthest, static_cast<int>(from_seeker[n]));
   const int limit = (kCrossingsPerGame * farthest + 9) / 10 * 10;
   return std::clamp(limit, 100, kMaxStepLimit);
 }
@@ -745,7 +754,7 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
                    "no playable area: none of the " + std::to_string(full.size()) +
                        " game cells is free " + rule);
   }
-  const std::vector<char> edge = touches_edge(full, label, static_cast<int>(sizes.size()));
+  const std::vector<char> edge = outside_regions(full, label, static_cast<int>(sizes.size()));
   int keep = 0;
   if (options.keep_around) {
     const auto [x, y] = *options.keep_around;
@@ -881,7 +890,7 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     << "#   cells of " << number_text(cell) << " m; kept " << out.region_cells
     << " free cells, dropped " << out.other_regions << " other free region"
     << (out.other_regions == 1 ? "" : "s") << " (" << out.dropped_cells << " cells); "
-    << out.outside_regions << " of all the regions touch the image's edge (the outside)"
+    << out.outside_regions << " of all the regions line a quarter of the image's edge (the outside)"
     << (out.kept_outside ? ", the one kept among them" : "") << "\n"
     << "name: " << name << "\n"
     << "description: >\n"

@@ -20,8 +20,11 @@ constexpr std::size_t kCodes = 2 * kHeadingCount + 2;  // seeker codes per node 
 std::uint64_t pose_code(int node, Heading heading) {
   return static_cast<std::uint64_t>(node) * kHeadingCount + static_cast<std::uint64_t>(heading);
 }
+// A hider state in 46 bits: its pose and the remembered seeker pose (+ 1), 23 bits each, which
+// hold every pose of a map of kMaxPlayableCells.
 std::uint64_t hider_code(const MergedSearch::Hider& h) {
-  return (pose_code(h.node, h.heading) << 21) | static_cast<std::uint64_t>(h.estimate + 1);
+  static_assert(std::uint64_t{kMaxPlayableCells} * kHeadingCount + 1 < (std::uint64_t{1} << 23));
+  return (pose_code(h.node, h.heading) << 23) | static_cast<std::uint64_t>(h.estimate + 1);
 }
 
 // A branch's integer parts in one word (MergedSearch::Best), and back.

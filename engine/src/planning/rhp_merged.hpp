@@ -185,7 +185,7 @@ class MergedSearch {
     std::vector<StampedMap<int>> chain_of;     // hider code -> chain
     std::vector<StampedMap<int>> chain_named;  // (pose, next chain) -> chain
     std::vector<std::uint64_t> chain_bits;     // the chains' unions of sight
-    std::vector<std::uint64_t> view;           // one pose's sight, as bits over nodes
+    std::vector<std::uint64_t> view;           // one pose's sight, as bits over the reach (4)
     // The seeker's reach (4): local number -> node, -1 where no playable cell.
     std::vector<int> box_node;
     // The leaves' distances (7): the seeker's nodes at depths D - 1 and D, marked per search,

@@ -139,6 +139,17 @@ void DistanceTable::to_few(int source, std::span<const int> targets,
   if (left > 0 && visited > budget) from_row(from(source));
 }
 
+bool DistanceTable::closer_than(int a, int b, int steps) const {
+  if (steps <= 0) return false;
+  if (!table_.empty()) return between(a, b) < steps;
+  bool found = false;
+  search(std::span<const int>(&a, 1), steps - 1, [&](int v, int) {
+    found = v == b;
+    return !found;
+  });
+  return found;
+}
+
 std::optional<DistanceRow> DistanceTable::cached(int source) const {
   const std::lock_guard lock(mutex_);
   const auto it = cache_.find(source);

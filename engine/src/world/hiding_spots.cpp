@@ -35,20 +35,23 @@ std::vector<Cell> area_around(const World& w, int centre) {
   return area;
 }
 
-// The node of least eccentricity (the first such in node order). With the table of all pairs,
-// exactly: O(n^2) lookups, which the table already cost. On a larger map that would take hours,
-// so the centre is taken between the two ends of a double sweep (the node farthest from the
+// The node of least eccentricity (the first such in node order). Exactly up to 20 000 nodes (as
+// many as a map could have when the world kept all pairs, so those maps import as they did):
+// a row per node, O(n^2). On a larger map that would take hours, so the centre is taken between
+// the two ends of a double sweep (the node farthest from the
 // first node, and the node farthest from that, nearly a diameter's ends): the node whose larger
 // distance to the two is least. That is the exact centre on a path or a corridor, and near it on
 // a floor.
+constexpr int kExactCentreNodes = 20'000;
+
 int centre_of(const World& w) {
   const int n = w.node_count();
   int centre = 0, best_ecc = -1;
-  if (w.distances().all_pairs()) {
+  if (n <= kExactCentreNodes) {
     for (int v = 0; v < n; ++v) {
+      const DistanceRow row = w.distances().from(v);
       int ecc = 0;
-      for (int u = 0; u < n; ++u)
-        ecc = std::max(ecc, static_cast<int>(w.distances().between(v, u)));
+      for (int u = 0; u < n; ++u) ecc = std::max(ecc, static_cast<int>(row[u]));
       if (best_ecc < 0 || ecc < best_ecc) {
         best_ecc = ecc;
         centre = v;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 namespace cdp {
 
@@ -83,12 +85,24 @@ VisibilityTable::VisibilityTable(const Grid& grid, const FieldOfView& fov,
   // The window: the range rounded down, cut to the grid (an unlimited range holds the grid from
   // every cell).
   const double range = std::max(0.0, fov.range_cells);
-  reach_rows_ = static_cast<int>(std::min<double>(std::floor(range), grid.rows() - 1));
-  reach_cols_ = static_cast<int>(std::min<double>(std::floor(range), grid.cols() - 1));
+  // (The range test's own slack, 1e-9, so that a cell at a range just short of a whole number
+  // of cells, as 0.7 m / 0.1 m gives, stays in the window.)
+  reach_rows_ = static_cast<int>(std::min<double>(std::floor(range + 1e-9), grid.rows() - 1));
+  reach_cols_ = static_cast<int>(std::min<double>(std::floor(range + 1e-9), grid.cols() - 1));
   side_cols_ = 2 * reach_cols_ + 1;
   const auto bits =
       static_cast<std::size_t>(2 * reach_rows_ + 1) * static_cast<std::size_t>(side_cols_);
   words_ = (bits + 63) / 64;
+  // An unlimited range on a large map: the windows hold the whole grid from every cell.
+  constexpr std::size_t kMaxBytes = std::size_t{2} << 30;
+  const std::size_t bytes = nodes.size() * words_ * sizeof(std::uint64_t);
+  if (bytes > kMaxBytes) {
+    throw std::invalid_argument("the view range (" + std::to_string(fov.range_cells) +
+                                " cells) over " + std::to_string(nodes.size()) +
+                                " playable cells would need " + std::to_string(bytes >> 20) +
+                                " MiB of visibility (at most " + std::to_string(kMaxBytes >> 20) +
+                                "): use a shorter range or larger cells");
+  }
   const double range2 = fov.range_cells * fov.range_cells + 1e-9;
   const auto set = [](std::uint64_t* words, std::size_t bit) {
     words[bit >> 6] |= std::uint64_t{1} << (bit & 63);

@@ -1,6 +1,8 @@
 #include "cdp/world/world.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace cdp {
 
@@ -58,6 +60,20 @@ World::World(Map map, std::size_t all_pairs_bytes)
       node_of_(index_nodes(map_.grid, nodes_)),
       distances_(map_.grid, nodes_, node_of_, all_pairs_bytes),
       visibility_(map_.grid, map_.field_of_view, nodes_, node_of_) {
+  // Distances are counted in 16 bits. No two nodes are farther apart than twice node 0's
+  // farthest, so a map passes when that is below half the largest count. (A map of all pairs
+  // has fewer nodes than that.)
+  if (!distances_.all_pairs()) {
+    const DistanceRow row = distances_.from(0);
+    int farthest = 0;
+    for (int v = 0; v < node_count(); ++v) farthest = std::max(farthest, static_cast<int>(row[v]));
+    if (2 * farthest >= DistanceTable::kUnreachable) {
+      throw std::invalid_argument(
+          "World: map '" + map_.name + "' has cells " + std::to_string(farthest) +
+          " steps apart, more than distances are counted to (" +
+          std::to_string((DistanceTable::kUnreachable - 1) / 2) + "); draw it with larger cells");
+    }
+  }
   neighbor_.assign(nodes_.size() * kActionCount, -1);
   for (std::size_t v = 0; v < nodes_.size(); ++v) {
     for (Action a : kAllActions) {

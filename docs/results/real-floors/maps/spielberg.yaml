@@ -1,6 +1,6 @@
 # Imported with cdp-sim import-ros from the ROS map_server map Spielberg_map.yaml:
 #   image Spielberg_map.png, 2000 x 2000 pixels of 0.05796 m, mode trinary, negate 0, occupied_thresh 0.45, free_thresh 0.196, origin [-84.85359914210505, -36.30299725862132, 0]
-#   cells of 0.5 m; kept 8564 free cells, dropped 2 other free regions (43315 cells); 1 of all the regions touch the image's edge (the outside)
+#   cells of 0.5 m; kept 8564 free cells, dropped 2 other free regions (43315 cells); 1 of all the regions line a quarter of the image's edge (the outside)
 name: spielberg
 description: >
   Imported from the ROS map_server map Spielberg_map.yaml (2000 x 2000 pixels of 0.05796 m) with 0.5 m cells.

@@ -1,6 +1,6 @@
 # Imported with cdp-sim import-ros from the ROS map_server map map.yaml:
 #   image map.pgm, 384 x 384 pixels of 0.05 m, mode trinary, negate 0, occupied_thresh 0.65, free_thresh 0.196, origin [-10, -10, 0]
-#   cells of 0.1 m; kept 1906 free cells, dropped 0 other free regions (0 cells); 0 of all the regions touch the image's edge (the outside)
+#   cells of 0.1 m; kept 1906 free cells, dropped 0 other free regions (0 cells); 0 of all the regions line a quarter of the image's edge (the outside)
 name: tb3-fine
 description: >
   Imported from the ROS map_server map map.yaml (384 x 384 pixels of 0.05 m) with 0.1 m cells.

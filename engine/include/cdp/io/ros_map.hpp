@@ -128,9 +128,10 @@ struct RosImportOptions {
   std::optional<std::pair<double, double>> keep_around;
   // Only the pixels whose centres lie in this rectangle count; the others are unknown.
   std::optional<RosCrop> crop;
-  // The outside: free regions that touch the image's edge (a yard, a car park, the free value
-  // painted around a building). Without keep_around, the largest region that does not touch the
-  // edge is kept, unless every region does; with keep_outside, the largest of all.
+  // The outside: free regions that line at least a quarter of the image's edge (a yard, a car
+  // park, the free value painted around a building). Without keep_around, the largest region
+  // that is not the outside is kept, unless every region is; with keep_outside, the largest of
+  // all.
   bool keep_outside = false;
   int spot_count = 7;  // hiding spots to choose, 1..26
   // How many steps the spots keep off the two start centres. Default: a quarter of the way
@@ -151,7 +152,7 @@ struct RosImport {
   int region_cells = 0;          // playable cells kept
   int other_regions = 0;         // free regions dropped
   int dropped_cells = 0;         // their cells
-  int outside_regions = 0;       // of all the regions, those touching the image's edge
+  int outside_regions = 0;       // of all the regions, the outside (see keep_outside)
   bool kept_outside = false;     // the region kept touches the image's edge
   int pixels_per_cell_side = 0;  // rounded, for the report
   std::vector<int> spot_scores;  // each hiding spot's visibility score, in spot order

@@ -11,6 +11,7 @@
 // (from()), and searches that need only what lies near go through search(), which stops as soon
 // as they have it.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -70,6 +71,9 @@ class DistanceTable {
   // row's, or a search that stops at the farthest of them (for targets near the source; far
   // ones take the whole row, and cache it).
   void to_few(int source, std::span<const int> targets, std::span<std::uint16_t> out) const;
+
+  // Whether b is fewer than `steps` steps from a: the table's, or a search of that radius.
+  bool closer_than(int a, int b, int steps) const;
 
   // Breadth-first search from `sources` (at distance 0): calls visit(node, distance) once per
   // node in order of distance, up to max_distance, and stops as soon as visit returns false.
@@ -134,6 +138,7 @@ class DistanceTable {
 
 template <typename Visit>
 void DistanceTable::search(std::span<const int> sources, int max_distance, Visit&& visit) const {
+  max_distance = std::min(max_distance, kUnreachable - 1);  // what a distance's 16 bits hold
   Scratch& s = scratch(n_);
   const std::uint32_t stamp = s.stamp;
   std::size_t head = 0, tail = 0;
