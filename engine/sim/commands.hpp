@@ -148,6 +148,9 @@ struct ImportRosOptions {
   double streak_m = RosCleanup{}.streak_m;
   int spots = 7;           // hiding spots to choose
   int spot_keep_off = -1;  // steps off the start centres; -1: a quarter of the way between
+  double spot_clearance = RosImportOptions{}.spot_clearance_m;  // metres of room at a spot
+  double free_thresh = -1;                                      // replaces the yaml's when >= 0
+  double occupied_thresh = -1;                                  // the same
   double fov_angle = 90;
   double fov_range = 8;
 };

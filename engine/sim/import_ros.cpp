@@ -97,10 +97,15 @@ int import_ros(const ImportRosOptions& o) {
   if (!o.crop.empty()) options.crop = parse_crop(o.crop);
   options.keep_outside = o.keep_outside;
   if (o.spot_keep_off >= 0) options.spot_keep_off = o.spot_keep_off;
+  options.spot_clearance_m = o.spot_clearance;
   options.clean =
       o.no_clean ? std::nullopt : std::optional<RosCleanup>(RosCleanup{o.speckle_m, o.streak_m});
 
-  const RosImport imported = import_ros_map(o.ros_yaml, options);
+  RosThresholds thresholds;
+  if (o.free_thresh >= 0) thresholds.free_thresh = o.free_thresh;
+  if (o.occupied_thresh >= 0) thresholds.occupied_thresh = o.occupied_thresh;
+  const RosImport imported =
+      import_ros_occupancy(load_ros_occupancy(o.ros_yaml, thresholds), options);
   if (!imported.occupancy.info.image_fallback.empty())
     std::cerr << "cdp-sim: warning: " << o.ros_yaml << ": "
               << imported.occupancy.info.image_fallback << "\n";

@@ -319,6 +319,20 @@ int main(int argc, char** argv) {
                    "Steps the hiding spots keep off both start centres (default: a quarter of "
                    "the way between the two starts, at least 3)")
       ->check(CLI::Range(0, 10000));
+  ros_cmd
+      ->add_option("--free-thresh", ros.free_thresh,
+                   "Replace the yaml's free_thresh (for a map whose yaml reads its unmapped grey "
+                   "as free)")
+      ->check(CLI::Range(0.0, 1.0));
+  ros_cmd
+      ->add_option("--occupied-thresh", ros.occupied_thresh, "Replace the yaml's occupied_thresh")
+      ->check(CLI::Range(0.0, 1.0));
+  ros_cmd
+      ->add_option("--spot-clearance", ros.spot_clearance,
+                   "Metres: a hiding spot lies in a square of free cells at least this wide "
+                   "(room for a person; 0: any cell)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   ros_cmd->add_option("--spots", ros.spots, "Hiding spots to choose by occlusion")
       ->capture_default_str()
       ->check(CLI::Range(1, 26));

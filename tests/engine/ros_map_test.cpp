@@ -439,6 +439,29 @@ std::vector<std::string> room_pixels(int width, int height) {
   return rows;
 }
 
+// Thresholds given to the import replace the yaml's: a light grey 216 (p = 0.153) that the
+// yaml's free_thresh of 0.196 reads as free is unknown under 0.1. Bad ones are refused.
+TEST(RosMapLoad, GivenThresholdsReplaceTheYamls) {
+  TempDir dir;
+  write_pgm(dir, "g.pgm", 3, 1, {216, 254, 0});
+  const fs::path y = dir.write("g.yaml", yaml_text("g.pgm"));
+  EXPECT_EQ(row_values(load_ros_occupancy(y), 0), (std::vector<int>{0, 0, 100}));
+  RosThresholds t;
+  t.free_thresh = 0.1;
+  const RosOccupancy given = load_ros_occupancy(y, t);
+  EXPECT_EQ(row_values(given, 0), (std::vector<int>{-1, 0, 100}));
+  EXPECT_TRUE(given.info.thresholds_given);
+  EXPECT_DOUBLE_EQ(given.info.occupied_thresh, 0.65);  // the yaml's, not given
+  t.free_thresh = 0.7;
+  EXPECT_TRUE(
+      contains(error_of([&] { load_ros_occupancy(y, t); }),
+               "g.yaml: thresholds out of order: free (0.7) must be below occupied (0.65)"));
+  t.free_thresh = std::nullopt;
+  t.occupied_thresh = 1.5;
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(y, t); }),
+                       "the occupied threshold given (1.5) is not in [0, 1]"));
+}
+
 TEST(RosMapImport, TheDownSamplingRule) {
   TempDir dir;
   // 0.05 m pixels, 0.1 m cells: 2 x 2 pixels a cell. A 44 x 44 pixel room (22 x 22 cells, the
@@ -812,6 +835,7 @@ TEST(RosMapImport, TheStepLimitFitsTheMapsSize) {
   RosImportOptions o;
   o.cell_m = 0.1;
   o.spot_count = 3;
+  o.spot_clearance_m = 0;  // a corridor one cell wide has no room for a person anywhere
   const RosImport corridor = import_ros_map(
       dir.write("corridor.yaml", yaml_text("corridor.pgm", "", 0.196, 0.65, 0, 0.1)), o);
   ASSERT_TRUE(corridor.map.step_limit);
@@ -938,8 +962,17 @@ TEST(RosMapImport, NoPlayableAreaAndTooSmallAreasAreErrors) {
   // cells, more than 3 steps from both ends, for spots.
   write_ascii_pgm(dir, "c.pgm", room_pixels(24, 6));
   const fs::path c = dir.write("c.yaml", yaml_text("c.pgm"));
+  // Without room asked for at a spot; with it, none of the corridor's cells has any, and the
+  // error says so and how to ask for less.
+  o.spot_clearance_m = 0;
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }),
                        "(10 cells) has room for only 2 hiding spots"));
+  o.spot_clearance_m = 0.5;
+  EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }),
+                       "(10 cells) has room for only 0 hiding spots more than 3 steps from both "
+                       "start centres and in a free square of 5 x 5 cells, not 7; ask for fewer "
+                       "(--spots), keep them nearer the starts (--spot-keep-off), with less room "
+                       "(--spot-clearance) or use smaller cells"));
   // Cells smaller than a pixel.
   o.cell_m = 0.01;
   EXPECT_TRUE(contains(error_of([&] { import_ros_map(c, o); }),
@@ -1015,6 +1048,21 @@ TEST(HidingSpots, OccludedPlacesComeFirstAndSpotsStayApart) {
   }
   // Asking for more spots than cells returns what fits.
   EXPECT_LT(choose_hiding_spots(*closed, 1000, {}, 0).size(), 1000u);
+  // With room for a person (a free square of 2 x 2), none is in the one-cell-wide alcoves, the
+  // tips of streaks on a SLAM map: the room's corners, the next most occluded, come first.
+  const auto roomy = choose_hiding_spots(*closed, 4, {}, 0, 2);
+  ASSERT_EQ(roomy.size(), 4u);
+  for (const auto& spot : roomy) {
+    SCOPED_TRACE(std::to_string(spot.cell.row) + "," + std::to_string(spot.cell.col));
+    EXPECT_TRUE(has_clearance(*closed, spot.cell, 2));
+    EXPECT_TRUE(spot.cell.row >= 4 && spot.cell.row <= 13);
+  }
+  EXPECT_EQ(std::set<Cell>({roomy[0].cell, roomy[1].cell, roomy[2].cell, roomy[3].cell}),
+            (std::set<Cell>{{4, 1}, {4, 17}, {13, 1}, {13, 17}}));
+  EXPECT_FALSE(has_clearance(*closed, {1, 9}, 2));
+  EXPECT_TRUE(has_clearance(*closed, {4, 9}, 2));
+  EXPECT_FALSE(has_clearance(*closed, {4, 9}, 11));  // the room is 10 rows high
+  EXPECT_TRUE(has_clearance(*closed, {4, 9}, 10));
 }
 
 TEST(HidingSpots, SpawnAreasSitAtTheFarEndsOfTheRegion) {
@@ -1099,10 +1147,12 @@ TEST(RealRosMaps, EveryMapLoadsAndTheLargeOnesImport) {
     RosImportOptions o;
     o.cell_m = s.cell;
     o.name = s.name;
-    // Both were imported before the cleaning and the spots' distance from the starts
-    // (docs/maps.md): as then, without the one and with the spots 3 steps off the starts.
+    // Both were imported before the cleaning, the spots' distance from the starts and their
+    // clearance (docs/maps.md): as then, without the one, with the spots 3 steps off the
+    // starts, on any cell.
     o.clean = std::nullopt;
     o.spot_keep_off = kSpawnRadius + 1;
+    o.spot_clearance_m = 0;
     const RosImport im = import_ros_map(y, o);
     std::ifstream in(ours, std::ios::binary);
     std::ostringstream text;

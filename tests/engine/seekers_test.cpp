@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "cdp/inference/environment.hpp"
 #include "cdp/io/map_file.hpp"
+#include "cdp/study/episode.hpp"
 #include "tiny_map.hpp"
 
 namespace cdp {
@@ -321,6 +324,83 @@ TEST(Seekers, TheRandomSeekerKeepsABeliefButMovesLikeRandomExploration) {
                 Eigen::VectorXd::Constant(env.bank->size(), 1.0 / env.bank->size()));
     }
   }
+}
+
+// A comb: five dead ends hang off one corridor, a spot at the bottom of each, so that a seeker
+// sees into one only from its top. A seeker that arrives at a spot before the hider finds it
+// empty and goes on; only one that starts its tour again once every spot is tried comes back
+// for it. Every exploring seeker keeps searching: whenever it explores, it reaches a spot within
+// the longest way between two spots (or sees the hider first), from the first step to the last,
+// and some games need a spot visited twice.
+TEST(Seekers, AfterItsTourTheSeekerSearchesAgain) {
+  const std::vector<std::string> maze{
+      "#####################",  //
+      "#...................#",  //
+      "#.###.###.###.###.###",  //
+      "#.###.###.###.###.###",  //
+      "#.###.###.###.###.###",  //
+      "#.###.###.###.###.###",  //
+      "#.###.###.###.###.###",  //
+      "#####################",
+  };
+  PolicyBankConfig c;
+  c.rollouts_per_strategy = 60;
+  auto env = std::make_shared<Environment>();
+  env->world = tiny_world(maze, {{"tooth-1", 6, 1},
+                                 {"tooth-2", 6, 5},
+                                 {"tooth-3", 6, 9},
+                                 {"tooth-4", 6, 13},
+                                 {"tooth-5", 6, 17}});
+  env->bank = std::make_shared<const PolicyBank>(env->world, c);
+  env->cdp = std::make_shared<const CdpMap>(*env->bank);
+  const World& w = *env->world;
+  std::vector<Cell> spots;
+  for (const HidingSpot& spot : w.map().hiding_spots) spots.push_back(spot.cell);
+  int leg = 0;  // the longest way from any cell to a spot: no leg of a tour is longer
+  for (const Cell& a : w.nodes()) {
+    for (const Cell& b : spots) leg = std::max(leg, w.distance(a, b));
+  }
+  int revisits = 0, games = 0, caught = 0;
+  for (const std::string method : {"cdp", "distance"}) {
+    for (int strategy = 0; strategy < env->bank->size(); ++strategy) {
+      for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+        SCOPED_TRACE(method + " strategy " + std::to_string(strategy) + " seed " +
+                     std::to_string(seed));
+        std::vector<int> visits(spots.size(), 0);
+        Cell last{-1, -1};
+        int exploring_since = -1;  // the step it began exploring without reaching a spot
+        const auto observe = [&](const Match& m, const SimulatedHider&,
+                                 const SeekerController& seeker) {
+          const Cell at = m.state().seeker.cell;
+          bool on_spot = false;
+          for (std::size_t k = 0; k < spots.size(); ++k) {
+            on_spot = on_spot || at == spots[k];
+            visits[k] += at == spots[k] && at != last ? 1 : 0;
+          }
+          last = at;
+          if (seeker.last_mode() != "explore" || on_spot) {
+            exploring_since = -1;
+          } else if (exploring_since < 0) {
+            exploring_since = m.state().step;
+          }
+          EXPECT_TRUE(exploring_since < 0 || m.state().step - exploring_since <= leg)
+              << "explored from step " << exploring_since << " to " << m.state().step
+              << " without reaching a spot";
+        };
+        const EpisodeResult r =
+            run_episode(*env, method, strategy, seed, SeekerConfig{}, study_design(600), observe);
+        caught += r.caught ? 1 : 0;
+        revisits += *std::max_element(visits.begin(), visits.end()) >= 2 ? 1 : 0;
+        ++games;
+      }
+    }
+  }
+  EXPECT_GT(revisits, 0) << "no game needed a second tour, so the test does not test it";
+  EXPECT_EQ(games, 2 * 5 * 30);
+  // All but two: strategy 4, seed 14, under both methods, where the hider starts at its spot in a
+  // pose the bank's rollouts never reached and the seeker, seeing it, waits for it to come
+  // (docs/results.md, "A seeker that waits"). That is planning, not the search.
+  EXPECT_GE(caught, games - 2);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # Fig. 5 of "Planning with Critical Decision Points", from fig5.dat (written by cdp-sim).
 # Restyle freely and redraw with:  gnuplot fig5.gp   (in this folder)
 set encoding utf8
-set terminal pngcairo size 860,600 font ",11"
+set terminal pngcairo size 2460,600 font ",11"
 set output 'fig5.png'
 set termoption noenhanced  # map and method names are shown as written
 set title "Mean steps to catch the hider (lower is better)\nover all hider strategies and episodes of each map"

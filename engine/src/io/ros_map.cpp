@@ -301,8 +301,26 @@ RosMapInfo read_ros_map_info(const std::filesystem::path& yaml) {
   return parse_ros_map_info(read_text(yaml), yaml);
 }
 
-RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml) {
-  const RosMapInfo info = parse_ros_map_info(read_text(yaml), yaml);
+RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml,
+                                const RosThresholds& thresholds) {
+  RosMapInfo info = parse_ros_map_info(read_text(yaml), yaml);
+  if (thresholds.free_thresh || thresholds.occupied_thresh) {
+    info.free_thresh = thresholds.free_thresh.value_or(info.free_thresh);
+    info.occupied_thresh = thresholds.occupied_thresh.value_or(info.occupied_thresh);
+    info.thresholds_given = true;
+    const auto bad = [&](const std::string& what) { return MapError(yaml.string(), 0, 0, what); };
+    if (!(info.free_thresh >= 0 && info.free_thresh <= 1))
+      throw bad("the free threshold given (" + number_text(info.free_thresh) +
+                ") is not in [0, 1]");
+    if (!(info.occupied_thresh >= 0 && info.occupied_thresh <= 1)) {
+      throw bad("the occupied threshold given (" + number_text(info.occupied_thresh) +
+                ") is not in [0, 1]");
+    }
+    if (!(info.free_thresh < info.occupied_thresh)) {
+      throw bad("thresholds out of order: free (" + number_text(info.free_thresh) +
+                ") must be below occupied (" + number_text(info.occupied_thresh) + ")");
+    }
+  }
   const auto image_error = [&](const std::string& what) {
     return MapError(yaml.string(), info.image_line, info.image_column,
                     "image " + quote(info.image.string()) + " " + what);
@@ -862,16 +880,24 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
   // seeker's start is found at once.
   const int apart = world.distance(spawns.hider_centre, spawns.seeker_centre);
   const int keep_off = options.spot_keep_off.value_or(std::max(kSpawnRadius + 1, apart / 4));
-  const auto spots = choose_hiding_spots(world, options.spot_count,
-                                         {spawns.hider_centre, spawns.seeker_centre}, keep_off);
+  // A spot has room for a person: a square of free cells options.spot_clearance_m wide.
+  const int clearance =
+      std::max(1, static_cast<int>(std::ceil(options.spot_clearance_m / cell - 1e-9)));
+  const auto spots = choose_hiding_spots(
+      world, options.spot_count, {spawns.hider_centre, spawns.seeker_centre}, keep_off, clearance);
   if (static_cast<int>(spots.size()) < options.spot_count) {
     throw MapError(file, 0, 0,
                    "the playable region (" + std::to_string(world.node_count()) +
                        " cells) has room for only " + std::to_string(spots.size()) +
                        " hiding spots more than " + std::to_string(keep_off) +
-                       " steps from both start centres, not " + std::to_string(options.spot_count) +
-                       "; ask for fewer (--spots), keep them nearer the starts (--spot-keep-off) "
-                       "or use smaller cells");
+                       " steps from both start centres" +
+                       (clearance > 1 ? " and in a free square of " + std::to_string(clearance) +
+                                            " x " + std::to_string(clearance) + " cells"
+                                      : std::string()) +
+                       ", not " + std::to_string(options.spot_count) +
+                       "; ask for fewer (--spots), keep them nearer the starts (--spot-keep-off)" +
+                       (clearance > 1 ? ", with less room (--spot-clearance)" : std::string()) +
+                       " or use smaller cells");
   }
 
   // The file. Positions in metres let a researcher find a cell on the original map.
@@ -885,7 +911,8 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     << " pixels of " << number_text(info.resolution) << " m, mode " << ros_map_mode_name(info.mode)
     << ", negate " << (info.negate ? 1 : 0) << ", occupied_thresh "
     << number_text(info.occupied_thresh) << ", free_thresh " << number_text(info.free_thresh)
-    << ", origin [" << number_text(info.origin_x) << ", " << number_text(info.origin_y) << ", "
+    << (info.thresholds_given ? " (given to the import, not the yaml's)" : "") << ", origin ["
+    << number_text(info.origin_x) << ", " << number_text(info.origin_y) << ", "
     << number_text(info.origin_yaw) << "]\n"
     << "#   cells of " << number_text(cell) << " m; kept " << out.region_cells
     << " free cells, dropped " << out.other_regions << " other free region"

@@ -111,8 +111,22 @@ SpawnAreas choose_spawn_areas(const World& w) {
   return {w.cell_of(hider), w.cell_of(seeker), area_around(w, hider), area_around(w, seeker)};
 }
 
+bool has_clearance(const World& w, Cell cell, int side) {
+  for (int r0 = cell.row - side + 1; r0 <= cell.row; ++r0) {
+    for (int c0 = cell.col - side + 1; c0 <= cell.col; ++c0) {
+      bool all = true;
+      for (int r = r0; r < r0 + side && all; ++r) {
+        for (int c = c0; c < c0 + side && all; ++c) all = w.playable({r, c});
+      }
+      if (all) return true;
+    }
+  }
+  return false;
+}
+
 std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count,
-                                            const std::vector<Cell>& avoid, int keep_off) {
+                                            const std::vector<Cell>& avoid, int keep_off,
+                                            int clearance) {
   const int n = w.node_count();
   // The nodes within keep_off steps of an avoided cell, by one search from them all.
   std::vector<char> near(static_cast<std::size_t>(n), 0);
@@ -126,7 +140,9 @@ std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count,
   }
   std::vector<int> candidates;
   for (int v = 0; v < n; ++v) {
-    if (!near[static_cast<std::size_t>(v)]) candidates.push_back(v);
+    if (!near[static_cast<std::size_t>(v)] &&
+        (clearance <= 1 || has_clearance(w, w.cell_of(v), clearance)))
+      candidates.push_back(v);
   }
   // Most occluded first; std::stable_sort keeps row-major order among equal scores.
   std::stable_sort(candidates.begin(), candidates.end(),

@@ -1,6 +1,6 @@
 # Imported with cdp-sim import-ros from the ROS map_server map depot.yaml:
 #   image depot.pgm, 604 x 307 pixels of 0.05 m, mode trinary, negate 0, occupied_thresh 0.65, free_thresh 0.25, origin [0, 0, 0]
-#   cells of 0.3 m; kept 4438 free cells, dropped 13 other free regions (68 cells); 2 of all the regions line a quarter of the image's edge (the outside)
+#   cells of 0.3 m; kept 4438 free cells, dropped 13 other free regions (68 cells); 0 of all the regions line a quarter of the image's edge (the outside)
 name: depot-fine
 description: >
   Imported from the ROS map_server map depot.yaml (604 x 307 pixels of 0.05 m) with 0.3 m cells.
@@ -74,17 +74,17 @@ grid: |
 # Chosen by occlusion (the visibility score: how many playable cells see the spot within the
 # view range) and spread apart; each name says where on the grid the spot is.
 hiding_spots:
-  - name: north
-    cell: [9, 46]  # seen from 18 cells
   - name: south-east
     cell: [37, 77]  # seen from 26 cells
-  - name: centre
-    cell: [33, 53]  # seen from 34 cells
-  - name: north-east
-    cell: [11, 75]  # seen from 49 cells
+  - name: south
+    cell: [36, 51]  # seen from 51 cells
   - name: south-west
     cell: [49, 26]  # seen from 56 cells
   - name: north-west
     cell: [1, 2]  # seen from 64 cells
   - name: south-east-2
     cell: [48, 99]  # seen from 64 cells
+  - name: north
+    cell: [1, 49]  # seen from 76 cells
+  - name: north-east
+    cell: [1, 74]  # seen from 77 cells

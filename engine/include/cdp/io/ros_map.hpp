@@ -41,6 +41,16 @@ struct RosMapInfo {
   // beside the yaml under its base name instead (maps shared from another machine often name
   // their image so; map_server would fail): what was done, for a warning.
   std::string image_fallback;
+  // Set when the thresholds are not the yaml's but were given to the import (RosThresholds).
+  bool thresholds_given = false;
+};
+
+// Thresholds that replace the yaml's, for a map whose yaml says "free" of what is not: some
+// published track and building maps paint the unmapped area a light grey that their own
+// free_thresh reads as free.
+struct RosThresholds {
+  std::optional<double> free_thresh;
+  std::optional<double> occupied_thresh;
 };
 
 // The occupancy values of nav_msgs/OccupancyGrid.
@@ -74,8 +84,10 @@ RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path
 // is decoded, so that a header cannot make the reader allocate gigabytes.
 inline constexpr long long kRosMaxImagePixels = 8192LL * 8192LL;
 
-// Reads the yaml and its image and interprets every pixel as nav2_map_server does.
-RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml);
+// Reads the yaml and its image and interprets every pixel as nav2_map_server does, with the
+// thresholds given instead of the yaml's where there are (each in [0, 1], free below occupied).
+RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml,
+                                const RosThresholds& thresholds = {});
 // The same for an image held in memory: `image` is the image file's bytes (a PGM, or another
 // Netpbm image, or a PNG) for the yaml read as `info`. Errors are MapError naming info.yaml at its
 // `image` field; an image whose header gives more than `max_pixels` pixels is refused unread.
@@ -138,6 +150,9 @@ struct RosImportOptions {
   // between the two starts, and at least kSpawnRadius + 1 (outside the start areas and off their
   // edge), so that no strategy is over before it begins.
   std::optional<int> spot_keep_off;
+  // Room for a person at a spot, in metres: a square of playable cells at least this wide holds
+  // it (0.5 m, a person's shoulders; rounded up to whole cells; 0: any cell).
+  double spot_clearance_m = 0.5;
   // SLAM noise cleared before down-sampling; nullopt keeps the occupancy as the image gives it.
   std::optional<RosCleanup> clean = RosCleanup{};
   FieldOfView field_of_view;

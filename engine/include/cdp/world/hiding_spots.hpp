@@ -38,7 +38,14 @@ struct ChosenSpot {
 // still fits `count` spots among the more occluded half of the candidates (among all of them if
 // the half cannot hold them). Returns fewer than `count` only when even a separation of one step
 // cannot fit them.
+//   clearance: a spot lies in a square of playable cells of this side (room for a person to
+// stand; 1: any cell), so that none lands on the one-cell tip of a laser streak or at the end of
+// a corridor one cell wide.
 std::vector<ChosenSpot> choose_hiding_spots(const World& world, int count,
-                                            const std::vector<Cell>& avoid, int keep_off);
+                                            const std::vector<Cell>& avoid, int keep_off,
+                                            int clearance = 1);
+
+// Whether a square of playable cells of side `side` holds the cell.
+bool has_clearance(const World& world, Cell cell, int side);
 
 }  // namespace cdp
