@@ -450,16 +450,23 @@ TEST(RosMapLoad, GivenThresholdsReplaceTheYamls) {
   t.free_thresh = 0.1;
   const RosOccupancy given = load_ros_occupancy(y, t);
   EXPECT_EQ(row_values(given, 0), (std::vector<int>{-1, 0, 100}));
-  EXPECT_TRUE(given.info.thresholds_given);
+  EXPECT_TRUE(given.info.free_thresh_given);
+  EXPECT_FALSE(given.info.occupied_thresh_given);
   EXPECT_DOUBLE_EQ(given.info.occupied_thresh, 0.65);  // the yaml's, not given
   t.free_thresh = 0.7;
-  EXPECT_TRUE(
-      contains(error_of([&] { load_ros_occupancy(y, t); }),
-               "g.yaml: thresholds out of order: free (0.7) must be below occupied (0.65)"));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(y, t); }),
+                       "g.yaml: thresholds out of order: free_thresh (0.7, given) must be below "
+                       "occupied_thresh (0.65, the yaml's)"));
   t.free_thresh = std::nullopt;
   t.occupied_thresh = 1.5;
   EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(y, t); }),
-                       "the occupied threshold given (1.5) is not in [0, 1]"));
+                       "the occupied_thresh given (1.5) is not in [0, 1]"));
+  // A yaml whose own thresholds are out of order loads with the ones given instead.
+  const fs::path broken = dir.write("b.yaml", yaml_text("g.pgm", "", 0.9, 0.65));
+  EXPECT_TRUE(contains(error_of([&] { load_ros_occupancy(broken); }), "thresholds out of order"));
+  t.occupied_thresh = std::nullopt;
+  t.free_thresh = 0.1;
+  EXPECT_EQ(row_values(load_ros_occupancy(broken, t), 0), (std::vector<int>{-1, 0, 100}));
 }
 
 TEST(RosMapImport, TheDownSamplingRule) {

@@ -329,9 +329,9 @@ TEST(Seekers, TheRandomSeekerKeepsABeliefButMovesLikeRandomExploration) {
 // A comb: five dead ends hang off one corridor, a spot at the bottom of each, so that a seeker
 // sees into one only from its top. A seeker that arrives at a spot before the hider finds it
 // empty and goes on; only one that starts its tour again once every spot is tried comes back
-// for it. Every exploring seeker keeps searching: whenever it explores, it reaches a spot within
-// the longest way between two spots (or sees the hider first), from the first step to the last,
-// and some games need a spot visited twice.
+// for it. Every exploring seeker keeps searching: whenever it explores it is on its way, reaches
+// a spot within the longest way from any cell to a spot (or sees the hider first), from the
+// first step to the last, and some games come back to a spot without a sighting in between.
 TEST(Seekers, AfterItsTourTheSeekerSearchesAgain) {
   const std::vector<std::string> maze{
       "#####################",  //
@@ -366,31 +366,42 @@ TEST(Seekers, AfterItsTourTheSeekerSearchesAgain) {
       for (std::uint64_t seed = 1; seed <= 30; ++seed) {
         SCOPED_TRACE(method + " strategy " + std::to_string(strategy) + " seed " +
                      std::to_string(seed));
-        std::vector<int> visits(spots.size(), 0);
+        // Per spot, the step of its last visit; a revisit counts when the seeker has not seen
+        // the hider since (a sighting sets the tour aside as well).
+        std::vector<int> visited_at(spots.size(), -1);
+        int last_sighting = -1, revisited = 0;
         Cell last{-1, -1};
         int exploring_since = -1;  // the step it began exploring without reaching a spot
         const auto observe = [&](const Match& m, const SimulatedHider&,
                                  const SeekerController& seeker) {
+          const int step = m.state().step;
           const Cell at = m.state().seeker.cell;
+          if (w.sees(m.state().seeker, m.state().hider.cell)) last_sighting = step;
+          const bool exploring = step > 0 && seeker.last_mode() == "explore";
+          // An exploring seeker is always on its way somewhere: it never stands still.
+          EXPECT_FALSE(exploring && at == last)
+              << "stood on (" << at.row << "," << at.col << ") exploring at step " << step;
           bool on_spot = false;
           for (std::size_t k = 0; k < spots.size(); ++k) {
-            on_spot = on_spot || at == spots[k];
-            visits[k] += at == spots[k] && at != last ? 1 : 0;
+            if (at != spots[k]) continue;
+            on_spot = true;
+            if (at != last && visited_at[k] >= 0 && last_sighting < visited_at[k]) ++revisited;
+            if (at != last) visited_at[k] = step;
           }
           last = at;
-          if (seeker.last_mode() != "explore" || on_spot) {
+          if (!exploring || on_spot) {
             exploring_since = -1;
           } else if (exploring_since < 0) {
-            exploring_since = m.state().step;
+            exploring_since = step;
           }
-          EXPECT_TRUE(exploring_since < 0 || m.state().step - exploring_since <= leg)
-              << "explored from step " << exploring_since << " to " << m.state().step
+          EXPECT_TRUE(exploring_since < 0 || step - exploring_since <= leg)
+              << "explored from step " << exploring_since << " to " << step
               << " without reaching a spot";
         };
         const EpisodeResult r =
             run_episode(*env, method, strategy, seed, SeekerConfig{}, study_design(600), observe);
         caught += r.caught ? 1 : 0;
-        revisits += *std::max_element(visits.begin(), visits.end()) >= 2 ? 1 : 0;
+        revisits += revisited > 0 ? 1 : 0;
         ++games;
       }
     }

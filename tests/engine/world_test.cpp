@@ -48,7 +48,8 @@ TEST(World, PathsLongerThanDistancesCountAreRefused) {
     FAIL() << "a 33 000-step corridor was accepted";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("has cells 32999 steps apart, more than distances are counted to (32767)"),
+    EXPECT_NE(what.find("has a cell 32999 steps from its first one, more than half (32767) of the "
+                        "65534 steps distances count to"),
               std::string::npos)
         << what;
     EXPECT_NE(what.find("larger cells"), std::string::npos) << what;

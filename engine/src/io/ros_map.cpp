@@ -68,8 +68,42 @@ std::string number_text(double v) {
 // occupied_thresh and free_thresh are required, mode defaults to trinary, other keys are ignored.
 class InfoReader {
  public:
-  InfoReader(std::string_view text, std::filesystem::path yaml)
-      : text_(text), yaml_(std::move(yaml)) {}
+  InfoReader(std::string_view text, std::filesystem::path yaml, RosThresholds given = {})
+      : text_(text), yaml_(std::move(yaml)), given_(given) {}
+
+  // The thresholds: the yaml's, or those given instead (the yaml's are then not read). map_server
+  // checks them only when saving; a map whose thresholds are out of order would load as nonsense
+  // (every pixel both "above occupied" and "below free"), so it is refused.
+  void read_thresholds(RosMapInfo& info) const {
+    info.free_thresh_given = given_.free_thresh.has_value();
+    info.occupied_thresh_given = given_.occupied_thresh.has_value();
+    const auto threshold = [&](const std::optional<double>& given, const char* key) {
+      if (given) {
+        if (!(*given >= 0 && *given <= 1)) {
+          throw MapError(
+              yaml_.string(), 0, 0,
+              std::string("the ") + key + " given (" + number_text(*given) + ") is not in [0, 1]");
+        }
+        return *given;
+      }
+      const double v = number(key);
+      if (!(v >= 0 && v <= 1)) fail_at(yaml_, root_[key], std::string(key) + " must be in [0, 1]");
+      return v;
+    };
+    info.occupied_thresh = threshold(given_.occupied_thresh, "occupied_thresh");
+    info.free_thresh = threshold(given_.free_thresh, "free_thresh");
+    if (!(info.free_thresh < info.occupied_thresh)) {
+      const auto said = [](bool given) { return given ? ", given" : ", the yaml's"; };
+      const bool any_given = info.free_thresh_given || info.occupied_thresh_given;
+      const std::string what =
+          "thresholds out of order: free_thresh (" + number_text(info.free_thresh) +
+          (any_given ? said(info.free_thresh_given) : "") + ") must be below occupied_thresh (" +
+          number_text(info.occupied_thresh) + (any_given ? said(info.occupied_thresh_given) : "") +
+          ")";
+      if (any_given) throw MapError(yaml_.string(), 0, 0, what);
+      fail_at(yaml_, root_["free_thresh"], what);
+    }
+  }
 
   // An absolute `image` from another machine: the image beside the yaml under its base name, if
   // the path does not exist here and that file does (a departure from map_server, which fails).
@@ -134,20 +168,7 @@ class InfoReader {
     else
       fail_at(yaml_, negate, "negate must be 0 or 1 (or false/true), not " + quote(nv));
 
-    info.occupied_thresh = number("occupied_thresh");
-    info.free_thresh = number("free_thresh");
-    // map_server checks these only when saving; a map whose thresholds are out of order would
-    // load as nonsense (every pixel both "above occupied" and "below free"), so it is refused.
-    if (!(info.free_thresh >= 0 && info.free_thresh <= 1))
-      fail_at(yaml_, root_["free_thresh"], "free_thresh must be in [0, 1]");
-    if (!(info.occupied_thresh >= 0 && info.occupied_thresh <= 1)) {
-      fail_at(yaml_, root_["occupied_thresh"], "occupied_thresh must be in [0, 1]");
-    }
-    if (!(info.free_thresh < info.occupied_thresh)) {
-      fail_at(yaml_, root_["free_thresh"],
-              "thresholds out of order: free_thresh (" + number_text(info.free_thresh) +
-                  ") must be below occupied_thresh (" + number_text(info.occupied_thresh) + ")");
-    }
+    read_thresholds(info);
     if (const YAML::Node mode = root_["mode"]; mode && !mode.IsNull()) {
       if (!mode.IsScalar()) fail_at(yaml_, mode, "mode must be trinary, scale or raw");
       const std::string m = mode.Scalar();
@@ -185,6 +206,7 @@ class InfoReader {
 
   std::string_view text_;
   std::filesystem::path yaml_;
+  RosThresholds given_;
   YAML::Node root_;
 };
 
@@ -293,8 +315,9 @@ bool is_ros_map_yaml(std::string_view text) {
   }
 }
 
-RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path& yaml) {
-  return InfoReader(text, yaml).read();
+RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path& yaml,
+                              const RosThresholds& thresholds) {
+  return InfoReader(text, yaml, thresholds).read();
 }
 
 RosMapInfo read_ros_map_info(const std::filesystem::path& yaml) {
@@ -303,24 +326,7 @@ RosMapInfo read_ros_map_info(const std::filesystem::path& yaml) {
 
 RosOccupancy load_ros_occupancy(const std::filesystem::path& yaml,
                                 const RosThresholds& thresholds) {
-  RosMapInfo info = parse_ros_map_info(read_text(yaml), yaml);
-  if (thresholds.free_thresh || thresholds.occupied_thresh) {
-    info.free_thresh = thresholds.free_thresh.value_or(info.free_thresh);
-    info.occupied_thresh = thresholds.occupied_thresh.value_or(info.occupied_thresh);
-    info.thresholds_given = true;
-    const auto bad = [&](const std::string& what) { return MapError(yaml.string(), 0, 0, what); };
-    if (!(info.free_thresh >= 0 && info.free_thresh <= 1))
-      throw bad("the free threshold given (" + number_text(info.free_thresh) +
-                ") is not in [0, 1]");
-    if (!(info.occupied_thresh >= 0 && info.occupied_thresh <= 1)) {
-      throw bad("the occupied threshold given (" + number_text(info.occupied_thresh) +
-                ") is not in [0, 1]");
-    }
-    if (!(info.free_thresh < info.occupied_thresh)) {
-      throw bad("thresholds out of order: free (" + number_text(info.free_thresh) +
-                ") must be below occupied (" + number_text(info.occupied_thresh) + ")");
-    }
-  }
+  const RosMapInfo info = parse_ros_map_info(read_text(yaml), yaml, thresholds);
   const auto image_error = [&](const std::string& what) {
     return MapError(yaml.string(), info.image_line, info.image_column,
                     "image " + quote(info.image.string()) + " " + what);
@@ -614,7 +620,7 @@ std::vector<int> label_regions(const Grid& grid, std::vector<int>& sizes) {
 }
 
 // The outside (RosImportOptions::keep_outside): the regions that run along at least a quarter of
-// the raster's edge, as much as one whole side. The free space around a building surrounds it, so
+// the raster's edge (one side of a square image). The free space around a building surrounds it, so
 // it lines most of the edge (a track or a floor plan drawn on free ground: all of it); a floor
 // that the image cuts off, or whose outer wall has its doorways on the image's last row, touches
 // the edge only there (Willow Garage's SLAM map: 1% of the edge's pixels; nav2's warehouse: 10%).
@@ -881,6 +887,11 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
   const int apart = world.distance(spawns.hider_centre, spawns.seeker_centre);
   const int keep_off = options.spot_keep_off.value_or(std::max(kSpawnRadius + 1, apart / 4));
   // A spot has room for a person: a square of free cells options.spot_clearance_m wide.
+  if (!(options.spot_clearance_m >= 0 && options.spot_clearance_m <= 10)) {
+    throw MapError(file, 0, 0,
+                   "the spots' clearance (" + number_text(options.spot_clearance_m) +
+                       " m) must be from 0 to 10 m");
+  }
   const int clearance =
       std::max(1, static_cast<int>(std::ceil(options.spot_clearance_m / cell - 1e-9)));
   const auto spots = choose_hiding_spots(
@@ -910,10 +921,10 @@ RosImport import_ros_occupancy(RosOccupancy occupancy, const RosImportOptions& o
     << "#   image " << info.image.filename().string() << ", " << occ.width << " x " << occ.height
     << " pixels of " << number_text(info.resolution) << " m, mode " << ros_map_mode_name(info.mode)
     << ", negate " << (info.negate ? 1 : 0) << ", occupied_thresh "
-    << number_text(info.occupied_thresh) << ", free_thresh " << number_text(info.free_thresh)
-    << (info.thresholds_given ? " (given to the import, not the yaml's)" : "") << ", origin ["
-    << number_text(info.origin_x) << ", " << number_text(info.origin_y) << ", "
-    << number_text(info.origin_yaw) << "]\n"
+    << number_text(info.occupied_thresh) << (info.occupied_thresh_given ? " (given)" : "")
+    << ", free_thresh " << number_text(info.free_thresh)
+    << (info.free_thresh_given ? " (given)" : "") << ", origin [" << number_text(info.origin_x)
+    << ", " << number_text(info.origin_y) << ", " << number_text(info.origin_yaw) << "]\n"
     << "#   cells of " << number_text(cell) << " m; kept " << out.region_cells
     << " free cells, dropped " << out.other_regions << " other free region"
     << (out.other_regions == 1 ? "" : "s") << " (" << out.dropped_cells << " cells); "

@@ -111,18 +111,66 @@ SpawnAreas choose_spawn_areas(const World& w) {
   return {w.cell_of(hider), w.cell_of(seeker), area_around(w, hider), area_around(w, seeker)};
 }
 
-bool has_clearance(const World& w, Cell cell, int side) {
-  for (int r0 = cell.row - side + 1; r0 <= cell.row; ++r0) {
-    for (int c0 = cell.col - side + 1; c0 <= cell.col; ++c0) {
-      bool all = true;
-      for (int r = r0; r < r0 + side && all; ++r) {
-        for (int c = c0; c < c0 + side && all; ++c) all = w.playable({r, c});
-      }
-      if (all) return true;
+namespace {
+
+// Sums over the rectangles of a grid of 0s and 1s from its corner (a summed-area table), so
+// that what a rectangle holds costs four lookups.
+class RectangleSums {
+ public:
+  template <typename One>
+  RectangleSums(int rows, int cols, One one)
+      : cols_(cols),
+        sum_(static_cast<std::size_t>(rows + 1) * static_cast<std::size_t>(cols + 1), 0) {
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c)
+        at(r + 1, c + 1) = at(r, c + 1) + at(r + 1, c) - at(r, c) + (one(r, c) ? 1 : 0);
     }
   }
-  return false;
-}
+  // The sum over rows r0 .. r1 - 1 and columns c0 .. c1 - 1 (within the grid).
+  int over(int r0, int c0, int r1, int c1) const {
+    return at(r1, c1) - at(r0, c1) - at(r1, c0) + at(r0, c0);
+  }
+
+ private:
+  int& at(int r, int c) { return sum_[index(r, c)]; }
+  int at(int r, int c) const { return sum_[index(r, c)]; }
+  std::size_t index(int r, int c) const {
+    return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_ + 1) +
+           static_cast<std::size_t>(c);
+  }
+  int cols_;
+  std::vector<int> sum_;
+};
+
+// Which cells a square of playable cells of side `side` holds: the squares that are all
+// playable, by their top-left cell, summed again, so that a cell's answer costs four lookups and
+// the whole map O(cells) whatever the side.
+class Clearance {
+ public:
+  Clearance(const World& w, int side)
+      : rows_(w.grid().rows()),
+        cols_(w.grid().cols()),
+        side_(side),
+        squares_(std::max(0, rows_ - side + 1), std::max(0, cols_ - side + 1),
+                 [&, playable = RectangleSums(rows_, cols_, [&](int r, int c) {
+                       return w.playable({r, c});
+                     })](int r, int c) {
+                   return playable.over(r, c, r + side_, c + side_) == side_ * side_;
+                 }) {}
+  bool holds(Cell cell) const {
+    const int r0 = std::max(0, cell.row - side_ + 1), r1 = std::min(cell.row, rows_ - side_);
+    const int c0 = std::max(0, cell.col - side_ + 1), c1 = std::min(cell.col, cols_ - side_);
+    return r0 <= r1 && c0 <= c1 && squares_.over(r0, c0, r1 + 1, c1 + 1) > 0;
+  }
+
+ private:
+  int rows_, cols_, side_;
+  RectangleSums squares_;  // 1 where the square with that top-left cell is all playable
+};
+
+}  // namespace
+
+bool has_clearance(const World& w, Cell cell, int side) { return Clearance(w, side).holds(cell); }
 
 std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count,
                                             const std::vector<Cell>& avoid, int keep_off,
@@ -138,10 +186,10 @@ std::vector<ChosenSpot> choose_hiding_spots(const World& w, int count,
       return true;
     });
   }
+  const Clearance room(w, std::max(1, clearance));
   std::vector<int> candidates;
   for (int v = 0; v < n; ++v) {
-    if (!near[static_cast<std::size_t>(v)] &&
-        (clearance <= 1 || has_clearance(w, w.cell_of(v), clearance)))
+    if (!near[static_cast<std::size_t>(v)] && (clearance <= 1 || room.holds(w.cell_of(v))))
       candidates.push_back(v);
   }
   // Most occluded first; std::stable_sort keeps row-major order among equal scores.

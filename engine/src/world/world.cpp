@@ -69,9 +69,11 @@ World::World(Map map, std::size_t all_pairs_bytes)
     for (int v = 0; v < node_count(); ++v) farthest = std::max(farthest, static_cast<int>(row[v]));
     if (2 * farthest >= DistanceTable::kUnreachable) {
       throw std::invalid_argument(
-          "World: map '" + map_.name + "' has cells " + std::to_string(farthest) +
-          " steps apart, more than distances are counted to (" +
-          std::to_string((DistanceTable::kUnreachable - 1) / 2) + "); draw it with larger cells");
+          "World: map '" + map_.name + "' has a cell " + std::to_string(farthest) +
+          " steps from its first one, more than half (" +
+          std::to_string((DistanceTable::kUnreachable - 1) / 2) + ") of the " +
+          std::to_string(DistanceTable::kUnreachable - 1) +
+          " steps distances count to, so some distances may not fit; draw it with larger cells");
     }
   }
   neighbor_.assign(nodes_.size() * kActionCount, -1);

@@ -1,5 +1,5 @@
 # Imported with cdp-sim import-ros from the ROS map_server map levine.yaml:
-#   image levine.png, 2048 x 2048 pixels of 0.05 m, mode trinary, negate 0, occupied_thresh 0.65, free_thresh 0.1 (given to the import, not the yaml's), origin [-51.224998, -51.224998, 0]
+#   image levine.png, 2048 x 2048 pixels of 0.05 m, mode trinary, negate 0, occupied_thresh 0.65, free_thresh 0.1 (given), origin [-51.224998, -51.224998, 0]
 #   cells of 0.3 m; kept 1416 free cells, dropped 0 other free regions (0 cells); 0 of all the regions line a quarter of the image's edge (the outside)
 name: levine
 description: >

@@ -41,8 +41,9 @@ struct RosMapInfo {
   // beside the yaml under its base name instead (maps shared from another machine often name
   // their image so; map_server would fail): what was done, for a warning.
   std::string image_fallback;
-  // Set when the thresholds are not the yaml's but were given to the import (RosThresholds).
-  bool thresholds_given = false;
+  // Set for a threshold that is not the yaml's but was given to the import (RosThresholds).
+  bool free_thresh_given = false;
+  bool occupied_thresh_given = false;
 };
 
 // Thresholds that replace the yaml's, for a map whose yaml says "free" of what is not: some
@@ -77,7 +78,8 @@ bool is_ros_map_yaml(std::string_view text);
 
 // Reads the yaml; errors are MapError at the offending field ("FILE:LINE:COLUMN: message").
 RosMapInfo read_ros_map_info(const std::filesystem::path& yaml);
-RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path& yaml);
+RosMapInfo parse_ros_map_info(std::string_view text, const std::filesystem::path& yaml,
+                              const RosThresholds& thresholds = {});
 
 // The largest image read: 8192 x 8192 pixels (a 410 m square at map_saver's 5 cm), far above
 // any room the game is played in. A larger size in an image's header is refused before the image
@@ -168,7 +170,7 @@ struct RosImport {
   int other_regions = 0;         // free regions dropped
   int dropped_cells = 0;         // their cells
   int outside_regions = 0;       // of all the regions, the outside (see keep_outside)
-  bool kept_outside = false;     // the region kept touches the image's edge
+  bool kept_outside = false;     // the region kept is the outside
   int pixels_per_cell_side = 0;  // rounded, for the report
   std::vector<int> spot_scores;  // each hiding spot's visibility score, in spot order
   RosCleanupReport cleaned;      // what the cleaning changed (all 0 without it)
