@@ -58,6 +58,7 @@ HiderResult play_hider(unsigned short port, const std::string& room, std::uint64
   HiderResult result;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0, 1);
+  int last_step = -1;
   try {
     auto client = std::make_unique<WsClient>(port);
     json welcome = client->hello("hider", room);
@@ -72,6 +73,7 @@ HiderResult play_hider(unsigned short port, const std::string& room, std::uint64
       }
       if (type != "state") continue;
       const int step = m.at("step");
+      last_step = step;
       seen.add(room, step);
       if (m.value("status", "") == "ended") continue;  // the end message follows
       if (unit(rng) < drop_chance) {
@@ -83,7 +85,17 @@ HiderResult play_hider(unsigned short port, const std::string& room, std::uint64
                       {"role", "hider"},
                       {"room", room},
                       {"resume", resume}});
-        const json again = client->read_until("welcome");
+        // The welcome, or, when the game ended while this hider was away (it dropped on one of
+        // the last states and came back after the end), the refusal that says so.
+        json again;
+        do {
+          again = client->read(20s);
+        } while (again.value("type", "") != "welcome" && again.value("type", "") != "error");
+        if (again.value("type", "") == "error") {
+          if (again.value("code", "") != "game_over") throw std::runtime_error(again.dump());
+          result.outcome = "ended while away";
+          return result;
+        }
         resume = again.value("resume_token", resume);
         ++result.resumes;
         continue;
@@ -93,6 +105,8 @@ HiderResult play_hider(unsigned short port, const std::string& room, std::uint64
     result.error = "no end";
   } catch (const std::exception& e) {
     result.error = e.what();
+    result.error += " (the last step seen: " + std::to_string(last_step) + ", after " +
+                    std::to_string(result.resumes) + " resumes)";
   }
   return result;
 }
@@ -192,10 +206,12 @@ TEST(Soak, ManyRoomsDisconnectsAFlooderAndASlowReaderLoseNoStep) {
   stop = true;
   flooder.join();
 
-  int resumes = 0;
+  int resumes = 0, away_at_end = 0;
   for (std::size_t i = 0; i < results.size(); ++i) {
+    away_at_end += results[i].outcome == "ended while away" ? 1 : 0;
     EXPECT_EQ(results[i].error, "") << persons[i];
-    EXPECT_TRUE(results[i].outcome == "caught" || results[i].outcome == "escaped")
+    EXPECT_TRUE(results[i].outcome == "caught" || results[i].outcome == "escaped" ||
+                results[i].outcome == "ended while away")
         << persons[i] << ": " << results[i].outcome;
     resumes += results[i].resumes;
   }
@@ -225,7 +241,8 @@ TEST(Soak, ManyRoomsDisconnectsAFlooderAndASlowReaderLoseNoStep) {
   EXPECT_EQ(by_room.size(), persons.size() + simulated.size());
   std::cout << "soak: " << persons.size() << " person rooms, " << simulated.size()
             << " simulated rooms, " << checked << " sent steps found in the log, " << resumes
-            << " resumes, " << flood_connections << " flooder connections\n";
+            << " resumes, " << away_at_end << " hiders back after their game's end, "
+            << flood_connections << " flooder connections\n";
 }
 
 }  // namespace
