@@ -159,16 +159,9 @@ std::optional<DistanceRow> DistanceTable::cached(int source) const {
 }
 
 std::uint16_t DistanceTable::between_by_rows(int a, int b) const {
-  {
-    const std::lock_guard lock(mutex_);
-    // The moves go both ways, so b's row holds the same distance.
-    for (const int source : {a, b}) {
-      if (const auto it = cache_.find(source); it != cache_.end()) {
-        recency_.splice(recency_.begin(), recency_, it->second.place);
-        return (*it->second.row)[static_cast<std::size_t>(source == a ? b : a)];
-      }
-    }
-  }
+  // The moves go both ways, so b's row holds the same distance.
+  if (const auto row = cached(a)) return (*row)[b];
+  if (const auto row = cached(b)) return (*row)[a];
   return from(a)[b];
 }
 
